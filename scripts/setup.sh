@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages vdbmesh builds, tests and runs with, when they are missing.
+# Idempotent and quiet when everything is there; needs root (or sudo) only to install.
+set -euo pipefail
+
+packages=(
+    cmake g++ make pkg-config
+    libopenvdb-dev libtbb-dev libboost-iostreams-dev libblosc-dev zlib1g-dev libimath-dev
+    libinsighttoolkit5-dev
+    libcli11-dev nlohmann-json3-dev
+    libgtest-dev libgmock-dev libbenchmark-dev
+    calculix-ccx
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "setup: installing ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

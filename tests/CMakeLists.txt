@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(vdbmesh_tests
+  support/block_mesher.cpp
+  support/mesh_invariants.cpp
+  test_cube.cpp
+  test_cell_tables.cpp
+  test_cell_assembly.cpp
+  test_edge_parameter.cpp
+)
+target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core GTest::gtest GTest::gtest_main)
+target_compile_options(vdbmesh_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(vdbmesh_tests PRIVATE
+  VDBMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VDBMESH_CLI="$<TARGET_FILE:vdbmesh>")
+add_dependencies(vdbmesh_tests vdbmesh)
+gtest_discover_tests(vdbmesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

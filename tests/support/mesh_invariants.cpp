@@ -1,0 +1,246 @@
+#include "support/mesh_invariants.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+namespace vdbmesh::test {
+
+namespace {
+
+using Face = std::vector<int>;   // oriented outward from its element, 3 or 4 nodes
+
+std::vector<Face>
+outwardFaces(const CheckElement& e)
+{
+    const auto& n = e.nodes;
+    switch (e.kind) {
+    case ElementKind::TET:
+        return {{n[0], n[2], n[1]}, {n[0], n[1], n[3]}, {n[1], n[2], n[3]}, {n[0], n[3], n[2]}};
+    case ElementKind::PYRAMID:
+        return {{n[0], n[3], n[2], n[1]}, {n[0], n[1], n[4]}, {n[1], n[2], n[4]},
+            {n[2], n[3], n[4]}, {n[3], n[0], n[4]}};
+    case ElementKind::HEX:   // ABAQUS C3D8 faces S1-S6
+        return {{n[0], n[3], n[2], n[1]}, {n[4], n[5], n[6], n[7]}, {n[0], n[1], n[5], n[4]},
+            {n[1], n[2], n[6], n[5]}, {n[2], n[3], n[7], n[6]}, {n[3], n[0], n[4], n[7]}};
+    }
+    return {};
+}
+
+// A face with its cyclic order normalised to start at its smallest node: two faces are the
+// same oriented face iff equal, opposite iff one equals the other reversed and normalised.
+Face
+normalised(Face f)
+{
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    return f;
+}
+
+Face
+reversed(const Face& f)
+{
+    Face r(f.rbegin(), f.rend());
+    return normalised(r);
+}
+
+Point3
+sub(const Point3& a, const Point3& b)
+{
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+
+double
+triple(const Point3& u, const Point3& v, const Point3& w)
+{
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+           u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+// Volume, and the smallest of the element's corner Jacobians (a hex is positive when the
+// triple product at each of its corners is).
+std::pair<double, double>
+elementVolume(const CheckMesh& m, const CheckElement& e)
+{
+    const auto& p = m.nodes;
+    const auto& n = e.nodes;
+    if (e.kind == ElementKind::TET) {
+        const double v = tetVolume(p[n[0]], p[n[1]], p[n[2]], p[n[3]]);
+        return {v, v};
+    }
+    if (e.kind == ElementKind::PYRAMID) {
+        const double a = tetVolume(p[n[0]], p[n[1]], p[n[2]], p[n[4]]);
+        const double b = tetVolume(p[n[0]], p[n[2]], p[n[3]], p[n[4]]);
+        const double c = tetVolume(p[n[0]], p[n[1]], p[n[3]], p[n[4]]);
+        const double d = tetVolume(p[n[1]], p[n[2]], p[n[3]], p[n[4]]);
+        return {a + b, std::min({a, b, c, d})};
+    }
+    // Hex corners: each node with its three neighbours in C3D8 order, right-handed.
+    static const int nb[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0},
+        {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+    double minJ = 1e300;
+    for (int i = 0; i < 8; ++i) {
+        minJ = std::min(minJ, triple(sub(p[n[nb[i][0]]], p[n[i]]), sub(p[n[nb[i][1]]], p[n[i]]),
+                                  sub(p[n[nb[i][2]]], p[n[i]])));
+    }
+    // Volume: five tets of the hex (exact for the planar faces of lattice hexes).
+    const int c[8] = {n[0], n[1], n[3], n[2], n[4], n[5], n[7], n[6]};   // back to corner order
+    const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 5, 1, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 4, 5, 7},
+        {0, 6, 4, 7}};
+    double v = 0;
+    for (const auto& k : kuhn) v += tetVolume(p[c[k[0]]], p[c[k[1]]], p[c[k[2]]], p[c[k[3]]]);
+    return {v, minJ};
+}
+
+template<typename... Args>
+void
+note(InvariantReport& r, Args&&... args)
+{
+    if (!r.firstProblem.empty()) return;
+    std::ostringstream s;
+    (s << ... << args);
+    r.firstProblem = s.str();
+}
+
+}  // namespace
+
+double
+tetVolume(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
+{
+    return triple(sub(b, a), sub(c, a), sub(d, a)) / 6.0;
+}
+
+InvariantReport
+checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
+{
+    InvariantReport r;
+    r.minVolume = 1e300;
+
+    // Nodes: all used, none twice at the same position.
+    std::vector<bool> used(mesh.nodes.size(), false);
+    for (const auto& e : mesh.elements) {
+        for (int i = 0; i < e.nodeCount(); ++i) used[e.nodes[i]] = true;
+    }
+    r.unusedNodes = std::size_t(std::count(used.begin(), used.end(), false));
+    if (r.unusedNodes) note(r, r.unusedNodes, " unused nodes");
+    std::vector<Point3> sortedNodes = mesh.nodes;
+    std::sort(sortedNodes.begin(), sortedNodes.end());
+    r.duplicateNodes = std::size_t(sortedNodes.end() - std::unique(sortedNodes.begin(), sortedNodes.end()));
+    if (r.duplicateNodes) note(r, r.duplicateNodes, " duplicate nodes");
+
+    // Elements: positive, not repeated.
+    std::map<std::vector<int>, int> elementKeys;
+    for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+        const auto& e = mesh.elements[i];
+        const auto [v, minJ] = elementVolume(mesh, e);
+        r.volume += v;
+        r.minVolume = std::min(r.minVolume, minJ);
+        if (!(minJ > 0)) {
+            ++r.nonPositiveElements;
+            note(r, "element ", i, " has non-positive volume ", minJ);
+        }
+        std::vector<int> key(e.nodes.begin(), e.nodes.begin() + e.nodeCount());
+        std::sort(key.begin(), key.end());
+        if (elementKeys[key]++) {
+            ++r.duplicateElements;
+            note(r, "element ", i, " repeats another");
+        }
+    }
+
+    // Faces: group by node set; a matched face is one pair of opposite orientations.
+    std::map<std::vector<int>, std::vector<Face>> faces;
+    for (const auto& e : mesh.elements) {
+        for (auto& f : outwardFaces(e)) {
+            std::vector<int> key = f;
+            std::sort(key.begin(), key.end());
+            faces[key].push_back(normalised(f));
+        }
+    }
+    std::map<Face, int> unmatched;   // oriented face -> count
+    for (const auto& [key, list] : faces) {
+        if (list.size() == 1) {
+            unmatched[list[0]]++;
+        } else if (list.size() == 2 && list[0] == reversed(list[1])) {
+            // matched inner face
+        } else {
+            ++r.overusedFaces;
+            note(r, "face shared by ", list.size(), " elements or from the same side");
+        }
+    }
+
+    // Transition faces: an unmatched hex quad exactly covered by two unmatched triangles of
+    // the opposite orientation, split on either diagonal.
+    std::vector<Face> quads;
+    for (const auto& [f, n] : unmatched) {
+        if (f.size() == 4) quads.push_back(f);
+    }
+    for (const auto& q : quads) {
+        bool covered = false;
+        for (int d = 0; d < 2 && !covered; ++d) {
+            const Face t1 = normalised({q[d], q[(d + 3) % 4], q[(d + 2) % 4]});
+            const Face t2 = normalised({q[d], q[(d + 2) % 4], q[(d + 1) % 4]});
+            if (unmatched.count(t1) && unmatched.count(t2)) {
+                unmatched.erase(t1);
+                unmatched.erase(t2);
+                covered = true;
+            }
+        }
+        unmatched.erase(q);
+        if (covered && allowTransitions) {
+            ++r.transitionFaces;
+        } else {
+            ++r.cracks;
+            note(r, covered ? "transition face in a conforming mode" : "unmatched quad face");
+        }
+    }
+
+    // What is left is the boundary: triangles of surface nodes forming a closed 2-manifold.
+    std::map<std::pair<int, int>, int> directedEdges;
+    std::map<int, std::vector<std::pair<int, int>>> links;   // vertex -> link edges
+    for (const auto& [f, n] : unmatched) {
+        ++r.boundaryTriangles;
+        for (int i = 0; i < 3; ++i) {
+            const int a = f[i], b = f[(i + 1) % 3], c = f[(i + 2) % 3];
+            directedEdges[{a, b}]++;
+            links[a].push_back({b, c});
+            if (!mesh.surfaceNode.empty() && !mesh.surfaceNode[a]) {
+                ++r.nonSurfaceBoundaryNodes;
+                note(r, "boundary node ", a, " is not an edge node");
+            }
+        }
+        const auto& p = mesh.nodes;
+        r.boundaryVolume += tetVolume({0, 0, 0}, p[f[0]], p[f[1]], p[f[2]]);
+    }
+    for (const auto& [edge, n] : directedEdges) {
+        const auto back = directedEdges.find({edge.second, edge.first});
+        if (n != 1 || back == directedEdges.end() || back->second != 1) {
+            ++r.nonManifoldEdges;
+            note(r, "boundary edge ", edge.first, "-", edge.second, " is not manifold");
+        }
+    }
+    for (const auto& [v, edges] : links) {
+        // The link edges b -> c around v must form a single cycle.
+        std::map<int, int> next;
+        bool ok = true;
+        for (const auto& [b, c] : edges) ok = next.emplace(b, c).second && ok;
+        std::size_t steps = 0;
+        if (ok) {
+            int at = edges.front().first;
+            do {
+                const auto it = next.find(at);
+                if (it == next.end()) {
+                    ok = false;
+                    break;
+                }
+                at = it->second;
+                ++steps;
+            } while (at != edges.front().first && steps <= edges.size());
+        }
+        if (!ok || steps != edges.size()) {
+            ++r.nonDiscVertices;
+            note(r, "boundary vertex ", v, " has a link that is not one disc");
+        }
+    }
+    return r;
+}
+
+}  // namespace vdbmesh::test
