@@ -15,10 +15,32 @@ if(VDBMESH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Debian's FindOpenVDB.cmake lives outside CMake's default module path (OPENVDB.md §1).
+foreach(dir "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB" "/usr/local/lib/cmake/OpenVDB")
+  if(EXISTS "${dir}/FindOpenVDB.cmake")
+    list(APPEND CMAKE_MODULE_PATH "${dir}")
+  endif()
+endforeach()
+set(CMAKE_FIND_PACKAGE_PREFER_CONFIG ON)
+find_package(OpenVDB 10 REQUIRED COMPONENTS openvdb)   # note: sets BUILD_SHARED_LIBS ON
+find_package(TBB REQUIRED COMPONENTS tbb)
+find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM)
+include(${ITK_USE_FILE})
+find_package(OpenSSL REQUIRED)
+find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # ---- library: everything but option parsing ------------------------------------------------
 add_library(vdbmesh_core STATIC
+  src/atomic_file.cpp
+  src/file_hash.cpp
+  src/image_io.cpp
+  src/mesh_components.cpp
+  src/mesh_scan.cpp
+  src/mesh_voxels.cpp
+  src/phantom.cpp
+  src/scan.cpp
+  src/write_mesh.cpp
   src/cell_table/cell_boundary.cpp
   src/cell_table/cell_table_generator.cpp
   src/cell_table/cell_tables.cpp
@@ -29,13 +51,17 @@ add_library(vdbmesh_core STATIC
 target_include_directories(vdbmesh_core PUBLIC include PRIVATE src)
 target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto)
 
 # ---- the one CLI binary -----------------------------------------------------------------------
 add_executable(vdbmesh
   cli/main.cpp
+  cli/mesh_command.cpp
+  cli/phantom_command.cpp
+  cli/stage_timer.cpp
   cli/tables_command.cpp
 )
-target_link_libraries(vdbmesh PRIVATE vdbmesh_core CLI11::CLI11)
+target_link_libraries(vdbmesh PRIVATE vdbmesh_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(vdbmesh PRIVATE -Wall -Wextra -Wpedantic)
 
 # ---- tests ------------------------------------------------------------------------------------

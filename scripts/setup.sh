@@ -7,7 +7,7 @@ packages=(
     cmake g++ make pkg-config
     libopenvdb-dev libtbb-dev libboost-iostreams-dev libblosc-dev zlib1g-dev libimath-dev
     libinsighttoolkit5-dev
-    libcli11-dev nlohmann-json3-dev
+    libcli11-dev nlohmann-json3-dev libssl-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     calculix-ccx
 )

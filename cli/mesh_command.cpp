@@ -1,0 +1,160 @@
+#include "mesh_command.h"
+
+#include "stage_timer.h"
+
+#include "vdbmesh/file_hash.h"
+#include "vdbmesh/image_io.h"
+#include "vdbmesh/mesh_components.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/write_mesh.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace vdbmesh::cli {
+
+namespace {
+
+struct MeshOptions
+{
+    std::string input, output, report;
+    double iso = 200.0;
+    double sdf = 1.0;
+    std::string mode = "hex-tet";
+    std::string dialect = "abaqus";
+    int threads = 0;
+    bool quiet = false;
+};
+
+std::string
+formatNumber(double v)
+{
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+void
+writeReport(const std::string& path, const nlohmann::json& report)
+{
+    const std::string tmp = path + ".partial";
+    {
+        std::ofstream out(tmp);
+        out << report.dump(2) << "\n";
+        out.close();
+        if (!out) {
+            std::remove(tmp.c_str());
+            throw std::runtime_error(path + ": cannot write the report");
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        throw std::runtime_error(path + ": cannot move the report into place");
+    }
+}
+
+int
+runMesh(const MeshOptions& opt)
+{
+    const ElementMode mode = parseElementMode(opt.mode);
+    const InpDialect dialect = parseInpDialect(opt.dialect);
+    if (!isMeshFileExtension(opt.output)) {
+        throw std::invalid_argument(opt.output + ": unknown mesh format (use .inp or .vtu)");
+    }
+    if (opt.threads < 0) throw std::invalid_argument("--threads must be >= 1 (0: all cores)");
+    const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+
+    StageTimer timer(progressWanted(opt.quiet));
+    timer.start("read");
+    const DenseImage image = readImage(opt.input);
+    const std::string hash = sha256File(opt.input);
+    timer.start("grid");
+    const Scan scan = denseToScan(image);
+
+    MeshParams params;
+    params.iso = opt.iso;
+    params.sdf = opt.sdf;
+    params.mode = mode;
+    params.onStage = [&](const std::string& name) { timer.start(name); };
+    VolumeMesh mesh = meshScan(scan, params);
+
+    timer.start("components");
+    const auto components = componentSizes(mesh);
+    timer.start("write");
+    MeshFileOptions fileOptions;
+    fileOptions.dialect = dialect;
+    fileOptions.heading = {
+        "vdbmesh " VDBMESH_VERSION,
+        "input: " + opt.input + " sha256 " + hash,
+        "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + " mode=" +
+            elementModeName(mode) + " dialect=" + inpDialectName(dialect),
+    };
+    writeMesh(opt.output, mesh, fileOptions);
+    timer.stop();
+
+    nlohmann::json report;
+    report["tool"] = "vdbmesh";
+    report["version"] = VDBMESH_VERSION;
+    report["input"] = {{"path", opt.input}, {"sha256", hash}, {"dims", image.dims},
+        {"spacing_mm", image.geometry.spacing}, {"origin_mm", image.geometry.origin},
+        {"direction", image.geometry.direction}, {"minimum", scan.grid->background()}};
+    report["options"] = {{"iso", opt.iso}, {"sdf", opt.sdf}, {"mode", elementModeName(mode)},
+        {"dialect", inpDialectName(dialect)}, {"threads", threads}, {"output", opt.output}};
+    report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
+        {"edge_nodes", mesh.edgeNodes}, {"centre_nodes", mesh.centreNodes},
+        {"hexes", mesh.hexCount()}, {"tets", mesh.tetCount()}, {"pyramids", mesh.pyramidCount()},
+        {"elements", mesh.elementCount()}, {"transition_faces", mesh.transitionFaces},
+        {"components", components.size()},
+        {"largest_component_elements", components.empty() ? 0 : components.front()}};
+    nlohmann::json timings = nlohmann::json::object();
+    for (const auto& [name, s] : timer.seconds()) timings[name] = s;
+    report["timings_s"] = timings;
+    if (!opt.report.empty()) writeReport(opt.report, report);
+
+    if (!opt.quiet) {
+        std::cout << "read      " << opt.input << ": " << image.dims[0] << "x" << image.dims[1] << "x"
+                  << image.dims[2] << " voxels, spacing " << image.geometry.spacing[0] << " x "
+                  << image.geometry.spacing[1] << " x " << image.geometry.spacing[2] << " mm\n"
+                  << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, "
+                  << mesh.tetCount() << " tets, " << mesh.pyramidCount() << " pyramids, "
+                  << mesh.transitionFaces << " transition faces, " << components.size()
+                  << " component(s)\n"
+                  << "wrote     " << opt.output << "\n"
+                  << "time      ";
+        for (const auto& [name, s] : timer.seconds()) std::cout << name << " " << formatNumber(s) << " s, ";
+        std::cout << "total " << formatNumber(timer.total()) << " s (" << threads << " threads)\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+void
+addMeshCommand(CLI::App& app)
+{
+    auto opt = std::make_shared<MeshOptions>();
+    CLI::App* cmd = app.add_subcommand("mesh", "Mesh the region value >= iso of a scan");
+    cmd->add_option("input", opt->input, "Scan: .nii, .nii.gz, .nrrd, .mha, .mhd")->required();
+    cmd->add_option("-o,--output", opt->output, "Mesh file: .inp (ABAQUS/CalculiX) or .vtu (VTK)")->required();
+    cmd->add_option("--iso", opt->iso, "Isovalue; corners with value >= iso are inside (HU)")->capture_default_str();
+    cmd->add_option("--sdf", opt->sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
+        ->capture_default_str();
+    cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
+    cmd->add_option("--dialect", opt->dialect, "For .inp: abaqus | calculix (pyramids as collapsed C3D8)")
+        ->capture_default_str();
+    cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores); never changes the output")
+        ->capture_default_str();
+    cmd->add_option("--report", opt->report, "Write inputs, options, counts and timings as JSON");
+    cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
+    cmd->callback([opt]() { runMesh(*opt); });
+}
+
+}  // namespace vdbmesh::cli

@@ -1,0 +1,41 @@
+/// @file mesh_scan.h
+/// @brief The mesher: a sparse scan and an isovalue to a volume mesh (DESIGN.md §1-§5).
+///
+/// Stages, each a TBB-parallel pass over the leaves of the cell mask (the inside voxels
+/// dilated by one): classify every cell and count what it owns; an exclusive scan of the
+/// per-leaf counts in the fixed leaf order gives each leaf its id ranges; number the nodes and
+/// compute their world positions; emit elements straight into their final slots. No hash map
+/// and no atomic: the output depends only on the input, never on the thread count.
+#pragma once
+
+#include "vdbmesh/scan.h"
+#include "vdbmesh/volume_mesh.h"
+
+#include <functional>
+#include <string>
+
+namespace vdbmesh {
+
+struct MeshParams
+{
+    /// Corners with value >= iso are inside.
+    double iso = 0.0;
+    /// Smooth-distortion factor in [0,1]: 1 puts edge nodes at the linear interpolation point
+    /// (smoothest surface), 0 at edge midpoints (least distortion).
+    double sdf = 1.0;
+    ElementMode mode = ElementMode::HEX_TET;
+    /// Called with a stage name when it starts (for progress and timings); may be empty.
+    std::function<void(const std::string&)> onStage;
+};
+
+/// @brief Meshes the region `value >= iso` of `scan`.
+/// @throw std::invalid_argument if the background is inside (iso <= the scan's minimum), if
+/// sdf is outside [0,1], or if the mesh would need more than 2^31 - 1 node or element ids.
+VolumeMesh meshScan(const Scan& scan, const MeshParams& params);
+
+/// @brief "hex-tet", "hex-pyramid-tet", "tet", "voxel".
+const char* elementModeName(ElementMode mode);
+/// @throw std::invalid_argument for an unknown name.
+ElementMode parseElementMode(const std::string& name);
+
+}  // namespace vdbmesh

@@ -1,0 +1,30 @@
+/// @file scan.h
+/// @brief A scan as the mesher sees it: a sparse OpenVDB float grid in index space and the
+/// geometry that maps its indices to world millimetres.
+#pragma once
+
+#include "vdbmesh/dense_image.h"
+#include "vdbmesh/scan_geometry.h"
+
+#include <openvdb/openvdb.h>
+
+#include <array>
+
+namespace vdbmesh {
+
+struct Scan
+{
+    /// Voxel values at integer index points. Unstored voxels (and everything outside the scan)
+    /// read as the background, which is the scan's smallest value.
+    openvdb::FloatGrid::Ptr grid;
+    ScanGeometry geometry;
+    /// Voxels per axis of the original image (index 0..dims-1).
+    std::array<int, 3> dims{0, 0, 0};
+};
+
+/// @brief The sparse grid of a dense image: values equal to the image's minimum (air, in CT)
+/// become the background and are not stored; every other value is stored exactly. The grid's
+/// transform is set from the geometry (affine, mirrored ones included).
+Scan denseToScan(const DenseImage& image);
+
+}  // namespace vdbmesh

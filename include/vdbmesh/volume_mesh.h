@@ -1,0 +1,42 @@
+/// @file volume_mesh.h
+/// @brief A finite-element mesh in plain arrays, as the mesher makes it and writers take it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace vdbmesh {
+
+/// @brief How cells become elements (DESIGN.md §3.6).
+enum class ElementMode : std::uint8_t {
+    HEX_TET,           ///< the paper's: hexes inside, table tets in cut cells
+    HEX_PYRAMID_TET,   ///< conforming: full faces of cut cells kept as pyramid bases
+    TET,               ///< conforming: interior hexes split into 6 Kuhn tets
+    VOXEL,             ///< the conventional staircase: one hex per inside voxel
+};
+
+/// @brief Node ids are 0-based and grouped: lattice (corner) nodes [0, cornerNodes), edge
+/// nodes [cornerNodes, cornerNodes + edgeNodes) (every one on the boundary surface), then
+/// cell-centre nodes. Connectivity is in ABAQUS/VTK order with positive volume: C3D8 hexes,
+/// C3D4 tets, C3D5 pyramids (base counter-clockwise seen from the apex).
+struct VolumeMesh
+{
+    std::vector<double> nodes;   ///< x, y, z per node, world millimetres
+    std::uint64_t cornerNodes = 0, edgeNodes = 0, centreNodes = 0;
+
+    std::vector<std::uint32_t> hexes;      ///< 8 node ids per hex
+    std::vector<std::uint32_t> tets;       ///< 4 per tet
+    std::vector<std::uint32_t> pyramids;   ///< 5 per pyramid
+    std::vector<std::uint8_t> hexCase, tetCase, pyramidCase;   ///< cell case of each element
+
+    /// hex-tet only: hex faces shared with a cut cell that splits them into two triangles.
+    std::uint64_t transitionFaces = 0;
+
+    std::uint64_t nodeCount() const { return nodes.size() / 3; }
+    std::uint64_t hexCount() const { return hexes.size() / 8; }
+    std::uint64_t tetCount() const { return tets.size() / 4; }
+    std::uint64_t pyramidCount() const { return pyramids.size() / 5; }
+    std::uint64_t elementCount() const { return hexCount() + tetCount() + pyramidCount(); }
+};
+
+}  // namespace vdbmesh

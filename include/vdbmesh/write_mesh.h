@@ -1,0 +1,38 @@
+/// @file write_mesh.h
+/// @brief Mesh files by extension: ABAQUS/CalculiX input (.inp) and VTK XML unstructured grid
+/// (.vtu). Files appear whole or not at all (written to a temporary name, then renamed).
+#pragma once
+
+#include "vdbmesh/volume_mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace vdbmesh {
+
+enum class InpDialect : std::uint8_t {
+    ABAQUS,     ///< pyramids as C3D5
+    CALCULIX,   ///< pyramids as collapsed C3D8 (nodes 5-8 at the apex): CalculiX has no C3D5
+};
+
+struct MeshFileOptions
+{
+    InpDialect dialect = InpDialect::ABAQUS;
+    /// Lines of the .inp *HEADING (tool, input and its hash, the options that change the
+    /// mesh); also stored in the .vtu as a comment. Never the thread count.
+    std::vector<std::string> heading;
+};
+
+/// @brief Writes `mesh` in the format of `path`'s extension.
+/// @throw std::invalid_argument for an unknown extension; std::runtime_error naming the file
+/// when writing fails (e.g. disk full), in which case no file is left behind.
+void writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options);
+
+/// @brief True when writeMesh() knows the extension of `path`.
+bool isMeshFileExtension(const std::string& path);
+
+/// @brief "abaqus" / "calculix".
+InpDialect parseInpDialect(const std::string& name);
+const char* inpDialectName(InpDialect dialect);
+
+}  // namespace vdbmesh

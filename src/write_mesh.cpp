@@ -1,0 +1,264 @@
+// Writers. Coordinates go out as the shortest decimal that reads back to the same double
+// (std::to_chars): at z = -800 mm a fixed 6-digit format would resolve only 1e-3 mm, about
+// tau * h, and valid tets would go flat on disk. Output is built in large buffers and written
+// with one stream; errors (a full disk) are checked after every flush.
+#include "vdbmesh/write_mesh.h"
+
+#include "vdbmesh/atomic_file.h"
+
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace vdbmesh {
+
+namespace {
+
+bool
+endsWith(const std::string& s, const char* suffix)
+{
+    const std::size_t n = std::strlen(suffix);
+    return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+
+// A buffered writer over an ofstream that throws on the first failed write.
+class Output
+{
+public:
+    Output(const std::string& tmpPath, const std::string& shownPath)
+        : mStream(tmpPath, std::ios::binary), mShown(shownPath)
+    {
+        if (!mStream) throw std::runtime_error(mShown + ": cannot create file");
+        mBuffer.reserve(kChunk + 4096);
+    }
+    void put(const char* s, std::size_t n)
+    {
+        mBuffer.append(s, n);
+        if (mBuffer.size() >= kChunk) flush();
+    }
+    void put(const std::string& s) { put(s.data(), s.size()); }
+    void put(char c) { mBuffer.push_back(c); }
+    void putUnsigned(std::uint64_t v)
+    {
+        char b[24];
+        const auto r = std::to_chars(b, b + sizeof b, v);
+        put(b, std::size_t(r.ptr - b));
+    }
+    void putDouble(double v)
+    {
+        char b[32];
+        const auto r = std::to_chars(b, b + sizeof b, v);
+        put(b, std::size_t(r.ptr - b));
+    }
+    void flush()
+    {
+        mStream.write(mBuffer.data(), std::streamsize(mBuffer.size()));
+        mBuffer.clear();
+        if (!mStream) throw std::runtime_error(mShown + ": write failed (disk full?)");
+    }
+    void close()
+    {
+        flush();
+        mStream.close();
+        if (!mStream) throw std::runtime_error(mShown + ": write failed when closing");
+    }
+
+private:
+    static constexpr std::size_t kChunk = 1 << 22;
+    std::ofstream mStream;
+    std::string mShown;
+    std::string mBuffer;
+};
+
+// ---- ABAQUS / CalculiX ----------------------------------------------------------------------
+
+void
+putElements(Output& out, const char* type, const char* elset, const std::vector<std::uint32_t>& conn,
+    int nodesPerElement, std::uint64_t& nextId, bool collapsePyramid)
+{
+    if (conn.empty()) return;
+    out.put(std::string("*ELEMENT, TYPE=") + type + ", ELSET=" + elset + "\n");
+    for (std::size_t e = 0; e < conn.size(); e += std::size_t(nodesPerElement)) {
+        out.putUnsigned(nextId++);
+        for (int i = 0; i < nodesPerElement; ++i) {
+            out.put(", ", 2);
+            out.putUnsigned(std::uint64_t(conn[e + i]) + 1);
+        }
+        if (collapsePyramid) {   // C3D8 with its top face collapsed onto the apex
+            for (int i = 0; i < 3; ++i) {
+                out.put(", ", 2);
+                out.putUnsigned(std::uint64_t(conn[e + 4]) + 1);
+            }
+        }
+        out.put('\n');
+    }
+}
+
+void
+writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
+{
+    out.put("*HEADING\n");
+    for (const auto& line : options.heading) out.put(line + "\n");
+    out.put("*NODE, NSET=NALL\n");
+    for (std::uint64_t n = 0; n < mesh.nodeCount(); ++n) {
+        out.putUnsigned(n + 1);
+        for (int a = 0; a < 3; ++a) {
+            out.put(", ", 2);
+            out.putDouble(mesh.nodes[3 * n + a]);
+        }
+        out.put('\n');
+    }
+    std::uint64_t id = 1;
+    putElements(out, "C3D8", "HEX", mesh.hexes, 8, id, false);
+    putElements(out, "C3D4", "TET", mesh.tets, 4, id, false);
+    const bool calculix = options.dialect == InpDialect::CALCULIX;
+    putElements(out, calculix ? "C3D8" : "C3D5", "PYR", mesh.pyramids, 5, id, calculix);
+    out.put("*ELSET, ELSET=ALL\n");
+    std::string sets;
+    for (auto [name, count] : {std::pair{"HEX", mesh.hexCount()}, {"TET", mesh.tetCount()}, {"PYR", mesh.pyramidCount()}}) {
+        if (count) sets += std::string(sets.empty() ? "" : ", ") + name;
+    }
+    out.put(sets + "\n");
+    if (mesh.edgeNodes) {
+        // Every edge node lies on the marching-cubes boundary; they are numbered contiguously.
+        out.put("*NSET, NSET=SURFACE, GENERATE\n");
+        out.putUnsigned(mesh.cornerNodes + 1);
+        out.put(", ", 2);
+        out.putUnsigned(mesh.cornerNodes + mesh.edgeNodes);
+        out.put(", 1\n");
+    }
+}
+
+// ---- VTK XML ----------------------------------------------------------------------------------
+
+enum : std::uint8_t { VTK_TETRA = 10, VTK_HEXAHEDRON = 12, VTK_PYRAMID = 14 };
+
+std::string
+xmlEscape(const std::string& s)
+{
+    std::string r;
+    for (char c : s) {
+        if (c == '<') r += "&lt;";
+        else if (c == '>') r += "&gt;";
+        else if (c == '&') r += "&amp;";
+        else if (c == '-' && !r.empty() && r.back() == '-') r += " -";   // no "--" in a comment
+        else r += c;
+    }
+    return r;
+}
+
+template<typename T>
+void
+putBlock(Output& out, const std::vector<T>& data)
+{
+    const std::uint64_t bytes = data.size() * sizeof(T);
+    out.put(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+    out.put(reinterpret_cast<const char*>(data.data()), bytes);
+}
+
+void
+writeVtu(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
+{
+    const std::uint64_t cells = mesh.elementCount();
+    std::vector<std::int64_t> connectivity;
+    connectivity.reserve(mesh.hexes.size() + mesh.tets.size() + mesh.pyramids.size());
+    for (auto v : mesh.hexes) connectivity.push_back(v);
+    for (auto v : mesh.tets) connectivity.push_back(v);
+    for (auto v : mesh.pyramids) connectivity.push_back(v);
+    std::vector<std::int64_t> offsets;
+    std::vector<std::uint8_t> types, kinds, cases;
+    offsets.reserve(cells);
+    std::int64_t end = 0;
+    auto addCells = [&](std::uint64_t count, int nodes, std::uint8_t type, std::uint8_t kind,
+                        const std::vector<std::uint8_t>& caseOf) {
+        for (std::uint64_t i = 0; i < count; ++i) {
+            end += nodes;
+            offsets.push_back(end);
+            types.push_back(type);
+            kinds.push_back(kind);
+        }
+        cases.insert(cases.end(), caseOf.begin(), caseOf.end());
+    };
+    addCells(mesh.hexCount(), 8, VTK_HEXAHEDRON, 0, mesh.hexCase);
+    addCells(mesh.tetCount(), 4, VTK_TETRA, 1, mesh.tetCase);
+    addCells(mesh.pyramidCount(), 5, VTK_PYRAMID, 2, mesh.pyramidCase);
+
+    std::uint64_t offset = 0;
+    auto next = [&](std::uint64_t bytes) {
+        const std::uint64_t at = offset;
+        offset += sizeof(std::uint64_t) + bytes;
+        return std::to_string(at);
+    };
+    std::string xml = "<?xml version=\"1.0\"?>\n<!--";
+    for (const auto& line : options.heading) xml += " " + xmlEscape(line) + " |";
+    xml += " -->\n";
+    xml += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+           "  <UnstructuredGrid>\n"
+           "    <Piece NumberOfPoints=\"" + std::to_string(mesh.nodeCount()) + "\" NumberOfCells=\"" + std::to_string(cells) + "\">\n"
+           "      <Points>\n"
+           "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"" + next(mesh.nodes.size() * 8) + "\"/>\n"
+           "      </Points>\n"
+           "      <Cells>\n"
+           "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"" + next(connectivity.size() * 8) + "\"/>\n"
+           "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"" + next(offsets.size() * 8) + "\"/>\n"
+           "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" + next(types.size()) + "\"/>\n"
+           "      </Cells>\n"
+           "      <CellData Scalars=\"kind\">\n"
+           "        <DataArray type=\"UInt8\" Name=\"kind\" format=\"appended\" offset=\"" + next(kinds.size()) + "\"/>\n"
+           "        <DataArray type=\"UInt8\" Name=\"case\" format=\"appended\" offset=\"" + next(cases.size()) + "\"/>\n"
+           "      </CellData>\n"
+           "    </Piece>\n"
+           "  </UnstructuredGrid>\n"
+           "  <AppendedData encoding=\"raw\">\n   _";
+    out.put(xml);
+    putBlock(out, mesh.nodes);
+    putBlock(out, connectivity);
+    putBlock(out, offsets);
+    putBlock(out, types);
+    putBlock(out, kinds);
+    putBlock(out, cases);
+    out.put("\n  </AppendedData>\n</VTKFile>\n");
+}
+
+}  // namespace
+
+bool
+isMeshFileExtension(const std::string& path)
+{
+    return endsWith(path, ".inp") || endsWith(path, ".vtu");
+}
+
+void
+writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options)
+{
+    if (!isMeshFileExtension(path)) {
+        throw std::invalid_argument(path + ": unknown mesh format (use .inp or .vtu)");
+    }
+    AtomicFile file(path);
+    Output out(file.temporaryPath(), path);
+    if (endsWith(path, ".inp")) {
+        writeInp(out, mesh, options);
+    } else {
+        writeVtu(out, mesh, options);
+    }
+    out.close();
+    file.commit();
+}
+
+InpDialect
+parseInpDialect(const std::string& name)
+{
+    if (name == "abaqus") return InpDialect::ABAQUS;
+    if (name == "calculix") return InpDialect::CALCULIX;
+    throw std::invalid_argument("unknown dialect '" + name + "' (expected abaqus or calculix)");
+}
+
+const char*
+inpDialectName(InpDialect dialect)
+{
+    return dialect == InpDialect::ABAQUS ? "abaqus" : "calculix";
+}
+
+}  // namespace vdbmesh
