@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <tbb/task_arena.h>
 
 #include <fstream>
 #include <iostream>
@@ -70,7 +71,9 @@ runMesh(const MeshOptions& opt)
     }
     if (opt.threads < 0) throw std::invalid_argument("--threads must be >= 1 (0: all cores)");
     const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
+    // Both: the arena asks for `threads` slots, the global limit lets more than the core count run.
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    tbb::task_arena arena(threads);
 
     StageTimer timer(progressWanted(opt.quiet));
     timer.start("read");
@@ -84,7 +87,8 @@ runMesh(const MeshOptions& opt)
     params.sdf = opt.sdf;
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
-    VolumeMesh mesh = meshScan(scan, params);
+    VolumeMesh mesh;
+    arena.execute([&] { mesh = meshScan(scan, params); });
 
     timer.start("components");
     const auto components = componentSizes(mesh);

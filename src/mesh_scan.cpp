@@ -13,6 +13,7 @@
 #include <openvdb/tree/LeafManager.h>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <limits>
 #include <memory>
@@ -281,6 +282,7 @@ public:
         stage("classify");
         std::vector<LeafCounts> counts(cells.leafCount());
         tbb::parallel_for(cells.leafRange(), [&](const auto& range) {
+            noteThread();
             FloatAccessor acc(tree);
             auto halo = std::make_unique<LeafHalo>();
             for (auto it = range.begin(); it; ++it) {
@@ -332,6 +334,7 @@ public:
             throw std::logic_error("id trees do not match the cell mask");
         }
         tbb::parallel_for(cells.leafRange(), [&](const auto& range) {
+            noteThread();
             FloatAccessor acc(tree);
             auto halo = std::make_unique<LeafHalo>();
             for (auto it = range.begin(); it; ++it) {
@@ -356,6 +359,14 @@ public:
     }
 
 private:
+    void noteThread() const
+    {
+        if (mParams.threadSlotsSeen) {
+            const int slot = tbb::this_task_arena::current_thread_index();
+            mParams.threadSlotsSeen->fetch_or(std::uint64_t(1) << (unsigned(slot) & 63u));
+        }
+    }
+
     void stage(const std::string& name) const
     {
         if (mParams.onStage) mParams.onStage(name);

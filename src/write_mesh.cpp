@@ -191,6 +191,14 @@ writeVtu(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
         offset += sizeof(std::uint64_t) + bytes;
         return std::to_string(at);
     };
+    // Offsets in the order the blocks are written (computed apart: the operands of one long
+    // string expression have no defined evaluation order).
+    const std::string pointsAt = next(mesh.nodes.size() * 8);
+    const std::string connectivityAt = next(connectivity.size() * 8);
+    const std::string offsetsAt = next(offsets.size() * 8);
+    const std::string typesAt = next(types.size());
+    const std::string kindsAt = next(kinds.size());
+    const std::string casesAt = next(cases.size());
     std::string xml = "<?xml version=\"1.0\"?>\n<!--";
     for (const auto& line : options.heading) xml += " " + xmlEscape(line) + " |";
     xml += " -->\n";
@@ -198,16 +206,16 @@ writeVtu(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
            "  <UnstructuredGrid>\n"
            "    <Piece NumberOfPoints=\"" + std::to_string(mesh.nodeCount()) + "\" NumberOfCells=\"" + std::to_string(cells) + "\">\n"
            "      <Points>\n"
-           "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"" + next(mesh.nodes.size() * 8) + "\"/>\n"
+           "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"" + pointsAt + "\"/>\n"
            "      </Points>\n"
            "      <Cells>\n"
-           "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"" + next(connectivity.size() * 8) + "\"/>\n"
-           "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"" + next(offsets.size() * 8) + "\"/>\n"
-           "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" + next(types.size()) + "\"/>\n"
+           "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"" + connectivityAt + "\"/>\n"
+           "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"" + offsetsAt + "\"/>\n"
+           "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" + typesAt + "\"/>\n"
            "      </Cells>\n"
            "      <CellData Scalars=\"kind\">\n"
-           "        <DataArray type=\"UInt8\" Name=\"kind\" format=\"appended\" offset=\"" + next(kinds.size()) + "\"/>\n"
-           "        <DataArray type=\"UInt8\" Name=\"case\" format=\"appended\" offset=\"" + next(cases.size()) + "\"/>\n"
+           "        <DataArray type=\"UInt8\" Name=\"kind\" format=\"appended\" offset=\"" + kindsAt + "\"/>\n"
+           "        <DataArray type=\"UInt8\" Name=\"case\" format=\"appended\" offset=\"" + casesAt + "\"/>\n"
            "      </CellData>\n"
            "    </Piece>\n"
            "  </UnstructuredGrid>\n"

@@ -3,14 +3,21 @@ include(GoogleTest)
 
 add_executable(vdbmesh_tests
   support/block_mesher.cpp
+  support/mesh_files.cpp
   support/mesh_invariants.cpp
+  support/mesh_pipeline.cpp
+  support/run_command.cpp
+  support/temp_dir.cpp
   test_cube.cpp
   test_cell_tables.cpp
   test_cell_assembly.cpp
+  test_calculix.cpp
+  test_cli.cpp
   test_edge_parameter.cpp
+  test_mesh_scan.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core GTest::gtest GTest::gtest_main)
+target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core ${ITK_LIBRARIES} nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(vdbmesh_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(vdbmesh_tests PRIVATE
   VDBMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

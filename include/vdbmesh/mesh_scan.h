@@ -11,6 +11,8 @@
 #include "vdbmesh/scan.h"
 #include "vdbmesh/volume_mesh.h"
 
+#include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -26,6 +28,9 @@ struct MeshParams
     ElementMode mode = ElementMode::HEX_TET;
     /// Called with a stage name when it starts (for progress and timings); may be empty.
     std::function<void(const std::string&)> onStage;
+    /// Optional: receives one bit per TBB thread slot (index mod 64) that ran part of a pass,
+    /// so tests can prove that several threads took part.
+    std::atomic<std::uint64_t>* threadSlotsSeen = nullptr;
 };
 
 /// @brief Meshes the region `value >= iso` of `scan`.

@@ -146,25 +146,41 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
         }
     }
 
-    // Faces: group by node set; a matched face is one pair of opposite orientations.
-    std::map<std::vector<int>, std::vector<Face>> faces;
+    // Faces: sort all element faces by node set; a matched face is one pair of opposite
+    // orientations. (Sorting, not maps: the checker runs on millions of faces.)
+    struct FaceRecord
+    {
+        std::array<int, 4> key;     // sorted nodes, -1 padded
+        std::array<int, 4> face;    // normalised orientation, -1 padded
+        int size;
+    };
+    std::vector<FaceRecord> records;
+    records.reserve(mesh.elements.size() * 5);
     for (const auto& e : mesh.elements) {
         for (auto& f : outwardFaces(e)) {
-            std::vector<int> key = f;
-            std::sort(key.begin(), key.end());
-            faces[key].push_back(normalised(f));
+            FaceRecord r{{-1, -1, -1, -1}, {-1, -1, -1, -1}, int(f.size())};
+            const Face n = normalised(f);
+            std::copy(n.begin(), n.end(), r.face.begin());
+            std::sort(f.begin(), f.end());
+            std::copy(f.begin(), f.end(), r.key.begin());
+            records.push_back(r);
         }
     }
+    std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) { return a.key < b.key; });
     std::map<Face, int> unmatched;   // oriented face -> count
-    for (const auto& [key, list] : faces) {
-        if (list.size() == 1) {
-            unmatched[list[0]]++;
-        } else if (list.size() == 2 && list[0] == reversed(list[1])) {
+    for (std::size_t i = 0; i < records.size();) {
+        std::size_t j = i + 1;
+        while (j < records.size() && records[j].key == records[i].key) ++j;
+        const Face fi(records[i].face.begin(), records[i].face.begin() + records[i].size);
+        if (j - i == 1) {
+            unmatched[fi]++;
+        } else if (j - i == 2 && fi == reversed(Face(records[i + 1].face.begin(), records[i + 1].face.begin() + records[i + 1].size))) {
             // matched inner face
         } else {
             ++r.overusedFaces;
-            note(r, "face shared by ", list.size(), " elements or from the same side");
+            note(r, "face shared by ", j - i, " elements or from the same side");
         }
+        i = j;
     }
 
     // Transition faces: an unmatched hex quad exactly covered by two unmatched triangles of

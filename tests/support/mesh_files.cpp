@@ -1,0 +1,191 @@
+#include "support/mesh_files.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace vdbmesh::test {
+
+std::string
+readBytes(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+namespace {
+
+std::string
+upper(std::string s)
+{
+    for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::vector<std::string>
+splitCommas(const std::string& line)
+{
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        const auto b = item.find_first_not_of(" \t\r");
+        const auto e = item.find_last_not_of(" \t\r");
+        out.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
+    }
+    return out;
+}
+
+}  // namespace
+
+ParsedMesh
+readInp(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    ParsedMesh out;
+    std::vector<long> nodeIds;
+    std::string line, section, type;
+    bool generate = false;
+    std::vector<std::pair<long, std::vector<long>>> elements;   // node ids as in the file
+    std::vector<ElementKind> kinds;
+    std::vector<long> surfaceIds;
+    while (std::getline(in, line)) {
+        if (line.rfind("**", 0) == 0) continue;
+        if (!line.empty() && line[0] == '*') {
+            const std::string key = upper(line);
+            section = splitCommas(key)[0];
+            type.clear();
+            generate = key.find("GENERATE") != std::string::npos;
+            if (section == "*ELEMENT") {
+                const auto at = key.find("TYPE=");
+                type = key.substr(at + 5, key.find_first_of(", ", at + 5) - at - 5);
+            }
+            if (section == "*NSET" && key.find("NSET=SURFACE") == std::string::npos) section = "*OTHERNSET";
+            continue;
+        }
+        if (section == "*HEADING") {
+            out.heading.push_back(line);
+        } else if (section == "*NODE") {
+            const auto f = splitCommas(line);
+            nodeIds.push_back(std::stol(f[0]));
+            out.mesh.nodes.push_back({std::stod(f[1]), std::stod(f[2]), std::stod(f[3])});
+        } else if (section == "*ELEMENT") {
+            const auto f = splitCommas(line);
+            std::vector<long> n;
+            for (std::size_t i = 1; i < f.size(); ++i) {
+                if (!f[i].empty()) n.push_back(std::stol(f[i]));
+            }
+            ElementKind kind = ElementKind::TET;
+            if (type == "C3D8") {
+                kind = n[4] == n[5] && n[5] == n[6] && n[6] == n[7] ? ElementKind::PYRAMID : ElementKind::HEX;
+                if (kind == ElementKind::PYRAMID) n.resize(5);
+            } else if (type == "C3D5") {
+                kind = ElementKind::PYRAMID;
+            } else if (type != "C3D4") {
+                throw std::runtime_error(path + ": unexpected element type " + type);
+            }
+            elements.push_back({std::stol(f[0]), n});
+            kinds.push_back(kind);
+        } else if (section == "*NSET") {
+            const auto f = splitCommas(line);
+            if (generate) {
+                const long step = f.size() > 2 ? std::stol(f[2]) : 1;
+                for (long id = std::stol(f[0]); id <= std::stol(f[1]); id += step) surfaceIds.push_back(id);
+            } else {
+                for (const auto& s : f) {
+                    if (!s.empty()) surfaceIds.push_back(std::stol(s));
+                }
+            }
+        }
+    }
+    // vdbmesh numbers nodes 1..N in order; insist on it rather than remapping.
+    for (std::size_t i = 0; i < nodeIds.size(); ++i) {
+        if (nodeIds[i] != long(i) + 1) throw std::runtime_error(path + ": node ids are not 1..N in order");
+    }
+    for (std::size_t e = 0; e < elements.size(); ++e) {
+        CheckElement el;
+        el.kind = kinds[e];
+        const auto& n = elements[e].second;
+        for (std::size_t i = 0; i < n.size(); ++i) {
+            if (n[i] < 1 || n[i] > long(nodeIds.size())) throw std::runtime_error(path + ": element references a missing node");
+            el.nodes[i] = int(n[i] - 1);
+        }
+        out.mesh.elements.push_back(el);
+        out.hexes += el.kind == ElementKind::HEX;
+        out.tets += el.kind == ElementKind::TET;
+        out.pyramids += el.kind == ElementKind::PYRAMID;
+    }
+    out.mesh.surfaceNode.assign(out.mesh.nodes.size(), false);
+    for (long id : surfaceIds) {
+        out.surfaceNodes.push_back(int(id - 1));
+        out.mesh.surfaceNode[std::size_t(id - 1)] = true;
+    }
+    if (surfaceIds.empty()) out.mesh.surfaceNode.clear();
+    return out;
+}
+
+ParsedMesh
+readVtu(const std::string& path)
+{
+    const std::string bytes = readBytes(path);
+    auto attr = [&](std::size_t from, const std::string& name) {
+        const auto at = bytes.find(name + "=\"", from);
+        if (at == std::string::npos) throw std::runtime_error(path + ": no " + name);
+        const auto b = at + name.size() + 2;
+        return bytes.substr(b, bytes.find('"', b) - b);
+    };
+    const std::size_t piece = bytes.find("<Piece");
+    const long points = std::stol(attr(piece, "NumberOfPoints"));
+    const long cells = std::stol(attr(piece, "NumberOfCells"));
+    const std::size_t data = bytes.find('_', bytes.find("<AppendedData")) + 1;
+    auto block = [&](const std::string& marker) {
+        const auto at = bytes.find(marker);
+        if (at == std::string::npos) throw std::runtime_error(path + ": no " + marker);
+        const std::size_t offset = std::stoul(attr(at, "offset"));
+        std::uint64_t size = 0;
+        std::memcpy(&size, bytes.data() + data + offset, 8);
+        return std::string(bytes.data() + data + offset + 8, size);
+    };
+    const std::string pts = block("NumberOfComponents=\"3\"");
+    const std::string conn = block("Name=\"connectivity\"");
+    const std::string offs = block("Name=\"offsets\"");
+    const std::string types = block("Name=\"types\"");
+    if (pts.size() != std::size_t(points) * 24 || types.size() != std::size_t(cells)) {
+        throw std::runtime_error(path + ": array sizes do not match the counts");
+    }
+    ParsedMesh out;
+    for (long i = 0; i < points; ++i) {
+        Point3 p;
+        std::memcpy(p.data(), pts.data() + 24 * i, 24);
+        out.mesh.nodes.push_back(p);
+    }
+    std::int64_t begin = 0;
+    for (long c = 0; c < cells; ++c) {
+        std::int64_t end;
+        std::memcpy(&end, offs.data() + 8 * c, 8);
+        CheckElement el;
+        const int t = static_cast<unsigned char>(types[std::size_t(c)]);
+        el.kind = t == 12 ? ElementKind::HEX : t == 10 ? ElementKind::TET : ElementKind::PYRAMID;
+        if ((t != 10 && t != 12 && t != 14) || end - begin != el.nodeCount()) {
+            throw std::runtime_error(path + ": unexpected cell");
+        }
+        for (int i = 0; i < el.nodeCount(); ++i) {
+            std::int64_t v;
+            std::memcpy(&v, conn.data() + 8 * (begin + i), 8);
+            el.nodes[i] = int(v);
+        }
+        begin = end;
+        out.mesh.elements.push_back(el);
+        out.hexes += el.kind == ElementKind::HEX;
+        out.tets += el.kind == ElementKind::TET;
+        out.pyramids += el.kind == ElementKind::PYRAMID;
+    }
+    return out;
+}
+
+}  // namespace vdbmesh::test

@@ -1,0 +1,25 @@
+/// @file mesh_pipeline.h
+/// @brief Test helpers: mesh an image with the library, write it, read the files back.
+#pragma once
+
+#include "support/mesh_files.h"
+
+#include "vdbmesh/dense_image.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/write_mesh.h"
+
+#include <string>
+
+namespace vdbmesh::test {
+
+struct WrittenMesh
+{
+    VolumeMesh mesh;       ///< in memory, for counts only; checks use the parsed files
+    ParsedMesh inp, vtu;
+};
+
+/// @brief Meshes `image`, writes `stem`.inp and `stem`.vtu and parses both back.
+WrittenMesh meshAndReadBack(const DenseImage& image, const MeshParams& params,
+    const std::string& stem, InpDialect dialect = InpDialect::ABAQUS);
+
+}  // namespace vdbmesh::test

@@ -1,0 +1,22 @@
+/// @file run_command.h
+/// @brief Runs a shell command for end-to-end tests, capturing its exit code and output.
+#pragma once
+
+#include <string>
+
+namespace vdbmesh::test {
+
+struct CommandResult
+{
+    int exitCode = -1;
+    std::string out;   ///< stdout
+    std::string err;   ///< stderr
+};
+
+/// @brief Runs `command` with /bin/sh in `workDir`, stdin from /dev/null.
+CommandResult runCommand(const std::string& command, const std::string& workDir);
+
+/// @brief The vdbmesh binary under test.
+inline std::string cliPath() { return VDBMESH_CLI; }
+
+}  // namespace vdbmesh::test
