@@ -14,6 +14,8 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include <sys/resource.h>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -90,6 +92,10 @@ runMesh(const MeshOptions& opt)
     VolumeMesh mesh;
     arena.execute([&] { mesh = meshScan(scan, params); });
 
+    if (mesh.elementCount() == 0) {
+        throw std::runtime_error(opt.input + ": no voxel has a value >= iso " + formatNumber(opt.iso) +
+                                 "; nothing to mesh (lower --iso)");
+    }
     timer.start("components");
     const auto components = componentSizes(mesh);
     timer.start("write");
@@ -120,7 +126,11 @@ runMesh(const MeshOptions& opt)
         {"largest_component_elements", components.empty() ? 0 : components.front()}};
     nlohmann::json timings = nlohmann::json::object();
     for (const auto& [name, s] : timer.seconds()) timings[name] = s;
+    timings["total"] = timer.total();
     report["timings_s"] = timings;
+    struct rusage usage {};
+    getrusage(RUSAGE_SELF, &usage);
+    report["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;   // ru_maxrss is in KiB on Linux
     if (!opt.report.empty()) writeReport(opt.report, report);
 
     if (!opt.quiet) {

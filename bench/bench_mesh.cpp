@@ -1,0 +1,76 @@
+// Google Benchmark of the mesher alone (no file I/O) on the phantoms of docs/benchmarks.md.
+// Built only with -DVDBMESH_BENCH=ON; run by scripts/bench.sh, never by the tests.
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/phantom.h"
+#include "vdbmesh/scan.h"
+
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <map>
+
+namespace {
+
+using namespace vdbmesh;
+
+const Scan&
+phantomScan(PhantomShape shape, int n)
+{
+    static std::map<std::pair<int, int>, Scan> cache;
+    auto key = std::make_pair(int(shape), n);
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+        PhantomParams p;
+        p.shape = shape;
+        p.dims = shape == PhantomShape::SPINE ? std::array<int, 3>{n, n, 5 * n / 2} : std::array<int, 3>{n, n, n};
+        p.noise = 40;
+        it = cache.emplace(key, denseToScan(makePhantom(p))).first;
+    }
+    return it->second;
+}
+
+void
+meshBenchmark(benchmark::State& state, PhantomShape shape, ElementMode mode)
+{
+    const Scan& scan = phantomScan(shape, int(state.range(0)));
+    const int threads = int(state.range(1));
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    tbb::task_arena arena(threads);
+    MeshParams params;
+    params.iso = 150;
+    params.mode = mode;
+    std::uint64_t elements = 0;
+    for (auto _ : state) {
+        VolumeMesh m;
+        arena.execute([&] { m = meshScan(scan, params); });
+        elements = m.elementCount();
+        benchmark::DoNotOptimize(m.nodes.data());
+    }
+    state.SetItemsProcessed(std::int64_t(elements) * state.iterations());
+    state.counters["elements"] = double(elements);
+}
+
+void
+BM_VertebraHexTet(benchmark::State& s)
+{
+    meshBenchmark(s, PhantomShape::VERTEBRA, ElementMode::HEX_TET);
+}
+void
+BM_SpineHexTet(benchmark::State& s)
+{
+    meshBenchmark(s, PhantomShape::SPINE, ElementMode::HEX_TET);
+}
+void
+BM_VertebraTet(benchmark::State& s)
+{
+    meshBenchmark(s, PhantomShape::VERTEBRA, ElementMode::TET);
+}
+
+BENCHMARK(BM_VertebraHexTet)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SpineHexTet)->Args({160, 1})->Args({160, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VertebraTet)->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
