@@ -28,14 +28,21 @@ find_package(TBB REQUIRED COMPONENTS tbb)
 find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM)
 include(${ITK_USE_FILE})
 find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # ---- library: everything but option parsing ------------------------------------------------
 add_library(vdbmesh_core STATIC
   src/atomic_file.cpp
+  src/dicom_series.cpp
   src/file_hash.cpp
   src/image_io.cpp
+  src/image_stats.cpp
+  src/inside_mask.cpp
+  src/load_scan.cpp
+  src/memory_budget.cpp
+  src/nifti_raw_check.cpp
   src/mesh_components.cpp
   src/mesh_scan.cpp
   src/mesh_voxels.cpp
@@ -52,10 +59,11 @@ add_library(vdbmesh_core STATIC
 target_include_directories(vdbmesh_core PUBLIC include PRIVATE src)
 target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto)
+target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)
 
 # ---- the one CLI binary -----------------------------------------------------------------------
 add_executable(vdbmesh
+  cli/info_command.cpp
   cli/main.cpp
   cli/mesh_command.cpp
   cli/phantom_command.cpp

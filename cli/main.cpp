@@ -1,8 +1,13 @@
 // vdbmesh: CT scans to finite-element meshes. This file only dispatches subcommands; each
 // lives in its own cli/*_command.cpp and calls library stages.
+#include "info_command.h"
 #include "mesh_command.h"
 #include "phantom_command.h"
 #include "tables_command.h"
+
+#include "vdbmesh/errors.h"
+
+#include "vdbmesh/image_io.h"
 
 #include <CLI/CLI.hpp>
 
@@ -14,18 +19,37 @@ main(int argc, char** argv)
 {
     CLI::App app{"vdbmesh " VDBMESH_VERSION
                  ": marching-cubes-smoothed voxel meshes of CT scans for ABAQUS and CalculiX"};
+    vdbmesh::silenceReaderWarnings();
     app.set_version_flag("--version", "vdbmesh " VDBMESH_VERSION);
     app.require_subcommand(1);
+    vdbmesh::cli::addInfoCommand(app);
     vdbmesh::cli::addMeshCommand(app);
     vdbmesh::cli::addPhantomCommand(app);
     vdbmesh::cli::addTablesCommand(app);
+    // One line on stderr and a documented exit code (include/vdbmesh/errors.h).
+    auto fail = [](const std::exception& e, int code) {
+        std::cerr << "vdbmesh: " << e.what() << "\n";
+        return code;
+    };
     try {
         app.parse(argc, argv);
+    } catch (const CLI::RuntimeError& e) {
+        return e.get_exit_code();
     } catch (const CLI::Error& e) {
-        return app.exit(e);
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : vdbmesh::EXIT_USAGE;
+    } catch (const vdbmesh::InputError& e) {
+        return fail(e, vdbmesh::EXIT_INPUT);
+    } catch (const vdbmesh::OutputError& e) {
+        return fail(e, vdbmesh::EXIT_OUTPUT);
+    } catch (const vdbmesh::EmptyMeshError& e) {
+        return fail(e, vdbmesh::EXIT_EMPTY_MESH);
+    } catch (const std::invalid_argument& e) {
+        return fail(e, vdbmesh::EXIT_USAGE);
+    } catch (const std::bad_alloc& e) {
+        return fail(e, vdbmesh::EXIT_INTERNAL);
     } catch (const std::exception& e) {
-        std::cerr << "vdbmesh: " << e.what() << "\n";
-        return 1;
+        return fail(e, vdbmesh::EXIT_INTERNAL);
     }
     return 0;
 }

@@ -3,7 +3,9 @@
 #include "stage_timer.h"
 
 #include "vdbmesh/file_hash.h"
-#include "vdbmesh/image_io.h"
+#include "vdbmesh/atomic_file.h"
+#include "vdbmesh/errors.h"
+#include "vdbmesh/load_scan.h"
 #include "vdbmesh/mesh_components.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/write_mesh.h"
@@ -32,8 +34,12 @@ struct MeshOptions
     double sdf = 1.0;
     std::string mode = "hex-tet";
     std::string dialect = "abaqus";
+    std::string series;
     int threads = 0;
     bool quiet = false;
+    bool ras = false;
+    bool allowEmpty = false;
+    bool resample = false;
 };
 
 std::string
@@ -54,12 +60,12 @@ writeReport(const std::string& path, const nlohmann::json& report)
         out.close();
         if (!out) {
             std::remove(tmp.c_str());
-            throw std::runtime_error(path + ": cannot write the report");
+            throw OutputError(path + ": cannot write the report");
         }
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         std::remove(tmp.c_str());
-        throw std::runtime_error(path + ": cannot move the report into place");
+        throw OutputError(path + ": cannot move the report into place");
     }
 }
 
@@ -69,9 +75,13 @@ runMesh(const MeshOptions& opt)
     const ElementMode mode = parseElementMode(opt.mode);
     const InpDialect dialect = parseInpDialect(opt.dialect);
     if (!isMeshFileExtension(opt.output)) {
-        throw std::invalid_argument(opt.output + ": unknown mesh format (use .inp or .vtu)");
+        throw UsageError(opt.output + ": unknown mesh format (use .inp or .vtu)");
     }
-    if (opt.threads < 0) throw std::invalid_argument("--threads must be >= 1 (0: all cores)");
+    if (opt.threads < 0) throw UsageError("--threads must be >= 1 (0: all cores)");
+    if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
+    // Fail on an unwritable output before the work, not after it.
+    requireWritable(opt.output);
+    if (!opt.report.empty()) requireWritable(opt.report);
     const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
     // Both: the arena asks for `threads` slots, the global limit lets more than the core count run.
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
@@ -79,10 +89,13 @@ runMesh(const MeshOptions& opt)
 
     StageTimer timer(progressWanted(opt.quiet));
     timer.start("read");
-    const DenseImage image = readImage(opt.input);
+    LoadOptions load;
+    load.seriesUid = opt.series;
+    load.resampleSlices = opt.resample;
+    std::string what;
+    const Scan scan = loadScan(opt.input, load, &what);
     const std::string hash = sha256File(opt.input);
-    timer.start("grid");
-    const Scan scan = denseToScan(image);
+    const auto dims = scan.indexBox.dim();
 
     MeshParams params;
     params.iso = opt.iso;
@@ -90,11 +103,16 @@ runMesh(const MeshOptions& opt)
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
     VolumeMesh mesh;
-    arena.execute([&] { mesh = meshScan(scan, params); });
+    try {
+        arena.execute([&] { mesh = meshScan(scan, params); });
+    } catch (const EmptyMeshError& e) {
+        throw EmptyMeshError(opt.input + ": " + e.what());
+    }
+    if (opt.ras) convertToRas(mesh);
 
-    if (mesh.elementCount() == 0) {
-        throw std::runtime_error(opt.input + ": no voxel has a value >= iso " + formatNumber(opt.iso) +
-                                 "; nothing to mesh (lower --iso)");
+    if (mesh.elementCount() == 0 && !opt.allowEmpty) {
+        throw EmptyMeshError(opt.input + ": no voxel has a value >= iso " + formatNumber(opt.iso) +
+                             "; nothing to mesh (lower --iso, or --allow-empty)");
     }
     timer.start("components");
     const auto components = componentSizes(mesh);
@@ -103,9 +121,9 @@ runMesh(const MeshOptions& opt)
     fileOptions.dialect = dialect;
     fileOptions.heading = {
         "vdbmesh " VDBMESH_VERSION,
-        "input: " + opt.input + " sha256 " + hash,
+        "input: " + opt.input + " (" + what + ") sha256 " + hash,
         "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + " mode=" +
-            elementModeName(mode) + " dialect=" + inpDialectName(dialect),
+            elementModeName(mode) + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS"),
     };
     writeMesh(opt.output, mesh, fileOptions);
     timer.stop();
@@ -113,11 +131,13 @@ runMesh(const MeshOptions& opt)
     nlohmann::json report;
     report["tool"] = "vdbmesh";
     report["version"] = VDBMESH_VERSION;
-    report["input"] = {{"path", opt.input}, {"sha256", hash}, {"dims", image.dims},
-        {"spacing_mm", image.geometry.spacing}, {"origin_mm", image.geometry.origin},
-        {"direction", image.geometry.direction}, {"minimum", scan.grid->background()}};
+    report["input"] = {{"path", opt.input}, {"what", what}, {"sha256", hash},
+        {"dims", {dims.x(), dims.y(), dims.z()}}, {"spacing_mm", scan.geometry.spacing},
+        {"origin_mm", scan.geometry.origin}, {"direction", scan.geometry.direction},
+        {"minimum", scan.grid->background()}};
     report["options"] = {{"iso", opt.iso}, {"sdf", opt.sdf}, {"mode", elementModeName(mode)},
-        {"dialect", inpDialectName(dialect)}, {"threads", threads}, {"output", opt.output}};
+        {"dialect", inpDialectName(dialect)}, {"space", opt.ras ? "RAS" : "LPS"},
+        {"threads", threads}, {"output", opt.output}};
     report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
         {"edge_nodes", mesh.edgeNodes}, {"centre_nodes", mesh.centreNodes},
         {"hexes", mesh.hexCount()}, {"tets", mesh.tetCount()}, {"pyramids", mesh.pyramidCount()},
@@ -134,9 +154,9 @@ runMesh(const MeshOptions& opt)
     if (!opt.report.empty()) writeReport(opt.report, report);
 
     if (!opt.quiet) {
-        std::cout << "read      " << opt.input << ": " << image.dims[0] << "x" << image.dims[1] << "x"
-                  << image.dims[2] << " voxels, spacing " << image.geometry.spacing[0] << " x "
-                  << image.geometry.spacing[1] << " x " << image.geometry.spacing[2] << " mm\n"
+        std::cout << "read      " << opt.input << " (" << what << "): " << dims.x() << "x" << dims.y() << "x"
+                  << dims.z() << " voxels, spacing " << scan.geometry.spacing[0] << " x "
+                  << scan.geometry.spacing[1] << " x " << scan.geometry.spacing[2] << " mm\n"
                   << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, "
                   << mesh.tetCount() << " tets, " << mesh.pyramidCount() << " pyramids, "
                   << mesh.transitionFaces << " transition faces, " << components.size()
@@ -156,7 +176,9 @@ addMeshCommand(CLI::App& app)
 {
     auto opt = std::make_shared<MeshOptions>();
     CLI::App* cmd = app.add_subcommand("mesh", "Mesh the region value >= iso of a scan");
-    cmd->add_option("input", opt->input, "Scan: .nii, .nii.gz, .nrrd, .mha, .mhd")->required();
+    cmd->add_option("input", opt->input, "Scan: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb, or a DICOM directory")
+        ->required();
+    cmd->add_option("--series", opt->series, "DICOM: the series to read, UID or number in `info`'s list (default: the largest)");
     cmd->add_option("-o,--output", opt->output, "Mesh file: .inp (ABAQUS/CalculiX) or .vtu (VTK)")->required();
     cmd->add_option("--iso", opt->iso, "Isovalue; corners with value >= iso are inside (HU)")->capture_default_str();
     cmd->add_option("--sdf", opt->sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
@@ -167,6 +189,10 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores); never changes the output")
         ->capture_default_str();
     cmd->add_option("--report", opt->report, "Write inputs, options, counts and timings as JSON");
+    cmd->add_flag("--resample", opt->resample,
+        "DICOM: interpolate uneven or missing slices onto a uniform grid at the median spacing");
+    cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
+    cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
     cmd->callback([opt]() { runMesh(*opt); });
 }

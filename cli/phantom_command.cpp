@@ -1,6 +1,7 @@
 #include "phantom_command.h"
 
 #include "vdbmesh/image_io.h"
+#include "vdbmesh/load_scan.h"
 #include "vdbmesh/phantom.h"
 
 #include <CLI/CLI.hpp>
@@ -45,7 +46,11 @@ runPhantom(const PhantomOptions& opt)
     p.noise = opt.noise;
     p.seed = opt.seed;
     const DenseImage image = makePhantom(p);
-    writeImage(opt.output, image);
+    if (isVdbPath(opt.output)) {
+        writeVdb(opt.output, denseToScan(image));
+    } else {
+        writeImage(opt.output, image);
+    }
     if (!opt.quiet) {
         std::cout << "wrote " << opt.output << ": " << opt.shape << ", " << image.dims[0] << "x"
                   << image.dims[1] << "x" << image.dims[2] << " voxels of " << image.geometry.spacing[0]
@@ -59,9 +64,9 @@ void
 addPhantomCommand(CLI::App& app)
 {
     auto opt = std::make_shared<PhantomOptions>();
-    CLI::App* cmd = app.add_subcommand("phantom", "Write a synthetic CT volume in HU (NIfTI, MetaImage, NRRD)");
+    CLI::App* cmd = app.add_subcommand("phantom", "Write a synthetic CT volume in HU (NIfTI, NRRD, MetaImage, OpenVDB)");
     cmd->add_option("shape", opt->shape, "sphere | cylinder | torus | vertebra | spine")->required();
-    cmd->add_option("-o,--output", opt->output, "Image file: .nii, .nii.gz, .mha, .nrrd")->required();
+    cmd->add_option("-o,--output", opt->output, "Image file: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb")->required();
     cmd->add_option("--dims", opt->dims, "Voxels X,Y,Z (default 96,96,64)")->delimiter(',')->expected(3);
     cmd->add_option("--spacing", opt->spacing, "Voxel size X,Y,Z in mm (default: field of view / dims)")
         ->delimiter(',')->expected(3);

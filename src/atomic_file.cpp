@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include "vdbmesh/errors.h"
+
 #include <stdexcept>
 #include <unistd.h>
 
@@ -28,9 +30,19 @@ AtomicFile::commit()
     if (std::rename(mTemporary.c_str(), mPath.c_str()) != 0) {
         const std::string reason = std::strerror(errno);
         std::remove(mTemporary.c_str());
-        throw std::runtime_error(mPath + ": cannot move the finished file into place (" + reason + ")");
+        throw OutputError(mPath + ": cannot move the finished file into place (" + reason + ")");
     }
     mCommitted = true;
+}
+
+void
+requireWritable(const std::string& path)
+{
+    AtomicFile probe(path);
+    std::FILE* f = std::fopen(probe.temporaryPath().c_str(), "wb");
+    if (!f) throw OutputError(path + ": cannot write here (" + std::strerror(errno) + ")");
+    std::fclose(f);
+    // The destructor removes the probe.
 }
 
 }  // namespace vdbmesh

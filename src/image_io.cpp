@@ -1,22 +1,29 @@
-// ITK is kept to this file: its headers are heavy and its exceptions are translated here into
-// one-line errors that name the file.
+// ITK is kept to this file and dicom_series.cpp: its headers are heavy and its exceptions are
+// translated here into one-line errors that name the file.
 #include "vdbmesh/image_io.h"
 
-#include "vdbmesh/atomic_file.h"
+#include "nifti_raw_check.h"
+
+#include "vdbmesh/errors.h"
+#include "vdbmesh/memory_budget.h"
 
 #include <itkImage.h>
 #include <itkImageFileReader.h>
 #include <itkImageFileWriter.h>
+#include <itkImageIOFactory.h>
 #include <itkImportImageFilter.h>
 
+#include <cmath>
 #include <filesystem>
-#include <stdexcept>
+#include <sstream>
+#include <unistd.h>
 
 namespace vdbmesh {
 
 namespace {
 
 using FloatImage = itk::Image<float, 3>;
+namespace fs = std::filesystem;
 
 // One line of ITK's multi-line exception text: the description.
 std::string
@@ -28,53 +35,111 @@ itkReason(const itk::ExceptionObject& e)
     return nl == std::string::npos ? d : d.substr(0, nl);
 }
 
+std::string
+dimsText(const std::vector<std::size_t>& dims)
+{
+    std::string s;
+    for (std::size_t i = 0; i < dims.size(); ++i) s += (i ? "x" : "") + std::to_string(dims[i]);
+    return s;
+}
+
+// Reads the header only and refuses what vdbmesh cannot mesh, before any voxel is allocated.
+void
+checkHeader(const std::string& path)
+{
+    auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+    if (!io) throw InputError(path + ": unknown or unreadable image format");
+    io->SetFileName(path);
+    try {
+        io->ReadImageInformation();
+    } catch (const itk::ExceptionObject& e) {
+        throw InputError(path + ": cannot read the image header (" + itkReason(e) + ")");
+    }
+    std::vector<std::size_t> dims;
+    std::size_t voxels = 1;
+    for (unsigned d = 0; d < io->GetNumberOfDimensions(); ++d) {
+        dims.push_back(io->GetDimensions(d));
+        voxels *= io->GetDimensions(d);
+    }
+    if (dims.size() < 3) {
+        throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" + dimsText(dims) +
+                         "); vdbmesh needs a 3D volume");
+    }
+    for (std::size_t d = 3; d < dims.size(); ++d) {
+        if (dims[d] != 1) {
+            throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" + dimsText(dims) +
+                             "); vdbmesh needs one 3D volume: extract it first");
+        }
+    }
+    if (io->GetNumberOfComponents() != 1) {
+        throw InputError(path + ": has " + std::to_string(io->GetNumberOfComponents()) +
+                         " components per voxel; vdbmesh needs a scalar image");
+    }
+    for (int a = 0; a < 3; ++a) {
+        const double s = io->GetSpacing(unsigned(a));
+        if (!(s > 0) || !std::isfinite(s)) {
+            std::ostringstream m;
+            m << path << ": voxel spacing along axis " << a << " is " << s << "; it must be positive";
+            throw InputError(m.str());
+        }
+    }
+    if (voxels == 0) throw InputError(path + ": has no voxels (" + dimsText(dims) + ")");
+    requireMemoryFor(path, voxels);
+}
+
 }  // namespace
+
+void
+silenceReaderWarnings()
+{
+    itk::Object::GlobalWarningDisplayOff();
+}
+
+void
+checkFiniteValues(const std::string& what, const DenseImage& image)
+{
+    std::size_t bad = 0, first = 0;
+    for (std::size_t i = 0; i < image.values.size(); ++i) {
+        if (!std::isfinite(image.values[i])) {
+            if (bad++ == 0) first = i;
+        }
+    }
+    if (bad) {
+        const std::size_t nx = std::size_t(image.dims[0]), ny = std::size_t(image.dims[1]);
+        std::ostringstream s;
+        s << what << ": " << bad << " voxel value(s) are NaN or infinite (the first at index "
+          << first % nx << "," << (first / nx) % ny << "," << first / (nx * ny) << ")";
+        throw InputError(s.str());
+    }
+}
 
 DenseImage
 readImage(const std::string& path)
 {
-    namespace fs = std::filesystem;
     std::error_code ec;
-    if (!fs::exists(path, ec)) throw std::runtime_error(path + ": no such file");
-    if (fs::is_directory(path, ec)) throw std::runtime_error(path + ": is a directory, expected an image file");
+    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image file");
+    checkHeader(path);
+    if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
 
     auto reader = itk::ImageFileReader<FloatImage>::New();
     reader->SetFileName(path);
     try {
-        reader->UpdateOutputInformation();
-    } catch (const itk::ExceptionObject& e) {
-        throw std::runtime_error(path + ": not a readable image (" + itkReason(e) + ")");
-    }
-    FloatImage* info = reader->GetOutput();
-    const auto region = info->GetLargestPossibleRegion();
-    DenseImage image;
-    std::size_t voxels = 1;
-    for (int a = 0; a < 3; ++a) {
-        image.dims[a] = int(region.GetSize()[a]);
-        voxels *= region.GetSize()[a];
-        image.geometry.origin[a] = info->GetOrigin()[a];
-        image.geometry.spacing[a] = info->GetSpacing()[a];
-        if (!(image.geometry.spacing[a] > 0)) {
-            throw std::runtime_error(path + ": voxel spacing " +
-                                     std::to_string(image.geometry.spacing[a]) + " is not positive");
-        }
-        for (int b = 0; b < 3; ++b) image.geometry.direction[3 * a + b] = info->GetDirection()[a][b];
-    }
-    // Refuse sizes a header may claim but no scan has, before allocating anything: 2^34
-    // voxels (64 GiB of floats) is far above any CT this machine class can hold.
-    constexpr std::size_t kMaxVoxels = std::size_t(1) << 34;
-    if (voxels == 0 || voxels > kMaxVoxels) {
-        throw std::runtime_error(path + ": header claims " + std::to_string(image.dims[0]) + "x" +
-                                 std::to_string(image.dims[1]) + "x" + std::to_string(image.dims[2]) +
-                                 " voxels, which is empty or too large");
-    }
-    try {
         reader->Update();
     } catch (const itk::ExceptionObject& e) {
-        throw std::runtime_error(path + ": cannot read voxel data (" + itkReason(e) + ")");
+        throw InputError(path + ": cannot read voxel data (" + itkReason(e) + ")");
     }
-    const float* data = reader->GetOutput()->GetBufferPointer();
-    image.values.assign(data, data + voxels);
+    const FloatImage* img = reader->GetOutput();
+    DenseImage image;
+    for (int a = 0; a < 3; ++a) {
+        image.dims[a] = int(img->GetLargestPossibleRegion().GetSize()[a]);
+        image.geometry.origin[a] = img->GetOrigin()[a];
+        image.geometry.spacing[a] = img->GetSpacing()[a];
+        for (int b = 0; b < 3; ++b) image.geometry.direction[3 * a + b] = img->GetDirection()[a][b];
+    }
+    const float* data = img->GetBufferPointer();
+    image.values.assign(data, data + image.voxelCount());
+    checkFiniteValues(path, image);
     return image;
 }
 
@@ -102,21 +167,30 @@ writeImage(const std::string& path, const DenseImage& image)
     importer->SetDirection(direction);
     importer->SetImportPointer(const_cast<float*>(image.values.data()), image.values.size(), false);
 
-    if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".mhd") == 0) {
-        throw std::runtime_error(path + ": .mhd writes a second data file; write .mha (one file) instead");
-    }
-    AtomicFile out(path);
+    // Two-file formats (.mhd + .raw, .nhdr + .raw) name their data file in the header, so the
+    // files are written under their final names into a temporary folder beside the target and
+    // moved out when complete.
+    const fs::path target(path);
+    const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    const fs::path staging = folder / (".vdbmesh-partial-" + std::to_string(::getpid()) + "-" + target.filename().string());
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    if (!fs::create_directory(staging, ec)) throw OutputError(path + ": cannot write in " + folder.string() + " (" + ec.message() + ")");
     auto writer = itk::ImageFileWriter<FloatImage>::New();
-    // ITK picks the format from the name, so the temporary keeps the extension.
-    writer->SetFileName(out.temporaryPath());
+    writer->SetFileName((staging / target.filename()).string());
     writer->SetInput(importer->GetOutput());
     writer->SetUseCompression(true);
     try {
         writer->Update();
+        for (const auto& f : fs::directory_iterator(staging)) fs::rename(f.path(), folder / f.path().filename());
     } catch (const itk::ExceptionObject& e) {
-        throw std::runtime_error(path + ": cannot write image (" + itkReason(e) + ")");
+        fs::remove_all(staging, ec);
+        throw OutputError(path + ": cannot write image (" + itkReason(e) + ")");
+    } catch (const fs::filesystem_error& e) {
+        fs::remove_all(staging, ec);
+        throw OutputError(path + ": cannot move the written image into place (" + e.code().message() + ")");
     }
-    out.commit();
+    fs::remove_all(staging, ec);
 }
 
 }  // namespace vdbmesh

@@ -8,6 +8,9 @@
 #include "vdbmesh/cell_tables.h"
 #include "vdbmesh/cube.h"
 #include "vdbmesh/edge_parameter.h"
+#include "vdbmesh/errors.h"
+#include "vdbmesh/inside_mask.h"
+#include "vdbmesh/inside_rule.h"
 
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tree/LeafManager.h>
@@ -17,13 +20,10 @@
 
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace vdbmesh {
-
-namespace detail {
-openvdb::MaskTree::Ptr buildInsideMask(const openvdb::FloatTree& tree, double iso, const std::array<int, 3>& dims);
-}
 
 namespace {
 
@@ -38,58 +38,9 @@ using IdAccessor = openvdb::tree::ValueAccessor<const UInt32Tree>;
 
 constexpr std::uint64_t kMaxId = std::uint64_t(std::numeric_limits<std::int32_t>::max());
 
-// The one classification rule: CT bone is bright.
-inline bool
-isInside(float value, double iso)
-{
-    return double(value) >= iso;
-}
 
 // ---- inside mask and cell mask -------------------------------------------------------------
 
-}  // namespace
-
-// Voxels with value >= iso, by value (active state is ignored), tiles voxelized.
-MaskTree::Ptr
-detail::buildInsideMask(const FloatTree& tree, double iso, const std::array<int, 3>& dims)
-{
-    openvdb::tree::LeafManager<const FloatTree> leaves(tree);
-    std::vector<std::unique_ptr<MaskLeaf>> slots(leaves.leafCount());
-    tbb::parallel_for(leaves.leafRange(), [&](const auto& range) {
-        for (auto it = range.begin(); it; ++it) {
-            const float* v = it->buffer().data();
-            auto mask = std::make_unique<MaskLeaf>(it->origin(), false);
-            bool any = false;
-            for (openvdb::Index n = 0; n < MaskLeaf::SIZE; ++n) {
-                if (isInside(v[n], iso)) {
-                    mask->setValueOn(n);
-                    any = true;
-                }
-            }
-            if (any) slots[it.pos()] = std::move(mask);
-        }
-    });
-    auto mask = std::make_shared<MaskTree>(false);
-    for (auto& s : slots) {
-        if (s) mask->addLeaf(s.release());
-    }
-    // Constant regions stored as tiles: inside ones become voxels of the mask (clipped to the
-    // scan, so a huge tile from a .vdb file cannot explode memory beyond the scan's size).
-    const openvdb::CoordBBox scanBox(Coord(0), Coord(dims[0] - 1, dims[1] - 1, dims[2] - 1));
-    auto tile = tree.cbeginValueAll();
-    tile.setMaxDepth(FloatTree::ValueAllCIter::LEAF_DEPTH - 1);
-    for (; tile; ++tile) {
-        if (!isInside(*tile, iso)) continue;
-        openvdb::CoordBBox box;
-        tile.getBoundingBox(box);
-        box.intersect(scanBox);
-        if (!box.empty()) mask->fill(box, true, true);
-    }
-    mask->voxelizeActiveTiles();
-    return mask;
-}
-
-namespace {
 
 // Every cell with an inside corner has its lowest corner within one voxel below an inside
 // voxel: dilating by one in all 26 directions gives a superset (the extra cells classify as
@@ -273,7 +224,7 @@ public:
     {
         stage("inside mask");
         const FloatTree& tree = mScan.grid->tree();
-        auto inside = detail::buildInsideMask(tree, mParams.iso, mScan.dims);
+        auto inside = buildInsideMask(tree, mParams.iso, mScan.indexBox);
         stage("cell mask");
         mCells = buildCellMask(*inside);
         inside.reset();
@@ -512,7 +463,7 @@ parseElementMode(const std::string& name)
     for (auto m : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET, ElementMode::VOXEL}) {
         if (name == elementModeName(m)) return m;
     }
-    throw std::invalid_argument("unknown mode '" + name + "' (expected hex-tet, hex-pyramid-tet, tet or voxel)");
+    throw UsageError("unknown mode '" + name + "' (expected hex-tet, hex-pyramid-tet, tet or voxel)");
 }
 
 VolumeMesh
@@ -520,13 +471,13 @@ meshScan(const Scan& scan, const MeshParams& params)
 {
     if (!scan.grid) throw std::invalid_argument("no scan grid");
     if (!(params.sdf >= 0.0 && params.sdf <= 1.0)) {
-        throw std::invalid_argument("--sdf must be in [0, 1]");
+        throw UsageError("--sdf must be in [0, 1]");
     }
     if (isInside(scan.grid->background(), params.iso)) {
-        throw std::invalid_argument("isovalue " + std::to_string(params.iso) +
-                                    " is at or below the scan's minimum " +
-                                    std::to_string(scan.grid->background()) +
-                                    ": the whole scan and everything around it would be inside");
+        std::ostringstream s;
+        s << "isovalue " << params.iso << " is at or below the scan's minimum " << scan.grid->background()
+          << ": the whole scan and everything around it would be inside";
+        throw EmptyMeshError(s.str());
     }
     if (params.mode == ElementMode::VOXEL) return meshVoxels(scan, params);
     return GridMesher(scan, params).run();

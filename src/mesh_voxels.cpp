@@ -5,6 +5,7 @@
 #include "vdbmesh/mesh_scan.h"
 
 #include "vdbmesh/cube.h"
+#include "vdbmesh/inside_mask.h"
 
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tree/LeafManager.h>
@@ -15,10 +16,6 @@
 #include <stdexcept>
 
 namespace vdbmesh {
-
-namespace detail {
-openvdb::MaskTree::Ptr buildInsideMask(const openvdb::FloatTree& tree, double iso, const std::array<int, 3>& dims);
-}
 
 VolumeMesh
 meshVoxels(const Scan& scan, const MeshParams& params)
@@ -31,7 +28,7 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     };
 
     stage("inside mask");
-    auto inside = detail::buildInsideMask(scan.grid->tree(), params.iso, scan.dims);
+    auto inside = buildInsideMask(scan.grid->tree(), params.iso, scan.indexBox);
     // Dual nodes of inside voxels lie at v + {0,1}^3: dilating covers them (a superset).
     stage("node mask");
     MaskTree nodeMask(*inside);

@@ -16,7 +16,8 @@ denseToScan(const DenseImage& image)
     openvdb::initialize();
     const float background = *std::min_element(image.values.begin(), image.values.end());
     Scan scan;
-    scan.dims = image.dims;
+    scan.indexBox = openvdb::CoordBBox(openvdb::Coord(0),
+        openvdb::Coord(image.dims[0] - 1, image.dims[1] - 1, image.dims[2] - 1));
     scan.geometry = image.geometry;
     scan.grid = openvdb::FloatGrid::create(background);
 

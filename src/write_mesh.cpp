@@ -5,6 +5,7 @@
 #include "vdbmesh/write_mesh.h"
 
 #include "vdbmesh/atomic_file.h"
+#include "vdbmesh/errors.h"
 
 #include <charconv>
 #include <cstdio>
@@ -30,7 +31,7 @@ public:
     Output(const std::string& tmpPath, const std::string& shownPath)
         : mStream(tmpPath, std::ios::binary), mShown(shownPath)
     {
-        if (!mStream) throw std::runtime_error(mShown + ": cannot create file");
+        if (!mStream) throw OutputError(mShown + ": cannot create file");
         mBuffer.reserve(kChunk + 4096);
     }
     void put(const char* s, std::size_t n)
@@ -56,13 +57,13 @@ public:
     {
         mStream.write(mBuffer.data(), std::streamsize(mBuffer.size()));
         mBuffer.clear();
-        if (!mStream) throw std::runtime_error(mShown + ": write failed (disk full?)");
+        if (!mStream) throw OutputError(mShown + ": write failed (disk full?)");
     }
     void close()
     {
         flush();
         mStream.close();
-        if (!mStream) throw std::runtime_error(mShown + ": write failed when closing");
+        if (!mStream) throw OutputError(mShown + ": write failed when closing");
     }
 
 private:
@@ -242,7 +243,7 @@ void
 writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options)
 {
     if (!isMeshFileExtension(path)) {
-        throw std::invalid_argument(path + ": unknown mesh format (use .inp or .vtu)");
+        throw UsageError(path + ": unknown mesh format (use .inp or .vtu)");
     }
     AtomicFile file(path);
     Output out(file.temporaryPath(), path);
@@ -260,7 +261,7 @@ parseInpDialect(const std::string& name)
 {
     if (name == "abaqus") return InpDialect::ABAQUS;
     if (name == "calculix") return InpDialect::CALCULIX;
-    throw std::invalid_argument("unknown dialect '" + name + "' (expected abaqus or calculix)");
+    throw UsageError("unknown dialect '" + name + "' (expected abaqus or calculix)");
 }
 
 const char*

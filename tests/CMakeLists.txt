@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)
 include(GoogleTest)
 
 add_executable(vdbmesh_tests
@@ -15,9 +16,10 @@ add_executable(vdbmesh_tests
   test_cli.cpp
   test_edge_parameter.cpp
   test_mesh_scan.cpp
+  test_scan_input.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core ${ITK_LIBRARIES} nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core ${ITK_LIBRARIES} nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_options(vdbmesh_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(vdbmesh_tests PRIVATE
   VDBMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -31,4 +31,8 @@ private:
     bool mCommitted = false;
 };
 
+/// @brief Checks, before any work, that `path` can be created: makes and removes the file's
+/// temporary. @throw OutputError naming the file and the reason.
+void requireWritable(const std::string& path);
+
 }  // namespace vdbmesh

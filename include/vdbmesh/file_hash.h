@@ -6,8 +6,9 @@
 
 namespace vdbmesh {
 
-/// @brief Lower-case hex SHA-256 of the file's bytes (OpenSSL).
-/// @throw std::runtime_error naming the file when it cannot be read.
+/// @brief Lower-case hex SHA-256 (OpenSSL) of the file's bytes; of a directory (a DICOM
+/// series), of its regular files in name order, each as its name, a NUL, then its bytes.
+/// @throw InputError naming the file when it cannot be read.
 std::string sha256File(const std::string& path);
 
 }  // namespace vdbmesh

@@ -9,14 +9,23 @@
 
 namespace vdbmesh {
 
-/// @brief Reads a 3D scalar image, converted to float, with ITK's origin, spacing, direction.
-/// @throw std::runtime_error naming the file and the problem (missing, unreadable, not 3D,
-/// too large for memory limits).
+/// @brief Reads a 3D scalar image (any integer or float voxel type), converted to float, with
+/// ITK's origin, spacing and direction. The header is checked before any voxel is allocated.
+/// @throw InputError naming the file and the problem: missing, unknown format, unreadable or
+/// truncated, 2D or 4D, vector voxels, spacing not positive, more voxels than memory can hold,
+/// NaN or infinite values.
 DenseImage readImage(const std::string& path);
 
-/// @brief Writes `image` (as float) in the format chosen by the file extension; written to a
-/// temporary name and renamed when complete.
-/// @throw std::runtime_error naming the file and the problem.
+/// @brief Turns off ITK's warnings on stderr (e.g. on slice spacing, which vdbmesh checks
+/// itself and reports as one-line errors).
+void silenceReaderWarnings();
+
+/// @brief Throws InputError naming `what` if any value of `image` is NaN or infinite.
+void checkFiniteValues(const std::string& what, const DenseImage& image);
+
+/// @brief Writes `image` (as float) in the format chosen by the file extension (.nii, .nii.gz,
+/// .nrrd, .nhdr, .mha, .mhd); the files appear only when complete.
+/// @throw OutputError naming the file and the problem.
 void writeImage(const std::string& path, const DenseImage& image);
 
 }  // namespace vdbmesh

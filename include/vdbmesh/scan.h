@@ -18,8 +18,9 @@ struct Scan
     /// read as the background, which is the scan's smallest value.
     openvdb::FloatGrid::Ptr grid;
     ScanGeometry geometry;
-    /// Voxels per axis of the original image (index 0..dims-1).
-    std::array<int, 3> dims{0, 0, 0};
+    /// The index region the scan covers (inclusive): 0..dims-1 for an image file, the active
+    /// bounding box for a .vdb grid. Cells outside it see only the background.
+    openvdb::CoordBBox indexBox;
 };
 
 /// @brief The sparse grid of a dense image: values equal to the image's minimum (air, in CT)

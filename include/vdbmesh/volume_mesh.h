@@ -39,4 +39,15 @@ struct VolumeMesh
     std::uint64_t elementCount() const { return hexCount() + tetCount() + pyramidCount(); }
 };
 
+/// @brief LPS to RAS (3D Slicer's world): x and y change sign. That is a rotation by 180
+/// degrees about z, so every element keeps its orientation.
+inline void
+convertToRas(VolumeMesh& mesh)
+{
+    for (std::size_t i = 0; i + 2 < mesh.nodes.size(); i += 3) {
+        mesh.nodes[i] = -mesh.nodes[i];
+        mesh.nodes[i + 1] = -mesh.nodes[i + 1];
+    }
+}
+
 }  // namespace vdbmesh

@@ -1,0 +1,52 @@
+/// @file errors.h
+/// @brief Typed errors: each kind maps to a documented exit code of the CLI.
+///
+/// | exit | meaning |
+/// |---|---|
+/// | 0 | full success |
+/// | 1 | internal error (a bug: please report it) |
+/// | 2 | usage: unknown option, bad option value |
+/// | 3 | input: missing, unreadable, truncated or invalid scan |
+/// | 4 | output: the output cannot be written |
+/// | 5 | empty mesh: nothing is inside at the chosen isovalue (unless --allow-empty) |
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace vdbmesh {
+
+/// The input scan cannot be used; the message names the file and the cause.
+struct InputError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+/// An output file cannot be written; the message names the file and the cause.
+struct OutputError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+/// A bad option value (out of range, unknown name).
+struct UsageError : std::invalid_argument
+{
+    using std::invalid_argument::invalid_argument;
+};
+
+/// Nothing is inside at the isovalue.
+struct EmptyMeshError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+enum ExitCode : int {
+    EXIT_OK = 0,
+    EXIT_INTERNAL = 1,
+    EXIT_USAGE = 2,
+    EXIT_INPUT = 3,
+    EXIT_OUTPUT = 4,
+    EXIT_EMPTY_MESH = 5,
+};
+
+}  // namespace vdbmesh
