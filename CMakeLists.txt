@@ -35,6 +35,7 @@ find_package(CLI11 REQUIRED)
 # ---- library: everything but option parsing ------------------------------------------------
 add_library(vdbmesh_core STATIC
   src/atomic_file.cpp
+  src/components.cpp
   src/dicom_series.cpp
   src/file_hash.cpp
   src/image_io.cpp
@@ -47,6 +48,7 @@ add_library(vdbmesh_core STATIC
   src/mesh_scan.cpp
   src/mesh_voxels.cpp
   src/phantom.cpp
+  src/prepare_field.cpp
   src/scan.cpp
   src/write_mesh.cpp
   src/cell_table/cell_boundary.cpp

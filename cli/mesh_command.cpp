@@ -8,6 +8,7 @@
 #include "vdbmesh/load_scan.h"
 #include "vdbmesh/mesh_components.h"
 #include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/prepare_field.h"
 #include "vdbmesh/write_mesh.h"
 
 #include <CLI/CLI.hpp>
@@ -40,7 +41,29 @@ struct MeshOptions
     bool ras = false;
     bool allowEmpty = false;
     bool resample = false;
+    bool largest = false;
+    bool fillCavities = false;
+    double minVolume = 20.0;
+    std::vector<std::vector<double>> seeds;
 };
+
+nlohmann::json
+partsJson(const std::vector<PrepareReport::Part>& parts, std::size_t most)
+{
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < parts.size() && i < most; ++i) {
+        out.push_back({{"voxels", parts[i].voxels}, {"volume_mm3", parts[i].volumeMm3}, {"at_mm", parts[i].worldPoint}});
+    }
+    return out;
+}
+
+// The analysis always runs on dense input (it is cheap and the report lists what it finds);
+// it changes the field only when an option asks for it.
+bool
+wantsPreparation(const MeshOptions&)
+{
+    return true;
+}
 
 std::string
 formatNumber(double v)
@@ -69,6 +92,14 @@ writeReport(const std::string& path, const nlohmann::json& report)
     }
 }
 
+std::string
+seedText(const std::vector<std::vector<double>>& seeds)
+{
+    std::string s;
+    for (const auto& p : seeds) s += " seed=" + formatNumber(p[0]) + "," + formatNumber(p[1]) + "," + formatNumber(p[2]);
+    return s;
+}
+
 int
 runMesh(const MeshOptions& opt)
 {
@@ -93,7 +124,30 @@ runMesh(const MeshOptions& opt)
     load.seriesUid = opt.series;
     load.resampleSlices = opt.resample;
     std::string what;
-    const Scan scan = loadScan(opt.input, load, &what);
+    PrepareReport prepared;
+    bool didPrepare = false;
+    Scan scan;
+    if (isVdbPath(opt.input)) {
+        if (opt.largest || opt.fillCavities || !opt.seeds.empty()) {
+            throw UsageError("--largest, --seed and --fill-cavities are not available for .vdb input yet");
+        }
+        scan = loadScan(opt.input, load, &what);
+    } else {
+        DenseImage image = loadImage(opt.input, load, &what);
+        if (wantsPreparation(opt)) {
+            timer.start("prepare");
+            PrepareParams prep;
+            prep.iso = opt.iso;
+            prep.keepLargest = opt.largest;
+            prep.fillCavities = opt.fillCavities;
+            prep.minVolumeMm3 = opt.minVolume;
+            for (const auto& s : opt.seeds) prep.seeds.push_back({s[0], s[1], s[2]});
+            prepared = prepareField(image, prep);
+            didPrepare = true;
+        }
+        timer.start("grid");
+        scan = denseToScan(image);
+    }
     const std::string hash = sha256File(opt.input);
     const auto dims = scan.indexBox.dim();
 
@@ -123,7 +177,9 @@ runMesh(const MeshOptions& opt)
         "vdbmesh " VDBMESH_VERSION,
         "input: " + opt.input + " (" + what + ") sha256 " + hash,
         "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + " mode=" +
-            elementModeName(mode) + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS"),
+            elementModeName(mode) + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
+            " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
+            " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds),
     };
     writeMesh(opt.output, mesh, fileOptions);
     timer.stop();
@@ -135,7 +191,15 @@ runMesh(const MeshOptions& opt)
         {"dims", {dims.x(), dims.y(), dims.z()}}, {"spacing_mm", scan.geometry.spacing},
         {"origin_mm", scan.geometry.origin}, {"direction", scan.geometry.direction},
         {"minimum", scan.grid->background()}};
-    report["options"] = {{"iso", opt.iso}, {"sdf", opt.sdf}, {"mode", elementModeName(mode)},
+    if (didPrepare) {
+        report["prepare"] = {{"components", prepared.components.size()},
+            {"largest_components", partsJson(prepared.components, 20)},
+            {"removed_components", prepared.removedComponents}, {"removed_voxels", prepared.removedVoxels},
+            {"cavities", prepared.cavities.size()}, {"largest_cavities", partsJson(prepared.cavities, 20)},
+            {"filled_cavities", prepared.filledCavities}, {"filled_voxels", prepared.filledVoxels}};
+    }
+    report["options"] = {{"iso", opt.iso}, {"largest", opt.largest}, {"min_volume_mm3", opt.minVolume},
+        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"mode", elementModeName(mode)},
         {"dialect", inpDialectName(dialect)}, {"space", opt.ras ? "RAS" : "LPS"},
         {"threads", threads}, {"output", opt.output}};
     report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
@@ -157,6 +221,11 @@ runMesh(const MeshOptions& opt)
         std::cout << "read      " << opt.input << " (" << what << "): " << dims.x() << "x" << dims.y() << "x"
                   << dims.z() << " voxels, spacing " << scan.geometry.spacing[0] << " x "
                   << scan.geometry.spacing[1] << " x " << scan.geometry.spacing[2] << " mm\n"
+                  << (didPrepare ? "prepared  " + std::to_string(prepared.components.size()) + " component(s), " +
+                                       std::to_string(prepared.removedComponents) + " removed, " +
+                                       std::to_string(prepared.cavities.size()) + " cavit(ies), " +
+                                       std::to_string(prepared.filledCavities) + " filled\n"
+                                 : std::string())
                   << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, "
                   << mesh.tetCount() << " tets, " << mesh.pyramidCount() << " pyramids, "
                   << mesh.transitionFaces << " transition faces, " << components.size()
@@ -191,6 +260,12 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--report", opt->report, "Write inputs, options, counts and timings as JSON");
     cmd->add_flag("--resample", opt->resample,
         "DICOM: interpolate uneven or missing slices onto a uniform grid at the median spacing");
+    cmd->add_flag("--largest", opt->largest, "Keep only the largest connected component (18-connected)");
+    cmd->add_option("--seed", opt->seeds, "Keep the components containing this world point X,Y,Z (mm, LPS); repeatable")
+        ->delimiter(',')->expected(3)->allow_extra_args(false);
+    cmd->add_option("--min-volume", opt->minVolume, "Drop components smaller than this (mm^3); 0 keeps all")
+        ->capture_default_str();
+    cmd->add_flag("--fill-cavities", opt->fillCavities, "Fill enclosed cavities (marrow spaces)");
     cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");

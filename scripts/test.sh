@@ -22,5 +22,5 @@ if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
     echo "== tests under ASan + UBSan =="
     # The exhaustive tests keep their full size; the random-block count is lowered because
     # the sanitizers make each block ~10x slower.
-    VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=25 ctest --test-dir build-asan --output-on-failure -j "$jobs"
+    VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-asan --output-on-failure -j "$jobs"
 fi

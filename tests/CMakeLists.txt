@@ -16,6 +16,7 @@ add_executable(vdbmesh_tests
   test_cli.cpp
   test_edge_parameter.cpp
   test_mesh_scan.cpp
+  test_prepare_field.cpp
   test_scan_input.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -141,7 +141,7 @@ TEST(ScanInput, DicomSeriesLandsWhereItsHeadersSay)
     ASSERT_EQ(info.exitCode, 0) << info.err;
     EXPECT_NE(info.out.find("20 slices of 512 x 512"), std::string::npos) << info.out;
     const double iso = 400;
-    const auto run = runCommand(cliPath() + " mesh '" + dicom + "' --iso 400 -o m.inp -q", dir.path().string());
+    const auto run = runCommand(cliPath() + " mesh '" + dicom + "' --iso 400 --min-volume 0 -o m.inp -q", dir.path().string());
     ASSERT_EQ(run.exitCode, 0) << run.err;
 
     // Independent: physical points from ImagePositionPatient, ImageOrientationPatient and
@@ -212,8 +212,8 @@ TEST(ScanInput, PermutedNiftiLandsWhereItsAffineSays)
     const auto info = runCommand(cliPath() + " info '" + ct + "'", dir.path().string());
     ASSERT_EQ(info.exitCode, 0) << info.err;
     EXPECT_NE(info.out.find("P-I-R"), std::string::npos) << info.out;
-    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 -o lps.inp -q", dir.path().string()).exitCode, 0);
-    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --ras -o ras.inp -q", dir.path().string()).exitCode, 0);
+    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 -o lps.inp -q", dir.path().string()).exitCode, 0);
+    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 --ras -o ras.inp -q", dir.path().string()).exitCode, 0);
 
     const RawNifti n = readNiftiInt16(ct);
     Box ras, lps;

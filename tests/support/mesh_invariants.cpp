@@ -1,6 +1,7 @@
 #include "support/mesh_invariants.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -233,6 +234,19 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
             note(r, "boundary edge ", edge.first, "-", edge.second, " is not manifold");
         }
     }
+    // Shells: boundary triangles joined through shared vertices (union-find over vertices).
+    std::map<int, int> parent;
+    std::function<int(int)> find = [&](int x) {
+        auto it = parent.find(x);
+        if (it == parent.end()) return parent[x] = x;
+        return it->second == x ? x : (it->second = find(it->second));
+    };
+    for (const auto& [f, n] : unmatched) {
+        const int r = find(f[0]);
+        parent[find(f[1])] = r;
+        parent[find(f[2])] = r;
+    }
+    for (const auto& [v, p] : parent) r.boundaryShells += find(v) == v;
     for (const auto& [v, edges] : links) {
         // The link edges b -> c around v must form a single cycle.
         std::map<int, int> next;

@@ -45,6 +45,7 @@ struct InvariantReport
     std::size_t nonManifoldEdges = 0;     ///< boundary edges not in exactly two opposite triangles
     std::size_t nonDiscVertices = 0;      ///< boundary vertices whose link is not one cycle
     std::size_t nonSurfaceBoundaryNodes = 0;
+    std::size_t boundaryShells = 0;       ///< connected pieces of the boundary surface
     double minVolume = 0;
     double volume = 0;                    ///< sum of element volumes
     double boundaryVolume = 0;            ///< volume enclosed by the boundary (divergence theorem)

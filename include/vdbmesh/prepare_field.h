@@ -1,0 +1,50 @@
+/// @file prepare_field.h
+/// @brief Clean-up of a thresholded scan before meshing, as the paper prepared its L3: keep
+/// the bone of interest, drop loose islands (each makes an FE system singular), fill marrow
+/// cavities. Works on the field itself, so the mesh still follows the CT values where nothing
+/// was removed or filled.
+#pragma once
+
+#include "vdbmesh/dense_image.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace vdbmesh {
+
+struct PrepareParams
+{
+    double iso = 200.0;
+    /// Keep only the largest inside component.
+    bool keepLargest = false;
+    /// Keep only the components containing these world points (mm, LPS); empty: all.
+    std::vector<std::array<double, 3>> seeds;
+    /// Drop inside components smaller than this (mm^3); 0 keeps all.
+    double minVolumeMm3 = 0.0;
+    /// Fill outside components that do not reach the scan border (cavities).
+    bool fillCavities = false;
+};
+
+/// @brief What the scan held and what was changed (voxel counts and mm^3).
+struct PrepareReport
+{
+    struct Part
+    {
+        std::uint64_t voxels = 0;
+        double volumeMm3 = 0;
+        std::array<double, 3> worldPoint{};   ///< the part's first voxel, world mm
+    };
+    std::vector<Part> components;         ///< inside components before clean-up, largest first
+    std::vector<Part> cavities;           ///< enclosed outside components
+    std::uint64_t removedComponents = 0, removedVoxels = 0;
+    std::uint64_t filledCavities = 0, filledVoxels = 0;
+};
+
+/// @brief Analyses the inside region (value >= iso, 18-connected) and its cavities (outside,
+/// 6-connected, not reaching the border) and applies the clean-up of `params` to `image`:
+/// removed voxels take the scan's minimum, filled voxels max(value, iso).
+/// @throw UsageError if a seed lies outside the scan or in no inside component.
+PrepareReport prepareField(DenseImage& image, const PrepareParams& params);
+
+}  // namespace vdbmesh

@@ -1,0 +1,151 @@
+// Clean-up before meshing: components with the mesh's own connectivity, islands, cavities,
+// seeds, on synthetic volumes and on the shared L3 scan.
+#include "support/mesh_files.h"
+#include "support/mesh_invariants.h"
+#include "support/mesh_pipeline.h"
+#include "support/run_command.h"
+#include "support/shared_data.h"
+#include "support/temp_dir.h"
+
+#include "vdbmesh/components.h"
+#include "vdbmesh/mesh_components.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/prepare_field.h"
+#include "vdbmesh/scan.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace vdbmesh::test {
+namespace {
+
+// A 16^3 solid block with a 4^3 cavity inside, plus a 1-voxel and a 2-voxel island.
+DenseImage
+blockWithCavityAndIslands()
+{
+    DenseImage image;
+    image.dims = {30, 24, 24};
+    image.values.assign(image.voxelCount(), 0.0f);
+    for (int k = 4; k < 20; ++k)
+        for (int j = 4; j < 20; ++j)
+            for (int i = 4; i < 20; ++i) image.values[image.index(i, j, k)] = 1000.0f;
+    for (int k = 10; k < 14; ++k)
+        for (int j = 10; j < 14; ++j)
+            for (int i = 10; i < 14; ++i) image.values[image.index(i, j, k)] = 0.0f;
+    image.values[image.index(25, 5, 5)] = 1000.0f;
+    image.values[image.index(25, 15, 15)] = 1000.0f;
+    image.values[image.index(26, 15, 15)] = 1000.0f;
+    return image;
+}
+
+std::size_t
+meshComponents(const DenseImage& image, double iso, std::size_t* shells = nullptr)
+{
+    MeshParams params;
+    params.iso = iso;
+    params.mode = ElementMode::TET;
+    const VolumeMesh mesh = meshScan(denseToScan(image), params);
+    if (shells) {
+        CheckMesh m;
+        for (std::size_t n = 0; n < mesh.nodeCount(); ++n) m.nodes.push_back({mesh.nodes[3 * n], mesh.nodes[3 * n + 1], mesh.nodes[3 * n + 2]});
+        for (std::size_t t = 0; t < mesh.tetCount(); ++t) {
+            CheckElement e;
+            for (int i = 0; i < 4; ++i) e.nodes[i] = int(mesh.tets[4 * t + i]);
+            m.elements.push_back(e);
+        }
+        *shells = checkMeshInvariants(m, false).boundaryShells;
+    }
+    return componentSizes(mesh).size();
+}
+
+TEST(PrepareField, ComponentsUseTheMeshConnectivity)
+{
+    // Two voxels sharing an edge are one component, two sharing only a corner are two: the
+    // same as the mesh, whose cells join inside corners across face diagonals only.
+    for (bool edgeNeighbours : {true, false}) {
+        DenseImage image;
+        image.dims = {6, 6, 6};
+        image.values.assign(image.voxelCount(), 0.0f);
+        image.values[image.index(2, 2, 2)] = 10;
+        image.values[image.index(3, 3, edgeNeighbours ? 2 : 3)] = 10;
+        std::vector<std::uint8_t> mask(image.values.size());
+        for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = image.values[i] >= 5;
+        const auto labels = labelComponents(mask, image.dims, 1, Connectivity::FACE_EDGE_18);
+        EXPECT_EQ(labels.sizes.size(), edgeNeighbours ? 1u : 2u);
+        EXPECT_EQ(meshComponents(image, 5), labels.sizes.size());
+    }
+}
+
+TEST(PrepareField, IslandsAndCavitiesAreFoundRemovedAndFilled)
+{
+    DenseImage image = blockWithCavityAndIslands();
+    std::size_t shells = 0;
+    EXPECT_EQ(meshComponents(image, 500, &shells), 3u);
+    EXPECT_EQ(shells, 4u) << "block outside, cavity, two islands";
+
+    PrepareParams params;
+    params.iso = 500;
+    const PrepareReport seen = prepareField(image, params);   // analysis only
+    ASSERT_EQ(seen.components.size(), 3u);
+    EXPECT_EQ(seen.components[0].voxels, 16u * 16 * 16 - 64);
+    EXPECT_EQ(seen.components[2].voxels, 1u);
+    ASSERT_EQ(seen.cavities.size(), 1u);
+    EXPECT_EQ(seen.cavities[0].voxels, 64u);
+    EXPECT_EQ(seen.removedComponents, 0u);
+
+    params.minVolumeMm3 = 1.5;   // drops the 1-voxel island only
+    DenseImage small = blockWithCavityAndIslands();
+    EXPECT_EQ(prepareField(small, params).removedComponents, 1u);
+    EXPECT_EQ(meshComponents(small, 500), 2u);
+
+    params.keepLargest = true;
+    params.fillCavities = true;
+    const PrepareReport done = prepareField(image, params);
+    EXPECT_EQ(done.removedComponents, 2u);
+    EXPECT_EQ(done.filledCavities, 1u);
+    EXPECT_EQ(done.filledVoxels, 64u);
+    EXPECT_EQ(meshComponents(image, 500, &shells), 1u);
+    EXPECT_EQ(shells, 1u) << "no internal boundary shell after filling";
+}
+
+TEST(PrepareField, SeedsKeepTheirComponents)
+{
+    DenseImage image = blockWithCavityAndIslands();
+    PrepareParams params;
+    params.iso = 500;
+    params.seeds = {image.geometry.indexToWorld(25, 5, 5)};
+    prepareField(image, params);
+    EXPECT_EQ(meshComponents(image, 500), 1u);
+    params.seeds = {image.geometry.indexToWorld(12, 12, 12)};   // in the cavity
+    EXPECT_THROW(prepareField(image, params), std::invalid_argument);
+}
+
+TEST(PrepareField, SharedL3ScanBecomesOneSolid)
+{
+    VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
+    TempDir dir;
+    const std::string cli = cliPath();
+    auto r = runCommand(cli + " mesh '" + ct + "' --iso 200 --min-volume 0 -o raw.inp --report raw.json -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream rawIn(dir.file("raw.json"));
+    const auto raw = nlohmann::json::parse(rawIn);
+    EXPECT_GT(raw["prepare"]["components"].get<int>(), 1) << "a threshold alone leaves islands";
+    EXPECT_GT(raw["prepare"]["cavities"].get<int>(), 0) << "and cavities";
+    EXPECT_FALSE(raw["prepare"]["largest_cavities"].empty());
+    EXPECT_EQ(raw["prepare"]["components"], raw["counts"]["components"]) << "analysis and mesh agree";
+
+    r = runCommand(cli + " mesh '" + ct + "' --iso 200 --largest --fill-cavities --mode tet -o clean.inp --report clean.json -q",
+        dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream cleanIn(dir.file("clean.json"));
+    const auto clean = nlohmann::json::parse(cleanIn);
+    EXPECT_EQ(clean["counts"]["components"].get<int>(), 1);
+    const InvariantReport check = checkMeshInvariants(readInp(dir.file("clean.inp")).mesh, false);
+    EXPECT_TRUE(check.ok()) << check.firstProblem;
+    EXPECT_EQ(check.boundaryShells, 1u) << "no internal boundary shell";
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
