@@ -25,7 +25,7 @@ endforeach()
 set(CMAKE_FIND_PACKAGE_PREFER_CONFIG ON)
 find_package(OpenVDB 10 REQUIRED COMPONENTS openvdb)   # note: sets BUILD_SHARED_LIBS ON
 find_package(TBB REQUIRED COMPONENTS tbb)
-find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM)
+find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM ITKDistanceMap)
 include(${ITK_USE_FILE})
 find_package(OpenSSL REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -41,6 +41,7 @@ add_library(vdbmesh_core STATIC
   src/image_io.cpp
   src/image_stats.cpp
   src/inside_mask.cpp
+  src/label_map.cpp
   src/load_scan.cpp
   src/memory_budget.cpp
   src/nifti_raw_check.cpp

@@ -5,6 +5,8 @@
 #include "vdbmesh/file_hash.h"
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/errors.h"
+#include "vdbmesh/image_io.h"
+#include "vdbmesh/label_map.h"
 #include "vdbmesh/load_scan.h"
 #include "vdbmesh/mesh_components.h"
 #include "vdbmesh/mesh_scan.h"
@@ -19,7 +21,9 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -45,6 +49,8 @@ struct MeshOptions
     bool fillCavities = false;
     double minVolume = 20.0;
     std::vector<std::vector<double>> seeds;
+    std::string labels;
+    std::vector<int> chosenLabels;
 };
 
 nlohmann::json
@@ -93,6 +99,15 @@ writeReport(const std::string& path, const nlohmann::json& report)
 }
 
 std::string
+labelText(const MeshOptions& opt)
+{
+    if (opt.labels.empty()) return "";
+    std::string s = " labels=" + opt.labels + " label=";
+    for (std::size_t i = 0; i < opt.chosenLabels.size(); ++i) s += (i ? "," : "") + std::to_string(opt.chosenLabels[i]);
+    return s + (opt.chosenLabels.empty() ? "all" : "");
+}
+
+std::string
 seedText(const std::vector<std::vector<double>>& seeds)
 {
     std::string s;
@@ -124,6 +139,9 @@ runMesh(const MeshOptions& opt)
     load.seriesUid = opt.series;
     load.resampleSlices = opt.resample;
     std::string what;
+    double iso = opt.iso;   // with --labels: 0, the zero level of the labels' signed distance
+    std::vector<std::int32_t> gridLabels, chosen;
+    DenseImage labelGrid;   // the geometry the labels live on (the scan's grid)
     PrepareReport prepared;
     bool didPrepare = false;
     Scan scan;
@@ -134,10 +152,39 @@ runMesh(const MeshOptions& opt)
         scan = loadScan(opt.input, load, &what);
     } else {
         DenseImage image = loadImage(opt.input, load, &what);
+        if (!opt.labels.empty()) {
+            // The chosen labels, resampled onto the scan's grid, meshed as one body at the
+            // zero level of their smooth signed distance.
+            timer.start("labels");
+            const DenseImage labelImage = readImage(opt.labels);
+            gridLabels = labelsOnGrid(labelImage, image);
+            chosen.assign(opt.chosenLabels.begin(), opt.chosenLabels.end());
+            std::map<std::int32_t, std::uint64_t> present;
+            for (auto l : gridLabels) {
+                if (l != 0) ++present[l];
+            }
+            if (chosen.empty()) {
+                for (const auto& [l, n] : present) chosen.push_back(l);
+            }
+            if (chosen.empty()) throw InputError(opt.labels + ": no nonzero label inside the scan's region");
+            for (auto l : chosen) {
+                if (!present.count(l)) {
+                    std::string list;
+                    for (const auto& [p, n] : present) list += (list.empty() ? "" : ",") + std::to_string(p);
+                    throw InputError(opt.labels + ": label " + std::to_string(l) + " does not occur in the scan's region (present: " + list + ")");
+                }
+            }
+            std::vector<std::uint8_t> mask(gridLabels.size());
+            for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = std::find(chosen.begin(), chosen.end(), gridLabels[i]) != chosen.end();
+            labelGrid = image;
+            labelGrid.values.clear();
+            image = signedDistanceOfMask(image, mask);
+            iso = 0.0;
+        }
         if (wantsPreparation(opt)) {
             timer.start("prepare");
             PrepareParams prep;
-            prep.iso = opt.iso;
+            prep.iso = iso;
             prep.keepLargest = opt.largest;
             prep.fillCavities = opt.fillCavities;
             prep.minVolumeMm3 = opt.minVolume;
@@ -152,7 +199,7 @@ runMesh(const MeshOptions& opt)
     const auto dims = scan.indexBox.dim();
 
     MeshParams params;
-    params.iso = opt.iso;
+    params.iso = iso;
     params.sdf = opt.sdf;
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
@@ -162,10 +209,11 @@ runMesh(const MeshOptions& opt)
     } catch (const EmptyMeshError& e) {
         throw EmptyMeshError(opt.input + ": " + e.what());
     }
+    if (!opt.labels.empty()) assignElementLabels(mesh, labelGrid, gridLabels, chosen);
     if (opt.ras) convertToRas(mesh);
 
     if (mesh.elementCount() == 0 && !opt.allowEmpty) {
-        throw EmptyMeshError(opt.input + ": no voxel has a value >= iso " + formatNumber(opt.iso) +
+        throw EmptyMeshError(opt.input + ": no voxel has a value >= iso " + formatNumber(iso) +
                              "; nothing to mesh (lower --iso, or --allow-empty)");
     }
     timer.start("components");
@@ -179,7 +227,7 @@ runMesh(const MeshOptions& opt)
         "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + " mode=" +
             elementModeName(mode) + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
             " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
-            " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds),
+            " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds) + labelText(opt),
     };
     writeMesh(opt.output, mesh, fileOptions);
     timer.stop();
@@ -191,6 +239,13 @@ runMesh(const MeshOptions& opt)
         {"dims", {dims.x(), dims.y(), dims.z()}}, {"spacing_mm", scan.geometry.spacing},
         {"origin_mm", scan.geometry.origin}, {"direction", scan.geometry.direction},
         {"minimum", scan.grid->background()}};
+    if (!opt.labels.empty()) {
+        std::map<std::int32_t, std::uint64_t> perLabel;
+        for (auto l : mesh.elementLabel) ++perLabel[l];
+        nlohmann::json counts = nlohmann::json::object();
+        for (const auto& [l, n] : perLabel) counts[std::to_string(l)] = n;
+        report["labels"] = {{"file", opt.labels}, {"chosen", chosen}, {"elements", counts}};
+    }
     if (didPrepare) {
         report["prepare"] = {{"components", prepared.components.size()},
             {"largest_components", partsJson(prepared.components, 20)},
@@ -266,6 +321,9 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--min-volume", opt->minVolume, "Drop components smaller than this (mm^3); 0 keeps all")
         ->capture_default_str();
     cmd->add_flag("--fill-cavities", opt->fillCavities, "Fill enclosed cavities (marrow spaces)");
+    cmd->add_option("--labels", opt->labels, "Label map (any image format; resampled onto the scan by physical point)");
+    cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, e.g. 41,42 (default: all nonzero)")
+        ->delimiter(',');
     cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");

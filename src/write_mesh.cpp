@@ -7,6 +7,7 @@
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/errors.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -122,6 +123,26 @@ writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
         if (count) sets += std::string(sets.empty() ? "" : ", ") + name;
     }
     out.put(sets + "\n");
+    // One element set per label, ascending, 16 ids a line (ABAQUS's limit for data lines).
+    if (!mesh.elementLabel.empty()) {
+        std::vector<std::int32_t> labels = mesh.elementLabel;
+        std::sort(labels.begin(), labels.end());
+        labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+        for (const std::int32_t label : labels) {
+            out.put("*ELSET, ELSET=LABEL_" + std::to_string(label) + "\n");
+            int onLine = 0;
+            for (std::size_t e = 0; e < mesh.elementLabel.size(); ++e) {
+                if (mesh.elementLabel[e] != label) continue;
+                if (onLine) out.put(", ", 2);
+                out.putUnsigned(e + 1);
+                if (++onLine == 16) {
+                    out.put('\n');
+                    onLine = 0;
+                }
+            }
+            if (onLine) out.put('\n');
+        }
+    }
     if (mesh.edgeNodes) {
         // Every edge node lies on the marching-cubes boundary; they are numbered contiguously.
         out.put("*NSET, NSET=SURFACE, GENERATE\n");
@@ -200,6 +221,8 @@ writeVtu(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
     const std::string typesAt = next(types.size());
     const std::string kindsAt = next(kinds.size());
     const std::string casesAt = next(cases.size());
+    const bool labelled = !mesh.elementLabel.empty();
+    const std::string labelsAt = labelled ? next(mesh.elementLabel.size() * 4) : std::string();
     std::string xml = "<?xml version=\"1.0\"?>\n<!--";
     for (const auto& line : options.heading) xml += " " + xmlEscape(line) + " |";
     xml += " -->\n";
@@ -216,7 +239,8 @@ writeVtu(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
            "      </Cells>\n"
            "      <CellData Scalars=\"kind\">\n"
            "        <DataArray type=\"UInt8\" Name=\"kind\" format=\"appended\" offset=\"" + kindsAt + "\"/>\n"
-           "        <DataArray type=\"UInt8\" Name=\"case\" format=\"appended\" offset=\"" + casesAt + "\"/>\n"
+           "        <DataArray type=\"UInt8\" Name=\"case\" format=\"appended\" offset=\"" + casesAt + "\"/>\n" +
+           (labelled ? "        <DataArray type=\"Int32\" Name=\"label\" format=\"appended\" offset=\"" + labelsAt + "\"/>\n" : "") +
            "      </CellData>\n"
            "    </Piece>\n"
            "  </UnstructuredGrid>\n"
@@ -228,6 +252,7 @@ writeVtu(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
     putBlock(out, types);
     putBlock(out, kinds);
     putBlock(out, cases);
+    if (labelled) putBlock(out, mesh.elementLabel);
     out.put("\n  </AppendedData>\n</VTKFile>\n");
 }
 

@@ -29,6 +29,10 @@ struct VolumeMesh
     std::vector<std::uint32_t> pyramids;   ///< 5 per pyramid
     std::vector<std::uint8_t> hexCase, tetCase, pyramidCase;   ///< cell case of each element
 
+    /// Optional, one per element in written order (hexes, tets, pyramids): the element's label
+    /// (label-map meshing); empty when the mesh has no labels.
+    std::vector<std::int32_t> elementLabel;
+
     /// hex-tet only: hex faces shared with a cut cell that splits them into two triangles.
     std::uint64_t transitionFaces = 0;
 

@@ -49,7 +49,7 @@ readInp(const std::string& path)
     if (!in) throw std::runtime_error("cannot read " + path);
     ParsedMesh out;
     std::vector<long> nodeIds;
-    std::string line, section, type;
+    std::string line, section, type, elset;
     bool generate = false;
     std::vector<std::pair<long, std::vector<long>>> elements;   // node ids as in the file
     std::vector<ElementKind> kinds;
@@ -66,6 +66,10 @@ readInp(const std::string& path)
                 type = key.substr(at + 5, key.find_first_of(", ", at + 5) - at - 5);
             }
             if (section == "*NSET" && key.find("NSET=SURFACE") == std::string::npos) section = "*OTHERNSET";
+            if (section == "*ELSET") {
+                const auto at = key.find("ELSET=");
+                elset = key.substr(at + 6, key.find_first_of(", ", at + 6) - at - 6);
+            }
             continue;
         }
         if (section == "*HEADING") {
@@ -91,6 +95,12 @@ readInp(const std::string& path)
             }
             elements.push_back({std::stol(f[0]), n});
             kinds.push_back(kind);
+        } else if (section == "*ELSET") {
+            for (const auto& item : splitCommas(line)) {
+                if (item.empty()) continue;
+                if (!std::isdigit(static_cast<unsigned char>(item[0]))) break;   // a set of sets
+                out.elementSets[elset].push_back(int(std::stol(item) - 1));
+            }
         } else if (section == "*NSET") {
             const auto f = splitCommas(line);
             if (generate) {
