@@ -25,7 +25,7 @@ endforeach()
 set(CMAKE_FIND_PACKAGE_PREFER_CONFIG ON)
 find_package(OpenVDB 10 REQUIRED COMPONENTS openvdb)   # note: sets BUILD_SHARED_LIBS ON
 find_package(TBB REQUIRED COMPONENTS tbb)
-find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM ITKDistanceMap)
+find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM ITKDistanceMap ITKSmoothing ITKBinaryMathematicalMorphology)
 include(${ITK_USE_FILE})
 find_package(OpenSSL REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -38,6 +38,7 @@ add_library(vdbmesh_core STATIC
   src/components.cpp
   src/dicom_series.cpp
   src/file_hash.cpp
+  src/image_filters.cpp
   src/image_io.cpp
   src/image_stats.cpp
   src/inside_mask.cpp

@@ -5,6 +5,7 @@
 #include "vdbmesh/file_hash.h"
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/errors.h"
+#include "vdbmesh/image_filters.h"
 #include "vdbmesh/image_io.h"
 #include "vdbmesh/label_map.h"
 #include "vdbmesh/load_scan.h"
@@ -22,7 +23,9 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <iostream>
 #include <memory>
@@ -51,6 +54,10 @@ struct MeshOptions
     std::vector<std::vector<double>> seeds;
     std::string labels;
     std::vector<int> chosenLabels;
+    std::vector<int> roi;
+    std::vector<double> roiMm, voxelSize;
+    double smooth = 0, hysteresis = std::numeric_limits<double>::quiet_NaN();
+    int close = 0, open = 0;
 };
 
 nlohmann::json
@@ -139,7 +146,8 @@ runMesh(const MeshOptions& opt)
     load.seriesUid = opt.series;
     load.resampleSlices = opt.resample;
     std::string what;
-    double iso = opt.iso;   // with --labels: 0, the zero level of the labels' signed distance
+    double iso = opt.iso;   // with --labels or morphology: 0, the zero level of a mask's signed distance
+    nlohmann::json steps = nlohmann::json::array();
     std::vector<std::int32_t> gridLabels, chosen;
     DenseImage labelGrid;   // the geometry the labels live on (the scan's grid)
     PrepareReport prepared;
@@ -152,6 +160,32 @@ runMesh(const MeshOptions& opt)
         scan = loadScan(opt.input, load, &what);
     } else {
         DenseImage image = loadImage(opt.input, load, &what);
+        // Field preparation, in DESIGN order; each step applied is recorded.
+        if (!opt.roi.empty() || !opt.roiMm.empty()) {
+            timer.start("roi");
+            std::array<int, 3> lo, hi;
+            if (!opt.roi.empty()) {
+                lo = {opt.roi[0], opt.roi[1], opt.roi[2]};
+                hi = {opt.roi[3], opt.roi[4], opt.roi[5]};
+            } else {
+                worldBoxToIndexBox(image, {opt.roiMm[0], opt.roiMm[1], opt.roiMm[2]}, {opt.roiMm[3], opt.roiMm[4], opt.roiMm[5]}, lo, hi);
+            }
+            image = cropImage(image, lo, hi);
+            steps.push_back({{"step", "roi"}, {"index_min", lo}, {"index_max", hi}, {"dims", image.dims}});
+        }
+        if (!opt.voxelSize.empty()) {
+            timer.start("resample");
+            const std::array<double, 3> s = opt.voxelSize.size() == 1
+                                                ? std::array<double, 3>{opt.voxelSize[0], opt.voxelSize[0], opt.voxelSize[0]}
+                                                : std::array<double, 3>{opt.voxelSize[0], opt.voxelSize[1], opt.voxelSize[2]};
+            image = resampleImage(image, s);
+            steps.push_back({{"step", "voxel-size"}, {"spacing_mm", s}, {"dims", image.dims}});
+        }
+        if (opt.smooth > 0) {
+            timer.start("smooth");
+            image = smoothImage(image, opt.smooth);
+            steps.push_back({{"step", "smooth"}, {"sigma_mm", opt.smooth}});
+        }
         if (!opt.labels.empty()) {
             // The chosen labels, resampled onto the scan's grid, meshed as one body at the
             // zero level of their smooth signed distance.
@@ -188,9 +222,27 @@ runMesh(const MeshOptions& opt)
             prep.keepLargest = opt.largest;
             prep.fillCavities = opt.fillCavities;
             prep.minVolumeMm3 = opt.minVolume;
+            prep.hysteresisLow = opt.hysteresis;
             for (const auto& s : opt.seeds) prep.seeds.push_back({s[0], s[1], s[2]});
             prepared = prepareField(image, prep);
             didPrepare = true;
+            steps.push_back({{"step", "threshold"}, {"iso", iso}, {"hysteresis_low", std::isnan(opt.hysteresis) ? nlohmann::json() : nlohmann::json(opt.hysteresis)},
+                {"grown_voxels", prepared.grownVoxels}});
+            steps.push_back({{"step", "components"}, {"largest", opt.largest}, {"seeds", opt.seeds},
+                {"min_volume_mm3", opt.minVolume}, {"removed", prepared.removedComponents}});
+            steps.push_back({{"step", "cavities"}, {"fill", opt.fillCavities}, {"found", prepared.cavities.size()},
+                {"filled", prepared.filledCavities}});
+        }
+        if (opt.close > 0 || opt.open > 0) {
+            // Morphology makes a mask; a mask is meshed through its smooth signed distance.
+            timer.start("morphology");
+            std::vector<std::uint8_t> mask(image.values.size());
+            for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = double(image.values[i]) >= iso;
+            if (opt.close > 0) mask = closeOrOpenMask(image, mask, opt.close);
+            if (opt.open > 0) mask = closeOrOpenMask(image, mask, -opt.open);
+            image = signedDistanceOfMask(image, mask);
+            iso = 0.0;
+            steps.push_back({{"step", "morphology"}, {"close_voxels", opt.close}, {"open_voxels", opt.open}});
         }
         timer.start("grid");
         scan = denseToScan(image);
@@ -246,6 +298,7 @@ runMesh(const MeshOptions& opt)
         for (const auto& [l, n] : perLabel) counts[std::to_string(l)] = n;
         report["labels"] = {{"file", opt.labels}, {"chosen", chosen}, {"elements", counts}};
     }
+    report["preparation"] = steps;
     if (didPrepare) {
         report["prepare"] = {{"components", prepared.components.size()},
             {"largest_components", partsJson(prepared.components, 20)},
@@ -321,6 +374,14 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--min-volume", opt->minVolume, "Drop components smaller than this (mm^3); 0 keeps all")
         ->capture_default_str();
     cmd->add_flag("--fill-cavities", opt->fillCavities, "Fill enclosed cavities (marrow spaces)");
+    cmd->add_option("--roi", opt->roi, "Crop to the inclusive index box I0,J0,K0,I1,J1,K1")->delimiter(',')->expected(6);
+    cmd->add_option("--roi-mm", opt->roiMm, "Crop to the world box X0,Y0,Z0,X1,Y1,Z1 (mm, LPS)")->delimiter(',')->expected(6);
+    cmd->add_option("--voxel-size", opt->voxelSize, "Resample (trilinear) to S or SX,SY,SZ mm")->delimiter(',')->expected(1, 3);
+    cmd->add_option("--smooth", opt->smooth, "Gaussian smoothing, sigma in mm");
+    cmd->add_option("--hysteresis", opt->hysteresis,
+        "Also take voxels >= LOW connected to voxels >= iso (hysteresis threshold)");
+    cmd->add_option("--close", opt->close, "Morphological closing, ball radius in voxels (mesh the mask's signed distance)");
+    cmd->add_option("--open", opt->open, "Morphological opening, ball radius in voxels (mesh the mask's signed distance)");
     cmd->add_option("--labels", opt->labels, "Label map (any image format; resampled onto the scan by physical point)");
     cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, e.g. 41,42 (default: all nonzero)")
         ->delimiter(',');

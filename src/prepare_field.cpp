@@ -48,6 +48,23 @@ prepareField(DenseImage& image, const PrepareParams& params)
 {
     PrepareReport report;
     const double voxelVolume = image.geometry.spacing[0] * image.geometry.spacing[1] * image.geometry.spacing[2];
+    if (!std::isnan(params.hysteresisLow)) {
+        if (!(params.hysteresisLow < params.iso)) throw UsageError("--hysteresis must be below --iso");
+        std::vector<std::uint8_t> candidate(image.values.size());
+        for (std::size_t i = 0; i < candidate.size(); ++i) candidate[i] = isInside(image.values[i], params.hysteresisLow);
+        const ComponentLabels grown = labelComponents(candidate, image.dims, 1, Connectivity::FACE_EDGE_18);
+        std::vector<bool> seeded(grown.sizes.size(), false);
+        for (std::size_t i = 0; i < candidate.size(); ++i) {
+            if (grown.id[i] >= 0 && isInside(image.values[i], params.iso)) seeded[std::size_t(grown.id[i])] = true;
+        }
+        const float iso = float(params.iso);
+        for (std::size_t i = 0; i < candidate.size(); ++i) {
+            if (grown.id[i] >= 0 && seeded[std::size_t(grown.id[i])] && !isInside(image.values[i], params.iso)) {
+                image.values[i] = std::max(image.values[i], iso);
+                ++report.grownVoxels;
+            }
+        }
+    }
     std::vector<std::uint8_t> inside(image.values.size());
     for (std::size_t i = 0; i < inside.size(); ++i) inside[i] = isInside(image.values[i], params.iso);
 

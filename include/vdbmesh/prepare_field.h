@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace vdbmesh {
@@ -16,6 +17,12 @@ namespace vdbmesh {
 struct PrepareParams
 {
     double iso = 200.0;
+    /// Hysteresis thresholding (Canny 1986): voxels >= this lower value that are connected
+    /// (18-connected) to a voxel >= iso become inside too; NaN (default) turns it off. This is
+    /// the region-growing step of Kang, Engelke and Kalender's 3D adaptive segmentation of bone
+    /// in CT (IEEE TMI 22(5), 2003): it keeps thin cortex and trabeculae that dip below the
+    /// global threshold but continue bone that clearly exceeds it.
+    double hysteresisLow = std::numeric_limits<double>::quiet_NaN();
     /// Keep only the largest inside component.
     bool keepLargest = false;
     /// Keep only the components containing these world points (mm, LPS); empty: all.
@@ -39,6 +46,7 @@ struct PrepareReport
     std::vector<Part> cavities;           ///< enclosed outside components
     std::uint64_t removedComponents = 0, removedVoxels = 0;
     std::uint64_t filledCavities = 0, filledVoxels = 0;
+    std::uint64_t grownVoxels = 0;   ///< voxels added by hysteresis
 };
 
 /// @brief Analyses the inside region (value >= iso, 18-connected) and its cavities (outside,
