@@ -43,6 +43,7 @@ add_library(vdbmesh_core STATIC
   src/image_stats.cpp
   src/inside_mask.cpp
   src/label_map.cpp
+  src/label_names.cpp
   src/load_scan.cpp
   src/memory_budget.cpp
   src/nifti_raw_check.cpp

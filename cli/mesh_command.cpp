@@ -8,6 +8,7 @@
 #include "vdbmesh/image_filters.h"
 #include "vdbmesh/image_io.h"
 #include "vdbmesh/label_map.h"
+#include "vdbmesh/label_names.h"
 #include "vdbmesh/load_scan.h"
 #include "vdbmesh/mesh_components.h"
 #include "vdbmesh/mesh_scan.h"
@@ -52,8 +53,8 @@ struct MeshOptions
     bool fillCavities = false;
     double minVolume = 20.0;
     std::vector<std::vector<double>> seeds;
-    std::string labels;
-    std::vector<int> chosenLabels;
+    std::string labels, labelNamesFile;
+    std::vector<std::string> chosenLabels;
     std::vector<int> roi;
     std::vector<double> roiMm, voxelSize;
     double smooth = 0, hysteresis = std::numeric_limits<double>::quiet_NaN();
@@ -110,7 +111,7 @@ labelText(const MeshOptions& opt)
 {
     if (opt.labels.empty()) return "";
     std::string s = " labels=" + opt.labels + " label=";
-    for (std::size_t i = 0; i < opt.chosenLabels.size(); ++i) s += (i ? "," : "") + std::to_string(opt.chosenLabels[i]);
+    for (std::size_t i = 0; i < opt.chosenLabels.size(); ++i) s += (i ? "," : "") + opt.chosenLabels[i];
     return s + (opt.chosenLabels.empty() ? "all" : "");
 }
 
@@ -149,6 +150,8 @@ runMesh(const MeshOptions& opt)
     double iso = opt.iso;   // with --labels or morphology: 0, the zero level of a mask's signed distance
     nlohmann::json steps = nlohmann::json::array();
     std::vector<std::int32_t> gridLabels, chosen;
+    const std::map<std::int32_t, std::string> labelNames =
+        opt.labelNamesFile.empty() ? std::map<std::int32_t, std::string>() : readLabelNames(opt.labelNamesFile);
     DenseImage labelGrid;   // the geometry the labels live on (the scan's grid)
     PrepareReport prepared;
     bool didPrepare = false;
@@ -192,7 +195,7 @@ runMesh(const MeshOptions& opt)
             timer.start("labels");
             const DenseImage labelImage = readImage(opt.labels);
             gridLabels = labelsOnGrid(labelImage, image);
-            chosen.assign(opt.chosenLabels.begin(), opt.chosenLabels.end());
+            for (const auto& text : opt.chosenLabels) chosen.push_back(parseLabel(text, labelNames));
             std::map<std::int32_t, std::uint64_t> present;
             for (auto l : gridLabels) {
                 if (l != 0) ++present[l];
@@ -273,6 +276,7 @@ runMesh(const MeshOptions& opt)
     timer.start("write");
     MeshFileOptions fileOptions;
     fileOptions.dialect = dialect;
+    for (const auto& [label, name] : labelNames) fileOptions.labelSetNames[label] = abaqusSetName(name);
     fileOptions.heading = {
         "vdbmesh " VDBMESH_VERSION,
         "input: " + opt.input + " (" + what + ") sha256 " + hash,
@@ -383,8 +387,9 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--close", opt->close, "Morphological closing, ball radius in voxels (mesh the mask's signed distance)");
     cmd->add_option("--open", opt->open, "Morphological opening, ball radius in voxels (mesh the mask's signed distance)");
     cmd->add_option("--labels", opt->labels, "Label map (any image format; resampled onto the scan by physical point)");
-    cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, e.g. 41,42 (default: all nonzero)")
+    cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, numbers or names, e.g. 41,42 (default: all nonzero)")
         ->delimiter(',');
+    cmd->add_option("--label-names", opt->labelNamesFile, "Table of label names, \"NUMBER NAME\" per line");
     cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");

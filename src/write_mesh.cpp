@@ -129,7 +129,8 @@ writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
         std::sort(labels.begin(), labels.end());
         labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
         for (const std::int32_t label : labels) {
-            out.put("*ELSET, ELSET=LABEL_" + std::to_string(label) + "\n");
+            const auto named = options.labelSetNames.find(label);
+            out.put("*ELSET, ELSET=" + (named != options.labelSetNames.end() ? named->second : "LABEL_" + std::to_string(label)) + "\n");
             int onLine = 0;
             for (std::size_t e = 0; e < mesh.elementLabel.size(); ++e) {
                 if (mesh.elementLabel[e] != label) continue;

@@ -94,6 +94,14 @@ TEST(LabelMaps, OneVertebraIsOneComponent)
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(dir.file("r.json"));
     EXPECT_EQ(nlohmann::json::parse(in)["counts"]["components"].get<int>(), 1);
+    // Names from a table: --label takes them, the element set carries them.
+    std::ofstream(dir.file("names.txt")) << "# VerSe numbering\n21 L2\n22 L3\n23 L4\n";
+    r = runCommand(cliPath() + " mesh '" + ct + "' --labels '" + vert + "' --label-names names.txt --label L3,L4 -o named.inp -q",
+        dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const ParsedMesh named = readInp(dir.file("named.inp"));
+    EXPECT_TRUE(named.elementSets.count("L3") && named.elementSets.count("L4"));
+    EXPECT_FALSE(named.elementSets.count("L2"));
     r = runCommand(cliPath() + " mesh '" + ct + "' --labels '" + vert + "' --label 99 -o bad.inp", dir.path().string());
     EXPECT_EQ(r.exitCode, 3);
     EXPECT_NE(r.err.find("label 99"), std::string::npos) << r.err;

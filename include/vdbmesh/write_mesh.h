@@ -5,6 +5,8 @@
 
 #include "vdbmesh/volume_mesh.h"
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,8 @@ struct MeshFileOptions
     /// Lines of the .inp *HEADING (tool, input and its hash, the options that change the
     /// mesh); also stored in the .vtu as a comment. Never the thread count.
     std::vector<std::string> heading;
+    /// Names of the label element sets; a label without a name is written as LABEL_<n>.
+    std::map<std::int32_t, std::string> labelSetNames;
 };
 
 /// @brief Writes `mesh` in the format of `path`'s extension.
