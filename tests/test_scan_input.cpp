@@ -334,6 +334,31 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         }
         cases.push_back({"in_gap", "", EXIT_INPUT, "missing"});
     }
+    for (const auto& c : cases) {
+        const auto r = runCommand(cliPath() + " mesh " + c.name + " " + c.args + " -o out.inp --report out.json",
+            dir.path().string());
+        if (std::getenv("VDBMESH_SHOW_ERRORS")) std::cout << r.exitCode << " " << r.err;
+        EXPECT_EQ(r.exitCode, c.exitCode) << c.name << " " << c.args << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": " << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
+        if (c.exitCode == EXIT_INPUT) {
+            EXPECT_NE(r.err.find(c.name), std::string::npos) << c.name << ": " << r.err;
+        }
+        EXPECT_EQ(visibleFiles(dir, "in_"), 0u) << c.name << " left output behind";
+    }
+    // Measured now: the runs so far all failed; the successful ones below may use more.
+    struct rusage usage {};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    EXPECT_LT(usage.ru_maxrss / 1024, 200) << "peak RSS of the failing runs, MiB";
+
+    // --allow-empty turns the empty mesh into success.
+    const auto empty = runCommand(cliPath() + " mesh in_good.nii --iso 99999 --allow-empty -o out.inp -q", dir.path().string());
+    EXPECT_EQ(empty.exitCode, 0) << empty.err;
+    EXPECT_TRUE(fs::exists(dir.file("out.inp")));
+    // An output path that cannot be written fails before any work.
+    const auto unwritable = runCommand(cliPath() + " mesh in_good.nii --iso 500 -o /nonexistent-dir/out.inp", dir.path().string());
+    EXPECT_EQ(unwritable.exitCode, EXIT_OUTPUT) << unwritable.err;
+    EXPECT_NE(unwritable.err.find("/nonexistent-dir/out.inp"), std::string::npos) << unwritable.err;
     if (fs::exists(dir.file("in_gap"))) {
         // --resample fills the gap by interpolation: 20 uniform slices at 2 mm again.
         const auto r = runCommand(cliPath() + " mesh in_gap --resample --iso 400 -o gap.inp --report gap.json -q", dir.path().string());
@@ -346,28 +371,7 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         fs::remove(dir.file("gap.inp"));
         fs::remove(dir.file("gap.json"));
     }
-    for (const auto& c : cases) {
-        const auto r = runCommand(cliPath() + " mesh " + c.name + " " + c.args + " -o out.inp --report out.json",
-            dir.path().string());
-        if (std::getenv("VDBMESH_SHOW_ERRORS")) std::cout << r.exitCode << " " << r.err;
-        EXPECT_EQ(r.exitCode, c.exitCode) << c.name << " " << c.args << ": " << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": " << r.err;
-        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
-        if (c.exitCode == EXIT_INPUT) EXPECT_NE(r.err.find(c.name), std::string::npos) << c.name << ": " << r.err;
-        EXPECT_EQ(visibleFiles(dir, "in_"), 0u) << c.name << " left output behind";
-    }
-    // --allow-empty turns the empty mesh into success.
-    const auto empty = runCommand(cliPath() + " mesh in_good.nii --iso 99999 --allow-empty -o out.inp -q", dir.path().string());
-    EXPECT_EQ(empty.exitCode, 0) << empty.err;
-    EXPECT_TRUE(fs::exists(dir.file("out.inp")));
-    // An output path that cannot be written fails before any work.
-    const auto unwritable = runCommand(cliPath() + " mesh in_good.nii --iso 500 -o /nonexistent-dir/out.inp", dir.path().string());
-    EXPECT_EQ(unwritable.exitCode, EXIT_OUTPUT) << unwritable.err;
-    EXPECT_NE(unwritable.err.find("/nonexistent-dir/out.inp"), std::string::npos) << unwritable.err;
 
-    struct rusage usage {};
-    getrusage(RUSAGE_CHILDREN, &usage);
-    EXPECT_LT(usage.ru_maxrss / 1024, 200) << "peak RSS of the failing runs, MiB";
 }
 
 }  // namespace
