@@ -35,8 +35,10 @@ find_package(CLI11 REQUIRED)
 # ---- library: everything but option parsing ------------------------------------------------
 add_library(vdbmesh_core STATIC
   src/atomic_file.cpp
+  src/bone_materials.cpp
   src/components.cpp
   src/dicom_series.cpp
+  src/fe_sets.cpp
   src/file_hash.cpp
   src/image_filters.cpp
   src/image_io.cpp

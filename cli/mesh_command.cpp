@@ -4,7 +4,9 @@
 
 #include "vdbmesh/file_hash.h"
 #include "vdbmesh/atomic_file.h"
+#include "vdbmesh/bone_materials.h"
 #include "vdbmesh/errors.h"
+#include "vdbmesh/fe_model.h"
 #include "vdbmesh/image_filters.h"
 #include "vdbmesh/image_io.h"
 #include "vdbmesh/label_map.h"
@@ -59,7 +61,34 @@ struct MeshOptions
     std::vector<double> roiMm, voxelSize;
     double smooth = 0, hysteresis = std::numeric_limits<double>::quiet_NaN();
     int close = 0, open = 0;
+    std::vector<double> axis{0, 0, 1};
+    double band = 1.0;
+    std::vector<double> material, density{0.0, 0.001}, modulus{4730.0, 1.56};
+    bool boneMaterials = false;
+    int bins = 10;
+    std::vector<std::string> labelMaterials;
+    std::string deck;
+    double displacement = 0.0;
 };
+
+// "N=E,nu" -> label and its (E, nu).
+std::map<std::int32_t, std::pair<double, double>>
+parseLabelMaterials(const std::vector<std::string>& items, const std::map<std::int32_t, std::string>& names)
+{
+    std::map<std::int32_t, std::pair<double, double>> out;
+    for (const auto& item : items) {
+        const auto eq = item.find('='), comma = item.find(',', eq == std::string::npos ? 0 : eq);
+        if (eq == std::string::npos || comma == std::string::npos) {
+            throw UsageError("--label-material " + item + ": expected N=E,nu");
+        }
+        try {
+            out[parseLabel(item.substr(0, eq), names)] = {std::stod(item.substr(eq + 1, comma - eq - 1)), std::stod(item.substr(comma + 1))};
+        } catch (const std::logic_error&) {
+            throw UsageError("--label-material " + item + ": expected N=E,nu");
+        }
+    }
+    return out;
+}
 
 nlohmann::json
 partsJson(const std::vector<PrepareReport::Part>& parts, std::size_t most)
@@ -149,6 +178,7 @@ runMesh(const MeshOptions& opt)
     std::string what;
     double iso = opt.iso;   // with --labels or morphology: 0, the zero level of a mask's signed distance
     nlohmann::json steps = nlohmann::json::array();
+    DenseImage ctImage;
     std::vector<std::int32_t> gridLabels, chosen;
     const std::map<std::int32_t, std::string> labelNames =
         opt.labelNamesFile.empty() ? std::map<std::int32_t, std::string>() : readLabelNames(opt.labelNamesFile);
@@ -184,6 +214,7 @@ runMesh(const MeshOptions& opt)
             image = resampleImage(image, s);
             steps.push_back({{"step", "voxel-size"}, {"spacing_mm", s}, {"dims", image.dims}});
         }
+        ctImage = image;   // HU for materials, before smoothing and masks
         if (opt.smooth > 0) {
             timer.start("smooth");
             image = smoothImage(image, opt.smooth);
@@ -271,11 +302,47 @@ runMesh(const MeshOptions& opt)
         throw EmptyMeshError(opt.input + ": no voxel has a value >= iso " + formatNumber(iso) +
                              "; nothing to mesh (lower --iso, or --allow-empty)");
     }
+    // FE model: sets and surfaces always; materials and a load case when asked.
+    timer.start("fe model");
+    FeModel model;
+    FeSetsParams sets;
+    sets.axis = {opt.axis[0], opt.axis[1], opt.axis[2]};
+    sets.bandMm = opt.band;
+    computeFeSets(mesh, sets, model);
+    const bool wantsMaterials = !opt.material.empty() || opt.boneMaterials;
+    if (!opt.material.empty()) {
+        if (opt.material.size() != 2) throw UsageError("--material needs E,nu");
+        assignHomogeneousMaterial(mesh, opt.material[0], opt.material[1], model);
+    } else if (opt.boneMaterials) {
+        if (ctImage.values.empty()) throw UsageError("--bone-materials needs a scan image (not .vdb)");
+        BoneMaterialParams bone;
+        bone.densityIntercept = opt.density.at(0);
+        bone.densitySlope = opt.density.at(1);
+        bone.modulusCoefficient = opt.modulus.at(0);
+        bone.modulusExponent = opt.modulus.at(1);
+        bone.bins = opt.bins;
+        assignBoneMaterials(mesh, ctImage, bone, model);
+    }
+    if (!opt.labelMaterials.empty()) {
+        if (!wantsMaterials) throw UsageError("--label-material needs --material or --bone-materials for the other elements");
+        overrideLabelMaterials(mesh, parseLabelMaterials(opt.labelMaterials, labelNames), model);
+    }
+    if (!opt.deck.empty()) {
+        if (opt.deck != "compression") throw UsageError("--deck " + opt.deck + ": only 'compression' is available");
+        if (!wantsMaterials) throw UsageError("--deck needs materials: --material E,nu or --bone-materials");
+        setCompressionLoad(mesh, opt.displacement, model);
+    }
+
     timer.start("components");
     const auto components = componentSizes(mesh);
+    if (!opt.deck.empty() && components.size() > 1) {
+        throw UsageError(opt.input + ": the mesh has " + std::to_string(components.size()) +
+                         " components; a loose island makes the FE system singular (use --largest or --seed)");
+    }
     timer.start("write");
     MeshFileOptions fileOptions;
     fileOptions.dialect = dialect;
+    fileOptions.model = &model;
     for (const auto& [label, name] : labelNames) fileOptions.labelSetNames[label] = abaqusSetName(name);
     fileOptions.heading = {
         "vdbmesh " VDBMESH_VERSION,
@@ -303,6 +370,18 @@ runMesh(const MeshOptions& opt)
         report["labels"] = {{"file", opt.labels}, {"chosen", chosen}, {"elements", counts}};
     }
     report["preparation"] = steps;
+    {
+        nlohmann::json mats = nlohmann::json::array();
+        std::vector<std::size_t> used(model.materials.size(), 0);
+        for (auto m : model.elementMaterial) ++used[m];
+        for (std::size_t m = 0; m < model.materials.size(); ++m) {
+            mats.push_back({{"name", model.materials[m].name}, {"E_MPa", model.materials[m].youngsModulus},
+                {"nu", model.materials[m].poissonRatio}, {"elements", used[m]}});
+        }
+        report["fe"] = {{"axis", model.axis}, {"inferior_nodes", model.inferiorNodes.size()},
+            {"superior_nodes", model.superiorNodes.size()}, {"boundary_faces", model.boundaryFaces.size()},
+            {"materials", mats}, {"deck", opt.deck.empty() ? "none" : opt.deck}, {"displacement_mm", opt.displacement}};
+    }
     if (didPrepare) {
         report["prepare"] = {{"components", prepared.components.size()},
             {"largest_components", partsJson(prepared.components, 20)},
@@ -386,6 +465,20 @@ addMeshCommand(CLI::App& app)
         "Also take voxels >= LOW connected to voxels >= iso (hysteresis threshold)");
     cmd->add_option("--close", opt->close, "Morphological closing, ball radius in voxels (mesh the mask's signed distance)");
     cmd->add_option("--open", opt->open, "Morphological opening, ball radius in voxels (mesh the mask's signed distance)");
+    cmd->add_option("--axis", opt->axis, "Inferior-to-superior world axis X,Y,Z (default 0,0,1: LPS superior)")
+        ->delimiter(',')->expected(3)->capture_default_str();
+    cmd->add_option("--band", opt->band, "INFERIOR/SUPERIOR node sets: nodes within this distance (mm) of the ends")
+        ->capture_default_str();
+    cmd->add_option("--material", opt->material, "One material E,nu (MPa)")->delimiter(',')->expected(2);
+    cmd->add_flag("--bone-materials", opt->boneMaterials, "Materials from HU: density a + b HU, E = c rho^p, binned");
+    cmd->add_option("--density", opt->density, "HU -> apparent density (g/cm^3): a,b in rho = a + b HU")
+        ->delimiter(',')->expected(2)->capture_default_str();
+    cmd->add_option("--modulus", opt->modulus, "Density -> E (MPa): c,p in E = c rho^p (Morgan et al. 2003, vertebra)")
+        ->delimiter(',')->expected(2)->capture_default_str();
+    cmd->add_option("--bins", opt->bins, "Number of bone materials")->capture_default_str();
+    cmd->add_option("--label-material", opt->labelMaterials, "Material of one label, N=E,nu (repeatable)");
+    cmd->add_option("--deck", opt->deck, "Write a runnable load case: compression");
+    cmd->add_option("--displacement", opt->displacement, "Compression: superior end moved this far (mm) towards inferior");
     cmd->add_option("--labels", opt->labels, "Label map (any image format; resampled onto the scan by physical point)");
     cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, numbers or names, e.g. 41,42 (default: all nonzero)")
         ->delimiter(',');

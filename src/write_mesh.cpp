@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -76,6 +77,93 @@ private:
 
 // ---- ABAQUS / CalculiX ----------------------------------------------------------------------
 
+// 1-based ids, 16 a line (ABAQUS's limit for data lines).
+template<typename Ids, typename Id>
+void
+putIdList(Output& out, const Ids& ids, Id toZeroBased)
+{
+    int onLine = 0;
+    for (const auto& item : ids) {
+        if (onLine) out.put(", ", 2);
+        out.putUnsigned(std::uint64_t(toZeroBased(item)) + 1);
+        if (++onLine == 16) {
+            out.put('\n');
+            onLine = 0;
+        }
+    }
+    if (onLine) out.put('\n');
+}
+
+void
+putFaces(Output& out, const char* name, const std::vector<ElementFace>& faces)
+{
+    if (faces.empty()) return;
+    out.put(std::string("*SURFACE, NAME=") + name + ", TYPE=ELEMENT\n");
+    for (const auto& f : faces) {
+        out.putUnsigned(std::uint64_t(f.element) + 1);
+        out.put(", S", 3);
+        out.putUnsigned(f.face);
+        out.put('\n');
+    }
+}
+
+void
+putNumber(Output& out, double v)
+{
+    out.putDouble(v);
+}
+
+void
+writeFeModel(Output& out, const FeModel& model)
+{
+    if (!model.inferiorNodes.empty()) {
+        out.put("*NSET, NSET=INFERIOR\n");
+        putIdList(out, model.inferiorNodes, [](std::uint32_t v) { return v; });
+    }
+    if (!model.superiorNodes.empty()) {
+        out.put("*NSET, NSET=SUPERIOR\n");
+        putIdList(out, model.superiorNodes, [](std::uint32_t v) { return v; });
+    }
+    putFaces(out, "BOUNDARY", model.boundaryFaces);
+    putFaces(out, "INFERIOR_FACES", model.inferiorFaces);
+    putFaces(out, "SUPERIOR_FACES", model.superiorFaces);
+    for (std::size_t m = 0; m < model.materials.size(); ++m) {
+        std::vector<std::uint32_t> members;
+        for (std::size_t e = 0; e < model.elementMaterial.size(); ++e) {
+            if (model.elementMaterial[e] == m) members.push_back(std::uint32_t(e));
+        }
+        if (members.empty()) continue;
+        const auto& mat = model.materials[m];
+        out.put("*ELSET, ELSET=" + mat.name + "_ELEMENTS\n");
+        putIdList(out, members, [](std::uint32_t v) { return v; });
+        out.put("*MATERIAL, NAME=" + mat.name + "\n*ELASTIC\n");
+        putNumber(out, mat.youngsModulus);
+        out.put(", ", 2);
+        putNumber(out, mat.poissonRatio);
+        out.put("\n*SOLID SECTION, ELSET=" + mat.name + "_ELEMENTS, MATERIAL=" + mat.name + "\n");
+    }
+    if (model.loadCase == LoadCase::COMPRESSION) {
+        int dof = 0;
+        double sign = 1;
+        for (int a = 0; a < 3; ++a) {
+            if (std::abs(model.axis[a]) > 0.5) {
+                dof = a + 1;
+                sign = model.axis[a] > 0 ? 1.0 : -1.0;
+            }
+        }
+        out.put("** Compression: INFERIOR fixed along the axis, pins against rigid-body motion,\n"
+                "** SUPERIOR displaced towards INFERIOR.\n*BOUNDARY\nINFERIOR, " + std::to_string(dof) + ", " +
+                std::to_string(dof) + ", 0.\n");
+        for (const auto& [node, pinned] : model.rigidBodyPins) {
+            out.putUnsigned(std::uint64_t(node) + 1);
+            out.put(", " + std::to_string(pinned) + ", " + std::to_string(pinned) + ", 0.\n");
+        }
+        out.put("*STEP\n*STATIC\n*BOUNDARY\nSUPERIOR, " + std::to_string(dof) + ", " + std::to_string(dof) + ", ");
+        putNumber(out, -sign * model.displacement);
+        out.put("\n*NODE PRINT, NSET=SUPERIOR, TOTALS=YES\nRF\n*NODE FILE\nU, RF\n*EL FILE\nS\n*END STEP\n");
+    }
+}
+
 void
 putElements(Output& out, const char* type, const char* elset, const std::vector<std::uint32_t>& conn,
     int nodesPerElement, std::uint64_t& nextId, bool collapsePyramid)
@@ -131,17 +219,11 @@ writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
         for (const std::int32_t label : labels) {
             const auto named = options.labelSetNames.find(label);
             out.put("*ELSET, ELSET=" + (named != options.labelSetNames.end() ? named->second : "LABEL_" + std::to_string(label)) + "\n");
-            int onLine = 0;
+            std::vector<std::uint32_t> members;
             for (std::size_t e = 0; e < mesh.elementLabel.size(); ++e) {
-                if (mesh.elementLabel[e] != label) continue;
-                if (onLine) out.put(", ", 2);
-                out.putUnsigned(e + 1);
-                if (++onLine == 16) {
-                    out.put('\n');
-                    onLine = 0;
-                }
+                if (mesh.elementLabel[e] == label) members.push_back(std::uint32_t(e));
             }
-            if (onLine) out.put('\n');
+            putIdList(out, members, [](std::uint32_t v) { return v; });
         }
     }
     if (mesh.edgeNodes) {
@@ -152,6 +234,7 @@ writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
         out.putUnsigned(mesh.cornerNodes + mesh.edgeNodes);
         out.put(", 1\n");
     }
+    if (options.model) writeFeModel(out, *options.model);
 }
 
 // ---- VTK XML ----------------------------------------------------------------------------------

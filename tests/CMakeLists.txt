@@ -15,6 +15,7 @@ add_executable(vdbmesh_tests
   test_calculix.cpp
   test_cli.cpp
   test_edge_parameter.cpp
+  test_fe_deck.cpp
   test_label_maps.cpp
   test_mesh_scan.cpp
   test_prepare_field.cpp

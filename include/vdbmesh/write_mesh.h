@@ -3,6 +3,7 @@
 /// (.vtu). Files appear whole or not at all (written to a temporary name, then renamed).
 #pragma once
 
+#include "vdbmesh/fe_model.h"
 #include "vdbmesh/volume_mesh.h"
 
 #include <cstdint>
@@ -25,6 +26,9 @@ struct MeshFileOptions
     std::vector<std::string> heading;
     /// Names of the label element sets; a label without a name is written as LABEL_<n>.
     std::map<std::int32_t, std::string> labelSetNames;
+    /// .inp only, optional: node sets INFERIOR/SUPERIOR, element-face surfaces, materials and
+    /// sections, and the load step, written after the mesh.
+    const FeModel* model = nullptr;
 };
 
 /// @brief Writes `mesh` in the format of `path`'s extension.

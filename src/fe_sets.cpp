@@ -1,0 +1,135 @@
+#include "vdbmesh/fe_model.h"
+
+#include "vdbmesh/errors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vdbmesh {
+
+namespace {
+
+// ABAQUS face node lists (0-based positions in the element's connectivity).
+const std::vector<std::vector<int>> kTetFaces = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+const std::vector<std::vector<int>> kHexFaces = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+
+struct FaceRecord
+{
+    std::array<std::uint32_t, 4> key;
+    ElementFace face;
+};
+
+}  // namespace
+
+void
+computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model)
+{
+    const double len = std::sqrt(params.axis[0] * params.axis[0] + params.axis[1] * params.axis[1] + params.axis[2] * params.axis[2]);
+    if (!(len > 0)) throw UsageError("--axis must be a nonzero vector");
+    for (int a = 0; a < 3; ++a) model.axis[a] = params.axis[a] / len;
+
+    // Node sets by height along the axis.
+    const std::uint64_t n = mesh.nodeCount();
+    std::vector<double> h(n);
+    double lo = 1e300, hi = -1e300;
+    for (std::uint64_t i = 0; i < n; ++i) {
+        h[i] = mesh.nodes[3 * i] * model.axis[0] + mesh.nodes[3 * i + 1] * model.axis[1] + mesh.nodes[3 * i + 2] * model.axis[2];
+        lo = std::min(lo, h[i]);
+        hi = std::max(hi, h[i]);
+    }
+    model.inferiorNodes.clear();
+    model.superiorNodes.clear();
+    for (std::uint64_t i = 0; i < n; ++i) {
+        if (h[i] <= lo + params.bandMm) model.inferiorNodes.push_back(std::uint32_t(i));
+        if (h[i] >= hi - params.bandMm) model.superiorNodes.push_back(std::uint32_t(i));
+    }
+
+    // Boundary faces: sort every face by its node set; a face of one element whose nodes are
+    // all edge nodes is boundary (in voxel mode, whose nodes are all lattice nodes, any face of
+    // one element is). Pyramid faces always touch a lattice node, so they never are.
+    std::vector<FaceRecord> records;
+    records.reserve(4 * mesh.tetCount() + 6 * mesh.hexCount());
+    auto add = [&](const std::uint32_t* conn, std::uint32_t element, const std::vector<std::vector<int>>& faces) {
+        for (std::size_t f = 0; f < faces.size(); ++f) {
+            FaceRecord r{{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu}, {element, std::uint8_t(f + 1)}};
+            for (std::size_t i = 0; i < faces[f].size(); ++i) r.key[i] = conn[faces[f][i]];
+            std::sort(r.key.begin(), r.key.end());
+            records.push_back(r);
+        }
+    };
+    for (std::uint64_t e = 0; e < mesh.hexCount(); ++e) add(&mesh.hexes[8 * e], std::uint32_t(e), kHexFaces);
+    for (std::uint64_t e = 0; e < mesh.tetCount(); ++e) add(&mesh.tets[4 * e], std::uint32_t(mesh.hexCount() + e), kTetFaces);
+    std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
+        return a.key != b.key ? a.key < b.key : a.face.element < b.face.element;
+    });
+    const bool voxelMesh = mesh.edgeNodes == 0;
+    const std::uint64_t firstEdge = mesh.cornerNodes, endEdge = mesh.cornerNodes + mesh.edgeNodes;
+    model.boundaryFaces.clear();
+    for (std::size_t i = 0; i < records.size();) {
+        std::size_t j = i + 1;
+        while (j < records.size() && records[j].key == records[i].key) ++j;
+        if (j - i == 1) {
+            bool surface = true;
+            for (auto v : records[i].key) {
+                if (v != 0xffffffffu && !voxelMesh) surface = surface && v >= firstEdge && v < endEdge;
+            }
+            if (surface) model.boundaryFaces.push_back(records[i].face);
+        }
+        i = j;
+    }
+    std::sort(model.boundaryFaces.begin(), model.boundaryFaces.end(),
+        [](const ElementFace& a, const ElementFace& b) { return a.element != b.element ? a.element < b.element : a.face < b.face; });
+
+    // The end surfaces: boundary faces whose nodes all lie in the end node sets.
+    std::vector<std::uint8_t> end(n, 0);
+    for (auto v : model.inferiorNodes) end[v] |= 1;
+    for (auto v : model.superiorNodes) end[v] |= 2;
+    model.inferiorFaces.clear();
+    model.superiorFaces.clear();
+    for (const auto& f : model.boundaryFaces) {
+        const bool hex = f.element < mesh.hexCount();
+        const std::uint32_t* conn = hex ? &mesh.hexes[8 * f.element] : &mesh.tets[4 * (f.element - mesh.hexCount())];
+        const auto& nodes = (hex ? kHexFaces : kTetFaces)[f.face - 1];
+        std::uint8_t all = 3;
+        for (int i : nodes) all &= end[conn[i]];
+        if (all & 1) model.inferiorFaces.push_back(f);
+        if (all & 2) model.superiorFaces.push_back(f);
+    }
+}
+
+void
+setCompressionLoad(const VolumeMesh& mesh, double displacement, FeModel& model)
+{
+    int axisDof = -1;
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(std::abs(model.axis[a]) - 1.0) < 1e-12) axisDof = a;
+    }
+    if (axisDof < 0) throw UsageError("--deck needs --axis along x, y or z (a rotated axis needs *TRANSFORM, not written yet)");
+    if (model.inferiorNodes.empty() || model.superiorNodes.empty()) throw UsageError("--deck: an end node set is empty");
+    model.loadCase = LoadCase::COMPRESSION;
+    model.displacement = displacement;
+    // Pins: node A nearest the inferior centroid holds both lateral dofs; node B farthest from A
+    // holds the lateral dof perpendicular to AB, which stops rotation about the axis.
+    std::array<double, 3> c{0, 0, 0};
+    for (auto v : model.inferiorNodes)
+        for (int a = 0; a < 3; ++a) c[a] += mesh.nodes[3 * v + a] / double(model.inferiorNodes.size());
+    auto dist2 = [&](std::uint32_t v, const std::array<double, 3>& p) {
+        double d = 0;
+        for (int a = 0; a < 3; ++a) {
+            if (a != axisDof) d += (mesh.nodes[3 * v + a] - p[a]) * (mesh.nodes[3 * v + a] - p[a]);
+        }
+        return d;
+    };
+    std::uint32_t nodeA = model.inferiorNodes.front(), nodeB = nodeA;
+    for (auto v : model.inferiorNodes)
+        if (dist2(v, c) < dist2(nodeA, c)) nodeA = v;
+    const std::array<double, 3> pa{mesh.nodes[3 * nodeA], mesh.nodes[3 * nodeA + 1], mesh.nodes[3 * nodeA + 2]};
+    for (auto v : model.inferiorNodes)
+        if (dist2(v, pa) > dist2(nodeB, pa)) nodeB = v;
+    const int lat0 = (axisDof + 1) % 3, lat1 = (axisDof + 2) % 3;
+    const double d0 = std::abs(mesh.nodes[3 * nodeB + lat0] - pa[lat0]);
+    const double d1 = std::abs(mesh.nodes[3 * nodeB + lat1] - pa[lat1]);
+    model.rigidBodyPins = {{nodeA, lat0 + 1}, {nodeA, lat1 + 1}, {nodeB, (d0 >= d1 ? lat1 : lat0) + 1}};
+}
+
+}  // namespace vdbmesh

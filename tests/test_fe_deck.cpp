@@ -1,0 +1,150 @@
+// FE-ready decks: end node sets, boundary faces, materials, and the compression test solved by
+// CalculiX against the analytic stiffness of a cylinder.
+#include "support/mesh_files.h"
+#include "support/mesh_invariants.h"
+#include "support/run_command.h"
+#include "support/shared_data.h"
+#include "support/temp_dir.h"
+
+#include "vdbmesh/bone_materials.h"
+#include "vdbmesh/fe_model.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/phantom.h"
+#include "vdbmesh/scan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace vdbmesh::test {
+namespace {
+
+bool
+haveCcx()
+{
+    return std::system("command -v ccx >/dev/null 2>&1") == 0;
+}
+
+// The axial component of the TOTALS line CalculiX prints for *NODE PRINT, TOTALS=YES.
+double
+totalForce(const std::string& dat, int component)
+{
+    const auto at = dat.find("total force");
+    if (at == std::string::npos) return std::nan("");
+    std::istringstream s(dat.substr(dat.find('\n', at) + 1));
+    double f[3];
+    s >> f[0] >> f[1] >> f[2];
+    return f[component];
+}
+
+TEST(FeModel, BoundaryFacesAreTheMarchingCubesSurface)
+{
+    PhantomParams p;
+    p.shape = PhantomShape::SPHERE;
+    p.dims = {20, 20, 20};
+    p.spacing = {{1, 1, 1}};
+    p.radius = 6;
+    const Scan scan = denseToScan(makePhantom(p));
+    for (auto mode : {ElementMode::HEX_TET, ElementMode::TET, ElementMode::HEX_PYRAMID_TET, ElementMode::VOXEL}) {
+        MeshParams params;
+        params.iso = 500;
+        params.mode = mode;
+        const VolumeMesh mesh = meshScan(scan, params);
+        FeModel model;
+        computeFeSets(mesh, FeSetsParams{}, model);
+        // Independent count: boundary triangles (or voxel quads) of the checker.
+        CheckMesh check;
+        for (std::size_t n = 0; n < mesh.nodeCount(); ++n) check.nodes.push_back({mesh.nodes[3 * n], mesh.nodes[3 * n + 1], mesh.nodes[3 * n + 2]});
+        auto add = [&](const std::vector<std::uint32_t>& conn, int n, ElementKind kind) {
+            for (std::size_t e = 0; e < conn.size(); e += std::size_t(n)) {
+                CheckElement el;
+                el.kind = kind;
+                for (int i = 0; i < n; ++i) el.nodes[i] = int(conn[e + i]);
+                check.elements.push_back(el);
+            }
+        };
+        add(mesh.hexes, 8, ElementKind::HEX);
+        add(mesh.tets, 4, ElementKind::TET);
+        add(mesh.pyramids, 5, ElementKind::PYRAMID);
+        if (mode == ElementMode::VOXEL) {
+            EXPECT_GT(model.boundaryFaces.size(), 0u);
+        } else {
+            const InvariantReport r = checkMeshInvariants(check, mode == ElementMode::HEX_TET);
+            EXPECT_EQ(model.boundaryFaces.size(), r.boundaryTriangles) << elementModeName(mode);
+        }
+        // The end sets sit at the extremes along z.
+        ASSERT_FALSE(model.inferiorNodes.empty());
+        for (auto v : model.inferiorNodes) EXPECT_LE(mesh.nodes[3 * v + 2], -6.0 + 1.0 + 1e-9);
+        for (auto v : model.superiorNodes) EXPECT_GE(mesh.nodes[3 * v + 2], 6.0 - 1.0 - 1e-9);
+    }
+}
+
+TEST(FeModel, BoneMaterialsFollowTheCalibration)
+{
+    DenseImage image;
+    image.dims = {12, 12, 12};
+    image.values.resize(image.voxelCount());
+    for (int k = 0; k < 12; ++k)
+        for (int j = 0; j < 12; ++j)
+            for (int i = 0; i < 12; ++i) image.values[image.index(i, j, k)] = (i >= 2 && i <= 9 && j >= 2 && j <= 9 && k >= 2 && k <= 9) ? float(100 * i) : -1000.0f;
+    MeshParams params;
+    params.iso = 150;
+    const VolumeMesh mesh = meshScan(denseToScan(image), params);
+    const auto hu = centroidValues(mesh, image);
+    ASSERT_EQ(hu.size(), mesh.elementCount());
+    // A hex between x = 4 and 5 has its centroid at HU 450.
+    for (std::size_t e = 0; e < mesh.hexCount(); ++e) {
+        double cx = 0;
+        for (int i = 0; i < 8; ++i) cx += mesh.nodes[3 * mesh.hexes[8 * e + i]] / 8;
+        if (std::abs(cx - 4.5) < 1e-9) EXPECT_NEAR(hu[e], 450.0, 1e-9);
+    }
+    FeModel model;
+    BoneMaterialParams bone;
+    bone.bins = 4;
+    assignBoneMaterials(mesh, image, bone, model);
+    ASSERT_EQ(model.materials.size(), 4u);
+    EXPECT_LT(model.materials.front().youngsModulus, model.materials.back().youngsModulus);
+    // E = 4730 rho^1.56, rho = HU / 1000: no bin above E(900 HU).
+    EXPECT_LE(model.materials.back().youngsModulus, 4730.0 * std::pow(0.9, 1.56) + 1e-9);
+}
+
+TEST(FeModel, CompressedCylinderMatchesEAStrain)
+{
+    if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom cylinder --dims 32,32,48 --spacing 1,1,1 --radius 12 --length 40 -o cyl.nii.gz -q",
+                  dir.path().string()).exitCode,
+        0);
+    const double E = 10000.0, radius = 12.0, displacement = 0.4;
+    for (const char* mode : {"hex-tet", "hex-pyramid-tet", "tet", "voxel"}) {
+        const std::string name = std::string("cyl_") + mode;
+        auto r = runCommand(cli + " mesh cyl.nii.gz --iso 500 --sdf 1 --mode " + mode +
+                                " --dialect calculix --material 10000,0.3 --deck compression --displacement 0.4 --band 0.1 -o " +
+                                name + ".inp -q",
+            dir.path().string());
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const ParsedMesh mesh = readInp(dir.file(name + ".inp"));
+        double zmin = 1e300, zmax = -1e300;
+        for (const auto& n : mesh.mesh.nodes) {
+            zmin = std::min(zmin, n[2]);
+            zmax = std::max(zmax, n[2]);
+        }
+        r = runCommand("ccx -i " + name, dir.path().string());
+        ASSERT_EQ(r.exitCode, 0) << mode << "\n" << r.out;
+        const double force = -totalForce(readBytes(dir.file(name + ".dat")), 2);
+        const double expected = E * M_PI * radius * radius * displacement / (zmax - zmin);
+        const double error = (force - expected) / expected;
+        std::cout << mode << ": reaction " << force << " N, E A strain " << expected << " N, error " << 100 * error << "%\n";
+        if (std::string(mode) == "voxel") {
+            EXPECT_LT(std::abs(error), 0.05) << "voxel mode";   // staircase area: stated, not required
+        } else {
+            EXPECT_LT(std::abs(error), 0.02) << mode;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
