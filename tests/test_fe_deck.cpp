@@ -8,6 +8,7 @@
 
 #include "vdbmesh/bone_materials.h"
 #include "vdbmesh/fe_model.h"
+#include "vdbmesh/image_io.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/phantom.h"
 #include "vdbmesh/scan.h"
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -144,6 +146,49 @@ TEST(FeModel, CompressedCylinderMatchesEAStrain)
             EXPECT_LT(std::abs(error), 0.02) << mode;
         }
     }
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
+
+namespace vdbmesh::test {
+namespace {
+
+TEST(FeModel, L3DeckWithBoneMaterialsRunsInCalculix)
+{
+    if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
+    VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
+    VDBMESH_REQUIRE_SHARED(vert, "tptbox-l3-ct/sub-ct_seg-vert_label-22_msk.nii.gz");
+    TempDir dir;
+    auto r = runCommand(cliPath() + " mesh '" + ct + "' --labels '" + vert +
+                            "' --label 22 --fill-cavities --bone-materials --deck compression --displacement 0.2 --dialect calculix -o l3.inp -q",
+        dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string deck = readBytes(dir.file("l3.inp"));
+    EXPECT_NE(deck.find("*MATERIAL, NAME=BONE_10"), std::string::npos);
+    EXPECT_NE(deck.find("*SURFACE, NAME=BOUNDARY, TYPE=ELEMENT"), std::string::npos);
+    r = runCommand("ccx -i l3", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const double force = totalForce(readBytes(dir.file("l3.dat")), 2);
+    EXPECT_LT(force, 0.0) << "compression pulls the superior end down";
+}
+
+TEST(FeModel, IslandsAreRefusedForADeck)
+{
+    TempDir dir;
+    DenseImage image;
+    image.dims = {12, 12, 12};
+    image.values.assign(image.voxelCount(), 0.0f);
+    for (int k = 2; k < 6; ++k)
+        for (int j = 2; j < 6; ++j)
+            for (int i = 2; i < 6; ++i) image.values[image.index(i, j, k)] = 1000.0f;
+    image.values[image.index(9, 9, 9)] = 1000.0f;
+    writeImage(dir.file("two.nii"), image);
+    const auto r = runCommand(cliPath() + " mesh two.nii --iso 500 --min-volume 0 --material 1000,0.3 --deck compression -o d.inp",
+        dir.path().string());
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("components"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("d.inp")));
 }
 
 }  // namespace
