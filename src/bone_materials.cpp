@@ -13,13 +13,8 @@ namespace {
 double
 trilinear(const DenseImage& img, const std::array<double, 3>& world)
 {
-    const auto& g = img.geometry;
-    double x[3];
-    for (int c = 0; c < 3; ++c) {
-        double s = 0;
-        for (int r = 0; r < 3; ++r) s += g.direction[3 * r + c] * (world[r] - g.origin[r]);
-        x[c] = std::clamp(s / g.spacing[c], 0.0, double(img.dims[c] - 1));
-    }
+    auto x = img.geometry.worldToIndex(world);
+    for (int c = 0; c < 3; ++c) x[c] = std::clamp(x[c], 0.0, double(img.dims[c] - 1));
     int i0[3];
     double w[3];
     for (int a = 0; a < 3; ++a) {

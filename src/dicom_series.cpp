@@ -7,6 +7,8 @@
 #include "vdbmesh/errors.h"
 #include "vdbmesh/memory_budget.h"
 
+#include "itk_image.h"
+
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
 #include <itkImage.h>
@@ -232,18 +234,9 @@ readDicomSeries(const std::string& dir, const std::string& uid, bool resample, s
     } catch (const itk::ExceptionObject& e) {
         throw InputError(dir + ": cannot read series " + series->uid + " (" + firstLine(e) + ")");
     }
-    const FloatImage* img = reader->GetOutput();
-    DenseImage image;
-    for (int a = 0; a < 3; ++a) {
-        image.dims[a] = int(img->GetLargestPossibleRegion().GetSize()[a]);
-        image.geometry.origin[a] = img->GetOrigin()[a];
-        image.geometry.spacing[a] = img->GetSpacing()[a];
-        for (int b = 0; b < 3; ++b) image.geometry.direction[3 * a + b] = img->GetDirection()[a][b];
-    }
+    DenseImage image = detail::fromItkImage(*reader->GetOutput());
     // ITK takes the slice spacing from the slice positions too; the checked median is exact.
     image.geometry.spacing[2] = sliceSpacing;
-    const float* data = img->GetBufferPointer();
-    image.values.assign(data, data + image.voxelCount());
     if (resample && z.size() >= 2) return resampleSlices(image, z, sliceSpacing);
     return image;
 }

@@ -2,6 +2,8 @@
 
 #include "vdbmesh/errors.h"
 
+#include "itk_image.h"
+
 #include <itkBinaryBallStructuringElement.h>
 #include <itkBinaryMorphologicalClosingImageFilter.h>
 #include <itkBinaryMorphologicalOpeningImageFilter.h>
@@ -13,34 +15,6 @@
 
 namespace vdbmesh {
 
-namespace {
-
-template<typename T>
-typename itk::Image<T, 3>::Pointer
-toItk(const DenseImage& grid, const T* values)
-{
-    using Image = itk::Image<T, 3>;
-    auto image = Image::New();
-    typename Image::SizeType size;
-    typename Image::SpacingType spacing;
-    typename Image::PointType origin;
-    typename Image::DirectionType direction;
-    for (int a = 0; a < 3; ++a) {
-        size[a] = itk::SizeValueType(grid.dims[a]);
-        spacing[a] = grid.geometry.spacing[a];
-        origin[a] = grid.geometry.origin[a];
-        for (int b = 0; b < 3; ++b) direction[a][b] = grid.geometry.direction[3 * a + b];
-    }
-    image->SetRegions(size);
-    image->SetSpacing(spacing);
-    image->SetOrigin(origin);
-    image->SetDirection(direction);
-    image->Allocate();
-    std::copy(values, values + grid.voxelCount(), image->GetBufferPointer());
-    return image;
-}
-
-}  // namespace
 
 DenseImage
 cropImage(const DenseImage& image, std::array<int, 3> lo, std::array<int, 3> hi)
@@ -66,17 +40,14 @@ void
 worldBoxToIndexBox(const DenseImage& image, const std::array<double, 3>& a, const std::array<double, 3>& b,
     std::array<int, 3>& lo, std::array<int, 3>& hi)
 {
-    const auto& g = image.geometry;
     lo = {1 << 30, 1 << 30, 1 << 30};
     hi = {-(1 << 30), -(1 << 30), -(1 << 30)};
     for (int corner = 0; corner < 8; ++corner) {
         const std::array<double, 3> p{corner & 1 ? b[0] : a[0], corner & 2 ? b[1] : a[1], corner & 4 ? b[2] : a[2]};
+        const auto idx = image.geometry.worldToIndex(p);
         for (int c = 0; c < 3; ++c) {
-            double s = 0;
-            for (int r = 0; r < 3; ++r) s += g.direction[3 * r + c] * (p[r] - g.origin[r]);
-            const double idx = s / g.spacing[c];
-            lo[c] = std::min(lo[c], int(std::ceil(idx - 1e-9)));
-            hi[c] = std::max(hi[c], int(std::floor(idx + 1e-9)));
+            lo[c] = std::min(lo[c], int(std::ceil(idx[c] - 1e-9)));
+            hi[c] = std::max(hi[c], int(std::floor(idx[c] + 1e-9)));
         }
     }
 }
@@ -126,7 +97,7 @@ smoothImage(const DenseImage& image, double sigmaMm)
     if (!(sigmaMm > 0)) throw UsageError("--smooth must be positive (mm)");
     using Image = itk::Image<float, 3>;
     auto filter = itk::SmoothingRecursiveGaussianImageFilter<Image, Image>::New();
-    filter->SetInput(toItk<float>(image, image.values.data()));
+    filter->SetInput(detail::toItkImage<float>(image, image.values.data()));
     filter->SetSigma(sigmaMm);
     filter->Update();
     DenseImage out = image;
@@ -143,7 +114,7 @@ closeOrOpenMask(const DenseImage& grid, const std::vector<std::uint8_t>& mask, i
     Ball ball;
     ball.SetRadius(itk::SizeValueType(std::abs(radius)));
     ball.CreateStructuringElement();
-    auto input = toItk<std::uint8_t>(grid, mask.data());
+    auto input = detail::toItkImage<std::uint8_t>(grid, mask.data());
     Mask::Pointer result;
     if (radius > 0) {
         auto close = itk::BinaryMorphologicalClosingImageFilter<Mask, Mask, Ball>::New();

@@ -2,6 +2,7 @@
 // translated here into one-line errors that name the file.
 #include "vdbmesh/image_io.h"
 
+#include "itk_image.h"
 #include "nifti_raw_check.h"
 
 #include "vdbmesh/errors.h"
@@ -129,16 +130,7 @@ readImage(const std::string& path)
     } catch (const itk::ExceptionObject& e) {
         throw InputError(path + ": cannot read voxel data (" + itkReason(e) + ")");
     }
-    const FloatImage* img = reader->GetOutput();
-    DenseImage image;
-    for (int a = 0; a < 3; ++a) {
-        image.dims[a] = int(img->GetLargestPossibleRegion().GetSize()[a]);
-        image.geometry.origin[a] = img->GetOrigin()[a];
-        image.geometry.spacing[a] = img->GetSpacing()[a];
-        for (int b = 0; b < 3; ++b) image.geometry.direction[3 * a + b] = img->GetDirection()[a][b];
-    }
-    const float* data = img->GetBufferPointer();
-    image.values.assign(data, data + image.voxelCount());
+    DenseImage image = detail::fromItkImage(*reader->GetOutput());
     checkFiniteValues(path, image);
     return image;
 }

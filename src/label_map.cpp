@@ -1,5 +1,7 @@
 #include "vdbmesh/label_map.h"
 
+#include "itk_image.h"
+
 #include <itkImage.h>
 #include <itkImportImageFilter.h>
 #include <itkSignedMaurerDistanceMapImageFilter.h>
@@ -11,43 +13,15 @@ namespace vdbmesh {
 
 namespace {
 
-// Continuous index of world point p in `image` (orthonormal direction assumed, as ITK's).
-std::array<double, 3>
-worldToIndex(const ScanGeometry& g, const std::array<double, 3>& p)
-{
-    std::array<double, 3> idx{};
-    for (int c = 0; c < 3; ++c) {
-        double s = 0;
-        for (int r = 0; r < 3; ++r) s += g.direction[3 * r + c] * (p[r] - g.origin[r]);
-        idx[c] = s / g.spacing[c];
-    }
-    return idx;
-}
-
 using MaskImage = itk::Image<unsigned char, 3>;
 using DistanceImage = itk::Image<float, 3>;
 
 DistanceImage::Pointer
 maurer(const DenseImage& grid, const std::vector<std::uint8_t>& mask, unsigned char inside)
 {
-    auto image = MaskImage::New();
-    MaskImage::SizeType size;
-    MaskImage::SpacingType spacing;
-    MaskImage::PointType origin;
-    MaskImage::DirectionType direction;
-    for (int a = 0; a < 3; ++a) {
-        size[a] = itk::SizeValueType(grid.dims[a]);
-        spacing[a] = grid.geometry.spacing[a];
-        origin[a] = grid.geometry.origin[a];
-        for (int b = 0; b < 3; ++b) direction[a][b] = grid.geometry.direction[3 * a + b];
-    }
-    image->SetRegions(size);
-    image->SetSpacing(spacing);
-    image->SetOrigin(origin);
-    image->SetDirection(direction);
-    image->Allocate();
-    unsigned char* buffer = image->GetBufferPointer();
-    for (std::size_t i = 0; i < mask.size(); ++i) buffer[i] = mask[i] == inside ? 1 : 0;
+    std::vector<unsigned char> side(mask.size());
+    for (std::size_t i = 0; i < mask.size(); ++i) side[i] = mask[i] == inside ? 1 : 0;
+    auto image = detail::toItkImage<unsigned char>(grid, side.data());
     auto filter = itk::SignedMaurerDistanceMapImageFilter<MaskImage, DistanceImage>::New();
     filter->SetInput(image);
     filter->SetInsideIsPositive(true);
@@ -67,7 +41,7 @@ labelsOnGrid(const DenseImage& labels, const DenseImage& grid)
     for (int k = 0; k < grid.dims[2]; ++k) {
         for (int j = 0; j < grid.dims[1]; ++j) {
             for (int i = 0; i < grid.dims[0]; ++i) {
-                const auto idx = worldToIndex(labels.geometry, grid.geometry.indexToWorld(i, j, k));
+                const auto idx = labels.geometry.worldToIndex(grid.geometry.indexToWorld(i, j, k));
                 long l[3];
                 bool in = true;
                 for (int a = 0; a < 3; ++a) {
@@ -109,7 +83,7 @@ assignElementLabels(VolumeMesh& mesh, const DenseImage& grid, const std::vector<
         std::array<double, 3> c{0, 0, 0};
         for (int i = 0; i < n; ++i)
             for (int a = 0; a < 3; ++a) c[a] += mesh.nodes[3 * nodes[i] + a] / n;
-        const auto idx = worldToIndex(grid.geometry, c);
+        const auto idx = grid.geometry.worldToIndex(c);
         std::int32_t best = chosen.front();
         double bestDistance = 1e300;
         for (int r = 0; r <= 2 && bestDistance == 1e300; ++r) {

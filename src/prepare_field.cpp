@@ -17,12 +17,10 @@ namespace {
 bool
 worldToVoxel(const DenseImage& image, const std::array<double, 3>& p, std::size_t& index)
 {
-    const auto& g = image.geometry;
+    const auto idx = image.geometry.worldToIndex(p);
     long ijk[3];
     for (int c = 0; c < 3; ++c) {
-        double s = 0;
-        for (int r = 0; r < 3; ++r) s += g.direction[3 * r + c] * (p[r] - g.origin[r]);
-        ijk[c] = std::lround(s / g.spacing[c]);
+        ijk[c] = std::lround(idx[c]);
         if (ijk[c] < 0 || ijk[c] >= image.dims[c]) return false;
     }
     index = image.index(int(ijk[0]), int(ijk[1]), int(ijk[2]));

@@ -14,12 +14,6 @@
 namespace vdbmesh::test {
 namespace {
 
-bool
-haveCcx()
-{
-    return std::system("command -v ccx >/dev/null 2>&1") == 0;
-}
-
 TEST(CalculiX, StaticStepRunsOnASphereInEveryMode)
 {
     if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";

@@ -2,6 +2,7 @@
 // CalculiX against the analytic stiffness of a cylinder.
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
+#include "support/mesh_pipeline.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
 #include "support/temp_dir.h"
@@ -22,12 +23,6 @@
 
 namespace vdbmesh::test {
 namespace {
-
-bool
-haveCcx()
-{
-    return std::system("command -v ccx >/dev/null 2>&1") == 0;
-}
 
 // The axial component of the TOTALS line CalculiX prints for *NODE PRINT, TOTALS=YES.
 double
@@ -56,20 +51,8 @@ TEST(FeModel, BoundaryFacesAreTheMarchingCubesSurface)
         const VolumeMesh mesh = meshScan(scan, params);
         FeModel model;
         computeFeSets(mesh, FeSetsParams{}, model);
-        // Independent count: boundary triangles (or voxel quads) of the checker.
-        CheckMesh check;
-        for (std::size_t n = 0; n < mesh.nodeCount(); ++n) check.nodes.push_back({mesh.nodes[3 * n], mesh.nodes[3 * n + 1], mesh.nodes[3 * n + 2]});
-        auto add = [&](const std::vector<std::uint32_t>& conn, int n, ElementKind kind) {
-            for (std::size_t e = 0; e < conn.size(); e += std::size_t(n)) {
-                CheckElement el;
-                el.kind = kind;
-                for (int i = 0; i < n; ++i) el.nodes[i] = int(conn[e + i]);
-                check.elements.push_back(el);
-            }
-        };
-        add(mesh.hexes, 8, ElementKind::HEX);
-        add(mesh.tets, 4, ElementKind::TET);
-        add(mesh.pyramids, 5, ElementKind::PYRAMID);
+        // Independent count: boundary triangles of the checker.
+        const CheckMesh check = toCheckMesh(mesh);
         if (mode == ElementMode::VOXEL) {
             EXPECT_GT(model.boundaryFaces.size(), 0u);
         } else {

@@ -52,16 +52,7 @@ meshComponents(const DenseImage& image, double iso, std::size_t* shells = nullpt
     params.iso = iso;
     params.mode = ElementMode::TET;
     const VolumeMesh mesh = meshScan(denseToScan(image), params);
-    if (shells) {
-        CheckMesh m;
-        for (std::size_t n = 0; n < mesh.nodeCount(); ++n) m.nodes.push_back({mesh.nodes[3 * n], mesh.nodes[3 * n + 1], mesh.nodes[3 * n + 2]});
-        for (std::size_t t = 0; t < mesh.tetCount(); ++t) {
-            CheckElement e;
-            for (int i = 0; i < 4; ++i) e.nodes[i] = int(mesh.tets[4 * t + i]);
-            m.elements.push_back(e);
-        }
-        *shells = checkMeshInvariants(m, false).boundaryShells;
-    }
+    if (shells) *shells = checkMeshInvariants(toCheckMesh(mesh), false).boundaryShells;
     return componentSizes(mesh).size();
 }
 
@@ -211,19 +202,7 @@ TEST(PrepareSteps, ResamplingKeepsTheObject)
     const double exact = 4.0 / 3.0 * M_PI * 343.0;
     for (const DenseImage* image : {&fine, &coarse}) {
         const VolumeMesh m = meshScan(denseToScan(*image), params);
-        CheckMesh check;
-        for (std::size_t n = 0; n < m.nodeCount(); ++n) check.nodes.push_back({m.nodes[3 * n], m.nodes[3 * n + 1], m.nodes[3 * n + 2]});
-        for (std::size_t t = 0; t < m.tetCount(); ++t) {
-            CheckElement e;
-            for (int i = 0; i < 4; ++i) e.nodes[i] = int(m.tets[4 * t + i]);
-            check.elements.push_back(e);
-        }
-        for (std::size_t h = 0; h < m.hexCount(); ++h) {
-            CheckElement e;
-            e.kind = ElementKind::HEX;
-            for (int i = 0; i < 8; ++i) e.nodes[i] = int(m.hexes[8 * h + i]);
-            check.elements.push_back(e);
-        }
+        const CheckMesh check = toCheckMesh(m);
         EXPECT_NEAR(checkMeshInvariants(check, true).volume, exact, 0.03 * exact);
     }
 }

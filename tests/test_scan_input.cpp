@@ -345,11 +345,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             EXPECT_NE(r.err.find(c.name), std::string::npos) << c.name << ": " << r.err;
         }
         EXPECT_EQ(visibleFiles(dir, "in_"), 0u) << c.name << " left output behind";
+        EXPECT_LT(r.maxRssKb / 1024, 200) << c.name << ": peak RSS, MiB";
     }
-    // Measured now: the runs so far all failed; the successful ones below may use more.
-    struct rusage usage {};
-    getrusage(RUSAGE_CHILDREN, &usage);
-    EXPECT_LT(usage.ru_maxrss / 1024, 200) << "peak RSS of the failing runs, MiB";
 
     // --allow-empty turns the empty mesh into success.
     const auto empty = runCommand(cliPath() + " mesh in_good.nii --iso 99999 --allow-empty -o out.inp -q", dir.path().string());

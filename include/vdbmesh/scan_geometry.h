@@ -30,6 +30,19 @@ struct ScanGeometry
         return p;
     }
 
+    /// @brief Continuous index of a world point: the inverse of indexToWorld for the
+    /// orthonormal direction matrices ITK images have (direction^T instead of its inverse).
+    std::array<double, 3> worldToIndex(const std::array<double, 3>& p) const
+    {
+        std::array<double, 3> idx{};
+        for (int c = 0; c < 3; ++c) {
+            double s = 0.0;
+            for (int r = 0; r < 3; ++r) s += direction[3 * r + c] * (p[r] - origin[r]);
+            idx[c] = s / spacing[c];
+        }
+        return idx;
+    }
+
     /// @brief Determinant of direction * diag(spacing); negative for a mirrored scan.
     double determinant() const
     {

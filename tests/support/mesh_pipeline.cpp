@@ -4,6 +4,25 @@
 
 namespace vdbmesh::test {
 
+CheckMesh
+toCheckMesh(const VolumeMesh& mesh)
+{
+    CheckMesh check;
+    for (std::size_t n = 0; n < mesh.nodeCount(); ++n) check.nodes.push_back({mesh.nodes[3 * n], mesh.nodes[3 * n + 1], mesh.nodes[3 * n + 2]});
+    auto add = [&](const std::vector<std::uint32_t>& conn, int n, ElementKind kind) {
+        for (std::size_t e = 0; e < conn.size(); e += std::size_t(n)) {
+            CheckElement el;
+            el.kind = kind;
+            for (int i = 0; i < n; ++i) el.nodes[i] = int(conn[e + i]);
+            check.elements.push_back(el);
+        }
+    };
+    add(mesh.hexes, 8, ElementKind::HEX);
+    add(mesh.tets, 4, ElementKind::TET);
+    add(mesh.pyramids, 5, ElementKind::PYRAMID);
+    return check;
+}
+
 WrittenMesh
 meshAndReadBack(const DenseImage& image, const MeshParams& params, const std::string& stem,
     InpDialect dialect)

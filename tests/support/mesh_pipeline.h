@@ -18,6 +18,9 @@ struct WrittenMesh
     ParsedMesh inp, vtu;
 };
 
+/// @brief The in-memory mesh as the checker's input (for stage tests that write no file).
+CheckMesh toCheckMesh(const VolumeMesh& mesh);
+
 /// @brief Meshes `image`, writes `stem`.inp and `stem`.vtu and parses both back.
 WrittenMesh meshAndReadBack(const DenseImage& image, const MeshParams& params,
     const std::string& stem, InpDialect dialect = InpDialect::ABAQUS);

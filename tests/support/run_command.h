@@ -2,6 +2,7 @@
 /// @brief Runs a shell command for end-to-end tests, capturing its exit code and output.
 #pragma once
 
+#include <cstdlib>
 #include <string>
 
 namespace vdbmesh::test {
@@ -11,10 +12,18 @@ struct CommandResult
     int exitCode = -1;
     std::string out;   ///< stdout
     std::string err;   ///< stderr
+    long maxRssKb = 0; ///< peak resident memory of the command (and what it waited for), KiB
 };
 
 /// @brief Runs `command` with /bin/sh in `workDir`, stdin from /dev/null.
 CommandResult runCommand(const std::string& command, const std::string& workDir);
+
+/// @brief True when CalculiX's `ccx` is on the PATH.
+inline bool
+haveCcx()
+{
+    return std::system("command -v ccx >/dev/null 2>&1") == 0;
+}
 
 /// @brief The vdbmesh binary under test.
 inline std::string cliPath() { return VDBMESH_CLI; }
