@@ -74,15 +74,34 @@ TEST(LabelMaps, TouchingSubregionsAreBondedSetsOfTheRightVolume)
         const double expected = double(voxels[label]) * voxelVolume;
         EXPECT_NEAR(setVolume(m, elements), expected, 0.05 * expected) << "label " << label;
     }
-    // Bonded: the corpus (50) and its border (49) share nodes.
-    std::set<int> corpus, border;
-    for (int e : sets[50])
-        for (int i = 0; i < m.mesh.elements[std::size_t(e)].nodeCount(); ++i) corpus.insert(m.mesh.elements[std::size_t(e)].nodes[i]);
-    for (int e : sets[49])
-        for (int i = 0; i < m.mesh.elements[std::size_t(e)].nodeCount(); ++i) border.insert(m.mesh.elements[std::size_t(e)].nodes[i]);
-    std::size_t shared = 0;
-    for (int n : corpus) shared += border.count(n);
-    EXPECT_GT(shared, 100u);
+    // Bonded: every pair of labels that touch across many voxel faces in the label image shares
+    // nodes in the mesh (one conforming body, not glued pieces).
+    std::map<std::pair<int, int>, std::size_t> touching;
+    for (int k = 0; k < labels.dims[2]; ++k)
+        for (int j = 0; j < labels.dims[1]; ++j)
+            for (int i = 0; i < labels.dims[0]; ++i) {
+                const int a = int(labels.values[labels.index(i, j, k)]);
+                const int nb[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
+                for (const auto& n : nb) {
+                    if (n[0] >= labels.dims[0] || n[1] >= labels.dims[1] || n[2] >= labels.dims[2]) continue;
+                    const int b = int(labels.values[labels.index(n[0], n[1], n[2])]);
+                    if (a != b && sets.count(a) && sets.count(b)) ++touching[{std::min(a, b), std::max(a, b)}];
+                }
+            }
+    std::map<int, std::set<int>> nodesOf;
+    for (const auto& [label, elements] : sets)
+        for (int e : elements)
+            for (int i = 0; i < m.mesh.elements[std::size_t(e)].nodeCount(); ++i) nodesOf[label].insert(m.mesh.elements[std::size_t(e)].nodes[i]);
+    std::size_t interfaces = 0;
+    for (const auto& [pair, faces] : touching) {
+        if (faces < 20) continue;   // a few touching voxels may vanish in the smooth surface
+        ++interfaces;
+        std::size_t shared = 0;
+        for (int n : nodesOf[pair.first]) shared += nodesOf[pair.second].count(n);
+        EXPECT_GT(shared, 0u) << "labels " << pair.first << " and " << pair.second << " touch (" << faces
+                              << " voxel faces) but share no node";
+    }
+    EXPECT_GE(interfaces, 5u);
 }
 
 TEST(LabelMaps, OneVertebraIsOneComponent)
