@@ -69,6 +69,7 @@ struct MeshOptions
     std::vector<std::string> labelMaterials;
     std::string deck;
     double displacement = 0.0;
+    bool plates = false;
 };
 
 // "N=E,nu" -> label and its (E, nu).
@@ -330,7 +331,11 @@ runMesh(const MeshOptions& opt)
     if (!opt.deck.empty()) {
         if (opt.deck != "compression") throw UsageError("--deck " + opt.deck + ": only 'compression' is available");
         if (!wantsMaterials) throw UsageError("--deck needs materials: --material E,nu or --bone-materials");
-        setCompressionLoad(mesh, opt.displacement, model);
+        if (opt.plates) {
+            setCompressionLoadWithPlates(mesh, opt.displacement, model);
+        } else {
+            setCompressionLoad(mesh, opt.displacement, model);
+        }
     }
 
     timer.start("components");
@@ -380,7 +385,7 @@ runMesh(const MeshOptions& opt)
         }
         report["fe"] = {{"axis", model.axis}, {"inferior_nodes", model.inferiorNodes.size()},
             {"superior_nodes", model.superiorNodes.size()}, {"boundary_faces", model.boundaryFaces.size()},
-            {"materials", mats}, {"deck", opt.deck.empty() ? "none" : opt.deck}, {"displacement_mm", opt.displacement}};
+            {"materials", mats}, {"deck", opt.deck.empty() ? "none" : opt.deck}, {"displacement_mm", opt.displacement}, {"plates", opt.plates}};
     }
     if (didPrepare) {
         report["prepare"] = {{"components", prepared.components.size()},
@@ -478,6 +483,7 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--bins", opt->bins, "Number of bone materials")->capture_default_str();
     cmd->add_option("--label-material", opt->labelMaterials, "Material of one label, N=E,nu (repeatable)");
     cmd->add_option("--deck", opt->deck, "Write a runnable load case: compression");
+    cmd->add_flag("--plates", opt->plates, "Compression through rigid end plates (*RIGID BODY) instead of pinned end nodes");
     cmd->add_option("--displacement", opt->displacement, "Compression: superior end moved this far (mm) towards inferior");
     cmd->add_option("--labels", opt->labels, "Label map (any image format; resampled onto the scan by physical point)");
     cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, numbers or names, e.g. 41,42 (default: all nonzero)")

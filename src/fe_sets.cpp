@@ -133,3 +133,23 @@ setCompressionLoad(const VolumeMesh& mesh, double displacement, FeModel& model)
 }
 
 }  // namespace vdbmesh
+
+namespace vdbmesh {
+
+void
+setCompressionLoadWithPlates(const VolumeMesh& mesh, double displacement, FeModel& model)
+{
+    setCompressionLoad(mesh, displacement, model);   // same checks and load
+    model.rigidBodyPins.clear();
+    model.plates = true;
+    auto centroid = [&](const std::vector<std::uint32_t>& nodes) {
+        std::array<double, 3> c{0, 0, 0};
+        for (auto v : nodes)
+            for (int a = 0; a < 3; ++a) c[a] += mesh.nodes[3 * v + a] / double(nodes.size());
+        return c;
+    };
+    model.inferiorCentroid = centroid(model.inferiorNodes);
+    model.superiorCentroid = centroid(model.superiorNodes);
+}
+
+}  // namespace vdbmesh

@@ -49,10 +49,15 @@ public:
         const auto r = std::to_chars(b, b + sizeof b, v);
         put(b, std::size_t(r.ptr - b));
     }
+    // The shortest decimal that reads back to the same double, except where that needs more
+    // than 20 characters: CalculiX reads at most 20 per field. Only numbers below 1e-4 in
+    // magnitude (fixed notation never exceeds 19 characters) can, and they keep 13 significant
+    // digits: an error below 1e-17 mm.
     void putDouble(double v)
     {
         char b[32];
-        const auto r = std::to_chars(b, b + sizeof b, v);
+        auto r = std::to_chars(b, b + sizeof b, v);
+        if (r.ptr - b > 20) r = std::to_chars(b, b + sizeof b, v, std::chars_format::scientific, 12);
         put(b, std::size_t(r.ptr - b));
     }
     void flush()
@@ -114,7 +119,51 @@ putNumber(Output& out, double v)
 }
 
 void
-writeFeModel(Output& out, const FeModel& model)
+putNode(Output& out, std::uint64_t id, const std::array<double, 3>& p)
+{
+    out.putUnsigned(id);
+    for (double v : p) {
+        out.put(", ", 2);
+        out.putDouble(v);
+    }
+    out.put('\n');
+}
+
+// Rigid plates. ABAQUS: TIE NSET and the reference node's dofs 4-6 for rotation; CalculiX:
+// NSET and an explicit ROT NODE whose dofs 1-3 are the rotations.
+void
+writePlates(Output& out, const FeModel& model, std::uint64_t nodeCount, InpDialect dialect, int dof, double value)
+{
+    const bool ccx = dialect == InpDialect::CALCULIX;
+    const std::uint64_t refInf = nodeCount + 1, refSup = nodeCount + 2, rotInf = nodeCount + 3, rotSup = nodeCount + 4;
+    out.put("** Rigid end plates: reference nodes at the end sets' centroids.\n*NODE, NSET=REF_INFERIOR\n");
+    putNode(out, refInf, model.inferiorCentroid);
+    out.put("*NODE, NSET=REF_SUPERIOR\n");
+    putNode(out, refSup, model.superiorCentroid);
+    if (ccx) {
+        out.put("*NODE\n");
+        putNode(out, rotInf, model.inferiorCentroid);
+        putNode(out, rotSup, model.superiorCentroid);
+    }
+    const std::string tie = ccx ? "NSET=" : "TIE NSET=";
+    out.put("*RIGID BODY, " + tie + "INFERIOR, REF NODE=" + std::to_string(refInf) +
+            (ccx ? ", ROT NODE=" + std::to_string(rotInf) : std::string()) + "\n");
+    out.put("*RIGID BODY, " + tie + "SUPERIOR, REF NODE=" + std::to_string(refSup) +
+            (ccx ? ", ROT NODE=" + std::to_string(rotSup) : std::string()) + "\n");
+    // Inferior plate fixed; superior plate free only along the axis.
+    out.put("*BOUNDARY\n" + std::to_string(refInf) + ", 1, 3, 0.\n");
+    out.put(ccx ? std::to_string(rotInf) + ", 1, 3, 0.\n" + std::to_string(rotSup) + ", 1, 3, 0.\n"
+                : std::to_string(refInf) + ", 4, 6, 0.\n" + std::to_string(refSup) + ", 4, 6, 0.\n");
+    for (int d = 1; d <= 3; ++d) {
+        if (d != dof) out.put(std::to_string(refSup) + ", " + std::to_string(d) + ", " + std::to_string(d) + ", 0.\n");
+    }
+    out.put("*STEP\n*STATIC\n*BOUNDARY\n" + std::to_string(refSup) + ", " + std::to_string(dof) + ", " + std::to_string(dof) + ", ");
+    out.putDouble(value);
+    out.put("\n*NODE PRINT, NSET=REF_SUPERIOR, TOTALS=YES\nRF\n*NODE FILE\nU, RF\n*EL FILE\nS\n*END STEP\n");
+}
+
+void
+writeFeModel(Output& out, const FeModel& model, std::uint64_t nodeCount, InpDialect dialect)
 {
     if (!model.inferiorNodes.empty()) {
         out.put("*NSET, NSET=INFERIOR\n");
@@ -150,6 +199,10 @@ writeFeModel(Output& out, const FeModel& model)
                 dof = a + 1;
                 sign = model.axis[a] > 0 ? 1.0 : -1.0;
             }
+        }
+        if (model.plates) {
+            writePlates(out, model, nodeCount, dialect, dof, -sign * model.displacement);
+            return;
         }
         out.put("** Compression: INFERIOR fixed along the axis, pins against rigid-body motion,\n"
                 "** SUPERIOR displaced towards INFERIOR.\n*BOUNDARY\nINFERIOR, " + std::to_string(dof) + ", " +
@@ -234,7 +287,7 @@ writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
         out.putUnsigned(mesh.cornerNodes + mesh.edgeNodes);
         out.put(", 1\n");
     }
-    if (options.model) writeFeModel(out, *options.model);
+    if (options.model) writeFeModel(out, *options.model, mesh.nodeCount(), options.dialect);
 }
 
 // ---- VTK XML ----------------------------------------------------------------------------------

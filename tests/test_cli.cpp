@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace vdbmesh::test {
 namespace {
@@ -44,6 +45,17 @@ TEST(Cli, PhantomThenMeshWritesAValidMeshAndReport)
     EXPECT_EQ(report["counts"]["transition_faces"].get<std::size_t>(), check.transitionFaces);
     EXPECT_EQ(report["counts"]["components"].get<int>(), 1) << "the vertebra phantom is one solid at iso 150";
     EXPECT_TRUE(report["timings_s"].contains("emit"));
+    // Every number fits CalculiX's 20 characters per field.
+    std::istringstream lines(readBytes(dir.file("v.inp")));
+    std::string line;
+    bool heading = false;
+    while (std::getline(lines, line)) {
+        if (!line.empty() && line[0] == '*') heading = line.rfind("*HEADING", 0) == 0;
+        if (heading || line.empty() || line[0] == '*') continue;   // heading lines are a title
+        std::istringstream fields(line);
+        std::string field;
+        while (std::getline(fields, field, ',')) ASSERT_LE(field.size(), 21u) << line;   // 20 + the space after a comma
+    }
     // The heading names the tool, the input and its hash, and the options; not the threads.
     ASSERT_GE(m.heading.size(), 3u);
     EXPECT_NE(m.heading[1].find("sha256"), std::string::npos);

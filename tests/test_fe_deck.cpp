@@ -137,6 +137,30 @@ TEST(FeModel, CompressedCylinderMatchesEAStrain)
 namespace vdbmesh::test {
 namespace {
 
+TEST(FeModel, RigidPlatesCarryTheSameLoad)
+{
+    // With nu = 0 the bonded plates do not restrain any lateral expansion: E A strain again.
+    if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom cylinder --dims 32,32,48 --spacing 1,1,1 --radius 12 --length 40 -o cyl.nii.gz -q",
+                  dir.path().string()).exitCode,
+        0);
+    for (const char* dialect : {"calculix", "abaqus"}) {
+        const auto r = runCommand(cli + " mesh cyl.nii.gz --iso 500 --mode hex-tet --dialect " + dialect +
+                                      " --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1 -o p.inp -q",
+            dir.path().string());
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const std::string deck = readBytes(dir.file("p.inp"));
+        EXPECT_NE(deck.find(std::string("*RIGID BODY, ") + (dialect[0] == 'c' ? "NSET=" : "TIE NSET=") + "SUPERIOR"), std::string::npos);
+        if (dialect[0] == 'a') continue;   // no ABAQUS here to run it
+        ASSERT_EQ(runCommand("ccx -i p", dir.path().string()).exitCode, 0);
+        const double force = -totalForce(readBytes(dir.file("p.dat")), 2);
+        const double expected = 10000.0 * M_PI * 144.0 * 0.4 / 40.0;
+        EXPECT_NEAR(force, expected, 0.02 * expected);
+    }
+}
+
 TEST(FeModel, L3DeckWithBoneMaterialsRunsInCalculix)
 {
     if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";

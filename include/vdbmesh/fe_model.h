@@ -41,6 +41,10 @@ struct FeModel
     double displacement = 0;   ///< mm along -axis at the superior end (compression)
     /// The extra single-dof constraints that remove rigid-body motion: (0-based node, dof 1-3).
     std::vector<std::pair<std::uint32_t, int>> rigidBodyPins;
+    /// Rigid plates: each end node set tied to a reference node at its centroid (*RIGID BODY);
+    /// the inferior plate is fixed, the superior one only moves along the axis. No pins then.
+    bool plates = false;
+    std::array<double, 3> inferiorCentroid{}, superiorCentroid{};
 };
 
 struct FeSetsParams
@@ -61,5 +65,9 @@ void computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& 
 /// lateral dof that stops rotation about the axis.
 /// @throw UsageError if the axis is not a coordinate axis or a set is empty.
 void setCompressionLoad(const VolumeMesh& mesh, double displacement, FeModel& model);
+
+/// @brief Like setCompressionLoad, but through rigid end plates (--plates): the lowest node
+/// layer of a curved endplate is nearly a point, a plate spreads the load over the whole end.
+void setCompressionLoadWithPlates(const VolumeMesh& mesh, double displacement, FeModel& model);
 
 }  // namespace vdbmesh
