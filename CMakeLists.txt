@@ -64,6 +64,13 @@ add_library(vdbmesh_core STATIC
   src/cell_table/render_cell_tables.cpp
 )
 target_include_directories(vdbmesh_core PUBLIC include PRIVATE src)
+if(VDBMESH_SANITIZE)
+  # ITK 5.2's neighborhood iterators (itkConstNeighborhoodIterator.hxx, instantiated here by the
+  # distance map and morphology filters) offset a null pointer, which UBSan's pointer-overflow
+  # check aborts on. That is ITK's header code, not ours: only this check, only these files.
+  set_source_files_properties(src/label_map.cpp src/image_filters.cpp
+    PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
+endif()
 target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)
