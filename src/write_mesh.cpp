@@ -50,14 +50,16 @@ public:
         put(b, std::size_t(r.ptr - b));
     }
     // The shortest decimal that reads back to the same double, except where that needs more
-    // than 20 characters: CalculiX reads at most 20 per field. Only numbers below 1e-4 in
-    // magnitude (fixed notation never exceeds 19 characters) can, and they keep 13 significant
-    // digits: an error below 1e-17 mm.
+    // than 20 characters: CalculiX reads at most 20 per field. Only numbers below 1 in
+    // magnitude can (fixed notation of larger ones never exceeds 19 characters); they get the
+    // most significant digits that fit, 14 or 15 (a relative error below 1e-14).
     void putDouble(double v)
     {
         char b[32];
         auto r = std::to_chars(b, b + sizeof b, v);
-        if (r.ptr - b > 20) r = std::to_chars(b, b + sizeof b, v, std::chars_format::scientific, 12);
+        for (int precision = 16; r.ptr - b > 20 && precision > 0; --precision) {
+            r = std::to_chars(b, b + sizeof b, v, std::chars_format::scientific, precision);
+        }
         put(b, std::size_t(r.ptr - b));
     }
     void flush()

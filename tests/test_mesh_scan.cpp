@@ -46,15 +46,15 @@ expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what)
     // The .vtu holds the same mesh.
     ASSERT_EQ(w.vtu.mesh.nodes.size(), w.inp.mesh.nodes.size()) << what;
     ASSERT_EQ(w.vtu.mesh.elements.size(), w.inp.mesh.elements.size()) << what;
-    // Bit-identical but for numbers below 1e-4 mm, which the .inp writes with 13 digits to stay
-    // within CalculiX's 20 characters per field.
+    // Bit-identical but for numbers below 1 whose shortest form needs more than CalculiX's 20
+    // characters per field; those keep 14-15 significant digits.
     double worst = 0;
     for (std::size_t n = 0; n < w.vtu.mesh.nodes.size(); ++n)
         for (int a = 0; a < 3; ++a) {
             const double x = w.vtu.mesh.nodes[n][a], y = w.inp.mesh.nodes[n][a];
-            if (x != y) worst = std::max(worst, std::abs(x) < 1e-4 ? std::abs(x - y) : 1.0);
+            if (x != y) worst = std::max(worst, std::abs(x) < 1.0 ? std::abs(x - y) : 1.0);
         }
-    EXPECT_LT(worst, 1e-16) << what << ": .vtu and .inp coordinates differ";
+    EXPECT_LT(worst, 1e-14) << what << ": .vtu and .inp coordinates differ";
     for (std::size_t e = 0; e < w.vtu.mesh.elements.size(); ++e) {
         ASSERT_EQ(w.vtu.mesh.elements[e].nodes, w.inp.mesh.elements[e].nodes) << what;
     }
