@@ -345,7 +345,9 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             EXPECT_NE(r.err.find(c.name), std::string::npos) << c.name << ": " << r.err;
         }
         EXPECT_EQ(visibleFiles(dir, "in_"), 0u) << c.name << " left output behind";
+#ifndef __SANITIZE_ADDRESS__   // AddressSanitizer's shadow memory alone exceeds the bound
         EXPECT_LT(r.maxRssKb / 1024, 200) << c.name << ": peak RSS, MiB";
+#endif
     }
 
     // --allow-empty turns the empty mesh into success.
