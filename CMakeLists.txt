@@ -36,6 +36,7 @@ find_package(CLI11 REQUIRED)
 add_library(vdbmesh_core STATIC
   src/atomic_file.cpp
   src/bone_materials.cpp
+  src/ccx_results.cpp
   src/components.cpp
   src/dicom_series.cpp
   src/fe_sets.cpp
@@ -43,9 +44,12 @@ add_library(vdbmesh_core STATIC
   src/image_filters.cpp
   src/image_io.cpp
   src/image_stats.cpp
+  src/inp_deck.cpp
   src/inside_mask.cpp
   src/label_map.cpp
   src/label_names.cpp
+  src/load_case.cpp
+  src/load_result.cpp
   src/load_scan.cpp
   src/memory_budget.cpp
   src/nifti_raw_check.cpp
@@ -55,7 +59,9 @@ add_library(vdbmesh_core STATIC
   src/phantom.cpp
   src/prepare_field.cpp
   src/scan.cpp
+  src/write_fe_model.cpp
   src/write_mesh.cpp
+  src/write_results.cpp
   src/cell_table/cell_boundary.cpp
   src/cell_table/cell_table_generator.cpp
   src/cell_table/cell_tables.cpp
@@ -77,6 +83,7 @@ target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb PRIVATE ${IT
 
 # ---- the one CLI binary -----------------------------------------------------------------------
 add_executable(vdbmesh
+  cli/fe_run_command.cpp
   cli/info_command.cpp
   cli/main.cpp
   cli/mesh_command.cpp

@@ -1,5 +1,6 @@
 // vdbmesh: CT scans to finite-element meshes. This file only dispatches subcommands; each
 // lives in its own cli/*_command.cpp and calls library stages.
+#include "fe_run_command.h"
 #include "info_command.h"
 #include "mesh_command.h"
 #include "phantom_command.h"
@@ -22,6 +23,7 @@ main(int argc, char** argv)
     vdbmesh::silenceReaderWarnings();
     app.set_version_flag("--version", "vdbmesh " VDBMESH_VERSION);
     app.require_subcommand(1);
+    vdbmesh::cli::addFeRunCommand(app);
     vdbmesh::cli::addInfoCommand(app);
     vdbmesh::cli::addMeshCommand(app);
     vdbmesh::cli::addPhantomCommand(app);

@@ -69,6 +69,7 @@ struct MeshOptions
     std::vector<std::string> labelMaterials;
     std::string deck;
     double displacement = 0.0;
+    double angle = 0.0;   // degrees
     bool plates = false;
 };
 
@@ -329,13 +330,16 @@ runMesh(const MeshOptions& opt)
         overrideLabelMaterials(mesh, parseLabelMaterials(opt.labelMaterials, labelNames), model);
     }
     if (!opt.deck.empty()) {
-        if (opt.deck != "compression") throw UsageError("--deck " + opt.deck + ": only 'compression' is available");
-        if (!wantsMaterials) throw UsageError("--deck needs materials: --material E,nu or --bone-materials");
-        if (opt.plates) {
-            setCompressionLoadWithPlates(mesh, opt.displacement, model);
-        } else {
-            setCompressionLoad(mesh, opt.displacement, model);
+        if (opt.deck != "compression" && opt.deck != "torsion") {
+            throw UsageError("--deck " + opt.deck + ": expected compression or torsion");
         }
+        if (!wantsMaterials) throw UsageError("--deck needs materials: --material E,nu or --bone-materials");
+        LoadParams load;
+        load.loadCase = opt.deck == "torsion" ? LoadCase::TORSION : LoadCase::COMPRESSION;
+        load.displacement = opt.displacement;
+        load.angle = opt.angle * M_PI / 180.0;
+        load.plates = opt.plates;
+        setLoadCase(mesh, load, model);
     }
 
     timer.start("components");
@@ -385,7 +389,8 @@ runMesh(const MeshOptions& opt)
         }
         report["fe"] = {{"axis", model.axis}, {"inferior_nodes", model.inferiorNodes.size()},
             {"superior_nodes", model.superiorNodes.size()}, {"boundary_faces", model.boundaryFaces.size()},
-            {"materials", mats}, {"deck", opt.deck.empty() ? "none" : opt.deck}, {"displacement_mm", opt.displacement}, {"plates", opt.plates}};
+            {"materials", mats}, {"deck", opt.deck.empty() ? "none" : opt.deck}, {"displacement_mm", opt.displacement}, {"angle_deg", opt.angle},
+            {"transformed", model.frame.transformed}, {"plates", opt.plates}};
     }
     if (didPrepare) {
         report["prepare"] = {{"components", prepared.components.size()},
@@ -482,9 +487,10 @@ addMeshCommand(CLI::App& app)
         ->delimiter(',')->expected(2)->capture_default_str();
     cmd->add_option("--bins", opt->bins, "Number of bone materials")->capture_default_str();
     cmd->add_option("--label-material", opt->labelMaterials, "Material of one label, N=E,nu (repeatable)");
-    cmd->add_option("--deck", opt->deck, "Write a runnable load case: compression");
-    cmd->add_flag("--plates", opt->plates, "Compression through rigid end plates (*RIGID BODY) instead of pinned end nodes");
+    cmd->add_option("--deck", opt->deck, "Write a runnable load case: compression | torsion");
+    cmd->add_flag("--plates", opt->plates, "Load through rigid end plates (*RIGID BODY) instead of the end nodes themselves");
     cmd->add_option("--displacement", opt->displacement, "Compression: superior end moved this far (mm) towards inferior");
+    cmd->add_option("--angle", opt->angle, "Torsion: superior end rotated this far (degrees) about the axis, right hand");
     cmd->add_option("--labels", opt->labels, "Label map (any image format; resampled onto the scan by physical point)");
     cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, numbers or names, e.g. 41,42 (default: all nonzero)")
         ->delimiter(',');

@@ -7,6 +7,9 @@
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/errors.h"
 
+#include "inp_model_writer.h"
+#include "text_output.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -19,6 +22,8 @@ namespace vdbmesh {
 
 namespace {
 
+using detail::TextOutput;
+
 bool
 endsWith(const std::string& s, const char* suffix)
 {
@@ -26,201 +31,10 @@ endsWith(const std::string& s, const char* suffix)
     return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
 }
 
-// A buffered writer over an ofstream that throws on the first failed write.
-class Output
-{
-public:
-    Output(const std::string& tmpPath, const std::string& shownPath)
-        : mStream(tmpPath, std::ios::binary), mShown(shownPath)
-    {
-        if (!mStream) throw OutputError(mShown + ": cannot create file");
-        mBuffer.reserve(kChunk + 4096);
-    }
-    void put(const char* s, std::size_t n)
-    {
-        mBuffer.append(s, n);
-        if (mBuffer.size() >= kChunk) flush();
-    }
-    void put(const std::string& s) { put(s.data(), s.size()); }
-    void put(char c) { mBuffer.push_back(c); }
-    void putUnsigned(std::uint64_t v)
-    {
-        char b[24];
-        const auto r = std::to_chars(b, b + sizeof b, v);
-        put(b, std::size_t(r.ptr - b));
-    }
-    // The shortest decimal that reads back to the same double, except where that needs more
-    // than 20 characters: CalculiX reads at most 20 per field. Only numbers below 1 in
-    // magnitude can (fixed notation of larger ones never exceeds 19 characters); they get the
-    // most significant digits that fit, 14 or 15 (a relative error below 1e-14).
-    void putDouble(double v)
-    {
-        char b[32];
-        auto r = std::to_chars(b, b + sizeof b, v);
-        for (int precision = 16; r.ptr - b > 20 && precision > 0; --precision) {
-            r = std::to_chars(b, b + sizeof b, v, std::chars_format::scientific, precision);
-        }
-        put(b, std::size_t(r.ptr - b));
-    }
-    void flush()
-    {
-        mStream.write(mBuffer.data(), std::streamsize(mBuffer.size()));
-        mBuffer.clear();
-        if (!mStream) throw OutputError(mShown + ": write failed (disk full?)");
-    }
-    void close()
-    {
-        flush();
-        mStream.close();
-        if (!mStream) throw OutputError(mShown + ": write failed when closing");
-    }
-
-private:
-    static constexpr std::size_t kChunk = 1 << 22;
-    std::ofstream mStream;
-    std::string mShown;
-    std::string mBuffer;
-};
-
 // ---- ABAQUS / CalculiX ----------------------------------------------------------------------
 
-// 1-based ids, 16 a line (ABAQUS's limit for data lines).
-template<typename Ids, typename Id>
 void
-putIdList(Output& out, const Ids& ids, Id toZeroBased)
-{
-    int onLine = 0;
-    for (const auto& item : ids) {
-        if (onLine) out.put(", ", 2);
-        out.putUnsigned(std::uint64_t(toZeroBased(item)) + 1);
-        if (++onLine == 16) {
-            out.put('\n');
-            onLine = 0;
-        }
-    }
-    if (onLine) out.put('\n');
-}
-
-void
-putFaces(Output& out, const char* name, const std::vector<ElementFace>& faces)
-{
-    if (faces.empty()) return;
-    out.put(std::string("*SURFACE, NAME=") + name + ", TYPE=ELEMENT\n");
-    for (const auto& f : faces) {
-        out.putUnsigned(std::uint64_t(f.element) + 1);
-        out.put(", S", 3);
-        out.putUnsigned(f.face);
-        out.put('\n');
-    }
-}
-
-void
-putNumber(Output& out, double v)
-{
-    out.putDouble(v);
-}
-
-void
-putNode(Output& out, std::uint64_t id, const std::array<double, 3>& p)
-{
-    out.putUnsigned(id);
-    for (double v : p) {
-        out.put(", ", 2);
-        out.putDouble(v);
-    }
-    out.put('\n');
-}
-
-// Rigid plates. ABAQUS: TIE NSET and the reference node's dofs 4-6 for rotation; CalculiX:
-// NSET and an explicit ROT NODE whose dofs 1-3 are the rotations.
-void
-writePlates(Output& out, const FeModel& model, std::uint64_t nodeCount, InpDialect dialect, int dof, double value)
-{
-    const bool ccx = dialect == InpDialect::CALCULIX;
-    const std::uint64_t refInf = nodeCount + 1, refSup = nodeCount + 2, rotInf = nodeCount + 3, rotSup = nodeCount + 4;
-    out.put("** Rigid end plates: reference nodes at the end sets' centroids.\n*NODE, NSET=REF_INFERIOR\n");
-    putNode(out, refInf, model.inferiorCentroid);
-    out.put("*NODE, NSET=REF_SUPERIOR\n");
-    putNode(out, refSup, model.superiorCentroid);
-    if (ccx) {
-        out.put("*NODE\n");
-        putNode(out, rotInf, model.inferiorCentroid);
-        putNode(out, rotSup, model.superiorCentroid);
-    }
-    const std::string tie = ccx ? "NSET=" : "TIE NSET=";
-    out.put("*RIGID BODY, " + tie + "INFERIOR, REF NODE=" + std::to_string(refInf) +
-            (ccx ? ", ROT NODE=" + std::to_string(rotInf) : std::string()) + "\n");
-    out.put("*RIGID BODY, " + tie + "SUPERIOR, REF NODE=" + std::to_string(refSup) +
-            (ccx ? ", ROT NODE=" + std::to_string(rotSup) : std::string()) + "\n");
-    // Inferior plate fixed; superior plate free only along the axis.
-    out.put("*BOUNDARY\n" + std::to_string(refInf) + ", 1, 3, 0.\n");
-    out.put(ccx ? std::to_string(rotInf) + ", 1, 3, 0.\n" + std::to_string(rotSup) + ", 1, 3, 0.\n"
-                : std::to_string(refInf) + ", 4, 6, 0.\n" + std::to_string(refSup) + ", 4, 6, 0.\n");
-    for (int d = 1; d <= 3; ++d) {
-        if (d != dof) out.put(std::to_string(refSup) + ", " + std::to_string(d) + ", " + std::to_string(d) + ", 0.\n");
-    }
-    out.put("*STEP\n*STATIC\n*BOUNDARY\n" + std::to_string(refSup) + ", " + std::to_string(dof) + ", " + std::to_string(dof) + ", ");
-    out.putDouble(value);
-    out.put("\n*NODE PRINT, NSET=REF_SUPERIOR, TOTALS=YES\nRF\n*NODE FILE\nU, RF\n*EL FILE\nS\n*END STEP\n");
-}
-
-void
-writeFeModel(Output& out, const FeModel& model, std::uint64_t nodeCount, InpDialect dialect)
-{
-    if (!model.inferiorNodes.empty()) {
-        out.put("*NSET, NSET=INFERIOR\n");
-        putIdList(out, model.inferiorNodes, [](std::uint32_t v) { return v; });
-    }
-    if (!model.superiorNodes.empty()) {
-        out.put("*NSET, NSET=SUPERIOR\n");
-        putIdList(out, model.superiorNodes, [](std::uint32_t v) { return v; });
-    }
-    putFaces(out, "BOUNDARY", model.boundaryFaces);
-    putFaces(out, "INFERIOR_FACES", model.inferiorFaces);
-    putFaces(out, "SUPERIOR_FACES", model.superiorFaces);
-    for (std::size_t m = 0; m < model.materials.size(); ++m) {
-        std::vector<std::uint32_t> members;
-        for (std::size_t e = 0; e < model.elementMaterial.size(); ++e) {
-            if (model.elementMaterial[e] == m) members.push_back(std::uint32_t(e));
-        }
-        if (members.empty()) continue;
-        const auto& mat = model.materials[m];
-        out.put("*ELSET, ELSET=" + mat.name + "_ELEMENTS\n");
-        putIdList(out, members, [](std::uint32_t v) { return v; });
-        out.put("*MATERIAL, NAME=" + mat.name + "\n*ELASTIC\n");
-        putNumber(out, mat.youngsModulus);
-        out.put(", ", 2);
-        putNumber(out, mat.poissonRatio);
-        out.put("\n*SOLID SECTION, ELSET=" + mat.name + "_ELEMENTS, MATERIAL=" + mat.name + "\n");
-    }
-    if (model.loadCase == LoadCase::COMPRESSION) {
-        int dof = 0;
-        double sign = 1;
-        for (int a = 0; a < 3; ++a) {
-            if (std::abs(model.axis[a]) > 0.5) {
-                dof = a + 1;
-                sign = model.axis[a] > 0 ? 1.0 : -1.0;
-            }
-        }
-        if (model.plates) {
-            writePlates(out, model, nodeCount, dialect, dof, -sign * model.displacement);
-            return;
-        }
-        out.put("** Compression: INFERIOR fixed along the axis, pins against rigid-body motion,\n"
-                "** SUPERIOR displaced towards INFERIOR.\n*BOUNDARY\nINFERIOR, " + std::to_string(dof) + ", " +
-                std::to_string(dof) + ", 0.\n");
-        for (const auto& [node, pinned] : model.rigidBodyPins) {
-            out.putUnsigned(std::uint64_t(node) + 1);
-            out.put(", " + std::to_string(pinned) + ", " + std::to_string(pinned) + ", 0.\n");
-        }
-        out.put("*STEP\n*STATIC\n*BOUNDARY\nSUPERIOR, " + std::to_string(dof) + ", " + std::to_string(dof) + ", ");
-        putNumber(out, -sign * model.displacement);
-        out.put("\n*NODE PRINT, NSET=SUPERIOR, TOTALS=YES\nRF\n*NODE FILE\nU, RF\n*EL FILE\nS\n*END STEP\n");
-    }
-}
-
-void
-putElements(Output& out, const char* type, const char* elset, const std::vector<std::uint32_t>& conn,
+putElements(TextOutput& out, const char* type, const char* elset, const std::vector<std::uint32_t>& conn,
     int nodesPerElement, std::uint64_t& nextId, bool collapsePyramid)
 {
     if (conn.empty()) return;
@@ -242,7 +56,7 @@ putElements(Output& out, const char* type, const char* elset, const std::vector<
 }
 
 void
-writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
+writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
 {
     out.put("*HEADING\n");
     for (const auto& line : options.heading) out.put(line + "\n");
@@ -278,7 +92,7 @@ writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
             for (std::size_t e = 0; e < mesh.elementLabel.size(); ++e) {
                 if (mesh.elementLabel[e] == label) members.push_back(std::uint32_t(e));
             }
-            putIdList(out, members, [](std::uint32_t v) { return v; });
+            detail::putIdList(out, members, [](std::uint32_t v) { return v; });
         }
     }
     if (mesh.edgeNodes) {
@@ -289,7 +103,7 @@ writeInp(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
         out.putUnsigned(mesh.cornerNodes + mesh.edgeNodes);
         out.put(", 1\n");
     }
-    if (options.model) writeFeModel(out, *options.model, mesh.nodeCount(), options.dialect);
+    if (options.model) detail::writeFeModel(out, mesh, *options.model, options.dialect);
 }
 
 // ---- VTK XML ----------------------------------------------------------------------------------
@@ -312,7 +126,7 @@ xmlEscape(const std::string& s)
 
 template<typename T>
 void
-putBlock(Output& out, const std::vector<T>& data)
+putBlock(TextOutput& out, const std::vector<T>& data)
 {
     const std::uint64_t bytes = data.size() * sizeof(T);
     out.put(reinterpret_cast<const char*>(&bytes), sizeof bytes);
@@ -320,7 +134,7 @@ putBlock(Output& out, const std::vector<T>& data)
 }
 
 void
-writeVtu(Output& out, const VolumeMesh& mesh, const MeshFileOptions& options)
+writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
 {
     const std::uint64_t cells = mesh.elementCount();
     std::vector<std::int64_t> connectivity;
@@ -410,7 +224,7 @@ writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions
         throw UsageError(path + ": unknown mesh format (use .inp or .vtu)");
     }
     AtomicFile file(path);
-    Output out(file.temporaryPath(), path);
+    TextOutput out(file.temporaryPath(), path);
     if (endsWith(path, ".inp")) {
         writeInp(out, mesh, options);
     } else {

@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_executable(vdbmesh_tests
   support/block_mesher.cpp
+  support/fe_cylinder.cpp
   support/mesh_files.cpp
   support/mesh_invariants.cpp
   support/mesh_pipeline.cpp
@@ -16,6 +17,7 @@ add_executable(vdbmesh_tests
   test_cli.cpp
   test_edge_parameter.cpp
   test_fe_deck.cpp
+  test_fe_torsion.cpp
   test_label_maps.cpp
   test_mesh_scan.cpp
   test_prepare_field.cpp

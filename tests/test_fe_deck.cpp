@@ -83,7 +83,9 @@ TEST(FeModel, BoneMaterialsFollowTheCalibration)
     for (std::size_t e = 0; e < mesh.hexCount(); ++e) {
         double cx = 0;
         for (int i = 0; i < 8; ++i) cx += mesh.nodes[3 * mesh.hexes[8 * e + i]] / 8;
-        if (std::abs(cx - 4.5) < 1e-9) EXPECT_NEAR(hu[e], 450.0, 1e-9);
+        if (std::abs(cx - 4.5) < 1e-9) {
+            EXPECT_NEAR(hu[e], 450.0, 1e-9);
+        }
     }
     FeModel model;
     BoneMaterialParams bone;

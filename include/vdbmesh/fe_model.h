@@ -28,7 +28,19 @@ struct ElasticMaterial
     double poissonRatio = 0.3;
 };
 
-enum class LoadCase : std::uint8_t { NONE, COMPRESSION };
+enum class LoadCase : std::uint8_t { NONE, COMPRESSION, TORSION };
+
+/// @brief The degrees of freedom a load case is written in. Along a coordinate axis the global
+/// dofs serve (no transform); along any other axis the end node sets get a rectangular
+/// *TRANSFORM whose local x, y are e1, e2 and whose local z is the axis.
+struct LoadFrame
+{
+    bool transformed = false;
+    int axialDof = 3;                   ///< 1-3, in the (local or global) system
+    double axialSign = 1;               ///< +1 if that dof points along the axis
+    std::array<int, 2> lateralDofs{1, 2};
+    std::array<double, 3> e1{1, 0, 0}, e2{0, 1, 0};   ///< local x, y (transformed only)
+};
 
 struct FeModel
 {
@@ -38,11 +50,16 @@ struct FeModel
     std::vector<ElasticMaterial> materials;
     std::vector<std::uint16_t> elementMaterial;   ///< per element in written order
     LoadCase loadCase = LoadCase::NONE;
-    double displacement = 0;   ///< mm along -axis at the superior end (compression)
-    /// The extra single-dof constraints that remove rigid-body motion: (0-based node, dof 1-3).
+    LoadFrame frame;
+    double displacement = 0;   ///< compression: mm along -axis at the superior end
+    double angle = 0;          ///< torsion: radians about +axis (right hand) at the superior end
+    /// Torsion: a point of the rotation axis (the superior set's centroid).
+    std::array<double, 3> rotationCentre{};
+    /// The extra single-dof constraints that remove rigid-body motion: (0-based node, dof 1-3
+    /// in `frame`). Only compression without plates needs them.
     std::vector<std::pair<std::uint32_t, int>> rigidBodyPins;
     /// Rigid plates: each end node set tied to a reference node at its centroid (*RIGID BODY);
-    /// the inferior plate is fixed, the superior one only moves along the axis. No pins then.
+    /// the inferior plate is fixed, the superior one moves only in the load's own dof.
     bool plates = false;
     std::array<double, 3> inferiorCentroid{}, superiorCentroid{};
 };
@@ -58,16 +75,24 @@ struct FeSetsParams
 /// element, made of edge nodes only: transition faces are not boundary) of `model`.
 void computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model);
 
-/// @brief The compression test of the paper: inferior nodes fixed along the axis (the axis
-/// must be a coordinate axis), superior nodes displaced by `displacement` mm towards inferior,
-/// and three pins against rigid-body motion: the inferior node nearest the inferior nodes'
-/// centroid fixed in both lateral dofs, and the inferior node farthest from it fixed in the
-/// lateral dof that stops rotation about the axis.
-/// @throw UsageError if the axis is not a coordinate axis or a set is empty.
-void setCompressionLoad(const VolumeMesh& mesh, double displacement, FeModel& model);
+struct LoadParams
+{
+    LoadCase loadCase = LoadCase::COMPRESSION;
+    double displacement = 0;   ///< compression, mm
+    double angle = 0;          ///< torsion, radians
+    bool plates = false;       ///< through rigid end plates (--plates)
+};
 
-/// @brief Like setCompressionLoad, but through rigid end plates (--plates): the lowest node
-/// layer of a curved endplate is nearly a point, a plate spreads the load over the whole end.
-void setCompressionLoadWithPlates(const VolumeMesh& mesh, double displacement, FeModel& model);
+/// @brief Sets the load case of the paper's tests on a model whose sets are computed.
+/// Compression: inferior nodes fixed along the axis, superior nodes displaced by
+/// `displacement` towards inferior, and three pins against rigid-body motion: the inferior
+/// node A nearest the inferior centroid fixed in both lateral dofs, the inferior node B
+/// farthest from it in the lateral dof perpendicular to AB (that stops rotation about the
+/// axis). Torsion: inferior nodes fixed in all dofs, superior nodes given the rigid rotation by
+/// `angle` about the axis through the superior centroid, linearised (u = angle * axis x r, as
+/// the small-strain analysis assumes), so their axial displacement is zero. With plates the end
+/// sets are tied to reference nodes and the superior one is moved instead.
+/// @throw UsageError if an end set is empty, the sets overlap, or the axis is not unit length.
+void setLoadCase(const VolumeMesh& mesh, const LoadParams& params, FeModel& model);
 
 }  // namespace vdbmesh
