@@ -98,8 +98,10 @@ setLoadCase(const VolumeMesh& mesh, const LoadParams& params, FeModel& model)
     model.displacement = params.displacement;
     model.angle = params.angle;
     model.plates = params.plates;
+    // Only compression on the end nodes needs a local frame (one dof along the axis held, the
+    // lateral ones free); torsion and the plates prescribe whole global vectors.
     model.frame = LoadFrame{};
-    model.frame.transformed = true;
+    model.frame.transformed = params.loadCase == LoadCase::COMPRESSION && !params.plates;
     for (int a = 0; a < 3; ++a) {
         if (std::abs(std::abs(model.axis[a]) - 1.0) < 1e-12) {
             model.frame = LoadFrame{};
@@ -112,16 +114,7 @@ setLoadCase(const VolumeMesh& mesh, const LoadParams& params, FeModel& model)
     model.superiorCentroid = centroidOf(mesh, model.superiorNodes);
     model.rotationCentre = model.superiorCentroid;
     model.rigidBodyPins.clear();
-    if (params.loadCase == LoadCase::COMPRESSION && !params.plates) {
-        choosePinsAndFrame(mesh, model);
-    } else if (model.frame.transformed) {
-        // No pins: any frame with z along the axis serves the plates.
-        const Vec3 trial = std::abs(model.axis[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-        const Vec3 e1 = lateral(trial, {0, 0, 0}, model.axis);
-        const double len = std::sqrt(dot(e1, e1));
-        for (int a = 0; a < 3; ++a) model.frame.e1[a] = e1[a] / len;
-        model.frame.e2 = cross(model.axis, model.frame.e1);
-    }
+    if (params.loadCase == LoadCase::COMPRESSION && !params.plates) choosePinsAndFrame(mesh, model);
 }
 
 }  // namespace vdbmesh

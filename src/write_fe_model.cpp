@@ -93,7 +93,7 @@ putOutputRequests(TextOutput& out, const FeModel& model, const std::string& set,
 
 // Rigid plates. ABAQUS: TIE NSET and the reference node's dofs 4-6 for rotation; CalculiX:
 // NSET and an explicit ROT NODE whose dofs 1-3 are the rotations. The inferior plate is fixed;
-// the superior one moves only in the load's dof (translation or rotation about the axis).
+// the superior one moves rigidly: translated along the axis or rotated about it.
 void
 writePlates(TextOutput& out, const FeModel& model, std::uint64_t nodeCount, InpDialect dialect)
 {
@@ -113,12 +113,12 @@ writePlates(TextOutput& out, const FeModel& model, std::uint64_t nodeCount, InpD
     const std::string tie = ccx ? "NSET=" : "TIE NSET=";
     out.put("*RIGID BODY, " + tie + "INFERIOR, REF NODE=" + refInf + (ccx ? ", ROT NODE=" + rotInf : std::string()) + "\n");
     out.put("*RIGID BODY, " + tie + "SUPERIOR, REF NODE=" + refSup + (ccx ? ", ROT NODE=" + rotSup : std::string()) + "\n");
-    putTransform(out, "REF_SUPERIOR", model.frame);
-    if (ccx) putTransform(out, "ROT_SUPERIOR", model.frame);
     // Rotational dof d of a reference node, in the dialect's numbering.
     auto rotation = [&](const std::string& ref, const std::string& rot, int d) { return ccx ? std::pair{rot, d} : std::pair{ref, d + 3}; };
     const bool torsion = model.loadCase == LoadCase::TORSION;
-    const int axial = model.frame.axialDof;
+    // Global dofs only: the plate's motion is the vector -displacement * axis (or the rotation
+    // vector angle * axis), so no *TRANSFORM is needed, and CalculiX reports no reaction on a
+    // transformed reference node.
     out.put("*BOUNDARY\n");
     for (int d = 1; d <= 3; ++d) {
         putFixed(out, refInf, d, 0.0);
@@ -126,16 +126,21 @@ writePlates(TextOutput& out, const FeModel& model, std::uint64_t nodeCount, InpD
         putFixed(out, node, dof, 0.0);
     }
     for (int d = 1; d <= 3; ++d) {
-        if (torsion || d != axial) putFixed(out, refSup, d, 0.0);
-        const auto [node, dof] = rotation(refSup, rotSup, d);
-        if (!torsion || d != axial) putFixed(out, node, dof, 0.0);
+        if (torsion) {
+            putFixed(out, refSup, d, 0.0);
+        } else {
+            const auto [node, dof] = rotation(refSup, rotSup, d);
+            putFixed(out, node, dof, 0.0);
+        }
     }
     out.put("*STEP\n*STATIC\n*BOUNDARY\n");
-    if (torsion) {
-        const auto [node, dof] = rotation(refSup, rotSup, axial);
-        putFixed(out, node, dof, model.frame.axialSign * model.angle);
-    } else {
-        putFixed(out, refSup, axial, -model.frame.axialSign * model.displacement);
+    for (int d = 1; d <= 3; ++d) {
+        if (torsion) {
+            const auto [node, dof] = rotation(refSup, rotSup, d);
+            putFixed(out, node, dof, model.angle * model.axis[d - 1]);
+        } else {
+            putFixed(out, refSup, d, -model.displacement * model.axis[d - 1]);
+        }
     }
     putOutputRequests(out, model, "REF_SUPERIOR", ccx ? "ROT_SUPERIOR" : "");
 }

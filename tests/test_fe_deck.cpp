@@ -1,5 +1,6 @@
 // FE-ready decks: end node sets, boundary faces, materials, and the compression test solved by
 // CalculiX against the analytic stiffness of a cylinder.
+#include "support/fe_cylinder.h"
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
@@ -101,28 +102,17 @@ TEST(FeModel, CompressedCylinderMatchesEAStrain)
 {
     if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
     TempDir dir;
-    const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom cylinder --dims 32,32,48 --spacing 1,1,1 --radius 12 --length 40 -o cyl.nii.gz -q",
-                  dir.path().string()).exitCode,
-        0);
-    const double E = 10000.0, radius = 12.0, displacement = 0.4;
+    writeValidationCylinder(dir);
+    const double displacement = 0.4;
     for (const char* mode : {"hex-tet", "hex-pyramid-tet", "tet", "voxel"}) {
-        const std::string name = std::string("cyl_") + mode;
-        auto r = runCommand(cli + " mesh cyl.nii.gz --iso 500 --sdf 1 --mode " + mode +
-                                " --dialect calculix --material 10000,0.3 --deck compression --displacement 0.4 --band 0.1 -o " +
-                                name + ".inp -q",
-            dir.path().string());
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        const ParsedMesh mesh = readInp(dir.file(name + ".inp"));
-        double zmin = 1e300, zmax = -1e300;
-        for (const auto& n : mesh.mesh.nodes) {
-            zmin = std::min(zmin, n[2]);
-            zmax = std::max(zmax, n[2]);
-        }
-        r = runCommand("ccx -i " + name, dir.path().string());
-        ASSERT_EQ(r.exitCode, 0) << mode << "\n" << r.out;
-        const double force = -totalForce(readBytes(dir.file(name + ".dat")), 2);
-        const double expected = E * M_PI * radius * radius * displacement / (zmax - zmin);
+        SolvedDeck solved;
+        solveCylinder(dir, std::string("cyl_") + mode, std::string("--iso 500 --sdf 1 --mode ") + mode +
+                          " --material 10000,0.3 --deck compression --displacement 0.4 --band 0.1", solved);
+        ASSERT_FALSE(HasFatalFailure());
+        const double force = -solved.report.at("axial_force_N").get<double>();
+        // fe-run's sum over the nodes against CalculiX's own total.
+        EXPECT_NEAR(force, -totalForce(readBytes(dir.file(std::string("cyl_") + mode + ".dat")), 2), 1e-6 * force);
+        const double expected = kCylinderModulus * M_PI * kCylinderRadius * kCylinderRadius * displacement / solved.length();
         const double error = (force - expected) / expected;
         std::cout << mode << ": reaction " << force << " N, E A strain " << expected << " N, error " << 100 * error << "%\n";
         if (std::string(mode) == "voxel") {
@@ -133,6 +123,43 @@ TEST(FeModel, CompressedCylinderMatchesEAStrain)
     }
 }
 
+TEST(FeModel, ObliqueAxisGivesTheAxisAlignedAnswers)
+{
+    // The cylinder's axis rotated by 30 degrees about x in world space (the scan's direction
+    // matrix): compression goes through *TRANSFORM, torsion through global vectors.
+    if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
+    TempDir dir;
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    std::ostringstream direction, axis;
+    direction.precision(17);
+    axis.precision(17);
+    direction << "1,0,0,0," << c << "," << -s << ",0," << s << "," << c;
+    axis << "0," << -s << "," << c;
+    auto r = runCommand(cliPath() + " phantom cylinder --dims 32,32,48 --spacing 1,1,1 --radius 12 --length 40 --direction " +
+                            direction.str() + " -o cyl.nii.gz -q",
+        dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string common = "--iso 500 --mode hex-tet --material 10000,0.3 --band 0.1 --axis " + axis.str();
+    SolvedDeck compressed, twisted;
+    solveCylinder(dir, "c", common + " --deck compression --displacement 0.4", compressed);
+    ASSERT_FALSE(HasFatalFailure());
+    EXPECT_NE(readBytes(dir.file("c.inp")).find("*TRANSFORM, NSET=SUPERIOR, TYPE=R"), std::string::npos);
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < compressed.deck.nodeCount(); ++i) {
+        const double h = compressed.deck.nodes[3 * i + 1] * -s + compressed.deck.nodes[3 * i + 2] * c;
+        lo = std::min(lo, h);
+        hi = std::max(hi, h);
+    }
+    const double force = -compressed.report.at("axial_force_N").get<double>();
+    const double expected = kCylinderModulus * M_PI * kCylinderRadius * kCylinderRadius * 0.4 / (hi - lo);
+    EXPECT_NEAR(force, expected, 0.02 * expected);
+    solveCylinder(dir, "t", common + " --deck torsion --angle 0.5", twisted);
+    ASSERT_FALSE(HasFatalFailure());
+    const double G = kCylinderModulus / 2.6, J = M_PI * std::pow(kCylinderRadius, 4) / 2;
+    const double torque = twisted.report.at("torque_Nmm").get<double>(), expectedTorque = G * J * (0.5 * M_PI / 180) / (hi - lo);
+    EXPECT_NEAR(torque, expectedTorque, 0.03 * expectedTorque);
+}
+
 }  // namespace
 }  // namespace vdbmesh::test
 
@@ -141,26 +168,25 @@ namespace {
 
 TEST(FeModel, RigidPlatesCarryTheSameLoad)
 {
-    // With nu = 0 the bonded plates do not restrain any lateral expansion: E A strain again.
+    // With nu = 0 the bonded plates do not restrain any lateral expansion: E A strain again;
+    // and the torsion through plates gives the torsion through the end nodes.
     if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
     TempDir dir;
-    const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom cylinder --dims 32,32,48 --spacing 1,1,1 --radius 12 --length 40 -o cyl.nii.gz -q",
-                  dir.path().string()).exitCode,
-        0);
-    for (const char* dialect : {"calculix", "abaqus"}) {
-        const auto r = runCommand(cli + " mesh cyl.nii.gz --iso 500 --mode hex-tet --dialect " + dialect +
-                                      " --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1 -o p.inp -q",
-            dir.path().string());
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        const std::string deck = readBytes(dir.file("p.inp"));
-        EXPECT_NE(deck.find(std::string("*RIGID BODY, ") + (dialect[0] == 'c' ? "NSET=" : "TIE NSET=") + "SUPERIOR"), std::string::npos);
-        if (dialect[0] == 'a') continue;   // no ABAQUS here to run it
-        ASSERT_EQ(runCommand("ccx -i p", dir.path().string()).exitCode, 0);
-        const double force = -totalForce(readBytes(dir.file("p.dat")), 2);
-        const double expected = 10000.0 * M_PI * 144.0 * 0.4 / 40.0;
-        EXPECT_NEAR(force, expected, 0.02 * expected);
-    }
+    writeValidationCylinder(dir);
+    const std::string abaqus = "--iso 500 --mode hex-tet --dialect abaqus --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1";
+    ASSERT_EQ(runCommand(cliPath() + " mesh cyl.nii.gz " + abaqus + " -o a.inp -q", dir.path().string()).exitCode, 0);
+    EXPECT_NE(readBytes(dir.file("a.inp")).find("*RIGID BODY, TIE NSET=SUPERIOR"), std::string::npos);   // no ABAQUS here to run it
+    SolvedDeck plates, twisted;
+    solveCylinder(dir, "p", "--iso 500 --mode hex-tet --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1", plates);
+    ASSERT_FALSE(HasFatalFailure());
+    EXPECT_NE(readBytes(dir.file("p.inp")).find("*RIGID BODY, NSET=SUPERIOR"), std::string::npos);
+    const double expected = kCylinderModulus * M_PI * 144.0 * 0.4 / plates.length();
+    EXPECT_NEAR(-plates.report.at("axial_force_N").get<double>(), expected, 0.02 * expected);
+    solveCylinder(dir, "t", "--iso 500 --mode hex-tet --material 10000,0 --deck torsion --plates --angle 0.5 --band 0.1", twisted);
+    ASSERT_FALSE(HasFatalFailure());
+    const double G = kCylinderModulus / 2, J = M_PI * std::pow(kCylinderRadius, 4) / 2;
+    const double expectedTorque = G * J * (0.5 * M_PI / 180) / twisted.length();
+    EXPECT_NEAR(twisted.report.at("torque_Nmm").get<double>(), expectedTorque, 0.03 * expectedTorque);
 }
 
 TEST(FeModel, L3DeckWithBoneMaterialsRunsInCalculix)
