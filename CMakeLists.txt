@@ -58,6 +58,7 @@ add_library(vdbmesh_core STATIC
   src/mesh_voxels.cpp
   src/phantom.cpp
   src/prepare_field.cpp
+  src/quadratic_mesh.cpp
   src/scan.cpp
   src/write_fe_model.cpp
   src/write_mesh.cpp

@@ -15,6 +15,7 @@
 #include "vdbmesh/mesh_components.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/prepare_field.h"
+#include "vdbmesh/quadratic_mesh.h"
 #include "vdbmesh/write_mesh.h"
 
 #include <CLI/CLI.hpp>
@@ -45,6 +46,7 @@ struct MeshOptions
     double sdf = 1.0;
     std::string mode = "hex-tet";
     std::string dialect = "abaqus";
+    int order = 1;
     std::string series;
     int threads = 0;
     bool quiet = false;
@@ -70,6 +72,7 @@ struct MeshOptions
     std::string deck;
     double displacement = 0.0;
     double angle = 0.0;   // degrees
+    std::string solver = "direct";
     bool plates = false;
 };
 
@@ -164,6 +167,7 @@ runMesh(const MeshOptions& opt)
     }
     if (opt.threads < 0) throw UsageError("--threads must be >= 1 (0: all cores)");
     if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
+    if (opt.order != 1 && opt.order != 2) throw UsageError("--order must be 1 or 2");
     // Fail on an unwritable output before the work, not after it.
     requireWritable(opt.output);
     if (!opt.report.empty()) requireWritable(opt.report);
@@ -304,6 +308,10 @@ runMesh(const MeshOptions& opt)
         throw EmptyMeshError(opt.input + ": no voxel has a value >= iso " + formatNumber(iso) +
                              "; nothing to mesh (lower --iso, or --allow-empty)");
     }
+    if (opt.order == 2) {
+        timer.start("order 2");
+        elevateToQuadratic(mesh);
+    }
     // FE model: sets and surfaces always; materials and a load case when asked.
     timer.start("fe model");
     FeModel model;
@@ -340,6 +348,11 @@ runMesh(const MeshOptions& opt)
         load.angle = opt.angle * M_PI / 180.0;
         load.plates = opt.plates;
         setLoadCase(mesh, load, model);
+        if (opt.solver != "direct" && opt.solver != "iterative") throw UsageError("--solver must be direct or iterative");
+        if (opt.solver == "iterative" && dialect != InpDialect::CALCULIX) {
+            throw UsageError("--solver iterative is a CalculiX parameter (use --dialect calculix)");
+        }
+        model.iterativeSolver = opt.solver == "iterative";
     }
 
     timer.start("components");
@@ -357,7 +370,7 @@ runMesh(const MeshOptions& opt)
         "vdbmesh " VDBMESH_VERSION,
         "input: " + opt.input + " (" + what + ") sha256 " + hash,
         "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + " mode=" +
-            elementModeName(mode) + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
+            elementModeName(mode) + (opt.order == 2 ? " order=2" : "") + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
             " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
             " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds) + labelText(opt),
     };
@@ -405,6 +418,7 @@ runMesh(const MeshOptions& opt)
         {"threads", threads}, {"output", opt.output}};
     report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
         {"edge_nodes", mesh.edgeNodes}, {"centre_nodes", mesh.centreNodes},
+        {"order", opt.order}, {"mid_edge_nodes", mesh.midEdgeKeys.size()},
         {"hexes", mesh.hexCount()}, {"tets", mesh.tetCount()}, {"pyramids", mesh.pyramidCount()},
         {"elements", mesh.elementCount()}, {"transition_faces", mesh.transitionFaces},
         {"components", components.size()},
@@ -454,6 +468,8 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--sdf", opt->sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
         ->capture_default_str();
     cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
+    cmd->add_option("--order", opt->order, "Element order: 1 (C3D8, C3D4, C3D5) or 2 (C3D20R, C3D10, pyramids as collapsed C3D20R)")
+        ->capture_default_str();
     cmd->add_option("--dialect", opt->dialect, "For .inp: abaqus | calculix (pyramids as collapsed C3D8)")
         ->capture_default_str();
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores); never changes the output")
@@ -490,6 +506,8 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--deck", opt->deck, "Write a runnable load case: compression | torsion");
     cmd->add_flag("--plates", opt->plates, "Load through rigid end plates (*RIGID BODY) instead of the end nodes themselves");
     cmd->add_option("--displacement", opt->displacement, "Compression: superior end moved this far (mm) towards inferior");
+    cmd->add_option("--solver", opt->solver, "Deck's *STATIC solver: direct (ccx's default) | iterative (CalculiX: ITERATIVE CHOLESKY)")
+        ->capture_default_str();
     cmd->add_option("--angle", opt->angle, "Torsion: superior end rotated this far (degrees) about the axis, right hand");
     cmd->add_option("--labels", opt->labels, "Label map (any image format; resampled onto the scan by physical point)");
     cmd->add_option("--label", opt->chosenLabels, "Labels to mesh as one body, numbers or names, e.g. 41,42 (default: all nonzero)")

@@ -1,5 +1,6 @@
 #include "vdbmesh/fe_model.h"
 
+#include "vdbmesh/element_faces.h"
 #include "vdbmesh/errors.h"
 
 #include <algorithm>
@@ -8,10 +9,6 @@
 namespace vdbmesh {
 
 namespace {
-
-// ABAQUS face node lists (0-based positions in the element's connectivity).
-const std::vector<std::vector<int>> kTetFaces = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
-const std::vector<std::vector<int>> kHexFaces = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
 
 struct FaceRecord
 {
@@ -49,16 +46,16 @@ computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model
     // one element is). Pyramid faces always touch a lattice node, so they never are.
     std::vector<FaceRecord> records;
     records.reserve(4 * mesh.tetCount() + 6 * mesh.hexCount());
-    auto add = [&](const std::uint32_t* conn, std::uint32_t element, const std::vector<std::vector<int>>& faces) {
-        for (std::size_t f = 0; f < faces.size(); ++f) {
-            FaceRecord r{{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu}, {element, std::uint8_t(f + 1)}};
-            for (std::size_t i = 0; i < faces[f].size(); ++i) r.key[i] = conn[faces[f][i]];
+    auto add = [&](std::uint64_t element, int faces) {
+        for (int f = 1; f <= faces; ++f) {
+            FaceRecord r{{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu}, {std::uint32_t(element), std::uint8_t(f)}};
+            faceCorners(mesh, element, f, r.key);
             std::sort(r.key.begin(), r.key.end());
             records.push_back(r);
         }
     };
-    for (std::uint64_t e = 0; e < mesh.hexCount(); ++e) add(&mesh.hexes[8 * e], std::uint32_t(e), kHexFaces);
-    for (std::uint64_t e = 0; e < mesh.tetCount(); ++e) add(&mesh.tets[4 * e], std::uint32_t(mesh.hexCount() + e), kTetFaces);
+    for (std::uint64_t e = 0; e < mesh.hexCount(); ++e) add(e, 6);
+    for (std::uint64_t e = 0; e < mesh.tetCount(); ++e) add(mesh.hexCount() + e, 4);
     std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
         return a.key != b.key ? a.key < b.key : a.face.element < b.face.element;
     });
@@ -87,11 +84,10 @@ computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model
     model.inferiorFaces.clear();
     model.superiorFaces.clear();
     for (const auto& f : model.boundaryFaces) {
-        const bool hex = f.element < mesh.hexCount();
-        const std::uint32_t* conn = hex ? &mesh.hexes[8 * f.element] : &mesh.tets[4 * (f.element - mesh.hexCount())];
-        const auto& nodes = (hex ? kHexFaces : kTetFaces)[f.face - 1];
+        std::array<std::uint32_t, 4> corners;
+        const int n = faceCorners(mesh, f.element, f.face, corners);
         std::uint8_t all = 3;
-        for (int i : nodes) all &= end[conn[i]];
+        for (int i = 0; i < n; ++i) all &= end[corners[i]];
         if (all & 1) model.inferiorFaces.push_back(f);
         if (all & 2) model.superiorFaces.push_back(f);
     }

@@ -81,6 +81,12 @@ putLoadComment(TextOutput& out, const FeModel& model, const std::string& set, co
     out.put('\n');
 }
 
+std::string
+staticLine(const FeModel& model)
+{
+    return model.iterativeSolver ? "*STATIC, SOLVER=ITERATIVE CHOLESKY\n" : "*STATIC\n";
+}
+
 void
 putOutputRequests(TextOutput& out, const FeModel& model, const std::string& set, const std::string& momentSet = "")
 {
@@ -133,7 +139,7 @@ writePlates(TextOutput& out, const FeModel& model, std::uint64_t nodeCount, InpD
             putFixed(out, node, dof, 0.0);
         }
     }
-    out.put("*STEP\n*STATIC\n*BOUNDARY\n");
+    out.put("*STEP\n" + staticLine(model) + "*BOUNDARY\n");
     for (int d = 1; d <= 3; ++d) {
         if (torsion) {
             const auto [node, dof] = rotation(refSup, rotSup, d);
@@ -157,7 +163,7 @@ writeNodeCompression(TextOutput& out, const FeModel& model)
     out.put("*BOUNDARY\n");
     putFixed(out, "INFERIOR", axial, 0.0);
     for (const auto& [node, pinned] : model.rigidBodyPins) putFixed(out, std::to_string(node + 1), pinned, 0.0);
-    out.put("*STEP\n*STATIC\n*BOUNDARY\n");
+    out.put("*STEP\n" + staticLine(model) + "*BOUNDARY\n");
     putFixed(out, "SUPERIOR", axial, -model.frame.axialSign * model.displacement);
     putOutputRequests(out, model, "SUPERIOR");
 }
@@ -167,7 +173,7 @@ void
 writeNodeTorsion(TextOutput& out, const VolumeMesh& mesh, const FeModel& model)
 {
     out.put("** Torsion: INFERIOR clamped, SUPERIOR rotated rigidly about the axis (linearised).\n"
-            "*BOUNDARY\nINFERIOR, 1, 3, 0.\n*STEP\n*STATIC\n*BOUNDARY\n");
+            "*BOUNDARY\nINFERIOR, 1, 3, 0.\n*STEP\n" + staticLine(model) + "*BOUNDARY\n");
     const Vec3& a = model.axis;
     for (auto v : model.superiorNodes) {
         const Vec3 r{mesh.nodes[3 * v] - model.rotationCentre[0], mesh.nodes[3 * v + 1] - model.rotationCentre[1],

@@ -5,7 +5,9 @@
 #include "vdbmesh/write_mesh.h"
 
 #include "vdbmesh/atomic_file.h"
+#include "vdbmesh/element_faces.h"
 #include "vdbmesh/errors.h"
+#include "vdbmesh/quadratic_mesh.h"
 
 #include "inp_model_writer.h"
 #include "text_output.h"
@@ -33,26 +35,85 @@ endsWith(const std::string& s, const char* suffix)
 
 // ---- ABAQUS / CalculiX ----------------------------------------------------------------------
 
+// Element e's node list as written (0-based), linear or quadratic.
+using NodeList = std::vector<std::uint32_t>;
+
+// One *ELEMENT block; at most 16 entries a data line (ABAQUS's limit), so a C3D20 continues
+// on a second line.
+template<typename NodesOf>
 void
-putElements(TextOutput& out, const char* type, const char* elset, const std::vector<std::uint32_t>& conn,
-    int nodesPerElement, std::uint64_t& nextId, bool collapsePyramid)
+putElements(TextOutput& out, const char* type, const char* elset, std::uint64_t count, std::uint64_t& nextId, NodesOf nodesOf)
 {
-    if (conn.empty()) return;
+    if (count == 0) return;
     out.put(std::string("*ELEMENT, TYPE=") + type + ", ELSET=" + elset + "\n");
-    for (std::size_t e = 0; e < conn.size(); e += std::size_t(nodesPerElement)) {
+    NodeList nodes;
+    for (std::uint64_t e = 0; e < count; ++e) {
+        nodesOf(e, nodes);
         out.putUnsigned(nextId++);
-        for (int i = 0; i < nodesPerElement; ++i) {
-            out.put(", ", 2);
-            out.putUnsigned(std::uint64_t(conn[e + i]) + 1);
-        }
-        if (collapsePyramid) {   // C3D8 with its top face collapsed onto the apex
-            for (int i = 0; i < 3; ++i) {
-                out.put(", ", 2);
-                out.putUnsigned(std::uint64_t(conn[e + 4]) + 1);
-            }
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            out.put(i == 15 ? ",\n" : ", ", 2);
+            out.putUnsigned(std::uint64_t(nodes[i]) + 1);
         }
         out.put('\n');
     }
+}
+
+// Linear: C3D8, C3D4, C3D5 (CalculiX: a C3D8 with its top face collapsed onto the apex).
+// Quadratic: C3D20R, C3D10, and the pyramid as a C3D20R collapsed the same way, whose top
+// edges' mid-nodes are the apex too.
+void
+putAllElements(TextOutput& out, const VolumeMesh& mesh, bool calculix)
+{
+    std::uint64_t id = 1;
+    const bool q = mesh.quadratic();
+    putElements(out, q ? "C3D20R" : "C3D8", "HEX", mesh.hexCount(), id, [&](std::uint64_t e, NodeList& n) {
+        n.assign(&mesh.hexes[8 * e], &mesh.hexes[8 * e] + 8);
+        if (q) n.insert(n.end(), &mesh.hexMidEdges[12 * e], &mesh.hexMidEdges[12 * e] + 12);
+    });
+    putElements(out, q ? "C3D10" : "C3D4", "TET", mesh.tetCount(), id, [&](std::uint64_t e, NodeList& n) {
+        n.assign(&mesh.tets[4 * e], &mesh.tets[4 * e] + 4);
+        if (q) n.insert(n.end(), &mesh.tetMidEdges[6 * e], &mesh.tetMidEdges[6 * e] + 6);
+    });
+    const char* pyramidType = q ? "C3D20R" : calculix ? "C3D8" : "C3D5";
+    putElements(out, pyramidType, "PYR", mesh.pyramidCount(), id, [&](std::uint64_t e, NodeList& n) {
+        const std::uint32_t* p = &mesh.pyramids[5 * e];
+        n.assign(p, p + 5);
+        if (!q && !calculix) return;
+        n.insert(n.end(), {p[4], p[4], p[4]});
+        if (!q) return;
+        const std::uint32_t* m = &mesh.pyramidMidEdges[8 * e];
+        n.insert(n.end(), m, m + 4);                    // base edges
+        n.insert(n.end(), {p[4], p[4], p[4], p[4]});    // the collapsed top face's edges
+        n.insert(n.end(), m + 4, m + 8);                // edges to the apex
+    });
+}
+
+// Every node on the boundary: the edge nodes and, in a quadratic mesh, the mid-edge nodes of
+// the boundary faces' edges.
+void
+putSurfaceSet(TextOutput& out, const VolumeMesh& mesh, const FeModel* model)
+{
+    if (!mesh.edgeNodes) return;
+    if (!mesh.quadratic() || !model) {
+        // Every edge node lies on the marching-cubes boundary; they are numbered contiguously.
+        out.put("*NSET, NSET=SURFACE, GENERATE\n");
+        out.putUnsigned(mesh.cornerNodes + 1);
+        out.put(", ", 2);
+        out.putUnsigned(mesh.cornerNodes + mesh.edgeNodes);
+        out.put(", 1\n");
+        return;
+    }
+    std::vector<std::uint32_t> nodes;
+    for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v) nodes.push_back(std::uint32_t(v));
+    std::array<std::uint32_t, 4> corners;
+    for (const auto& f : model->boundaryFaces) {
+        const int n = faceCorners(mesh, f.element, f.face, corners);
+        for (int i = 0; i < n; ++i) nodes.push_back(midEdgeNode(mesh, corners[i], corners[(i + 1) % n]));
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    out.put("*NSET, NSET=SURFACE\n");
+    detail::putIdList(out, nodes, [](std::uint32_t v) { return v; });
 }
 
 void
@@ -69,11 +130,7 @@ writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
         }
         out.put('\n');
     }
-    std::uint64_t id = 1;
-    putElements(out, "C3D8", "HEX", mesh.hexes, 8, id, false);
-    putElements(out, "C3D4", "TET", mesh.tets, 4, id, false);
-    const bool calculix = options.dialect == InpDialect::CALCULIX;
-    putElements(out, calculix ? "C3D8" : "C3D5", "PYR", mesh.pyramids, 5, id, calculix);
+    putAllElements(out, mesh, options.dialect == InpDialect::CALCULIX);
     out.put("*ELSET, ELSET=ALL\n");
     std::string sets;
     for (auto [name, count] : {std::pair{"HEX", mesh.hexCount()}, {"TET", mesh.tetCount()}, {"PYR", mesh.pyramidCount()}}) {
@@ -95,20 +152,16 @@ writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
             detail::putIdList(out, members, [](std::uint32_t v) { return v; });
         }
     }
-    if (mesh.edgeNodes) {
-        // Every edge node lies on the marching-cubes boundary; they are numbered contiguously.
-        out.put("*NSET, NSET=SURFACE, GENERATE\n");
-        out.putUnsigned(mesh.cornerNodes + 1);
-        out.put(", ", 2);
-        out.putUnsigned(mesh.cornerNodes + mesh.edgeNodes);
-        out.put(", 1\n");
-    }
+    putSurfaceSet(out, mesh, options.model);
     if (options.model) detail::writeFeModel(out, mesh, *options.model, options.dialect);
 }
 
 // ---- VTK XML ----------------------------------------------------------------------------------
 
-enum : std::uint8_t { VTK_TETRA = 10, VTK_HEXAHEDRON = 12, VTK_PYRAMID = 14 };
+enum : std::uint8_t {
+    VTK_TETRA = 10, VTK_HEXAHEDRON = 12, VTK_PYRAMID = 14,
+    VTK_QUADRATIC_TETRA = 24, VTK_QUADRATIC_HEXAHEDRON = 25, VTK_QUADRATIC_PYRAMID = 27,
+};
 
 std::string
 xmlEscape(const std::string& s)
@@ -138,10 +191,20 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
 {
     const std::uint64_t cells = mesh.elementCount();
     std::vector<std::int64_t> connectivity;
-    connectivity.reserve(mesh.hexes.size() + mesh.tets.size() + mesh.pyramids.size());
-    for (auto v : mesh.hexes) connectivity.push_back(v);
-    for (auto v : mesh.tets) connectivity.push_back(v);
-    for (auto v : mesh.pyramids) connectivity.push_back(v);
+    connectivity.reserve(mesh.hexes.size() + mesh.tets.size() + mesh.pyramids.size() + mesh.hexMidEdges.size() +
+                         mesh.tetMidEdges.size() + mesh.pyramidMidEdges.size());
+    // VTK's quadratic cells list the mid-edge nodes in ABAQUS's order.
+    const bool q = mesh.quadratic();
+    auto append = [&](const std::vector<std::uint32_t>& corners, int perCorner, const std::vector<std::uint32_t>& mids, int perMid) {
+        const std::size_t count = corners.size() / std::size_t(perCorner);
+        for (std::size_t e = 0; e < count; ++e) {
+            connectivity.insert(connectivity.end(), &corners[e * perCorner], &corners[e * perCorner] + perCorner);
+            if (q) connectivity.insert(connectivity.end(), &mids[e * perMid], &mids[e * perMid] + perMid);
+        }
+    };
+    append(mesh.hexes, 8, mesh.hexMidEdges, 12);
+    append(mesh.tets, 4, mesh.tetMidEdges, 6);
+    append(mesh.pyramids, 5, mesh.pyramidMidEdges, 8);
     std::vector<std::int64_t> offsets;
     std::vector<std::uint8_t> types, kinds, cases;
     offsets.reserve(cells);
@@ -156,9 +219,9 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
         }
         cases.insert(cases.end(), caseOf.begin(), caseOf.end());
     };
-    addCells(mesh.hexCount(), 8, VTK_HEXAHEDRON, 0, mesh.hexCase);
-    addCells(mesh.tetCount(), 4, VTK_TETRA, 1, mesh.tetCase);
-    addCells(mesh.pyramidCount(), 5, VTK_PYRAMID, 2, mesh.pyramidCase);
+    addCells(mesh.hexCount(), q ? 20 : 8, q ? VTK_QUADRATIC_HEXAHEDRON : VTK_HEXAHEDRON, 0, mesh.hexCase);
+    addCells(mesh.tetCount(), q ? 10 : 4, q ? VTK_QUADRATIC_TETRA : VTK_TETRA, 1, mesh.tetCase);
+    addCells(mesh.pyramidCount(), q ? 13 : 5, q ? VTK_QUADRATIC_PYRAMID : VTK_PYRAMID, 2, mesh.pyramidCase);
 
     std::uint64_t offset = 0;
     auto next = [&](std::uint64_t bytes) {

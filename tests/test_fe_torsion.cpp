@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 #include <iostream>
 
 namespace vdbmesh::test {
@@ -41,21 +42,24 @@ expectTorsionMatchesTheory(const std::string& mode, const std::string& extra, bo
     }
 }
 
-class CylinderTorsion : public ::testing::TestWithParam<const char*>
+class CylinderTorsion : public ::testing::TestWithParam<std::tuple<const char*, int>>
 {};
 
+// Quadratic decks use CalculiX's iterative solver: its direct one takes minutes on them.
 TEST_P(CylinderTorsion, TorqueAndSurfaceShearMatchTheory)
 {
     if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
-    const std::string mode = GetParam();
-    expectTorsionMatchesTheory(mode, "", mode != "voxel");
+    const std::string mode = std::get<0>(GetParam());
+    const int order = std::get<1>(GetParam());
+    expectTorsionMatchesTheory(mode, order == 2 ? "--order 2 --solver iterative" : "", mode != "voxel");
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, CylinderTorsion, ::testing::Values("hex-tet", "hex-pyramid-tet", "tet", "voxel"),
+INSTANTIATE_TEST_SUITE_P(Modes, CylinderTorsion,
+    ::testing::Combine(::testing::Values("hex-tet", "hex-pyramid-tet", "tet", "voxel"), ::testing::Values(1, 2)),
     [](const auto& info) {
-        std::string n = info.param;
+        std::string n = std::get<0>(info.param);
         for (char& c : n) c = c == '-' ? '_' : c;
-        return n;
+        return n + "_order" + std::to_string(std::get<1>(info.param));
     });
 
 }  // namespace

@@ -62,6 +62,9 @@ struct FeModel
     /// the inferior plate is fixed, the superior one moves only in the load's own dof.
     bool plates = false;
     std::array<double, 3> inferiorCentroid{}, superiorCentroid{};
+    /// CalculiX only: *STATIC, SOLVER=ITERATIVE CHOLESKY instead of ccx's direct default; for
+    /// large (quadratic) models, about 7x faster here at a relative difference near 1e-3.
+    bool iterativeSolver = false;
 };
 
 struct FeSetsParams

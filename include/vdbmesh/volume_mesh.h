@@ -17,7 +17,7 @@ enum class ElementMode : std::uint8_t {
 
 /// @brief Node ids are 0-based and grouped: lattice (corner) nodes [0, cornerNodes), edge
 /// nodes [cornerNodes, cornerNodes + edgeNodes) (every one on the boundary surface), then
-/// cell-centre nodes. Connectivity is in ABAQUS/VTK order with positive volume: C3D8 hexes,
+/// cell-centre nodes, then (quadratic meshes only) mid-edge nodes. Connectivity is in ABAQUS/VTK order with positive volume: C3D8 hexes,
 /// C3D4 tets, C3D5 pyramids (base counter-clockwise seen from the apex).
 struct VolumeMesh
 {
@@ -28,6 +28,14 @@ struct VolumeMesh
     std::vector<std::uint32_t> tets;       ///< 4 per tet
     std::vector<std::uint32_t> pyramids;   ///< 5 per pyramid
     std::vector<std::uint8_t> hexCase, tetCase, pyramidCase;   ///< cell case of each element
+
+    /// Quadratic meshes (elevateToQuadratic): one node at the middle of every element edge,
+    /// shared by all elements on that edge. midEdgeKeys[i] = (a << 32) | b, a < b the edge's
+    /// end nodes, ascending; its node is firstMidEdgeNode() + i. Per element, the mid-edge
+    /// nodes in ABAQUS order: 12 per hex (C3D20 nodes 9-20), 6 per tet (C3D10 nodes 5-10),
+    /// 8 per pyramid (base edges 01 12 23 30, then 04 14 24 34: a collapsed C3D20's 9-12, 17-20).
+    std::vector<std::uint64_t> midEdgeKeys;
+    std::vector<std::uint32_t> hexMidEdges, tetMidEdges, pyramidMidEdges;
 
     /// Optional, one per element in written order (hexes, tets, pyramids): the element's label
     /// (label-map meshing); empty when the mesh has no labels.
@@ -41,6 +49,8 @@ struct VolumeMesh
     std::uint64_t tetCount() const { return tets.size() / 4; }
     std::uint64_t pyramidCount() const { return pyramids.size() / 5; }
     std::uint64_t elementCount() const { return hexCount() + tetCount() + pyramidCount(); }
+    bool quadratic() const { return !midEdgeKeys.empty(); }
+    std::uint64_t firstMidEdgeNode() const { return cornerNodes + edgeNodes + centreNodes; }
 };
 
 /// @brief LPS to RAS (3D Slicer's world): x and y change sign. That is a rotation by 180
