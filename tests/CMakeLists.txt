@@ -22,6 +22,7 @@ add_executable(vdbmesh_tests
   test_label_maps.cpp
   test_mesh_scan.cpp
   test_prepare_field.cpp
+  test_quadratic_mesh.cpp
   test_scan_input.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

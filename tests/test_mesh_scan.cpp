@@ -8,6 +8,7 @@
 
 #include "vdbmesh/image_io.h"
 #include "vdbmesh/phantom.h"
+#include "vdbmesh/quadratic_mesh.h"
 #include "vdbmesh/scan.h"
 
 #include <gtest/gtest.h>
@@ -279,7 +280,9 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
             const std::string stem = dir.file("t" + std::to_string(threads));
             writeMesh(stem + ".inp", m, options);
             writeMesh(stem + ".vtu", m, options);
-            const std::string bytes[2] = {readBytes(stem + ".inp"), readBytes(stem + ".vtu")};
+            arena.execute([&] { elevateToQuadratic(m); });   // --order 2 numbers its nodes in parallel too
+            writeMesh(stem + "_q.vtu", m, options);
+            const std::string bytes[2] = {readBytes(stem + ".inp"), readBytes(stem + ".vtu") + readBytes(stem + "_q.vtu")};
             if (threads == 1) {
                 first[0] = bytes[0];
                 first[1] = bytes[1];
