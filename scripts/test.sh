@@ -21,6 +21,8 @@ if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
     cmake --build build-asan -j "$jobs"
     echo "== tests under ASan + UBSan =="
     # The exhaustive tests keep their full size; the random-block count is lowered because
-    # the sanitizers make each block ~10x slower.
-    VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-asan --output-on-failure -j "$jobs"
+    # the sanitizers make each block ~10x slower. The quadratic torsion runs are left to the
+    # first build: they are minutes of CalculiX (not instrumented) on code the linear runs and
+    # QuadraticMesh.* already take through the sanitizers.
+    VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-asan --output-on-failure -j "$jobs" -E 'CylinderTorsion.*order2'
 fi
