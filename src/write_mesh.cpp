@@ -88,6 +88,59 @@ putAllElements(TextOutput& out, const VolumeMesh& mesh, bool calculix)
     });
 }
 
+// Quadratic hex-tet meshes: on a transition face the two tets' diagonal has a mid-edge node the
+// hex does not have. Tying it to the hex face's serendipity field at the face centre,
+// u = -1/4 (corners) + 1/2 (edge mid-nodes), closes the gap at that node (*EQUATION, three
+// equations a face). A node the load case prescribes is left free of ties (a dependent node
+// cannot also have a boundary condition).
+void
+putTransitionTies(TextOutput& out, const VolumeMesh& mesh, const FeModel* model)
+{
+    if (!mesh.quadratic() || mesh.tetCount() == 0 || mesh.hexCount() == 0) return;
+    std::vector<std::uint8_t> prescribed(mesh.nodeCount(), 0);
+    if (model) {
+        for (auto v : model->inferiorNodes) prescribed[v] = 1;
+        for (auto v : model->superiorNodes) prescribed[v] = 1;
+    }
+    auto hasEdge = [&](std::uint32_t a, std::uint32_t b) {
+        const std::uint64_t key = a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+        return std::binary_search(mesh.midEdgeKeys.begin(), mesh.midEdgeKeys.end(), key);
+    };
+    bool started = false;
+    for (std::uint64_t h = 0; h < mesh.hexCount(); ++h) {
+        for (int f = 1; f <= 6; ++f) {
+            std::array<std::uint32_t, 4> c;
+            faceCorners(mesh, h, f, c);
+            for (int d = 0; d < 2; ++d) {
+                if (!hasEdge(c[d], c[d + 2])) continue;
+                const std::uint32_t m = midEdgeNode(mesh, c[d], c[d + 2]);
+                if (prescribed[m]) continue;
+                if (!started) {
+                    out.put("** Transition faces: diagonal mid-nodes tied to the hex faces.\n");
+                    started = true;
+                }
+                for (int dof = 1; dof <= 3; ++dof) {
+                    const std::string k = ", " + std::to_string(dof) + ", ";
+                    out.put("*EQUATION\n9\n");
+                    out.putUnsigned(std::uint64_t(m) + 1);
+                    out.put(k + "1.");
+                    for (int i = 0; i < 4; ++i) {
+                        out.put(i == 3 ? ",\n" : ", ");
+                        out.putUnsigned(std::uint64_t(c[i]) + 1);
+                        out.put(k + "0.25");
+                    }
+                    for (int i = 0; i < 4; ++i) {
+                        out.put(i == 3 ? ",\n" : ", ");
+                        out.putUnsigned(std::uint64_t(midEdgeNode(mesh, c[i], c[(i + 1) % 4])) + 1);
+                        out.put(k + "-0.5");
+                    }
+                    out.put('\n');
+                }
+            }
+        }
+    }
+}
+
 // Every node on the boundary: the edge nodes and, in a quadratic mesh, the mid-edge nodes of
 // the boundary faces' edges.
 void
@@ -153,6 +206,7 @@ writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
         }
     }
     putSurfaceSet(out, mesh, options.model);
+    putTransitionTies(out, mesh, options.model);
     if (options.model) detail::writeFeModel(out, mesh, *options.model, options.dialect);
 }
 

@@ -18,6 +18,7 @@ add_executable(vdbmesh_tests
   test_edge_parameter.cpp
   test_fe_deck.cpp
   test_fe_results.cpp
+  test_fe_study.cpp
   test_fe_torsion.cpp
   test_label_maps.cpp
   test_mesh_scan.cpp

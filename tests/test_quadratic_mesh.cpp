@@ -1,5 +1,6 @@
 // --order 2: every element edge gets exactly one shared mid-edge node at its midpoint, in
 // ABAQUS's node order, and the written deck reads back with the same elements.
+#include "support/mesh_files.h"
 #include "support/temp_dir.h"
 
 #include "vdbmesh/element_faces.h"
@@ -102,6 +103,16 @@ TEST_P(QuadraticMesh, DeckReadsBackWithTheSurfaceMidNodes)
     EXPECT_EQ(deck.nodeCount(), mesh.nodeCount());
     EXPECT_EQ(deck.elementCount(), mesh.elementCount());
     for (const auto& block : deck.elements) EXPECT_TRUE(block.type->nodes == 10 || block.type->nodes == 20) << block.type->name;
+    // Each transition face's diagonal mid-node is tied to the hex face: three equations.
+    MeshFileOptions plain;
+    writeMesh(dir.file("plain.inp"), mesh, plain);
+    const std::string text = readBytes(dir.file("plain.inp"));
+    std::size_t equations = 0;
+    for (auto at = text.find("*EQUATION\n9\n"); at != std::string::npos; at = text.find("*EQUATION\n9\n", at + 1)) ++equations;
+    EXPECT_EQ(equations, 3 * mesh.transitionFaces);
+    if (GetParam() == ElementMode::HEX_TET) {
+        EXPECT_GT(mesh.transitionFaces, 0u);
+    }
     if (GetParam() == ElementMode::VOXEL) return;   // no edge nodes, no SURFACE set
     // A closed triangulated boundary has 3F/2 edges: one mid-node each, beside the edge nodes.
     const auto& surface = deck.nodeSets.at("SURFACE");
