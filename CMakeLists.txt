@@ -39,6 +39,7 @@ add_library(vdbmesh_core STATIC
   src/ccx_results.cpp
   src/components.cpp
   src/dicom_series.cpp
+  src/element_quality.cpp
   src/fe_sets.cpp
   src/file_hash.cpp
   src/image_filters.cpp

@@ -63,7 +63,8 @@ struct FeModel
     bool plates = false;
     std::array<double, 3> inferiorCentroid{}, superiorCentroid{};
     /// CalculiX only: *STATIC, SOLVER=ITERATIVE CHOLESKY instead of ccx's direct default; for
-    /// large (quadratic) models, about 7x faster here at a relative difference near 1e-3.
+    /// large (quadratic) models, about 7x faster here; answers differ from the direct solver's
+    /// by up to 0.2%.
     bool iterativeSolver = false;
 };
 

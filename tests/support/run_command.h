@@ -25,7 +25,13 @@ haveCcx()
     return std::system("command -v ccx >/dev/null 2>&1") == 0;
 }
 
-/// @brief The vdbmesh binary under test.
-inline std::string cliPath() { return VDBMESH_CLI; }
+/// @brief The vdbmesh binary under test: the build's, or $VDBMESH_CLI (to test an installed
+/// binary, or to run a long study while the build tree is rebuilt).
+inline std::string
+cliPath()
+{
+    const char* path = std::getenv("VDBMESH_CLI");
+    return path && *path ? path : VDBMESH_CLI;
+}
 
 }  // namespace vdbmesh::test

@@ -1,0 +1,111 @@
+// Shape measures against values computed by hand, and the error/warning criteria on an
+// inverted element and a sliver.
+#include "vdbmesh/element_quality.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace vdbmesh::test {
+namespace {
+
+const double kRightTetDihedral = std::acos(1 / std::sqrt(3.0)) * 180 / M_PI;   // 54.7356 degrees
+
+TEST(ElementQuality, RegularTetScoresOne)
+{
+    // Alternate corners of a cube: a regular tet of edge sqrt 2, positively oriented.
+    const ElementQuality q = tetQuality({{{0, 0, 0}, {1, 0, 1}, {1, 1, 0}, {0, 1, 1}}});
+    EXPECT_NEAR(q.volume, 1.0 / 3.0, 1e-12);
+    EXPECT_NEAR(q.scaledJacobian, 1.0, 1e-12);
+    EXPECT_NEAR(q.radiusRatio, 1.0, 1e-12);
+    EXPECT_NEAR(q.shapeFactor, 1.0, 1e-12);
+    EXPECT_NEAR(q.edgeRatio, 1.0, 1e-12);
+    EXPECT_NEAR(q.minFaceAngle, 60.0, 1e-9);
+    EXPECT_NEAR(q.maxFaceAngle, 60.0, 1e-9);
+    EXPECT_NEAR(q.minDihedral, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);   // 70.53 degrees
+    EXPECT_NEAR(q.maxDihedral, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
+}
+
+TEST(ElementQuality, RightTetByHand)
+{
+    const ElementQuality q = tetQuality({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
+    EXPECT_NEAR(q.volume, 1.0 / 6.0, 1e-15);
+    EXPECT_NEAR(q.minDihedral, kRightTetDihedral, 1e-9);
+    EXPECT_NEAR(q.maxDihedral, 90.0, 1e-9);
+    EXPECT_NEAR(q.minFaceAngle, 45.0, 1e-9);
+    EXPECT_NEAR(q.maxFaceAngle, 90.0, 1e-9);
+    EXPECT_NEAR(q.edgeRatio, std::sqrt(2.0), 1e-12);
+    // At corner (1,0,0): det 1 over edge lengths sqrt2 * 1 * sqrt2, times sqrt 2.
+    EXPECT_NEAR(q.scaledJacobian, std::sqrt(2.0) / 2, 1e-12);
+    // R = sqrt(3)/2 (centre (1/2,1/2,1/2)); r = 3V / area = 0.5 / (1.5 + sqrt(3)/2).
+    const double R = std::sqrt(3.0) / 2, r = 0.5 / (1.5 + std::sqrt(3.0) / 2);
+    EXPECT_NEAR(q.radiusRatio, R / (3 * r), 1e-12);
+    EXPECT_NEAR(q.shapeFactor, (1.0 / 6.0) / (8 * R * R * R / (9 * std::sqrt(3.0))), 1e-12);   // 0.5
+    EXPECT_NEAR(q.shapeFactor, 0.5, 1e-12);
+}
+
+TEST(ElementQuality, CubeAndShearedHexJacobians)
+{
+    const std::array<Point3, 8> cube{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+    ElementQuality q = hexQuality(cube);
+    EXPECT_NEAR(q.volume, 1.0, 1e-15);
+    EXPECT_NEAR(q.scaledJacobian, 1.0, 1e-15);
+    EXPECT_NEAR(q.minDihedral, 90.0, 1e-9);
+    EXPECT_NEAR(q.maxDihedral, 90.0, 1e-9);
+    EXPECT_NEAR(q.minFaceAngle, 90.0, 1e-9);
+    EXPECT_FALSE(isWarningElement(ElementShape::HEX, q) || isStrictWarningElement(ElementShape::HEX, q) || isErrorElement(q));
+    // The top face shifted by 1 along x: every corner's third edge is (1, 0, 1) / sqrt 2.
+    std::array<Point3, 8> sheared = cube;
+    for (int i = 4; i < 8; ++i) sheared[i][0] += 1;
+    q = hexQuality(sheared);
+    EXPECT_NEAR(q.volume, 1.0, 1e-15);
+    EXPECT_NEAR(q.scaledJacobian, 1 / std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(q.minFaceAngle, 45.0, 1e-9);
+    EXPECT_NEAR(q.maxFaceAngle, 135.0, 1e-9);
+    EXPECT_NEAR(q.minDihedral, 45.0, 1e-9);
+    EXPECT_NEAR(q.edgeRatio, std::sqrt(2.0), 1e-12);
+}
+
+TEST(ElementQuality, IdealPyramidAndTheCutCellPyramid)
+{
+    const double h = 1 / std::sqrt(2.0);   // all eight edges of length 1
+    ElementQuality q = pyramidQuality({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, h}}});
+    EXPECT_NEAR(q.volume, h / 3, 1e-15);
+    EXPECT_NEAR(q.scaledJacobian, 1.0, 1e-12);
+    EXPECT_NEAR(q.minFaceAngle, 60.0, 1e-9);
+    EXPECT_NEAR(q.maxFaceAngle, 90.0, 1e-9);
+    EXPECT_NEAR(q.edgeRatio, 1.0, 1e-12);
+    // Base corners' dihedral: arccos(1/sqrt 3); between neighbouring triangles: arccos(-1/3).
+    EXPECT_NEAR(q.minDihedral, kRightTetDihedral, 1e-9);
+    EXPECT_NEAR(q.maxDihedral, std::acos(-1.0 / 3.0) * 180 / M_PI, 1e-9);
+    // A cut cell's face with the cell centre: base corners sqrt2 * 0.5 / (sqrt 3 / 2); apex 1.
+    q = pyramidQuality({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0.5}}});
+    EXPECT_NEAR(q.scaledJacobian, std::sqrt(2.0) * 0.5 / (std::sqrt(3.0) / 2), 1e-12);
+    EXPECT_NEAR(q.volume, 1.0 / 6.0, 1e-15);
+}
+
+TEST(ElementQuality, FlagsAnInvertedElementAndASliver)
+{
+    const ElementQuality inverted = tetQuality({{{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}}});
+    EXPECT_LT(inverted.volume, 0);
+    EXPECT_TRUE(isErrorElement(inverted));
+    // Four nearly coplanar points: fine angles and edges, almost no volume.
+    const double eps = 1e-5;
+    const ElementQuality sliver = tetQuality({{{0, 0, 0}, {1, 1, 0}, {0, 1, eps}, {1, 0, eps}}});
+    EXPECT_GT(sliver.volume, 0);
+    EXPECT_FALSE(isErrorElement(sliver));
+    EXPECT_LT(sliver.shapeFactor, 1e-4);
+    EXPECT_TRUE(isWarningElement(ElementShape::TET, sliver));
+    EXPECT_TRUE(isStrictWarningElement(ElementShape::TET, sliver));
+    EXPECT_GT(sliver.maxDihedral, 179.0);
+    const ElementQuality good = tetQuality({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
+    EXPECT_FALSE(isWarningElement(ElementShape::TET, good));
+    EXPECT_FALSE(isStrictWarningElement(ElementShape::TET, good));
+    // A hex with one corner pushed through the opposite face: a negative corner Jacobian.
+    std::array<Point3, 8> bad{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+    bad[6] = {0.2, 0.2, -0.5};
+    EXPECT_TRUE(isErrorElement(hexQuality(bad)));
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
