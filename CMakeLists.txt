@@ -55,6 +55,7 @@ add_library(vdbmesh_core STATIC
   src/memory_budget.cpp
   src/nifti_raw_check.cpp
   src/mesh_components.cpp
+  src/mesh_quality.cpp
   src/mesh_scan.cpp
   src/mesh_voxels.cpp
   src/phantom.cpp
@@ -64,6 +65,7 @@ add_library(vdbmesh_core STATIC
   src/write_fe_model.cpp
   src/write_mesh.cpp
   src/write_results.cpp
+  src/vtu_mesh.cpp
   src/cell_table/cell_boundary.cpp
   src/cell_table/cell_table_generator.cpp
   src/cell_table/cell_tables.cpp
@@ -81,7 +83,7 @@ if(VDBMESH_SANITIZE)
 endif()
 target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)
+target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)
 
 # ---- the one CLI binary -----------------------------------------------------------------------
 add_executable(vdbmesh
@@ -90,6 +92,7 @@ add_executable(vdbmesh
   cli/main.cpp
   cli/mesh_command.cpp
   cli/phantom_command.cpp
+  cli/quality_command.cpp
   cli/stage_timer.cpp
   cli/tables_command.cpp
 )

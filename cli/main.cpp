@@ -4,6 +4,7 @@
 #include "info_command.h"
 #include "mesh_command.h"
 #include "phantom_command.h"
+#include "quality_command.h"
 #include "tables_command.h"
 
 #include "vdbmesh/errors.h"
@@ -27,6 +28,7 @@ main(int argc, char** argv)
     vdbmesh::cli::addInfoCommand(app);
     vdbmesh::cli::addMeshCommand(app);
     vdbmesh::cli::addPhantomCommand(app);
+    vdbmesh::cli::addQualityCommand(app);
     vdbmesh::cli::addTablesCommand(app);
     // One line on stderr and a documented exit code (include/vdbmesh/errors.h).
     auto fail = [](const std::exception& e, int code) {
@@ -46,6 +48,8 @@ main(int argc, char** argv)
         return fail(e, vdbmesh::EXIT_OUTPUT);
     } catch (const vdbmesh::EmptyMeshError& e) {
         return fail(e, vdbmesh::EXIT_EMPTY_MESH);
+    } catch (const vdbmesh::BadElementsError& e) {
+        return fail(e, vdbmesh::EXIT_BAD_ELEMENTS);
     } catch (const std::invalid_argument& e) {
         return fail(e, vdbmesh::EXIT_USAGE);
     } catch (const std::bad_alloc& e) {

@@ -13,6 +13,7 @@
 #include "vdbmesh/label_names.h"
 #include "vdbmesh/load_scan.h"
 #include "vdbmesh/mesh_components.h"
+#include "vdbmesh/mesh_quality.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/prepare_field.h"
 #include "vdbmesh/quadratic_mesh.h"
@@ -361,6 +362,8 @@ runMesh(const MeshOptions& opt)
         throw UsageError(opt.input + ": the mesh has " + std::to_string(components.size()) +
                          " components; a loose island makes the FE system singular (use --largest or --seed)");
     }
+    timer.start("quality");
+    const MeshQuality quality = measureMeshQuality(cornerMeshOf(mesh));
     timer.start("write");
     MeshFileOptions fileOptions;
     fileOptions.dialect = dialect;
@@ -392,6 +395,7 @@ runMesh(const MeshOptions& opt)
         report["labels"] = {{"file", opt.labels}, {"chosen", chosen}, {"elements", counts}};
     }
     report["preparation"] = steps;
+    report["quality"] = qualityJson(quality);
     {
         nlohmann::json mats = nlohmann::json::array();
         std::vector<std::size_t> used(model.materials.size(), 0);
@@ -445,6 +449,7 @@ runMesh(const MeshOptions& opt)
                   << mesh.tetCount() << " tets, " << mesh.pyramidCount() << " pyramids, "
                   << mesh.transitionFaces << " transition faces, " << components.size()
                   << " component(s)\n"
+                  << "quality\n" << qualityTable(quality)
                   << "wrote     " << opt.output << "\n"
                   << "time      ";
         for (const auto& [name, s] : timer.seconds()) std::cout << name << " " << formatNumber(s) << " s, ";

@@ -9,6 +9,7 @@
 /// | 3 | input: missing, unreadable, truncated or invalid scan |
 /// | 4 | output: the output cannot be written |
 /// | 5 | empty mesh: nothing is inside at the chosen isovalue (unless --allow-empty) |
+/// | 6 | bad elements: `quality` found elements with non-positive volume or Jacobian |
 #pragma once
 
 #include <stdexcept>
@@ -40,6 +41,12 @@ struct EmptyMeshError : std::runtime_error
     using std::runtime_error::runtime_error;
 };
 
+/// `quality` found error elements (non-positive volume or Jacobian).
+struct BadElementsError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
 enum ExitCode : int {
     EXIT_OK = 0,
     EXIT_INTERNAL = 1,
@@ -47,6 +54,7 @@ enum ExitCode : int {
     EXIT_INPUT = 3,
     EXIT_OUTPUT = 4,
     EXIT_EMPTY_MESH = 5,
+    EXIT_BAD_ELEMENTS = 6,
 };
 
 }  // namespace vdbmesh
