@@ -62,6 +62,7 @@ add_library(vdbmesh_core STATIC
   src/prepare_field.cpp
   src/quadratic_mesh.cpp
   src/scan.cpp
+  src/sdf_sweep.cpp
   src/write_fe_model.cpp
   src/write_mesh.cpp
   src/write_results.cpp
@@ -94,6 +95,7 @@ add_executable(vdbmesh
   cli/phantom_command.cpp
   cli/quality_command.cpp
   cli/stage_timer.cpp
+  cli/sweep_command.cpp
   cli/tables_command.cpp
 )
 target_link_libraries(vdbmesh PRIVATE vdbmesh_core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include "mesh_command.h"
 #include "phantom_command.h"
 #include "quality_command.h"
+#include "sweep_command.h"
 #include "tables_command.h"
 
 #include "vdbmesh/errors.h"
@@ -29,6 +30,7 @@ main(int argc, char** argv)
     vdbmesh::cli::addMeshCommand(app);
     vdbmesh::cli::addPhantomCommand(app);
     vdbmesh::cli::addQualityCommand(app);
+    vdbmesh::cli::addSweepCommand(app);
     vdbmesh::cli::addTablesCommand(app);
     // One line on stderr and a documented exit code (include/vdbmesh/errors.h).
     auto fail = [](const std::exception& e, int code) {
