@@ -46,6 +46,7 @@ add_library(vdbmesh_core STATIC
   src/image_io.cpp
   src/image_stats.cpp
   src/inp_deck.cpp
+  src/interruption.cpp
   src/inside_mask.cpp
   src/label_map.cpp
   src/label_names.cpp

@@ -11,6 +11,7 @@
 #include "vdbmesh/errors.h"
 
 #include "vdbmesh/image_io.h"
+#include "vdbmesh/interruption.h"
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +23,7 @@ main(int argc, char** argv)
 {
     CLI::App app{"vdbmesh " VDBMESH_VERSION
                  ": marching-cubes-smoothed voxel meshes of CT scans for ABAQUS and CalculiX"};
+    vdbmesh::installInterruptionHandlers();
     vdbmesh::silenceReaderWarnings();
     app.set_version_flag("--version", "vdbmesh " VDBMESH_VERSION);
     app.require_subcommand(1);

@@ -125,20 +125,12 @@ formatNumber(double v)
 void
 writeReport(const std::string& path, const nlohmann::json& report)
 {
-    const std::string tmp = path + ".partial";
-    {
-        std::ofstream out(tmp);
-        out << report.dump(2) << "\n";
-        out.close();
-        if (!out) {
-            std::remove(tmp.c_str());
-            throw OutputError(path + ": cannot write the report");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw OutputError(path + ": cannot move the report into place");
-    }
+    AtomicFile file(path);
+    std::ofstream out(file.temporaryPath());
+    out << report.dump(2) << "\n";
+    out.close();
+    if (!out) throw OutputError(path + ": cannot write the report");
+    file.commit();
 }
 
 std::string

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include "vdbmesh/errors.h"
+#include "vdbmesh/interruption.h"
 
 #include <stdexcept>
 #include <unistd.h>
@@ -17,16 +18,20 @@ AtomicFile::AtomicFile(std::string path) : mPath(std::move(path))
     const std::string name = ".vdbmesh-partial-" + std::to_string(::getpid()) + "-" +
                              p.filename().string();
     mTemporary = (p.parent_path() / name).string();
+    mSlot = detail::registerTemporary(mTemporary.c_str());
 }
 
 AtomicFile::~AtomicFile()
 {
     if (!mCommitted) std::remove(mTemporary.c_str());
+    detail::unregisterTemporary(mSlot);
 }
 
 void
 AtomicFile::commit()
 {
+    detail::unregisterTemporary(mSlot);   // from here the file is finished: an interruption keeps it
+    mSlot = -1;
     if (std::rename(mTemporary.c_str(), mPath.c_str()) != 0) {
         const std::string reason = std::strerror(errno);
         std::remove(mTemporary.c_str());

@@ -17,6 +17,7 @@ add_executable(vdbmesh_tests
   test_cli.cpp
   test_edge_parameter.cpp
   test_element_quality.cpp
+  test_faults.cpp
   test_fe_deck.cpp
   test_fe_results.cpp
   test_fe_study.cpp

@@ -10,6 +10,7 @@
 /// | 4 | output: the output cannot be written |
 /// | 5 | empty mesh: nothing is inside at the chosen isovalue (unless --allow-empty) |
 /// | 6 | bad elements: `quality` found elements with non-positive volume or Jacobian |
+/// | 128 + n | interrupted by signal n (SIGINT 130, SIGTERM 143, SIGHUP 129); unfinished outputs removed (interruption.h) |
 #pragma once
 
 #include <stdexcept>
