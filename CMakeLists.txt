@@ -93,6 +93,7 @@ add_executable(vdbmesh
   cli/info_command.cpp
   cli/main.cpp
   cli/mesh_command.cpp
+  cli/output_files.cpp
   cli/phantom_command.cpp
   cli/quality_command.cpp
   cli/stage_timer.cpp

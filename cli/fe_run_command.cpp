@@ -1,5 +1,6 @@
 #include "fe_run_command.h"
 
+#include "output_files.h"
 #include "stage_timer.h"
 
 #include "vdbmesh/atomic_file.h"
@@ -107,12 +108,7 @@ runFeRun(const FeRunOptions& opt)
             {"applied_unit", torsion ? "rad" : "mm"}, {"axial_force_N", result.force}, {"torque_Nmm", result.torque},
             {"stiffness", result.stiffness}, {"stiffness_unit", torsion ? "N mm/rad" : "N/mm"},
             {"reaction_nodes", result.nodes}, {"results", vtu}, {"log", log}};
-        AtomicFile file(opt.report);
-        std::ofstream out(file.temporaryPath());
-        out << report.dump(2) << "\n";
-        out.close();
-        if (!out) throw OutputError(opt.report + ": cannot write the report");
-        file.commit();
+        writeJsonFile(opt.report, report);
     }
     if (!opt.quiet) {
         std::cout << "solved    " << opt.deck << " (" << deck.nodeCount() << " nodes, " << deck.elementCount() << " elements)\n";

@@ -1,5 +1,6 @@
 #include "mesh_command.h"
 
+#include "output_files.h"
 #include "stage_timer.h"
 
 #include "vdbmesh/file_hash.h"
@@ -120,17 +121,6 @@ formatNumber(double v)
     std::ostringstream s;
     s << v;
     return s.str();
-}
-
-void
-writeReport(const std::string& path, const nlohmann::json& report)
-{
-    AtomicFile file(path);
-    std::ofstream out(file.temporaryPath());
-    out << report.dump(2) << "\n";
-    out.close();
-    if (!out) throw OutputError(path + ": cannot write the report");
-    file.commit();
 }
 
 std::string
@@ -426,7 +416,7 @@ runMesh(const MeshOptions& opt)
     struct rusage usage {};
     getrusage(RUSAGE_SELF, &usage);
     report["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;   // ru_maxrss is in KiB on Linux
-    if (!opt.report.empty()) writeReport(opt.report, report);
+    if (!opt.report.empty()) writeJsonFile(opt.report, report);
 
     if (!opt.quiet) {
         std::cout << "read      " << opt.input << " (" << what << "): " << dims.x() << "x" << dims.y() << "x"

@@ -1,5 +1,7 @@
 #include "quality_command.h"
 
+#include "output_files.h"
+
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/errors.h"
 #include "vdbmesh/inp_deck.h"
@@ -45,13 +47,7 @@ runQuality(const QualityOptions& opt)
     if (mesh.shapes.empty()) throw InputError(opt.mesh + ": no solid elements");
     const MeshQuality q = measureMeshQuality(mesh);
     if (!opt.report.empty()) {
-        nlohmann::json report = {{"mesh", opt.mesh}, {"quality", qualityJson(q)}, {"skipped_cells", skipped}};
-        AtomicFile file(opt.report);
-        std::ofstream out(file.temporaryPath());
-        out << report.dump(2) << "\n";
-        out.close();
-        if (!out) throw OutputError(opt.report + ": cannot write the report");
-        file.commit();
+        writeJsonFile(opt.report, {{"mesh", opt.mesh}, {"quality", qualityJson(q)}, {"skipped_cells", skipped}});
     }
     if (!opt.quiet) {
         std::cout << opt.mesh << "\n" << qualityTable(q);

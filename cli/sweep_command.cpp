@@ -1,5 +1,6 @@
 #include "sweep_command.h"
 
+#include "output_files.h"
 #include "stage_timer.h"
 
 #include "vdbmesh/atomic_file.h"
@@ -29,17 +30,6 @@ struct SweepOptions
 };
 
 void
-writeText(const std::string& path, const std::string& text)
-{
-    AtomicFile file(path);
-    std::ofstream out(file.temporaryPath());
-    out << text;
-    out.close();
-    if (!out) throw OutputError(path + ": write failed");
-    file.commit();
-}
-
-void
 runSweep(const SweepOptions& opt)
 {
     const std::vector<double> sdfs = parseSdfList(opt.sdf);
@@ -58,10 +48,10 @@ runSweep(const SweepOptions& opt)
     const std::vector<SweepRow> rows = sweepSdf(scan, params, sdfs);
     timer.stop();
     const std::string csv = sweepCsv(rows);
-    if (!opt.csv.empty()) writeText(opt.csv, csv);
+    if (!opt.csv.empty()) writeTextFile(opt.csv, csv);
     if (!opt.plot.empty()) {
         const std::string title = opt.title.empty() ? opt.input + ", iso " + CLI::detail::to_string(opt.iso) + ", " + opt.mode : opt.title;
-        writeText(opt.plot, sweepSvg(rows, title, opt.paper));
+        writeTextFile(opt.plot, sweepSvg(rows, title, opt.paper));
     }
     if (!opt.quiet) {
         std::printf("%s (%s), iso %g, %s\n%5s %10s %8s %10s %8s %10s %10s %12s %10s %10s\n", opt.input.c_str(), what.c_str(), opt.iso,

@@ -2,6 +2,8 @@
 
 #include "vdbmesh/errors.h"
 
+#include "text_case.h"
+
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
@@ -12,12 +14,7 @@ namespace vdbmesh {
 
 namespace {
 
-std::string
-upper(std::string s)
-{
-    for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
-    return s;
-}
+using detail::upper;
 
 // "... for set SUPERIOR and time  0.1000000E+01" -> "SUPERIOR".
 std::string

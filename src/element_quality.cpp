@@ -1,5 +1,7 @@
 #include "vdbmesh/element_quality.h"
 
+#include "vec3.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -10,29 +12,10 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-Point3
-sub(const Point3& a, const Point3& b)
-{
-    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-
-double
-dot(const Point3& a, const Point3& b)
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-Point3
-cross(const Point3& a, const Point3& b)
-{
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-double
-norm(const Point3& a)
-{
-    return std::sqrt(dot(a, a));
-}
+using detail::cross;
+using detail::dot;
+using detail::norm;
+using detail::sub;
 
 double
 det(const Point3& a, const Point3& b, const Point3& c)

@@ -2,6 +2,8 @@
 
 #include "vdbmesh/errors.h"
 
+#include "text_case.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -19,12 +21,7 @@ const InpElementType kTypes[] = {
     {"C3D10", 10, 24}, {"C3D20", 20, 25}, {"C3D20R", 20, 25},
 };
 
-std::string
-upper(std::string s)
-{
-    for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
-    return s;
-}
+using detail::upper;
 
 std::string
 trim(const std::string& s)

@@ -4,6 +4,8 @@
 
 #include "vdbmesh/errors.h"
 
+#include "vec3.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +13,7 @@ namespace vdbmesh {
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using detail::Vec3;
 
 Vec3
 nodeAt(const VolumeMesh& mesh, std::uint32_t v)
@@ -28,17 +30,8 @@ centroidOf(const VolumeMesh& mesh, const std::vector<std::uint32_t>& nodes)
     return c;
 }
 
-double
-dot(const Vec3& a, const Vec3& b)
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-Vec3
-cross(const Vec3& a, const Vec3& b)
-{
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+using detail::cross;
+using detail::dot;
 
 // The part of p - q perpendicular to the axis.
 Vec3

@@ -1,0 +1,36 @@
+/// @file vec3.h
+/// @brief The few 3-vector operations the FE and quality code need, on std::array.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+namespace vdbmesh::detail {
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3
+sub(const Vec3& a, const Vec3& b)
+{
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+
+inline double
+dot(const Vec3& a, const Vec3& b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+inline Vec3
+cross(const Vec3& a, const Vec3& b)
+{
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+inline double
+norm(const Vec3& a)
+{
+    return std::sqrt(dot(a, a));
+}
+
+}  // namespace vdbmesh::detail
