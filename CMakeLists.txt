@@ -56,6 +56,7 @@ add_library(vdbmesh_core STATIC
   src/memory_budget.cpp
   src/nifti_raw_check.cpp
   src/mesh_components.cpp
+  src/mesh_memory.cpp
   src/mesh_quality.cpp
   src/mesh_scan.cpp
   src/mesh_voxels.cpp

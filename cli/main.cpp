@@ -12,6 +12,7 @@
 
 #include "vdbmesh/image_io.h"
 #include "vdbmesh/interruption.h"
+#include "vdbmesh/mesh_memory.h"
 
 #include <CLI/CLI.hpp>
 
@@ -54,6 +55,8 @@ main(int argc, char** argv)
         return fail(e, vdbmesh::EXIT_EMPTY_MESH);
     } catch (const vdbmesh::BadElementsError& e) {
         return fail(e, vdbmesh::EXIT_BAD_ELEMENTS);
+    } catch (const vdbmesh::MemoryLimitError& e) {
+        return fail(e, vdbmesh::EXIT_MEMORY);
     } catch (const std::invalid_argument& e) {
         return fail(e, vdbmesh::EXIT_USAGE);
     } catch (const std::bad_alloc& e) {

@@ -13,7 +13,9 @@
 #include "vdbmesh/label_map.h"
 #include "vdbmesh/label_names.h"
 #include "vdbmesh/load_scan.h"
+#include "vdbmesh/memory_budget.h"
 #include "vdbmesh/mesh_components.h"
+#include "vdbmesh/mesh_memory.h"
 #include "vdbmesh/mesh_quality.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/prepare_field.h"
@@ -75,6 +77,7 @@ struct MeshOptions
     double displacement = 0.0;
     double angle = 0.0;   // degrees
     std::string solver = "direct";
+    std::string maxMemory;   // empty: the memory available now
     bool plates = false;
 };
 
@@ -113,6 +116,24 @@ bool
 wantsPreparation(const MeshOptions&)
 {
     return true;
+}
+
+// "8G", "512M", "100k", "123456" (bytes); 0 disables the limit.
+std::uint64_t
+parseByteSize(const std::string& text)
+{
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::logic_error&) {
+        used = 0;
+    }
+    const std::string unit = text.substr(used);
+    const double scale = unit.empty() || unit == "B" ? 1.0 : unit == "k" || unit == "K" ? 1024.0 : unit == "M" ? 1048576.0
+                       : unit == "G" ? 1073741824.0 : unit == "T" ? 1099511627776.0 : -1.0;
+    if (used == 0 || scale < 0 || !(v >= 0)) throw UsageError("--max-memory " + text + ": expected bytes, or a number with K, M, G or T");
+    return std::uint64_t(v * scale);
 }
 
 std::string
@@ -278,11 +299,14 @@ runMesh(const MeshOptions& opt)
     params.sdf = opt.sdf;
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
+    params.maxMemoryBytes = opt.maxMemory.empty() ? availableMemoryBytes() : parseByteSize(opt.maxMemory);
     VolumeMesh mesh;
     try {
         arena.execute([&] { mesh = meshScan(scan, params); });
     } catch (const EmptyMeshError& e) {
         throw EmptyMeshError(opt.input + ": " + e.what());
+    } catch (const MemoryLimitError& e) {
+        throw MemoryLimitError(opt.input + ": " + e.what());
     }
     if (!opt.labels.empty()) assignElementLabels(mesh, labelGrid, gridLabels, chosen);
     if (opt.ras) convertToRas(mesh);
@@ -462,6 +486,8 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores); never changes the output")
         ->capture_default_str();
     cmd->add_option("--report", opt->report, "Write inputs, options, counts and timings as JSON");
+    cmd->add_option("--max-memory", opt->maxMemory,
+        "Refuse a mesh whose estimated memory exceeds this (e.g. 8G; 0: no limit; default: the memory available)");
     cmd->add_flag("--resample", opt->resample,
         "DICOM: interpolate uneven or missing slices onto a uniform grid at the median spacing");
     cmd->add_flag("--largest", opt->largest, "Keep only the largest connected component (18-connected)");

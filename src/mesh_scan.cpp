@@ -5,6 +5,8 @@
 // a cell see its +x/+y/+z neighbour's case (transition faces).
 #include "vdbmesh/mesh_scan.h"
 
+#include "vdbmesh/mesh_memory.h"
+
 #include "vdbmesh/cell_tables.h"
 #include "vdbmesh/cube.h"
 #include "vdbmesh/edge_parameter.h"
@@ -260,6 +262,7 @@ public:
             throw std::invalid_argument("the mesh would need more than 2^31 - 1 node or element ids "
                                         "(ABAQUS and VTK readers use 32-bit ids); raise --iso or crop the scan");
         }
+        requireMeshMemory(nodes, total.hexes, total.tets, total.pyramids, mParams.maxMemoryBytes);
         VolumeMesh mesh;
         mesh.cornerNodes = total.corners;
         mesh.edgeNodes = total.edges;

@@ -6,6 +6,7 @@
 
 #include "vdbmesh/cube.h"
 #include "vdbmesh/inside_mask.h"
+#include "vdbmesh/mesh_memory.h"
 
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tree/LeafManager.h>
@@ -63,6 +64,7 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     if (nodeBase.back() > kMax || hexBase.back() > kMax) {
         throw std::invalid_argument("the mesh would need more than 2^31 - 1 node or element ids");
     }
+    requireMeshMemory(nodeBase.back(), hexBase.back(), 0, 0, params.maxMemoryBytes);
 
     VolumeMesh mesh;
     mesh.cornerNodes = nodeBase.back();

@@ -52,5 +52,25 @@ TEST(Faults, FileSizeLimitIsAWriteErrorWithNoFile)
     }
 }
 
+TEST(Faults, MemoryGuardRefusesBeforeAllocating)
+{
+    TempDir dir;
+    ASSERT_EQ(runCommand(cliPath() + " phantom sphere --dims 40,40,40 --radius 15 -o s.nii.gz -q", dir.path().string()).exitCode, 0);
+    for (const char* mode : {"hex-tet", "voxel"}) {
+        auto r = runCommand(cliPath() + " mesh s.nii.gz --iso 500 --mode " + mode + " --max-memory 1M -o s.inp", dir.path().string());
+        EXPECT_EQ(r.exitCode, 7) << r.err;
+        EXPECT_NE(r.err.find("s.nii.gz: the mesh ("), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("needs about "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("limit of 1 MiB"), std::string::npos) << r.err;
+        EXPECT_EQ(leftovers(dir, "s.nii.gz"), std::vector<std::string>{}) << mode;
+        // The estimate is an upper bound: what the run then takes stays below it.
+        r = runCommand(cliPath() + " mesh s.nii.gz --iso 500 --mode " + mode + " --max-memory 2G -o s.inp -q", dir.path().string());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        std::filesystem::remove(dir.file("s.inp"));
+    }
+    const auto r = runCommand(cliPath() + " mesh s.nii.gz --iso 500 --max-memory lots -o s.inp", dir.path().string());
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+}
+
 }  // namespace
 }  // namespace vdbmesh::test

@@ -10,6 +10,7 @@
 /// | 4 | output: the output cannot be written |
 /// | 5 | empty mesh: nothing is inside at the chosen isovalue (unless --allow-empty) |
 /// | 6 | bad elements: `quality` found elements with non-positive volume or Jacobian |
+/// | 7 | memory: the mesh's estimated memory exceeds --max-memory (mesh_memory.h) |
 /// | 128 + n | interrupted by signal n (SIGINT 130, SIGTERM 143, SIGHUP 129); unfinished outputs removed (interruption.h) |
 #pragma once
 
@@ -56,6 +57,7 @@ enum ExitCode : int {
     EXIT_OUTPUT = 4,
     EXIT_EMPTY_MESH = 5,
     EXIT_BAD_ELEMENTS = 6,
+    EXIT_MEMORY = 7,
 };
 
 }  // namespace vdbmesh

@@ -31,6 +31,9 @@ struct MeshParams
     /// Optional: receives one bit per TBB thread slot (index mod 64) that ran part of a pass,
     /// so tests can prove that several threads took part.
     std::atomic<std::uint64_t>* threadSlotsSeen = nullptr;
+    /// Refuse (MemoryLimitError) when the mesh's estimated memory exceeds this many bytes,
+    /// checked after classification, before the mesh is allocated; 0: no limit.
+    std::uint64_t maxMemoryBytes = 0;
 };
 
 /// @brief Meshes the region `value >= iso` of `scan`.
