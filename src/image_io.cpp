@@ -120,6 +120,7 @@ readImage(const std::string& path)
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
     if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image file");
+    if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
     checkHeader(path);
     if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
 

@@ -66,6 +66,10 @@ parseKeyword(const std::string& line)
     return k;
 }
 
+// Set members allowed in all, beyond kMembersPerDefinedId per node and element (reserveMembers).
+constexpr std::uint64_t kMemberSlack = 1u << 20;
+constexpr std::uint64_t kMembersPerDefinedId = 32;
+
 class Parser
 {
 public:
@@ -178,20 +182,38 @@ private:
             const std::uint64_t first = integer(items[0]), last = integer(items[1]);
             const std::uint64_t step = items.size() > 2 && !items[2].empty() ? integer(items[2]) : 1;
             if (step == 0 || last < first) fail("GENERATE needs first <= last and a positive step");
-            if ((last - first) / step > (std::uint64_t(1) << 32)) fail("GENERATE range is too large");
-            for (std::uint64_t v = first; v <= last; v += step) members.push_back(v);
+            const std::uint64_t count = (last - first) / step + 1;   // counted: v += step may wrap
+            reserveMembers(count);
+            for (std::uint64_t i = 0; i < count; ++i) members.push_back(first + i * step);
             return;
         }
         for (const auto& item : items) {
             if (item.empty()) continue;
             if (std::isdigit(static_cast<unsigned char>(item[0]))) {
+                reserveMembers(1);
                 members.push_back(integer(item));
             } else {
                 const auto other = sets.find(upper(item));
                 if (other == sets.end()) fail("set " + item + " is not defined before it is used");
-                if (&other->second != &members) members.insert(members.end(), other->second.begin(), other->second.end());
+                if (&other->second == &members) continue;
+                reserveMembers(other->second.size());
+                members.insert(members.end(), other->second.begin(), other->second.end());
             }
         }
+    }
+
+    // Set lines expand (GENERATE ranges, sets named inside sets, which can double a set per
+    // line): the members of all sets together are held to a multiple of what the deck
+    // defines, so a few bytes of file cannot ask for gigabytes. Real decks list each node or
+    // element in a handful of sets.
+    void reserveMembers(std::uint64_t count)
+    {
+        const std::uint64_t limit = kMemberSlack + kMembersPerDefinedId * (mDeck.nodeIds.size() + mElementsDefined);
+        if (count > limit || mSetMembers > limit - count) {
+            fail("the sets list more than " + std::to_string(limit) + " ids in all, " + std::to_string(kMembersPerDefinedId) +
+                 " per node and element defined before them");
+        }
+        mSetMembers += count;
     }
 
     void finishElementLine()
@@ -203,6 +225,7 @@ private:
                  std::to_string(block.type->nodes) + " nodes");
         }
         block.ids.push_back(mPending[0]);
+        ++mElementsDefined;
         for (std::size_t i = 1; i < mPending.size(); ++i) {
             const auto at = mDeck.nodeIndex.find(mPending[i]);
             if (at == mDeck.nodeIndex.end()) fail("element " + std::to_string(mPending[0]) + " names undefined node " + std::to_string(mPending[i]));
@@ -243,6 +266,8 @@ private:
     KeywordLine mKeyword;
     std::string mCurrentSet;
     std::vector<std::uint64_t> mPending;   // the element being read (id, nodes...)
+    std::uint64_t mElementsDefined = 0;
+    std::uint64_t mSetMembers = 0;         // in all *NSET and *ELSET data lines so far
     InpDeck mDeck;
 };
 

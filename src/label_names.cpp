@@ -3,6 +3,7 @@
 #include "vdbmesh/errors.h"
 
 #include <cctype>
+#include <charconv>
 #include <fstream>
 #include <sstream>
 
@@ -44,9 +45,10 @@ std::int32_t
 parseLabel(const std::string& text, const std::map<std::int32_t, std::string>& names)
 {
     if (!text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-')) {
-        std::size_t used = 0;
-        const long v = std::stol(text, &used);
-        if (used == text.size()) return std::int32_t(v);
+        std::int32_t v = 0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec == std::errc::result_out_of_range) throw UsageError("--label " + text + ": out of the range of label values");
+        if (r.ec == std::errc() && r.ptr == text.data() + text.size()) return v;
     }
     for (const auto& [label, name] : names) {
         if (name == text) return label;

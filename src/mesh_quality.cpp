@@ -43,7 +43,8 @@ add(MeasureRange& r, double v)
     r.mean += v;
     const int bins = int(r.histogram.size());
     const double t = (v - r.lo) / (r.hi - r.lo) * bins;
-    const int b = std::isfinite(t) ? std::clamp(int(std::floor(t)), 0, bins - 1) : (t > 0 ? bins - 1 : 0);
+    // Clamped as a double: a huge finite t does not fit an int (fuzz finding).
+    const int b = std::isfinite(t) ? int(std::clamp(std::floor(t), 0.0, double(bins - 1))) : (t > 0 ? bins - 1 : 0);
     ++r.histogram[std::size_t(b)];
 }
 

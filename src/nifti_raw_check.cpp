@@ -4,9 +4,11 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -22,12 +24,19 @@ endsWith(const std::string& s, const char* suffix)
     return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
 }
 
+// Physical bounds of a scan's geometry, in mm: 1 nm to 1 km voxels, positions within 1000 km.
+constexpr float kMinSpacingMm = 1e-6f, kMaxSpacingMm = 1e6f, kMaxCoordinateMm = 1e9f;
+
+// A header or data value; `swapped` for files written on a machine of the other byte order.
 template<typename T>
 T
-field(const unsigned char* header, std::size_t offset)
+field(const unsigned char* bytes, std::size_t offset, bool swapped = false)
 {
+    unsigned char raw[sizeof(T)];
+    std::memcpy(raw, bytes + offset, sizeof raw);
+    if (swapped) std::reverse(raw, raw + sizeof raw);
     T v;
-    std::memcpy(&v, header + offset, sizeof v);
+    std::memcpy(&v, raw, sizeof v);
     return v;
 }
 
@@ -39,8 +48,10 @@ isNiftiPath(const std::string& path)
     return endsWith(path, ".nii") || endsWith(path, ".nii.gz");
 }
 
+namespace {
+
 void
-checkNiftiRaw(const std::string& path)
+checkNifti(const std::string& path, bool withData)
 {
     std::unique_ptr<gzFile_s, decltype(&gzclose)> f(gzopen(path.c_str(), "rb"), &gzclose);
     if (!f) throw InputError(path + ": cannot open for reading");
@@ -48,41 +59,71 @@ checkNiftiRaw(const std::string& path)
     if (gzread(f.get(), header, sizeof header) != int(sizeof header)) {
         throw InputError(path + ": too short for a NIfTI header");
     }
-    // Only little-endian NIfTI-1 is checked here; anything else is left to ITK.
-    if (field<std::int32_t>(header, 0) != 348) return;
-    const auto* dim = reinterpret_cast<const unsigned char*>(header + 40);
-    const int ndim = field<std::int16_t>(dim, 0);
-    std::size_t voxels = 1;
-    for (int d = 1; d <= std::min(ndim, 7); ++d) voxels *= std::size_t(std::max<std::int16_t>(field<std::int16_t>(dim, 2 * d), 0));
-    const int datatype = field<std::int16_t>(header, 70);
-    const int bitpix = field<std::int16_t>(header, 72);
+    // NIfTI-1 in either byte order (sizeof_hdr is 348); anything else is left to ITK.
+    const bool swapped = field<std::int32_t>(header, 0) != 348;
+    if (swapped && field<std::int32_t>(header, 0, true) != 348) return;
+    auto get16 = [&](std::size_t at) { return field<std::int16_t>(header, at, swapped); };
+    auto getFloat = [&](std::size_t at) { return field<float>(header, at, swapped); };
+    const int ndim = get16(40);
+    // At most 7 factors below 2^15: the product fits in 64 bits (the data size may not).
+    std::uint64_t voxels = 1;
+    for (int d = 1; d <= std::min(ndim, 7); ++d) voxels *= std::uint64_t(std::max<std::int16_t>(get16(40 + 2 * d), 0));
+    const int datatype = get16(70);
+    const int bitpix = get16(72);
+    // Spacing and orientation within physical bounds: ITK's reader aborts the whole process
+    // (vnl's assert_finite in an SVD) when the matrix it derives from them is not finite,
+    // which finite but extreme header values also cause (fuzz finding).
     for (int a = 1; a <= 3 && a <= ndim; ++a) {
-        const float s = field<float>(header, 76 + 4 * a);
-        if (!(s > 0) || !std::isfinite(s)) {
+        const float s = getFloat(76 + 4 * a);
+        if (!(s >= kMinSpacingMm && s <= kMaxSpacingMm)) {
             std::ostringstream m;
-            m << path << ": voxel spacing (pixdim[" << a << "]) is " << s << "; it must be positive";
+            m << path << ": voxel spacing (pixdim[" << a << "]) is " << s << "; it must be positive, "
+              << kMinSpacingMm << " to " << kMaxSpacingMm << " mm";
             throw InputError(m.str());
         }
     }
-    const float voxOffset = field<float>(header, 108);
-    if (ndim < 1 || ndim > 7 || bitpix <= 0 || voxOffset < 348) return;   // ITK will say
-    // Skip to the data, then stream it: count the bytes and, for float data, look for NaN/Inf.
-    std::vector<char> skip(std::size_t(voxOffset) - 348);
-    if (!skip.empty() && gzread(f.get(), skip.data(), unsigned(skip.size())) != int(skip.size())) {
-        throw InputError(path + ": ends before its voxel data (truncated)");
+    auto bounded = [](float v) { return std::abs(v) <= kMaxCoordinateMm; };   // false for NaN
+    for (std::size_t at : {76u, 256u, 260u, 264u, 268u, 272u, 276u}) {
+        if (!bounded(getFloat(at))) throw InputError(path + ": the orientation (qform) has NaN, infinite or absurd values");
     }
-    const std::size_t expected = voxels * std::size_t(bitpix / 8);
-    const bool isFloat32 = datatype == 16, isFloat64 = datatype == 64;
+    for (std::size_t at = 280; at < 328; at += 4) {
+        if (!bounded(getFloat(at))) throw InputError(path + ": the orientation (sform) has NaN, infinite or absurd values");
+    }
+    if (get16(254) > 0) {   // sform_code: the sform is used; its columns are the voxel axes
+        for (int c = 0; c < 3; ++c) {
+            double norm2 = 0;
+            for (int r = 0; r < 3; ++r) norm2 += std::pow(double(getFloat(280 + 16 * r + 4 * c)), 2);
+            if (!(std::sqrt(norm2) >= kMinSpacingMm)) throw InputError(path + ": the sform maps a voxel axis to (almost) nothing");
+        }
+    }
+    const float voxOffset = getFloat(108);
+    if (ndim < 1 || ndim > 7 || bitpix <= 0 || !(voxOffset >= 348)) return;   // ITK will say
+    if (voxels > std::numeric_limits<std::uint64_t>::max() / 8 || !(voxOffset < 0x1p62f)) {
+        throw InputError(path + ": the header's dimensions or data offset are impossibly large");
+    }
+    if (!withData) return;
+    // Skip to the data, then stream it: count the bytes and, for float data, look for NaN/Inf.
+    // Both go through one bounded buffer, whatever the header claims.
     std::vector<char> buffer(1 << 20);
-    std::size_t got = 0, nonFinite = 0;
+    for (std::uint64_t skip = std::uint64_t(voxOffset) - 348; skip > 0;) {
+        const unsigned want = unsigned(std::min<std::uint64_t>(buffer.size(), skip));
+        if (gzread(f.get(), buffer.data(), want) != int(want)) {
+            throw InputError(path + ": ends before its voxel data (truncated)");
+        }
+        skip -= want;
+    }
+    const std::uint64_t expected = voxels * std::uint64_t(bitpix / 8);
+    const bool isFloat32 = datatype == 16, isFloat64 = datatype == 64;
+    std::uint64_t got = 0, nonFinite = 0;
     while (got < expected) {
-        const unsigned want = unsigned(std::min(buffer.size(), expected - got));
+        const unsigned want = unsigned(std::min<std::uint64_t>(buffer.size(), expected - got));
         const int n = gzread(f.get(), buffer.data(), want);
         if (n <= 0) break;
+        const auto* bytes = reinterpret_cast<const unsigned char*>(buffer.data());
         if (isFloat32) {
-            for (int i = 0; i + 4 <= n; i += 4) nonFinite += !std::isfinite(field<float>(reinterpret_cast<unsigned char*>(buffer.data()), std::size_t(i)));
+            for (int i = 0; i + 4 <= n; i += 4) nonFinite += !std::isfinite(field<float>(bytes, std::size_t(i), swapped));
         } else if (isFloat64) {
-            for (int i = 0; i + 8 <= n; i += 8) nonFinite += !std::isfinite(field<double>(reinterpret_cast<unsigned char*>(buffer.data()), std::size_t(i)));
+            for (int i = 0; i + 8 <= n; i += 8) nonFinite += !std::isfinite(field<double>(bytes, std::size_t(i), swapped));
         }
         got += std::size_t(n);
     }
@@ -96,6 +137,20 @@ checkNiftiRaw(const std::string& path)
         m << path << ": " << nonFinite << " voxel value(s) are NaN or infinite";
         throw InputError(m.str());
     }
+}
+
+}  // namespace
+
+void
+checkNiftiHeader(const std::string& path)
+{
+    checkNifti(path, false);
+}
+
+void
+checkNiftiRaw(const std::string& path)
+{
+    checkNifti(path, true);
 }
 
 }  // namespace vdbmesh::detail

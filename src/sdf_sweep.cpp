@@ -68,7 +68,10 @@ parseSdfList(const std::string& text)
         const auto c1 = text.find(':'), c2 = text.find(':', c1 + 1);
         const double a = number(text.substr(0, c1)), b = number(text.substr(c1 + 1, c2 - c1 - 1)), step = number(text.substr(c2 + 1));
         if (!(step > 0) || b < a) throw UsageError("--sdf " + text + ": expected a <= b and a positive step");
-        const int n = int(std::floor((b - a) / step + 1e-9));
+        // Each SDF is a whole mesh: a step so small that the count overflows is a typo.
+        const double count = std::floor((b - a) / step + 1e-9);
+        if (!(count < kMaxSweepSdfs)) throw UsageError("--sdf " + text + ": more than " + std::to_string(kMaxSweepSdfs) + " values");
+        const int n = int(count);
         for (int i = 0; i <= n; ++i) out.push_back(std::round((a + i * step) * 1e12) / 1e12);
     } else {
         std::istringstream s(text);

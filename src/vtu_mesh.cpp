@@ -2,6 +2,7 @@
 
 #include "vdbmesh/errors.h"
 
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -62,7 +63,11 @@ public:
             if (name.empty() || attribute(tag, "Name") == name) {
                 Array a{attribute(tag, "type"), attribute(tag, "format"), 0, ""};
                 if (a.format == "appended") {
-                    a.offset = std::stoull(attribute(tag, "offset"));
+                    const std::string offset = attribute(tag, "offset");
+                    const auto r = std::from_chars(offset.data(), offset.data() + offset.size(), a.offset);
+                    if (r.ec != std::errc() || r.ptr != offset.data() + offset.size() || offset.empty()) {
+                        throw InputError(mPath + ": DataArray " + name + " has a bad offset '" + offset + "'");
+                    }
                 } else if (a.format == "ascii") {
                     const auto b = at + tag.size();
                     a.ascii = mText.substr(b, mText.find("</DataArray>", b) - b);

@@ -80,6 +80,22 @@ TEST(InpDeck, ErrorsNameTheFileAndLine)
     writeText(path, "*NODE\n1, 0, 0, 0\n*ELEMENT, TYPE=S4R\n");
     EXPECT_THROW(readInpDeck(path), InputError);
     EXPECT_THROW(readInpDeck(dir.file("missing.inp")), InputError);
+    // Fuzz findings: set lines that expand without bound (a GENERATE range of 10^12 ids; a set
+    // doubled by naming itself twice per line; a range whose step wraps past 2^64) are refused
+    // by one limit on the members of all sets, not allocated.
+    writeText(path, "*NODE\n1, 0, 0, 0\n*NSET, NSET=A, GENERATE\n1, 1000000000000, 1\n");
+    EXPECT_THROW(readInpDeck(path), InputError);
+    std::string doubling = "*NODE\n1, 0, 0, 0\n*NSET, NSET=A\n1\n";
+    for (char c = 'B'; c <= 'Z'; ++c) doubling += std::string("*NSET, NSET=") + c + "\n" + char(c - 1) + ", " + char(c - 1) + "\n";
+    writeText(path, doubling);
+    try {
+        readInpDeck(path);
+        FAIL() << "a set of 2^25 members from a few bytes was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("ids in all"), std::string::npos) << e.what();
+    }
+    writeText(path, "*NODE\n1, 0, 0, 0\n*NSET, NSET=A, GENERATE\n18446744073709551614, 18446744073709551615, 2\n");
+    EXPECT_EQ(readInpDeck(path).nodeSets.at("A"), (std::vector<std::uint64_t>{18446744073709551614u}));
 }
 
 TEST(CcxResults, ReadsTheDatBlocksOfTheLastStep)

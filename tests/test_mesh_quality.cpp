@@ -4,6 +4,9 @@
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
+#include "vdbmesh/errors.h"
+#include "vdbmesh/vtu_mesh.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,6 +23,24 @@ readJson(const std::string& path)
 }
 
 const char* kNodes = "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0.5, 0.5, 0.5\n6, 0, 0, 1\n";
+
+TEST(VtuMesh, BadAppendedOffsetIsAnInputError)
+{
+    // Fuzz finding: a non-numeric offset escaped from std::stoull as std::invalid_argument.
+    TempDir dir;
+    for (const char* offset : {"x", "", "99999999999999999999999"}) {
+        std::ofstream(dir.file("bad.vtu"))
+            << "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece>"
+               "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\""
+            << offset << "\"/></Points></Piece></UnstructuredGrid><AppendedData encoding=\"raw\">_</AppendedData></VTKFile>";
+        try {
+            readVtuCorners(dir.file("bad.vtu"));
+            ADD_FAILURE() << "offset '" << offset << "' was accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("bad offset"), std::string::npos) << e.what();
+        }
+    }
+}
 
 TEST(QualityCommand, PyramidIsJudgedAlikeAsC3D5AndCollapsedC3D8)
 {

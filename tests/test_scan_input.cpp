@@ -276,6 +276,13 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
     patchFile(dir.file("in_zero_spacing.nii"), 80, &zero, 4);
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_nan_spacing.nii"));
     patchFile(dir.file("in_nan_spacing.nii"), 80, &nan, 4);
+    // vox_offset (byte 108) far beyond any file: once allocated as a skip buffer (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_far_offset.nii"));
+    const float farOffset = 1e30f;
+    patchFile(dir.file("in_far_offset.nii"), 108, &farOffset, 4);
+    // A NaN in the sform (srow_x[0], byte 280): ITK's reader aborted the process (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_nan_sform.nii"));
+    patchFile(dir.file("in_nan_sform.nii"), 280, &nan, 4);
     {
         std::ofstream(dir.file("in_negative_spacing.mha"))
             << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementSpacing = -1 1 1\n"
@@ -315,6 +322,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_huge.nii", "", EXIT_INPUT, "GiB"},
         {"in_zero_spacing.nii", "", EXIT_INPUT, "spacing"},
         {"in_nan_spacing.nii", "", EXIT_INPUT, "spacing"},
+        {"in_far_offset.nii", "", EXIT_INPUT, "impossibly large"},
+        {"in_nan_sform.nii", "", EXIT_INPUT, "orientation"},
         {"in_negative_spacing.mha", "", EXIT_INPUT, "spacing"},
         {"in_nan_values.nii.gz", "", EXIT_INPUT, "NaN"},
         {"in_2d.nii", "", EXIT_INPUT, "2D"},

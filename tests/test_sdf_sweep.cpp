@@ -24,6 +24,11 @@ TEST(SdfSweep, ParsesRangesAndLists)
     EXPECT_THROW(parseSdfList("0:2:0.5"), UsageError);
     EXPECT_THROW(parseSdfList("x"), UsageError);
     EXPECT_THROW(parseSdfList("1:0:0.1"), UsageError);
+    // Fuzz finding: a tiny step overflowed the value count (undefined behaviour, then a loop
+    // of ~2^31 meshes). Now refused, with the limit in the message.
+    EXPECT_THROW(parseSdfList("0:1:1e-300"), UsageError);
+    EXPECT_EQ(parseSdfList("0:0.999:0.001").size(), std::size_t(kMaxSweepSdfs));
+    EXPECT_THROW(parseSdfList("0:1:0.001"), UsageError);
 }
 
 TEST(SdfSweep, ShiftsShrinkToZeroAtSdfOne)

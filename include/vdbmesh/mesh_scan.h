@@ -37,8 +37,9 @@ struct MeshParams
 };
 
 /// @brief Meshes the region `value >= iso` of `scan`.
-/// @throw std::invalid_argument if the background is inside (iso <= the scan's minimum), if
-/// sdf is outside [0,1], or if the mesh would need more than 2^31 - 1 node or element ids.
+/// @throw EmptyMeshError if the background is inside (iso <= the scan's minimum); UsageError
+/// if sdf is outside [0,1]; std::invalid_argument if the mesh would need more than 2^31 - 1
+/// node or element ids; MemoryLimitError past params.maxMemoryBytes.
 VolumeMesh meshScan(const Scan& scan, const MeshParams& params);
 
 /// @brief "hex-tet", "hex-pyramid-tet", "tet", "voxel".

@@ -29,8 +29,12 @@ struct SweepRow
 std::vector<SweepRow> sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs,
     const QualityCriteria& criteria = {});
 
+/// A range a:b:step gives at most this many values (each one is a whole mesh).
+constexpr int kMaxSweepSdfs = 1000;
+
 /// @brief "a:b:step" (inclusive, e.g. 0:1:0.1) or "a,b,c".
-/// @throw UsageError for anything else or values outside [0, 1].
+/// @throw UsageError for anything else, values outside [0, 1] or a range of more than
+/// kMaxSweepSdfs values.
 std::vector<double> parseSdfList(const std::string& text);
 
 /// @brief CSV with a header line.
