@@ -11,9 +11,25 @@ endif()
 option(VDBMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VDBMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VDBMESH_BENCH "Build the Google Benchmark target (scripts/bench.sh)" OFF)
+option(VDBMESH_FUZZ "Build the libFuzzer targets, everything instrumented (clang; scripts/fuzz.sh)" OFF)
+option(VDBMESH_TSAN "Build with ThreadSanitizer (scripts/test.sh's third phase)" OFF)
 if(VDBMESH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(VDBMESH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VDBMESH_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+    -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/sanitizer_ignorelist.txt
+    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt
+    -Wno-builtin-macro-redefined "SHELL:-include ${PROJECT_SOURCE_DIR}/tests/fuzz/itk_clang_compat.h")
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VDBMESH_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Debian's FindOpenVDB.cmake lives outside CMake's default module path (OPENVDB.md §1).
@@ -77,7 +93,7 @@ add_library(vdbmesh_core STATIC
   src/cell_table/render_cell_tables.cpp
 )
 target_include_directories(vdbmesh_core PUBLIC include PRIVATE src)
-if(VDBMESH_SANITIZE)
+if(VDBMESH_SANITIZE OR VDBMESH_FUZZ)
   # ITK 5.2's neighborhood iterators (itkConstNeighborhoodIterator.hxx, instantiated here by the
   # distance map and morphology filters) offset a null pointer, which UBSan's pointer-overflow
   # check aborts on. That is ITK's header code, not ours: only this check, only these files.
@@ -108,6 +124,11 @@ target_compile_options(vdbmesh PRIVATE -Wall -Wextra -Wpedantic)
 if(VDBMESH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- fuzz targets (scripts/fuzz.sh) ---------------------------------------------------------
+if(VDBMESH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- benchmarks (scripts/bench.sh) ------------------------------------------------------------

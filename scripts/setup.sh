@@ -10,6 +10,7 @@ packages=(
     libcli11-dev nlohmann-json3-dev libssl-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     calculix-ccx
+    clang libclang-rt-14-dev    # scripts/fuzz.sh: libFuzzer and its sanitizer runtimes
 )
 
 missing=()

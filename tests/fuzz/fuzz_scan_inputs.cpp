@@ -1,0 +1,57 @@
+/// @file fuzz_scan_inputs.cpp
+/// @brief libFuzzer target: the input paths of `vdbmesh mesh` that are our own code: the raw
+/// NIfTI check that runs before ITK (then ITK's reader on what it passes, since a header the
+/// check lets through must not crash the load), the label-names file, and the option parsers
+/// (--label, --sdf lists, --mode). Refusals must be InputError or UsageError. The first byte
+/// chooses the path.
+
+#include "fuzz_file.h"
+#include "nifti_raw_check.h"
+
+#include "vdbmesh/errors.h"
+#include "vdbmesh/image_io.h"
+#include "vdbmesh/label_names.h"
+#include "vdbmesh/load_scan.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/sdf_sweep.h"
+
+#include <cmath>
+
+extern "C" int
+LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    if (size == 0) return 0;
+    vdbmesh::silenceReaderWarnings();   // as the CLI does
+    const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
+    try {
+        switch (data[0] % 4) {
+        case 0: {
+            const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".nii");
+            vdbmesh::detail::checkNiftiRaw(path);
+            const vdbmesh::DenseImage image = vdbmesh::loadImage(path, {});
+            if (image.values.size() != image.voxelCount()) __builtin_trap();
+            break;
+        }
+        case 1: {
+            const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".txt");
+            const auto names = vdbmesh::readLabelNames(path);
+            for (const auto& [label, name] : names) (void)vdbmesh::abaqusSetName(name);
+            if (!names.empty()) (void)vdbmesh::parseLabel(names.begin()->second, names);
+            break;
+        }
+        case 2:
+            (void)vdbmesh::parseLabel(text, {});
+            break;
+        case 3: {
+            for (double s : vdbmesh::parseSdfList(text)) {
+                if (!(s >= 0 && s <= 1)) __builtin_trap();   // the parser promises [0,1]
+            }
+            (void)vdbmesh::parseElementMode(text);
+            break;
+        }
+        }
+    } catch (const vdbmesh::InputError&) {
+    } catch (const vdbmesh::UsageError&) {
+    }
+    return 0;
+}
