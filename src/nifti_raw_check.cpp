@@ -27,6 +27,22 @@ endsWith(const std::string& s, const char* suffix)
 // Physical bounds of a scan's geometry, in mm: 1 nm to 1 km voxels, positions within 1000 km.
 constexpr float kMinSpacingMm = 1e-6f, kMaxSpacingMm = 1e6f, kMaxCoordinateMm = 1e9f;
 
+// Bytes per voxel of a NIfTI-1 datatype code; 0 for codes not in the standard.
+unsigned
+niftiVoxelBytes(int datatype)
+{
+    switch (datatype) {
+    case 2: case 256: return 1;                     // uint8, int8
+    case 4: case 512: return 2;                     // int16, uint16
+    case 8: case 16: case 768: case 2304: return 4;   // int32, float32, uint32, RGBA32
+    case 128: return 3;                             // RGB24
+    case 32: case 64: case 1024: case 1280: return 8;   // complex64, float64, int64, uint64
+    case 1536: case 1792: return 16;                // float128, complex128
+    case 2048: return 32;                           // complex256
+    default: return 0;
+    }
+}
+
 // A header or data value; `swapped` for files written on a machine of the other byte order.
 template<typename T>
 T
@@ -59,9 +75,13 @@ checkNifti(const std::string& path, bool withData)
     if (gzread(f.get(), header, sizeof header) != int(sizeof header)) {
         throw InputError(path + ": too short for a NIfTI header");
     }
-    // NIfTI-1 in either byte order (sizeof_hdr is 348); anything else is left to ITK.
-    const bool swapped = field<std::int32_t>(header, 0) != 348;
-    if (swapped && field<std::int32_t>(header, 0, true) != 348) return;
+    // NIfTI-1 in either byte order, told apart as niftilib (inside ITK) does: by dim[0], not
+    // by sizeof_hdr, which niftilib does not insist on (a fuzz finding: a header with a bad
+    // sizeof_hdr skipped these checks and ITK aborted on its sform). A dim[0] bad both ways is
+    // refused by ITK itself.
+    auto validRank = [](std::int16_t d) { return d >= 1 && d <= 7; };
+    const bool swapped = !validRank(field<std::int16_t>(header, 40));
+    if (swapped && !validRank(field<std::int16_t>(header, 40, true))) return;
     auto get16 = [&](std::size_t at) { return field<std::int16_t>(header, at, swapped); };
     auto getFloat = [&](std::size_t at) { return field<float>(header, at, swapped); };
     const int ndim = get16(40);
@@ -97,22 +117,29 @@ checkNifti(const std::string& path, bool withData)
         }
     }
     const float voxOffset = getFloat(108);
-    if (ndim < 1 || ndim > 7 || bitpix <= 0 || !(voxOffset >= 348)) return;   // ITK will say
-    if (voxels > std::numeric_limits<std::uint64_t>::max() / 8 || !(voxOffset < 0x1p62f)) {
+    if (ndim < 1 || ndim > 7) return;   // ITK refuses the header
+    if (voxels > std::numeric_limits<std::uint64_t>::max() / 16 || !(voxOffset < 0x1p62f)) {
         throw InputError(path + ": the header's dimensions or data offset are impossibly large");
+    }
+    // ITK sizes its buffer by the datatype (bitpix only when the datatype is unknown to us):
+    // the data must be in the file before that buffer is allocated.
+    const unsigned voxelBytes = niftiVoxelBytes(datatype) ? niftiVoxelBytes(datatype) : unsigned(std::max(bitpix, 0) / 8);
+    if (voxelBytes == 0) {
+        throw InputError(path + ": NIfTI datatype " + std::to_string(datatype) + " (bitpix " + std::to_string(bitpix) + ") has no voxel size");
     }
     if (!withData) return;
     // Skip to the data, then stream it: count the bytes and, for float data, look for NaN/Inf.
     // Both go through one bounded buffer, whatever the header claims.
     std::vector<char> buffer(1 << 20);
-    for (std::uint64_t skip = std::uint64_t(voxOffset) - 348; skip > 0;) {
+    // A single-file NIfTI-1 has its data at vox_offset, at least 352 (readers treat less so).
+    for (std::uint64_t skip = std::uint64_t(std::max(voxOffset, 352.0f)) - 348; skip > 0;) {
         const unsigned want = unsigned(std::min<std::uint64_t>(buffer.size(), skip));
         if (gzread(f.get(), buffer.data(), want) != int(want)) {
             throw InputError(path + ": ends before its voxel data (truncated)");
         }
         skip -= want;
     }
-    const std::uint64_t expected = voxels * std::uint64_t(bitpix / 8);
+    const std::uint64_t expected = voxels * voxelBytes;
     const bool isFloat32 = datatype == 16, isFloat64 = datatype == 64;
     std::uint64_t got = 0, nonFinite = 0;
     while (got < expected) {

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 namespace vdbmesh {
 
@@ -81,6 +82,17 @@ public:
         throw InputError(mPath + ": no DataArray " + name + " in <" + section + ">");
     }
 
+    // A stored value as T: floating values read as indices must fit (converting one that
+    // does not is undefined behaviour; a fuzz finding); index checks come later.
+    template<typename T, typename S>
+    T convertValue(S v) const
+    {
+        if constexpr (std::is_integral_v<T> && std::is_floating_point_v<S>) {
+            if (!(v >= -9.2e18 && v <= 9.2e18)) throw InputError(mPath + ": an index or offset value is out of range");
+        }
+        return T(v);
+    }
+
     template<typename T>
     std::vector<T> values(const Array& a) const
     {
@@ -88,7 +100,7 @@ public:
         if (a.format == "ascii") {
             std::istringstream s(a.ascii);
             double v;
-            while (s >> v) out.push_back(T(v));
+            while (s >> v) out.push_back(convertValue<T>(v));
             return out;
         }
         const std::size_t at = mData + a.offset;
@@ -111,7 +123,7 @@ public:
             for (std::size_t i = 0; i < n; ++i) {
                 S v;
                 std::memcpy(&v, p + i * sizeof(S), sizeof(S));
-                out[i] = T(v);
+                out[i] = convertValue<T>(v);
             }
         };
         if (a.type == "Float64") convert(double());

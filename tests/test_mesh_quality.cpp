@@ -42,6 +42,25 @@ TEST(VtuMesh, BadAppendedOffsetIsAnInputError)
     }
 }
 
+TEST(VtuMesh, IndexOutOfRangeIsAnInputError)
+{
+    // Fuzz finding: an ASCII connectivity value of 7.8e45 was converted to int64 (undefined).
+    TempDir dir;
+    std::ofstream(dir.file("big.vtu"))
+        << "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece>"
+           "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>"
+           "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 7.8e45</DataArray>"
+           "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
+           "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray></Cells>"
+           "</Piece></UnstructuredGrid></VTKFile>";
+    try {
+        readVtuCorners(dir.file("big.vtu"));
+        FAIL() << "an index of 7.8e45 was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+    }
+}
+
 TEST(QualityCommand, PyramidIsJudgedAlikeAsC3D5AndCollapsedC3D8)
 {
     TempDir dir;

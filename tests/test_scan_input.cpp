@@ -280,9 +280,20 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_far_offset.nii"));
     const float farOffset = 1e30f;
     patchFile(dir.file("in_far_offset.nii"), 108, &farOffset, 4);
+    // Float data (datatype 16) with bitpix (byte 72) 1 and dims that fit in memory but not in
+    // the file: sized by bitpix (0 bytes a voxel) the data looked present, and ITK allocated by
+    // the datatype before finding it short (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_bitpix_lies.nii"));
+    const std::int16_t big[3] = {1000, 1000, 100}, bitpix1 = 1;
+    patchFile(dir.file("in_bitpix_lies.nii"), 42, big, sizeof big);
+    patchFile(dir.file("in_bitpix_lies.nii"), 72, &bitpix1, 2);
     // A NaN in the sform (srow_x[0], byte 280): ITK's reader aborted the process (fuzz finding).
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_nan_sform.nii"));
     patchFile(dir.file("in_nan_sform.nii"), 280, &nan, 4);
+    // The same with a wrong sizeof_hdr, which niftilib accepts: the checks must still run.
+    fs::copy_file(dir.file("in_nan_sform.nii"), dir.file("in_nan_sform_bad_size.nii"));
+    const std::int32_t badSize = 0x0300015c;
+    patchFile(dir.file("in_nan_sform_bad_size.nii"), 0, &badSize, 4);
     {
         std::ofstream(dir.file("in_negative_spacing.mha"))
             << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementSpacing = -1 1 1\n"
@@ -324,6 +335,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_nan_spacing.nii", "", EXIT_INPUT, "spacing"},
         {"in_far_offset.nii", "", EXIT_INPUT, "impossibly large"},
         {"in_nan_sform.nii", "", EXIT_INPUT, "orientation"},
+        {"in_nan_sform_bad_size.nii", "", EXIT_INPUT, "orientation"},
+        {"in_bitpix_lies.nii", "", EXIT_INPUT, "truncated"},
         {"in_negative_spacing.mha", "", EXIT_INPUT, "spacing"},
         {"in_nan_values.nii.gz", "", EXIT_INPUT, "NaN"},
         {"in_2d.nii", "", EXIT_INPUT, "2D"},

@@ -224,8 +224,10 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
                 note(r, "boundary node ", a, " is not an edge node");
             }
         }
+        // Coned from the first node, not the origin: a scan 800 mm from the origin would
+        // otherwise sum terms of ~800^3 to a volume of ~1e-9 (a fuzz finding of the checker).
         const auto& p = mesh.nodes;
-        r.boundaryVolume += tetVolume({0, 0, 0}, p[f[0]], p[f[1]], p[f[2]]);
+        r.boundaryVolume += tetVolume(p.front(), p[f[0]], p[f[1]], p[f[2]]);
     }
     for (const auto& [edge, n] : directedEdges) {
         const auto back = directedEdges.find({edge.second, edge.first});
