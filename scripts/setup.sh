@@ -11,6 +11,7 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     calculix-ccx
     clang libclang-rt-14-dev    # scripts/fuzz.sh: libFuzzer and its sanitizer runtimes
+    dpkg-dev                    # scripts/tsan_tbb.sh: apt-get source unpacks with dpkg-source
 )
 
 missing=()

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Sets everything up and runs every test: installs missing Debian packages, configures, builds
-# and runs ctest; then builds and runs the same suite under AddressSanitizer + UBSan.
-# Usage: scripts/test.sh            (both builds)
+# and runs ctest; then the same suite under AddressSanitizer + UBSan; then a short run of each
+# libFuzzer target (scripts/fuzz.sh); then the tests of the parallel stages under
+# ThreadSanitizer.
+# Usage: scripts/test.sh            (everything)
 #        VDBMESH_SKIP_SANITIZE=1 scripts/test.sh   (the release-like build only)
+#        VDBMESH_FUZZ_SECONDS=N    seconds per fuzz target (default 20)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,4 +28,23 @@ if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
     # first build: they are minutes of CalculiX (not instrumented) on code the linear runs and
     # QuadraticMesh.* already take through the sanitizers.
     VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-asan --output-on-failure -j "$jobs" -E 'CylinderTorsion.*order2'
+fi
+
+if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
+    echo "== fuzz smoke (${VDBMESH_FUZZ_SECONDS:-20} s per target) =="
+    bash scripts/fuzz.sh "${VDBMESH_FUZZ_SECONDS:-20}"
+
+    echo "== build (ThreadSanitizer) =="
+    cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVDBMESH_TSAN=ON >/dev/null
+    cmake --build build-tsan -j "$jobs"
+    echo "== oneTBB from its Debian source, instrumented (scripts/tsan_tbb.sh) =="
+    tbb=$(bash scripts/tsan_tbb.sh build-tsan/tbb)
+    echo "== parallel stages under ThreadSanitizer =="
+    # The tests that run the TBB passes (classify, number, emit, quality, quadratic elevation,
+    # the sweep) and the CLI with --threads, against the instrumented libtbb (libopenvdb.so
+    # loads it too). die_after_fork=0: the tests fork+exec the CLI from a threaded process.
+    LD_LIBRARY_PATH="$tbb" \
+    TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
+        VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-tsan --output-on-failure -j "$jobs" \
+        -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults)\.'
 fi
