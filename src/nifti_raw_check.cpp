@@ -86,8 +86,10 @@ checkNifti(const std::string& path, bool withData)
     auto getFloat = [&](std::size_t at) { return field<float>(header, at, swapped); };
     const int ndim = get16(40);
     // At most 7 factors below 2^15: the product fits in 64 bits (the data size may not).
+    // niftilib reads a dimension <= 0 as 1, so this does too (a fuzz finding: counted as 0,
+    // the data check passed and ITK allocated 20483 x 1 x 11375 floats for a 369-byte file).
     std::uint64_t voxels = 1;
-    for (int d = 1; d <= std::min(ndim, 7); ++d) voxels *= std::uint64_t(std::max<std::int16_t>(get16(40 + 2 * d), 0));
+    for (int d = 1; d <= std::min(ndim, 7); ++d) voxels *= std::uint64_t(std::max<std::int16_t>(get16(40 + 2 * d), 1));
     const int datatype = get16(70);
     const int bitpix = get16(72);
     // Spacing and orientation within physical bounds: ITK's reader aborts the whole process

@@ -287,6 +287,10 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
     const std::int16_t big[3] = {1000, 1000, 100}, bitpix1 = 1;
     patchFile(dir.file("in_bitpix_lies.nii"), 42, big, sizeof big);
     patchFile(dir.file("in_bitpix_lies.nii"), 72, &bitpix1, 2);
+    // A negative dimension, which niftilib reads as 1, beside two large ones (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_negative_dim.nii"));
+    const std::int16_t negativeDim[3] = {20483, -1, 11375};
+    patchFile(dir.file("in_negative_dim.nii"), 42, negativeDim, sizeof negativeDim);
     // A NaN in the sform (srow_x[0], byte 280): ITK's reader aborted the process (fuzz finding).
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_nan_sform.nii"));
     patchFile(dir.file("in_nan_sform.nii"), 280, &nan, 4);
@@ -337,6 +341,7 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_nan_sform.nii", "", EXIT_INPUT, "orientation"},
         {"in_nan_sform_bad_size.nii", "", EXIT_INPUT, "orientation"},
         {"in_bitpix_lies.nii", "", EXIT_INPUT, "truncated"},
+        {"in_negative_dim.nii", "", EXIT_INPUT, "truncated"},
         {"in_negative_spacing.mha", "", EXIT_INPUT, "spacing"},
         {"in_nan_values.nii.gz", "", EXIT_INPUT, "NaN"},
         {"in_2d.nii", "", EXIT_INPUT, "2D"},
