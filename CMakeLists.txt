@@ -52,6 +52,7 @@ find_package(CLI11 REQUIRED)
 add_library(vdbmesh_core STATIC
   src/atomic_file.cpp
   src/bone_materials.cpp
+  src/boundary_faces.cpp
   src/ccx_results.cpp
   src/components.cpp
   src/dicom_series.cpp
@@ -82,8 +83,10 @@ add_library(vdbmesh_core STATIC
   src/scan.cpp
   src/sdf_sweep.cpp
   src/write_fe_model.cpp
+  src/write_gmsh.cpp
   src/write_mesh.cpp
   src/write_results.cpp
+  src/write_surface.cpp
   src/vtu_mesh.cpp
   src/cell_table/cell_boundary.cpp
   src/cell_table/cell_table_generator.cpp

@@ -167,7 +167,7 @@ runMesh(const MeshOptions& opt)
     const ElementMode mode = parseElementMode(opt.mode);
     const InpDialect dialect = parseInpDialect(opt.dialect);
     if (!isMeshFileExtension(opt.output)) {
-        throw UsageError(opt.output + ": unknown mesh format (use .inp or .vtu)");
+        throw UsageError(opt.output + ": unknown mesh format (" + std::string(kMeshFormatsHint) + ")");
     }
     if (opt.threads < 0) throw UsageError("--threads must be >= 1 (0: all cores)");
     if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
@@ -474,7 +474,7 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("input", opt->input, "Scan: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb, or a DICOM directory")
         ->required();
     cmd->add_option("--series", opt->series, "DICOM: the series to read, UID or number in `info`'s list (default: the largest)");
-    cmd->add_option("-o,--output", opt->output, "Mesh file: .inp (ABAQUS/CalculiX) or .vtu (VTK)")->required();
+    cmd->add_option("-o,--output", opt->output, "Mesh file: .inp (ABAQUS/CalculiX), .vtu (VTK), .msh (Gmsh 4.1), or the boundary surface as .stl / .ply")->required();
     cmd->add_option("--iso", opt->iso, "Isovalue; corners with value >= iso are inside (HU)")->capture_default_str();
     cmd->add_option("--sdf", opt->sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
         ->capture_default_str();

@@ -9,6 +9,7 @@
 #include "vdbmesh/errors.h"
 #include "vdbmesh/quadratic_mesh.h"
 
+#include "exchange_writers.h"
 #include "inp_model_writer.h"
 #include "text_output.h"
 
@@ -331,21 +332,30 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
 bool
 isMeshFileExtension(const std::string& path)
 {
-    return endsWith(path, ".inp") || endsWith(path, ".vtu");
+    for (const char* ext : {".inp", ".vtu", ".msh", ".stl", ".ply"}) {
+        if (endsWith(path, ext)) return true;
+    }
+    return false;
 }
 
 void
 writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options)
 {
     if (!isMeshFileExtension(path)) {
-        throw UsageError(path + ": unknown mesh format (use .inp or .vtu)");
+        throw UsageError(path + ": unknown mesh format (" + kMeshFormatsHint + ")");
     }
     AtomicFile file(path);
     TextOutput out(file.temporaryPath(), path);
     if (endsWith(path, ".inp")) {
         writeInp(out, mesh, options);
-    } else {
+    } else if (endsWith(path, ".vtu")) {
         writeVtu(out, mesh, options);
+    } else if (endsWith(path, ".msh")) {
+        detail::writeGmsh(out, mesh, options);
+    } else if (endsWith(path, ".stl")) {
+        detail::writeStl(out, mesh, options);
+    } else {
+        detail::writePly(out, mesh, options);
     }
     out.close();
     file.commit();

@@ -99,9 +99,9 @@ TEST(Cli, BadOptionsFailClearly)
         EXPECT_FALSE(r.err.empty()) << args;
         EXPECT_FALSE(std::filesystem::exists(dir.file("s.inp"))) << args;
     }
-    auto r = runCommand(cli + " mesh s.nii.gz -o s.stl", dir.path().string());
+    auto r = runCommand(cli + " mesh s.nii.gz -o s.obj", dir.path().string());
     EXPECT_NE(r.exitCode, 0);
-    EXPECT_NE(r.err.find("s.stl"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("s.obj"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 /// @file write_mesh.h
-/// @brief Mesh files by extension: ABAQUS/CalculiX input (.inp) and VTK XML unstructured grid
-/// (.vtu). Files appear whole or not at all (written to a temporary name, then renamed).
+/// @brief Mesh files by extension: ABAQUS/CalculiX input (.inp), VTK XML unstructured grid
+/// (.vtu), Gmsh (.msh), and the boundary surface as STL or PLY. Files appear whole or not at all (written to a temporary name, then renamed).
 #pragma once
 
 #include "vdbmesh/fe_model.h"
@@ -31,7 +31,13 @@ struct MeshFileOptions
     const FeModel* model = nullptr;
 };
 
-/// @brief Writes `mesh` in the format of `path`'s extension.
+/// The formats writeMesh() knows, for messages.
+constexpr const char* kMeshFormatsHint =
+    "use .inp (ABAQUS/CalculiX), .vtu (VTK), .msh (Gmsh 4.1), .stl or .ply (the boundary surface)";
+
+/// @brief Writes `mesh` in the format of `path`'s extension: .inp, .vtu (the volume mesh and
+/// its cell data), .msh (Gmsh 4.1 binary; labels as physical groups), .stl / .ply (binary; the
+/// boundary surface only, faces pointing out).
 /// @throw std::invalid_argument for an unknown extension; std::runtime_error naming the file
 /// when writing fails (e.g. disk full), in which case no file is left behind.
 void writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options);

@@ -1,0 +1,151 @@
+// Gmsh .msh, STL and PLY, read back by an independent reader (meshio, from Debian's
+// python3-meshio) and compared with the .inp and .vtu of the same run: element and facet
+// counts, bounding boxes, the volume the surface encloses, and the quadratic node order.
+#include "support/mesh_files.h"
+#include "support/run_command.h"
+#include "support/temp_dir.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace vdbmesh::test {
+namespace {
+
+const std::string kPython = "/usr/bin/python3";
+
+bool
+haveMeshio()
+{
+    return runCommand(kPython + " -c 'import meshio'", ".").exitCode == 0;
+}
+
+#define REQUIRE_MESHIO()                                                                               \
+    if (!haveMeshio()) GTEST_SKIP() << "meshio is not installed (apt-get install python3-meshio; scripts/setup.sh does)"
+
+nlohmann::json
+meshioSummary(const TempDir& dir, const std::vector<std::string>& files)
+{
+    std::string command = kPython + " " VDBMESH_SOURCE_DIR "/tests/support/read_with_meshio.py";
+    for (const auto& f : files) command += " " + f;
+    const auto r = runCommand(command, dir.path().string());
+    if (r.exitCode != 0) throw std::runtime_error("meshio failed: " + r.err);
+    return nlohmann::json::parse(r.out);
+}
+
+// The element faces listed in the .inp's *SURFACE, NAME=BOUNDARY.
+std::size_t
+inpBoundaryFaces(const std::string& path)
+{
+    std::istringstream lines(readBytes(path));
+    std::string line;
+    bool inside = false;
+    std::size_t n = 0;
+    while (std::getline(lines, line)) {
+        if (!line.empty() && line[0] == '*') {
+            inside = line.rfind("*SURFACE, NAME=BOUNDARY,", 0) == 0;
+            continue;
+        }
+        if (inside && !line.empty()) ++n;
+    }
+    return n;
+}
+
+void
+expectBoxNear(const nlohmann::json& summary, const ParsedMesh& inp, double tolerance, const std::string& what)
+{
+    for (int a = 0; a < 3; ++a) {
+        double lo = 1e300, hi = -1e300;
+        for (const auto& p : inp.mesh.nodes) {
+            lo = std::min(lo, p[a]);
+            hi = std::max(hi, p[a]);
+        }
+        EXPECT_NEAR(summary["min"][a].get<double>(), lo, tolerance) << what << " axis " << a;
+        EXPECT_NEAR(summary["max"][a].get<double>(), hi, tolerance) << what << " axis " << a;
+    }
+}
+
+class ExchangeFormats : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(ExchangeFormats, MshStlAndPlyMatchTheInpOfTheSameRun)
+{
+    REQUIRE_MESHIO();
+    TempDir dir;
+    const std::string cli = cliPath(), mode = GetParam();
+    std::string command = cli + " phantom vertebra --dims 48,48,32 -q -o v.nii.gz";
+    for (const char* ext : {"inp", "msh", "stl", "ply"}) {
+        command += " && " + cli + " mesh v.nii.gz --iso 150 --mode " + mode + " -q -o v." + ext +
+                   (std::string(ext) == "inp" ? " --report r.json" : "");
+    }
+    const auto r = runCommand(command, dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const ParsedMesh inp = readInp(dir.file("v.inp"));
+    std::ifstream reportFile(dir.file("r.json"));
+    const auto report = nlohmann::json::parse(reportFile);
+    const auto s = meshioSummary(dir, {"v.msh", "v.stl", "v.ply"});
+
+    const auto& msh = s["v.msh"];
+    auto cells = [](const nlohmann::json& summary, const char* type) {
+        return summary["cells"].contains(type) ? summary["cells"][type].get<std::size_t>() : std::size_t(0);
+    };
+    EXPECT_EQ(cells(msh, "hexahedron"), inp.hexes);
+    EXPECT_EQ(cells(msh, "tetra"), inp.tets);
+    EXPECT_EQ(cells(msh, "pyramid"), inp.pyramids);
+    EXPECT_EQ(msh["points"].get<std::size_t>(), inp.mesh.nodes.size());
+    expectBoxNear(msh, inp, 1e-12, "msh");
+
+    // The surface: one PLY face per boundary face of the .inp; STL has triangles only, so a
+    // voxel mesh's quads are two each. Both enclose the mesh's volume, faces pointing out.
+    const std::size_t faces = inpBoundaryFaces(dir.file("v.inp"));
+    ASSERT_GT(faces, 0u);
+    const bool quads = mode == std::string("voxel");
+    const auto& ply = s["v.ply"];
+    const auto& stl = s["v.stl"];
+    EXPECT_EQ(cells(ply, quads ? "quad" : "triangle"), faces);
+    EXPECT_EQ(cells(stl, "triangle"), quads ? 2 * faces : faces);
+    expectBoxNear(ply, inp, 1e-12, "ply");
+    expectBoxNear(stl, inp, 1e-4, "stl (float coordinates)");
+    const double volume = report["quality"]["volume_mm3"].get<double>();
+    ASSERT_GT(volume, 0);
+    EXPECT_NEAR(ply["enclosed_volume"].get<double>(), volume, 1e-9 * volume);
+    EXPECT_NEAR(stl["enclosed_volume"].get<double>(), volume, 1e-5 * volume);
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, ExchangeFormats, ::testing::Values("hex-tet", "hex-pyramid-tet", "tet", "voxel"),
+    [](const auto& info) {
+        std::string name = info.param;
+        for (char& c : name) if (c == '-') c = '_';
+        return name;
+    });
+
+// meshio turns Gmsh's node order into VTK's: the same connectivity as our .vtu, element for
+// element, proves the quadratic hexes' and tets' mid-edge nodes are where Gmsh expects them,
+// and the linear pyramids' apex. (Debian's meshio cannot hold a 13-node pyramid, so the
+// quadratic pyramid's order rests on write_gmsh.cpp's table alone.)
+TEST(ExchangeFormatsOrder, QuadraticMshHasTheVtuConnectivity)
+{
+    REQUIRE_MESHIO();
+    TempDir dir;
+    const std::string cli = cliPath();
+    std::string command = cli + " phantom vertebra --dims 40,40,28 -q -o v.nii.gz";
+    for (const char* ext : {"vtu", "msh"}) {
+        command += " && " + cli + " mesh v.nii.gz --iso 150 --mode hex-tet --order 2 -q -o q." + ext;
+        command += " && " + cli + " mesh v.nii.gz --iso 150 --mode hex-pyramid-tet -q -o l." + ext;
+    }
+    const auto r = runCommand(command, dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto s = meshioSummary(dir, {"q.vtu", "q.msh", "l.vtu", "l.msh"});
+    for (const char* stem : {"q", "l"}) {
+        const auto& vtu = s[std::string(stem) + ".vtu"]["connectivity_sha1"];
+        const auto& msh = s[std::string(stem) + ".msh"]["connectivity_sha1"];
+        EXPECT_EQ(vtu.size(), stem == std::string("q") ? 2u : 3u) << stem << ": hexes, tets (and pyramids)";
+        EXPECT_EQ(msh, vtu) << stem;
+    }
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
