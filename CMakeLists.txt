@@ -109,6 +109,9 @@ target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb nlohmann_jso
 
 # ---- the one CLI binary -----------------------------------------------------------------------
 add_executable(vdbmesh
+  cli/batch_command.cpp
+  cli/batch_manifest.cpp
+  cli/child_process.cpp
   cli/fe_run_command.cpp
   cli/info_command.cpp
   cli/main.cpp

@@ -1,5 +1,6 @@
 // vdbmesh: CT scans to finite-element meshes. This file only dispatches subcommands; each
 // lives in its own cli/*_command.cpp and calls library stages.
+#include "batch_command.h"
 #include "fe_run_command.h"
 #include "info_command.h"
 #include "mesh_command.h"
@@ -28,6 +29,7 @@ main(int argc, char** argv)
     vdbmesh::silenceReaderWarnings();
     app.set_version_flag("--version", "vdbmesh " VDBMESH_VERSION);
     app.require_subcommand(1);
+    vdbmesh::cli::addBatchCommand(app);
     vdbmesh::cli::addFeRunCommand(app);
     vdbmesh::cli::addInfoCommand(app);
     vdbmesh::cli::addMeshCommand(app);
@@ -57,6 +59,8 @@ main(int argc, char** argv)
         return fail(e, vdbmesh::EXIT_BAD_ELEMENTS);
     } catch (const vdbmesh::MemoryLimitError& e) {
         return fail(e, vdbmesh::EXIT_MEMORY);
+    } catch (const vdbmesh::JobsFailedError& e) {
+        return fail(e, vdbmesh::EXIT_JOBS_FAILED);
     } catch (const std::invalid_argument& e) {
         return fail(e, vdbmesh::EXIT_USAGE);
     } catch (const std::bad_alloc& e) {

@@ -13,6 +13,7 @@ add_executable(vdbmesh_tests
   test_cube.cpp
   test_cell_tables.cpp
   test_cell_assembly.cpp
+  test_batch.cpp
   test_calculix.cpp
   test_cli.cpp
   test_edge_parameter.cpp

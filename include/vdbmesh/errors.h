@@ -11,6 +11,7 @@
 /// | 5 | empty mesh: nothing is inside at the chosen isovalue (unless --allow-empty) |
 /// | 6 | bad elements: `quality` found elements with non-positive volume or Jacobian |
 /// | 7 | memory: the mesh's estimated memory exceeds --max-memory (mesh_memory.h) |
+/// | 8 | batch: one or more jobs failed (the summary names them; the others completed) |
 /// | 128 + n | interrupted by signal n (SIGINT 130, SIGTERM 143, SIGHUP 129); unfinished outputs removed (interruption.h) |
 #pragma once
 
@@ -49,6 +50,12 @@ struct BadElementsError : std::runtime_error
     using std::runtime_error::runtime_error;
 };
 
+/// `batch`: some jobs failed; the message names the first and the summary file.
+struct JobsFailedError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
 enum ExitCode : int {
     EXIT_OK = 0,
     EXIT_INTERNAL = 1,
@@ -58,6 +65,7 @@ enum ExitCode : int {
     EXIT_EMPTY_MESH = 5,
     EXIT_BAD_ELEMENTS = 6,
     EXIT_MEMORY = 7,
+    EXIT_JOBS_FAILED = 8,
 };
 
 }  // namespace vdbmesh
