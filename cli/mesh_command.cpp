@@ -79,6 +79,7 @@ struct MeshOptions
     std::string solver = "direct";
     std::string maxMemory;   // empty: the memory available now
     bool plates = false;
+    bool profile = false;
 };
 
 // "N=E,nu" -> label and its (E, nu).
@@ -164,6 +165,7 @@ seedText(const std::vector<std::vector<double>>& seeds)
 int
 runMesh(const MeshOptions& opt)
 {
+    const double startupSeconds = secondsSinceProcessStart(), startupCpu = processCpuSeconds();
     const ElementMode mode = parseElementMode(opt.mode);
     const InpDialect dialect = parseInpDialect(opt.dialect);
     if (!isMeshFileExtension(opt.output)) {
@@ -181,6 +183,15 @@ runMesh(const MeshOptions& opt)
     tbb::task_arena arena(threads);
 
     StageTimer timer(progressWanted(opt.quiet));
+    {
+        // Loading the program and its libraries, before any stage: part of what a user waits for.
+        StageRecord startup;
+        startup.name = "startup";
+        startup.wallSeconds = startupSeconds;
+        startup.cpuSeconds = startupCpu;
+        startup.peakRssMb = peakRssMb();
+        timer.addFinished(startup);
+    }
     timer.start("read");
     LoadOptions load;
     load.seriesUid = opt.series;
@@ -433,34 +444,51 @@ runMesh(const MeshOptions& opt)
         {"elements", mesh.elementCount()}, {"transition_faces", mesh.transitionFaces},
         {"components", components.size()},
         {"largest_component_elements", components.empty() ? 0 : components.front()}};
+    std::ostringstream summary;
+    summary << "read      " << opt.input << " (" << what << "): " << dims.x() << "x" << dims.y() << "x" << dims.z()
+            << " voxels, spacing " << scan.geometry.spacing[0] << " x " << scan.geometry.spacing[1] << " x "
+            << scan.geometry.spacing[2] << " mm\n"
+            << (didPrepare ? "prepared  " + std::to_string(prepared.components.size()) + " component(s), " +
+                                 std::to_string(prepared.removedComponents) + " removed, " +
+                                 std::to_string(prepared.cavities.size()) + " cavit(ies), " +
+                                 std::to_string(prepared.filledCavities) + " filled\n"
+                           : std::string())
+            << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, " << mesh.tetCount()
+            << " tets, " << mesh.pyramidCount() << " pyramids, " << mesh.transitionFaces << " transition faces, "
+            << components.size() << " component(s)\n"
+            << "quality\n" << qualityTable(quality) << "wrote     " << opt.output << "\n";
+    // What each stage handled: the scan's voxels until the nodes are numbered, then elements.
+    const std::uint64_t voxels = std::uint64_t(dims.x()) * dims.y() * dims.z(), nodes = mesh.nodeCount(), elements = mesh.elementCount();
+    // Freeing a big mesh and grid takes measurable time; done here, it is a stage of its own
+    // rather than unaccounted time after the report.
+    timer.start("release");
+    mesh = VolumeMesh();
+    scan = Scan();
+    ctImage = DenseImage();
+    labelGrid = DenseImage();
+    gridLabels = {};
+    model = FeModel();
+    timer.stop();
+    for (const char* name : {"read", "roi", "resample", "smooth", "labels", "prepare", "morphology", "grid", "inside mask", "cell mask", "classify"}) {
+        timer.setItems(name, voxels, "voxels");
+    }
+    timer.setItems("number", nodes, "nodes");
+    for (const char* name : {"emit", "order 2", "fe model", "components", "quality", "write"}) timer.setItems(name, elements, "elements");
+
     nlohmann::json timings = nlohmann::json::object();
-    for (const auto& [name, s] : timer.seconds()) timings[name] = s;
+    for (const auto& stage : timer.stages()) timings[stage.name] = stage.wallSeconds;
     timings["total"] = timer.total();
     report["timings_s"] = timings;
-    struct rusage usage {};
-    getrusage(RUSAGE_SELF, &usage);
-    report["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;   // ru_maxrss is in KiB on Linux
+    report["profile"] = profileJson(timer);
+    report["peak_rss_mb"] = peakRssMb();
     if (!opt.report.empty()) writeJsonFile(opt.report, report);
 
     if (!opt.quiet) {
-        std::cout << "read      " << opt.input << " (" << what << "): " << dims.x() << "x" << dims.y() << "x"
-                  << dims.z() << " voxels, spacing " << scan.geometry.spacing[0] << " x "
-                  << scan.geometry.spacing[1] << " x " << scan.geometry.spacing[2] << " mm\n"
-                  << (didPrepare ? "prepared  " + std::to_string(prepared.components.size()) + " component(s), " +
-                                       std::to_string(prepared.removedComponents) + " removed, " +
-                                       std::to_string(prepared.cavities.size()) + " cavit(ies), " +
-                                       std::to_string(prepared.filledCavities) + " filled\n"
-                                 : std::string())
-                  << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, "
-                  << mesh.tetCount() << " tets, " << mesh.pyramidCount() << " pyramids, "
-                  << mesh.transitionFaces << " transition faces, " << components.size()
-                  << " component(s)\n"
-                  << "quality\n" << qualityTable(quality)
-                  << "wrote     " << opt.output << "\n"
-                  << "time      ";
-        for (const auto& [name, s] : timer.seconds()) std::cout << name << " " << formatNumber(s) << " s, ";
+        std::cout << summary.str() << "time      ";
+        for (const auto& stage : timer.stages()) std::cout << stage.name << " " << formatNumber(stage.wallSeconds) << " s, ";
         std::cout << "total " << formatNumber(timer.total()) << " s (" << threads << " threads)\n";
     }
+    if (opt.profile) std::cout << profileTable(timer);
     return 0;
 }
 
@@ -528,7 +556,9 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--label-names", opt->labelNamesFile, "Table of label names, \"NUMBER NAME\" per line");
     cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
-    cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
+    cmd->add_flag("--profile", opt->profile,
+        "Print a table of the stages: wall and CPU seconds, items per second, peak memory (also in --report)");
+    cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success (but the --profile table)");
     cmd->callback([opt]() { runMesh(*opt); });
 }
 

@@ -28,6 +28,7 @@ add_executable(vdbmesh_tests
   test_mesh_quality.cpp
   test_mesh_scan.cpp
   test_prepare_field.cpp
+  test_profile.cpp
   test_quadratic_mesh.cpp
   test_scan_input.cpp
   test_sdf_sweep.cpp

@@ -1,0 +1,59 @@
+// `mesh --profile`: the stage table accounts for the whole run as measured from outside, and
+// its rows carry CPU time, items and memory.
+#include "support/run_command.h"
+#include "support/temp_dir.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <set>
+
+namespace vdbmesh::test {
+namespace {
+
+TEST(Profile, TotalIsWithinFivePercentOfTheWallTimeMeasuredOutside)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 128,128,80 -q -o v.nii.gz", dir.path().string()).exitCode, 0);
+    // Leak checking at exit (under ASan) is the sanitizer's time, not the program's.
+    const std::string command = "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 " + cli +
+                                " mesh v.nii.gz --iso 150 -o v.vtu --profile --report r.json -q";
+    const auto begin = std::chrono::steady_clock::now();
+    const auto r = runCommand(command, dir.path().string());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "") << "no progress line when stderr is not a terminal";
+    std::ifstream in(dir.file("r.json"));
+    const auto profile = nlohmann::json::parse(in)["profile"];
+    const double total = profile["total_wall_s"].get<double>();
+    EXPECT_NEAR(total, wall, 0.05 * wall) << "profile total " << total << " s, measured outside " << wall << " s";
+
+    // Every stage once, the mesher's among them, with CPU time and memory; the table shows them.
+    std::set<std::string> names;
+    double sum = 0;
+    for (const auto& s : profile["stages"]) {
+        const std::string name = s["stage"].get<std::string>();
+        EXPECT_TRUE(names.insert(name).second) << name << " twice";
+        EXPECT_GE(s["cpu_s"].get<double>(), 0) << name;
+        EXPECT_GT(s["peak_rss_mb"].get<double>(), 0) << name;
+        sum += s["wall_s"].get<double>();
+        EXPECT_NE(r.out.find(name), std::string::npos) << name << " missing from the table:\n" << r.out;
+    }
+    EXPECT_NEAR(sum, total, 1e-9);
+    for (const char* name : {"startup", "read", "classify", "number", "emit", "fe model", "quality", "write", "release"}) {
+        EXPECT_TRUE(names.count(name)) << name;
+    }
+    for (const auto& s : profile["stages"]) {
+        if (s["stage"] == "emit") {
+            EXPECT_EQ(s["item"], "elements");
+            EXPECT_GT(s["items_per_s"].get<double>(), 0);
+        }
+    }
+    EXPECT_NE(r.out.find("total"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
