@@ -54,6 +54,7 @@ add_library(vdbmesh_core STATIC
   src/bone_materials.cpp
   src/boundary_faces.cpp
   src/ccx_results.cpp
+  src/classification_grids.cpp
   src/components.cpp
   src/dicom_series.cpp
   src/element_quality.cpp

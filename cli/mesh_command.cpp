@@ -6,6 +6,7 @@
 #include "vdbmesh/file_hash.h"
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/bone_materials.h"
+#include "vdbmesh/classification_grids.h"
 #include "vdbmesh/errors.h"
 #include "vdbmesh/fe_model.h"
 #include "vdbmesh/image_filters.h"
@@ -80,6 +81,7 @@ struct MeshOptions
     std::string maxMemory;   // empty: the memory available now
     bool plates = false;
     bool profile = false;
+    std::string grids;
 };
 
 // "N=E,nu" -> label and its (E, nu).
@@ -177,6 +179,10 @@ runMesh(const MeshOptions& opt)
     // Fail on an unwritable output before the work, not after it.
     requireWritable(opt.output);
     if (!opt.report.empty()) requireWritable(opt.report);
+    if (!opt.grids.empty()) {
+        if (!isVdbPath(opt.grids)) throw UsageError("--grids " + opt.grids + ": expected a .vdb file");
+        requireWritable(opt.grids);
+    }
     const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
     // Both: the arena asks for `threads` slots, the global limit lets more than the core count run.
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
@@ -311,6 +317,11 @@ runMesh(const MeshOptions& opt)
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
     params.maxMemoryBytes = opt.maxMemory.empty() ? availableMemoryBytes() : parseByteSize(opt.maxMemory);
+    if (!opt.grids.empty()) {
+        // Before meshing: the grids help most when the mesh fails.
+        timer.start("grids");
+        arena.execute([&] { writeClassificationGrids(opt.grids, scan, iso); });
+    }
     VolumeMesh mesh;
     try {
         arena.execute([&] { mesh = meshScan(scan, params); });
@@ -556,6 +567,8 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--label-names", opt->labelNamesFile, "Table of label names, \"NUMBER NAME\" per line");
     cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
+    cmd->add_option("--grids", opt->grids,
+        "Also write the grids behind the mesh to this .vdb: scan, inside corners, each cell's case (for Houdini, vdb_view)");
     cmd->add_flag("--profile", opt->profile,
         "Print a table of the stages: wall and CPU seconds, items per second, peak memory (also in --report)");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success (but the --profile table)");

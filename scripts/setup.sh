@@ -10,7 +10,7 @@ packages=(
     libcli11-dev nlohmann-json3-dev libssl-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     calculix-ccx
-    python3-meshio              # tests: an independent reader of the .msh, .stl and .ply outputs
+    python3-meshio python3-openvdb   # tests: independent readers of the .msh, .stl, .ply and .vdb outputs
     clang libclang-rt-14-dev    # scripts/fuzz.sh: libFuzzer and its sanitizer runtimes
     dpkg-dev                    # scripts/tsan_tbb.sh: apt-get source unpacks with dpkg-source
 )

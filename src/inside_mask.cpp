@@ -2,6 +2,7 @@
 
 #include "vdbmesh/inside_rule.h"
 
+#include <openvdb/tools/Morphology.h>
 #include <openvdb/tree/LeafManager.h>
 
 #include <tbb/parallel_for.h>
@@ -48,6 +49,16 @@ buildInsideMask(const openvdb::FloatTree& tree, double iso, const openvdb::Coord
     }
     mask->voxelizeActiveTiles();
     return mask;
+}
+
+// Every cell with an inside corner has its lowest corner within one voxel below an inside
+// voxel, so dilating by one in all 26 directions reaches it.
+openvdb::MaskTree::Ptr
+buildCellMask(const openvdb::MaskTree& inside)
+{
+    auto cells = std::make_shared<openvdb::MaskTree>(inside);
+    openvdb::tools::dilateActiveValues(*cells, 1, openvdb::tools::NN_FACE_EDGE_VERTEX, openvdb::tools::IGNORE_TILES);
+    return cells;
 }
 
 }  // namespace vdbmesh

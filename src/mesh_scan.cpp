@@ -14,7 +14,6 @@
 #include "vdbmesh/inside_mask.h"
 #include "vdbmesh/inside_rule.h"
 
-#include <openvdb/tools/Morphology.h>
 #include <openvdb/tree/LeafManager.h>
 
 #include <tbb/parallel_for.h>
@@ -43,18 +42,6 @@ constexpr std::uint64_t kMaxId = std::uint64_t(std::numeric_limits<std::int32_t>
 
 // ---- inside mask and cell mask -------------------------------------------------------------
 
-
-// Every cell with an inside corner has its lowest corner within one voxel below an inside
-// voxel: dilating by one in all 26 directions gives a superset (the extra cells classify as
-// empty and are skipped).
-MaskTree::Ptr
-buildCellMask(const MaskTree& inside)
-{
-    auto cells = std::make_shared<MaskTree>(inside);
-    openvdb::tools::dilateActiveValues(*cells, 1, openvdb::tools::NN_FACE_EDGE_VERTEX,
-        openvdb::tools::IGNORE_TILES);
-    return cells;
-}
 
 // ---- per-leaf halo -------------------------------------------------------------------------
 

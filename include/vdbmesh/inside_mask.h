@@ -13,4 +13,8 @@ namespace vdbmesh {
 openvdb::MaskTree::Ptr buildInsideMask(const openvdb::FloatTree& tree, double iso,
     const openvdb::CoordBBox& scanBox);
 
+/// @brief The cells (by their lowest corner) that may have an inside corner: `inside`
+/// dilated by one in all 26 directions. A superset: the extra cells classify as empty.
+openvdb::MaskTree::Ptr buildCellMask(const openvdb::MaskTree& inside);
+
 }  // namespace vdbmesh
