@@ -1,5 +1,5 @@
-// Gmsh .msh, STL, PLY and the --grids .vdb, read back by independent readers (meshio from Debian's
-// python3-meshio) and compared with the .inp and .vtu of the same run: element and facet
+// Gmsh .msh, STL, PLY and the --grids .vdb, read back by independent readers (Debian's meshio and OpenVDB's
+// Python binding) and compared with the .inp and .vtu of the same run: element and facet
 // counts, bounding boxes, the volume the surface encloses, and the quadratic node order.
 #include "support/mesh_files.h"
 #include "support/run_command.h"
