@@ -40,23 +40,27 @@ endsWith(const std::string& s, const char* suffix)
 using NodeList = std::vector<std::uint32_t>;
 
 // One *ELEMENT block; at most 16 entries a data line (ABAQUS's limit), so a C3D20 continues
-// on a second line.
+// on a second line. Formatted in parallel (nodesOf must be safe to call concurrently).
 template<typename NodesOf>
 void
 putElements(TextOutput& out, const char* type, const char* elset, std::uint64_t count, std::uint64_t& nextId, NodesOf nodesOf)
 {
     if (count == 0) return;
     out.put(std::string("*ELEMENT, TYPE=") + type + ", ELSET=" + elset + "\n");
-    NodeList nodes;
-    for (std::uint64_t e = 0; e < count; ++e) {
-        nodesOf(e, nodes);
-        out.putUnsigned(nextId++);
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            out.put(i == 15 ? ",\n" : ", ", 2);
-            out.putUnsigned(std::uint64_t(nodes[i]) + 1);
+    const std::uint64_t firstId = nextId;
+    out.putInParallel(count, [&](detail::TextChunk& text, std::uint64_t begin, std::uint64_t end) {
+        NodeList nodes;
+        for (std::uint64_t e = begin; e < end; ++e) {
+            nodesOf(e, nodes);
+            text.putUnsigned(firstId + e);
+            for (std::size_t i = 0; i < nodes.size(); ++i) {
+                text.put(i == 15 ? ",\n" : ", ", 2);
+                text.putUnsigned(std::uint64_t(nodes[i]) + 1);
+            }
+            text.put('\n');
         }
-        out.put('\n');
-    }
+    });
+    nextId += count;
 }
 
 // Linear: C3D8, C3D4, C3D5 (CalculiX: a C3D8 with its top face collapsed onto the apex).
@@ -176,14 +180,16 @@ writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
     out.put("*HEADING\n");
     for (const auto& line : options.heading) out.put(line + "\n");
     out.put("*NODE, NSET=NALL\n");
-    for (std::uint64_t n = 0; n < mesh.nodeCount(); ++n) {
-        out.putUnsigned(n + 1);
-        for (int a = 0; a < 3; ++a) {
-            out.put(", ", 2);
-            out.putDouble(mesh.nodes[3 * n + a]);
+    out.putInParallel(mesh.nodeCount(), [&](detail::TextChunk& text, std::uint64_t begin, std::uint64_t end) {
+        for (std::uint64_t n = begin; n < end; ++n) {
+            text.putUnsigned(n + 1);
+            for (int a = 0; a < 3; ++a) {
+                text.put(", ", 2);
+                text.putDouble(mesh.nodes[3 * n + a]);
+            }
+            text.put('\n');
         }
-        out.put('\n');
-    }
+    });
     putAllElements(out, mesh, options.dialect == InpDialect::CALCULIX);
     out.put("*ELSET, ELSET=ALL\n");
     std::string sets;
