@@ -2,6 +2,11 @@
 
 #include "vdbmesh/element_faces.h"
 
+#include "face_key.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 
 namespace vdbmesh {
@@ -10,7 +15,7 @@ namespace {
 
 struct FaceRecord
 {
-    std::array<std::uint32_t, 4> key;
+    detail::FaceKey key;
     ElementFace face;
 };
 
@@ -20,20 +25,24 @@ std::vector<ElementFace>
 boundaryFaces(const VolumeMesh& mesh)
 {
     // Sort every face by its node set; a key that occurs once is a face of one element.
-    std::vector<FaceRecord> records;
-    records.reserve(4 * mesh.tetCount() + 6 * mesh.hexCount());
-    auto add = [&](std::uint64_t element, int faces) {
-        for (int f = 1; f <= faces; ++f) {
-            FaceRecord r{{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu}, {std::uint32_t(element), std::uint8_t(f)}};
-            faceCorners(mesh, element, f, r.key);
-            std::sort(r.key.begin(), r.key.end());
-            records.push_back(r);
+    const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
+    std::vector<FaceRecord> records(6 * hexes + 4 * tets);
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, hexes + tets), [&](const tbb::blocked_range<std::uint64_t>& range) {
+        for (std::uint64_t element = range.begin(); element < range.end(); ++element) {
+            const bool hex = element < hexes;
+            const int faces = hex ? 6 : 4;
+            FaceRecord* r = &records[hex ? 6 * element : 6 * hexes + 4 * (element - hexes)];
+            for (int f = 1; f <= faces; ++f, ++r) {
+                std::array<std::uint32_t, 4> corners;
+                const int count = faceCorners(mesh, element, f, corners);
+                *r = FaceRecord{detail::FaceKey::of(corners, count), {std::uint32_t(element), std::uint8_t(f)}};
+            }
         }
-    };
-    for (std::uint64_t e = 0; e < mesh.hexCount(); ++e) add(e, 6);
-    for (std::uint64_t e = 0; e < mesh.tetCount(); ++e) add(mesh.hexCount() + e, 4);
-    std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
-        return a.key != b.key ? a.key < b.key : a.face.element < b.face.element;
+    });
+    // A total order (key, element, face), so the parallel sort's result never depends on threads.
+    tbb::parallel_sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
+        if (a.key != b.key) return a.key < b.key;
+        return a.face.element != b.face.element ? a.face.element < b.face.element : a.face.face < b.face.face;
     });
     const bool voxelMesh = mesh.edgeNodes == 0;
     const std::uint64_t firstEdge = mesh.cornerNodes, endEdge = mesh.cornerNodes + mesh.edgeNodes;
@@ -42,8 +51,10 @@ boundaryFaces(const VolumeMesh& mesh)
         std::size_t j = i + 1;
         while (j < records.size() && records[j].key == records[i].key) ++j;
         if (j - i == 1) {
+            // All its nodes edge nodes (the unused fourth corner of a triangle is ~0).
             bool surface = true;
-            for (auto v : records[i].key) {
+            const detail::FaceKey& k = records[i].key;
+            for (const std::uint64_t v : {k.high >> 32, k.high & 0xffffffffu, k.low >> 32, k.low & 0xffffffffu}) {
                 if (v != 0xffffffffu && !voxelMesh) surface = surface && v >= firstEdge && v < endEdge;
             }
             if (surface) faces.push_back(records[i].face);

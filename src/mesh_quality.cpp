@@ -1,8 +1,11 @@
 #include "vdbmesh/mesh_quality.h"
 
+#include "face_key.h"
+
 #include <nlohmann/json.hpp>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -69,19 +72,31 @@ facesOf(ElementShape s)
 void
 countFaces(const CornerMesh& mesh, MeshQuality& q)
 {
-    using Key = std::array<std::uint32_t, 4>;
-    std::vector<Key> faces;
-    std::vector<Key> quads;   // each quad face's corners in cyclic order, for the transition test
-    for (std::size_t e = 0; e < mesh.shapes.size(); ++e) {
-        for (const auto& f : facesOf(mesh.shapes[e])) {
-            Key k{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu};
-            for (std::size_t i = 0; i < f.size(); ++i) k[i] = mesh.corners[e][std::size_t(f[i])];
-            if (f.size() == 4) quads.push_back(k);
-            std::sort(k.begin(), k.end());
-            faces.push_back(k);
-        }
+    using Key = detail::FaceKey;
+    using Corners = std::array<std::uint32_t, 4>;
+    // Every element's faces, in element order, at offsets from a prefix sum over face counts.
+    const std::size_t n = mesh.shapes.size();
+    std::vector<std::uint64_t> firstFace(n + 1, 0), firstQuad(n + 1, 0);
+    for (std::size_t e = 0; e < n; ++e) {
+        const auto& faces = facesOf(mesh.shapes[e]);
+        firstFace[e + 1] = firstFace[e] + faces.size();
+        firstQuad[e + 1] = firstQuad[e] + std::size_t(std::count_if(faces.begin(), faces.end(), [](const auto& f) { return f.size() == 4; }));
     }
-    std::sort(faces.begin(), faces.end());
+    std::vector<Key> faces(firstFace[n]);
+    std::vector<Corners> quads(firstQuad[n]);   // each quad face's corners in cyclic order, for the transition test
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t e = r.begin(); e < r.end(); ++e) {
+            std::uint64_t face = firstFace[e], quad = firstQuad[e];
+            for (const auto& f : facesOf(mesh.shapes[e])) {
+                Corners k{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu};
+                for (std::size_t i = 0; i < f.size(); ++i) k[i] = mesh.corners[e][std::size_t(f[i])];
+                if (f.size() == 4) quads[quad++] = k;
+                faces[face++] = Key::of(k, int(f.size()));
+            }
+        }
+    });
+    // Equal keys are equal values, so the sorted order is the same whatever the threads.
+    tbb::parallel_sort(faces.begin(), faces.end());
     std::vector<Key> single;
     for (std::size_t i = 0; i < faces.size();) {
         std::size_t j = i + 1;
@@ -97,16 +112,10 @@ countFaces(const CornerMesh& mesh, MeshQuality& q)
         i = j;
     }
     // A quad met by the two triangles of a diagonal split is a transition face, not boundary.
-    auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        Key k{a, b, c, 0xffffffffu};
-        std::sort(k.begin(), k.end());
-        return k;
-    };
+    auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) { return Key::of({a, b, c, 0}, 3); };
     auto unmatched = [&](const Key& k) { return std::binary_search(single.begin(), single.end(), k); };
     for (const auto& c : quads) {
-        Key sorted = c;
-        std::sort(sorted.begin(), sorted.end());
-        if (!unmatched(sorted)) continue;
+        if (!unmatched(Key::of(c, 4))) continue;
         const bool split02 = unmatched(tri(c[0], c[1], c[2])) && unmatched(tri(c[0], c[2], c[3]));
         const bool split13 = unmatched(tri(c[1], c[2], c[3])) && unmatched(tri(c[1], c[3], c[0]));
         if (split02 || split13) {
@@ -118,19 +127,38 @@ countFaces(const CornerMesh& mesh, MeshQuality& q)
 
 }  // namespace
 
+void
+CornerMesh::add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners, const std::string& typeName)
+{
+    // Elements come in runs of one type: the last type is the usual answer.
+    std::size_t t = typeOf.empty() ? 0 : typeOf.back();
+    if (t >= typeNames.size() || typeNames[t] != typeName) {
+        t = std::size_t(std::find(typeNames.begin(), typeNames.end(), typeName) - typeNames.begin());
+        if (t == typeNames.size()) {
+            if (t == 256) throw std::invalid_argument("more than 256 element types");
+            typeNames.push_back(typeName);
+        }
+    }
+    shapes.push_back(shape);
+    corners.push_back(elementCorners);
+    typeOf.push_back(std::uint8_t(t));
+}
+
 CornerMesh
 cornerMeshOf(const VolumeMesh& mesh)
 {
     CornerMesh c;
     c.nodes = mesh.nodes;
     const bool q = mesh.quadratic();
-    auto add = [&](const std::vector<std::uint32_t>& conn, int n, ElementShape s, const char* type) {
-        for (std::size_t e = 0; e + std::size_t(n) <= conn.size(); e += std::size_t(n)) {
+    const std::size_t n = mesh.elementCount();
+    c.shapes.reserve(n);
+    c.corners.reserve(n);
+    c.typeOf.reserve(n);
+    auto add = [&](const std::vector<std::uint32_t>& conn, int count, ElementShape s, const char* type) {
+        for (std::size_t e = 0; e + std::size_t(count) <= conn.size(); e += std::size_t(count)) {
             std::array<std::uint32_t, 8> k{};
-            std::copy(&conn[e], &conn[e] + n, k.begin());
-            c.shapes.push_back(s);
-            c.corners.push_back(k);
-            c.typeNames.push_back(type);
+            std::copy(&conn[e], &conn[e] + count, k.begin());
+            c.add(s, k, type);
         }
     };
     add(mesh.hexes, 8, ElementShape::HEX, q ? "C3D20R" : "C3D8");
@@ -165,68 +193,105 @@ cornerMeshOf(const InpDeck& deck)
                 shape = ElementShape::HEX;
                 std::copy(k, k + 8, corners.begin());
             }
-            c.shapes.push_back(shape);
-            c.corners.push_back(corners);
-            c.typeNames.push_back(name);
+            c.add(shape, corners, name);
         }
     }
     return c;
 }
 
+namespace {
+
+std::vector<TypeQuality>
+startTypes(const CornerMesh& mesh)
+{
+    std::vector<TypeQuality> types(mesh.typeNames.size());
+    for (std::size_t i = 0; i < types.size(); ++i) {
+        TypeQuality& t = types[i];
+        t.type = mesh.typeNames[i];
+        t.scaledJacobian = startRange(kJacobian);
+        t.minDihedral = t.maxDihedral = t.minFaceAngle = t.maxFaceAngle = startRange(kAngle);
+        t.edgeRatio = startRange(kEdgeRatio);
+        t.radiusRatio = startRange(kRadiusRatio);
+        t.shapeFactor = startRange(kShape);
+    }
+    return types;
+}
+
+void
+merge(MeasureRange& into, const MeasureRange& part)
+{
+    into.min = std::min(into.min, part.min);
+    into.max = std::max(into.max, part.max);
+    into.mean += part.mean;   // a sum until measureMeshQuality divides
+    for (std::size_t b = 0; b < into.histogram.size(); ++b) into.histogram[b] += part.histogram[b];
+}
+
+void
+merge(TypeQuality& into, const TypeQuality& part)
+{
+    into.elements += part.elements;
+    into.errors += part.errors;
+    into.warnings += part.warnings;
+    into.strictWarnings += part.strictWarnings;
+    into.volume += part.volume;
+    for (auto [a, b] : {std::pair{&into.scaledJacobian, &part.scaledJacobian}, {&into.minDihedral, &part.minDihedral},
+             {&into.maxDihedral, &part.maxDihedral}, {&into.minFaceAngle, &part.minFaceAngle}, {&into.maxFaceAngle, &part.maxFaceAngle},
+             {&into.edgeRatio, &part.edgeRatio}, {&into.radiusRatio, &part.radiusRatio}, {&into.shapeFactor, &part.shapeFactor}}) {
+        merge(*a, *b);
+    }
+}
+
+}  // namespace
+
 MeshQuality
 measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
 {
-    const std::size_t n = mesh.shapes.size();
-    std::vector<ElementQuality> measured(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t e = r.begin(); e < r.end(); ++e) {
+    // Fixed chunks, each summed in element order and merged in chunk order: the sums, and so
+    // the report, never depend on the threads, and no per-element record is kept.
+    constexpr std::size_t kChunk = 1 << 15;
+    const std::size_t n = mesh.shapes.size(), chunks = (n + kChunk - 1) / kChunk;
+    std::vector<std::vector<TypeQuality>> partial(chunks);
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        std::vector<TypeQuality> types = startTypes(mesh);
+        for (std::size_t e = c * kChunk; e < std::min(n, (c + 1) * kChunk); ++e) {
             auto at = [&](int i) {
                 const std::size_t v = mesh.corners[e][std::size_t(i)];
                 return Point3{mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
             };
+            ElementQuality m;
             switch (mesh.shapes[e]) {
-            case ElementShape::TET: measured[e] = tetQuality({at(0), at(1), at(2), at(3)}); break;
-            case ElementShape::PYRAMID: measured[e] = pyramidQuality({at(0), at(1), at(2), at(3), at(4)}); break;
-            case ElementShape::HEX: measured[e] = hexQuality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)}); break;
+            case ElementShape::TET: m = tetQuality({at(0), at(1), at(2), at(3)}); break;
+            case ElementShape::PYRAMID: m = pyramidQuality({at(0), at(1), at(2), at(3), at(4)}); break;
+            case ElementShape::HEX: m = hexQuality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)}); break;
+            }
+            TypeQuality& t = types[mesh.typeOf[e]];
+            ++t.elements;
+            t.volume += m.volume;
+            const bool error = isErrorElement(m);
+            t.errors += error;
+            t.warnings += !error && isWarningElement(mesh.shapes[e], m, criteria);
+            t.strictWarnings += !error && isStrictWarningElement(mesh.shapes[e], m, criteria);
+            add(t.scaledJacobian, m.scaledJacobian);
+            add(t.minDihedral, m.minDihedral);
+            add(t.maxDihedral, m.maxDihedral);
+            add(t.minFaceAngle, m.minFaceAngle);
+            add(t.maxFaceAngle, m.maxFaceAngle);
+            add(t.edgeRatio, m.edgeRatio);
+            if (mesh.shapes[e] == ElementShape::TET) {
+                add(t.radiusRatio, m.radiusRatio);
+                add(t.shapeFactor, m.shapeFactor);
             }
         }
+        partial[c] = std::move(types);
     });
-    // Serial accumulation in element order: the sums, and so the report, never depend on threads.
     MeshQuality q;
     q.criteria = criteria;
-    std::map<std::string, TypeQuality> byType;
-    for (std::size_t e = 0; e < n; ++e) {
-        auto found = byType.find(mesh.typeNames[e]);
-        if (found == byType.end()) {
-            TypeQuality t;
-            t.type = mesh.typeNames[e];
-            t.scaledJacobian = startRange(kJacobian);
-            t.minDihedral = t.maxDihedral = t.minFaceAngle = t.maxFaceAngle = startRange(kAngle);
-            t.edgeRatio = startRange(kEdgeRatio);
-            t.radiusRatio = startRange(kRadiusRatio);
-            t.shapeFactor = startRange(kShape);
-            found = byType.emplace(t.type, t).first;
-        }
-        TypeQuality& t = found->second;
-        const ElementQuality& m = measured[e];
-        ++t.elements;
-        t.volume += m.volume;
-        const bool error = isErrorElement(m);
-        t.errors += error;
-        t.warnings += !error && isWarningElement(mesh.shapes[e], m, criteria);
-        t.strictWarnings += !error && isStrictWarningElement(mesh.shapes[e], m, criteria);
-        add(t.scaledJacobian, m.scaledJacobian);
-        add(t.minDihedral, m.minDihedral);
-        add(t.maxDihedral, m.maxDihedral);
-        add(t.minFaceAngle, m.minFaceAngle);
-        add(t.maxFaceAngle, m.maxFaceAngle);
-        add(t.edgeRatio, m.edgeRatio);
-        if (mesh.shapes[e] == ElementShape::TET) {
-            add(t.radiusRatio, m.radiusRatio);
-            add(t.shapeFactor, m.shapeFactor);
-        }
+    std::vector<TypeQuality> byType = startTypes(mesh);
+    for (const auto& types : partial) {
+        for (std::size_t i = 0; i < types.size(); ++i) merge(byType[i], types[i]);
     }
-    for (auto& [name, t] : byType) {
+    std::sort(byType.begin(), byType.end(), [](const TypeQuality& a, const TypeQuality& b) { return a.type < b.type; });
+    for (auto& t : byType) {
         for (MeasureRange* r : {&t.scaledJacobian, &t.minDihedral, &t.maxDihedral, &t.minFaceAngle, &t.maxFaceAngle, &t.edgeRatio}) {
             r->mean /= double(t.elements);
         }

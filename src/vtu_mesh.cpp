@@ -183,9 +183,7 @@ readVtuCorners(const std::string& path, std::uint64_t* skipped)
             if (v < 0 || v >= nodes) throw InputError(path + ": cell " + std::to_string(e) + " names point " + std::to_string(v) + " of " + std::to_string(nodes));
             k[std::size_t(i)] = std::uint32_t(v);
         }
-        c.shapes.push_back(shape);
-        c.corners.push_back(k);
-        c.typeNames.push_back(name);
+        c.add(shape, k, name);
         begin = end;
     }
     if (skipped) *skipped = left;

@@ -24,7 +24,11 @@ struct CornerMesh
     std::vector<double> nodes;   ///< x, y, z
     std::vector<ElementShape> shapes;
     std::vector<std::array<std::uint32_t, 8>> corners;   ///< 4, 5 or 8 used
-    std::vector<std::string> typeNames;                  ///< per element: C3D4, C3D10, ...
+    std::vector<std::uint8_t> typeOf;                    ///< per element: its index in typeNames
+    std::vector<std::string> typeNames;                  ///< the element types: C3D4, C3D10, ...
+
+    /// @brief Appends an element of type `typeName` (at most 256 types in all).
+    void add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners, const std::string& typeName);
 };
 
 CornerMesh cornerMeshOf(const VolumeMesh& mesh);
