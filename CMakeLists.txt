@@ -88,6 +88,7 @@ add_library(vdbmesh_core STATIC
   src/write_mesh.cpp
   src/write_results.cpp
   src/write_surface.cpp
+  src/vtu_compression.cpp
   src/vtu_mesh.cpp
   src/cell_table/cell_boundary.cpp
   src/cell_table/cell_table_generator.cpp

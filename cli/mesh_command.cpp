@@ -82,6 +82,7 @@ struct MeshOptions
     bool plates = false;
     bool profile = false;
     std::string grids;
+    bool compress = false;
 };
 
 // "N=E,nu" -> label and its (E, nu).
@@ -174,6 +175,9 @@ runMesh(const MeshOptions& opt)
         throw UsageError(opt.output + ": unknown mesh format (" + std::string(kMeshFormatsHint) + ")");
     }
     if (opt.threads < 0) throw UsageError("--threads must be >= 1 (0: all cores)");
+    if (opt.compress && (opt.output.size() < 4 || opt.output.compare(opt.output.size() - 4, 4, ".vtu") != 0)) {
+        throw UsageError("--compress applies to .vtu output only");
+    }
     if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
     if (opt.order != 1 && opt.order != 2) throw UsageError("--order must be 1 or 2");
     // Fail on an unwritable output before the work, not after it.
@@ -395,6 +399,7 @@ runMesh(const MeshOptions& opt)
     timer.start("write");
     MeshFileOptions fileOptions;
     fileOptions.dialect = dialect;
+    fileOptions.compress = opt.compress;
     fileOptions.model = &model;
     for (const auto& [label, name] : labelNames) fileOptions.labelSetNames[label] = abaqusSetName(name);
     fileOptions.heading = {
@@ -567,6 +572,7 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--label-names", opt->labelNamesFile, "Table of label names, \"NUMBER NAME\" per line");
     cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
+    cmd->add_flag("--compress", opt->compress, "For .vtu: zlib-compress the appended arrays (about 3x smaller, slower to write)");
     cmd->add_option("--grids", opt->grids,
         "Also write the grids behind the mesh to this .vdb: scan, inside corners, each cell's case (for Houdini, vdb_view)");
     cmd->add_flag("--profile", opt->profile,

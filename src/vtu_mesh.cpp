@@ -2,6 +2,8 @@
 
 #include "vdbmesh/errors.h"
 
+#include "vtu_compression.h"
+
 #include <charconv>
 #include <cstring>
 #include <fstream>
@@ -43,7 +45,11 @@ public:
             throw InputError(mPath + ": not a VTK XML unstructured grid");
         }
         const std::string head = mText.substr(mText.find("<VTKFile"), 400);
-        if (attribute(head, "compressor") != "") throw InputError(mPath + ": compressed .vtu is not read; write it uncompressed");
+        const std::string compressor = attribute(head, "compressor");
+        if (compressor != "" && compressor != "vtkZLibDataCompressor") {
+            throw InputError(mPath + ": " + compressor + " .vtu is not read; write it uncompressed or with zlib");
+        }
+        mZlib = compressor == "vtkZLibDataCompressor";
         mHeader64 = attribute(head, "header_type") == "UInt64";
         if (attribute(head, "byte_order") == "BigEndian") throw InputError(mPath + ": big-endian .vtu is not read");
         const auto appended = mText.find("<AppendedData");
@@ -103,19 +109,29 @@ public:
             while (s >> v) out.push_back(convertValue<T>(v));
             return out;
         }
-        const std::size_t at = mData + a.offset;
-        std::uint64_t bytes = 0;
         const std::size_t headerSize = mHeader64 ? 8 : 4;
-        if (mData == 0 || at + headerSize > mText.size()) throw InputError(mPath + ": appended data is truncated");
-        if (mHeader64) {
-            std::memcpy(&bytes, &mText[at], 8);
-        } else {
-            std::uint32_t b32 = 0;
-            std::memcpy(&b32, &mText[at], 4);
-            bytes = b32;
+        if (mData == 0 || a.offset > mText.size() - mData || mData + a.offset + headerSize > mText.size()) {
+            throw InputError(mPath + ": appended data is truncated");
         }
-        if (bytes > mText.size() - at - headerSize) throw InputError(mPath + ": appended data is truncated");
-        const char* p = &mText[at + headerSize];
+        const std::size_t at = mData + a.offset;
+        std::string inflated;
+        const char* p = nullptr;
+        std::uint64_t bytes = 0;
+        if (mZlib) {
+            inflated = detail::inflateZlibBlocks(&mText[at], mText.size() - at, int(headerSize), std::uint64_t(1) << 40, mPath);
+            p = inflated.data();
+            bytes = inflated.size();
+        } else {
+            if (mHeader64) {
+                std::memcpy(&bytes, &mText[at], 8);
+            } else {
+                std::uint32_t b32 = 0;
+                std::memcpy(&b32, &mText[at], 4);
+                bytes = b32;
+            }
+            if (bytes > mText.size() - at - headerSize) throw InputError(mPath + ": appended data is truncated");
+            p = &mText[at + headerSize];
+        }
         auto convert = [&](auto sample) {
             using S = decltype(sample);
             const std::size_t n = bytes / sizeof(S);
@@ -142,7 +158,7 @@ public:
 
 private:
     std::string mPath, mText;
-    bool mHeader64 = false;
+    bool mHeader64 = false, mZlib = false;
     std::size_t mData = 0;
 };
 

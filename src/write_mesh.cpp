@@ -10,6 +10,7 @@
 #include "vdbmesh/quadratic_mesh.h"
 
 #include "exchange_writers.h"
+#include "vtu_compression.h"
 #include "inp_model_writer.h"
 #include "text_output.h"
 
@@ -238,14 +239,31 @@ xmlEscape(const std::string& s)
     return r;
 }
 
-template<typename T>
-void
-putBlock(TextOutput& out, const std::vector<T>& data)
+// One appended array: raw (a UInt64 byte count, then the bytes) or zlib blocks.
+struct AppendedArray
 {
-    const std::uint64_t bytes = data.size() * sizeof(T);
-    out.put(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-    out.put(reinterpret_cast<const char*>(data.data()), bytes);
-}
+    template<typename T>
+    AppendedArray(const std::vector<T>& values, bool compress)
+        : data(reinterpret_cast<const char*>(values.data())), bytes(values.size() * sizeof(T)), compressed(compress)
+    {
+        if (compressed) packed = detail::zlibBlocks(data, bytes);
+    }
+    std::uint64_t size() const { return compressed ? packed.size() : sizeof(std::uint64_t) + bytes; }
+    void write(TextOutput& out) const
+    {
+        if (compressed) {
+            out.put(packed.data(), packed.size());
+        } else {
+            out.put(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+            out.put(data, bytes);
+        }
+    }
+
+    const char* data;
+    std::uint64_t bytes;
+    bool compressed;
+    std::string packed;
+};
 
 void
 writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
@@ -284,26 +302,31 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
     addCells(mesh.tetCount(), q ? 10 : 4, q ? VTK_QUADRATIC_TETRA : VTK_TETRA, 1, mesh.tetCase);
     addCells(mesh.pyramidCount(), q ? 13 : 5, q ? VTK_QUADRATIC_PYRAMID : VTK_PYRAMID, 2, mesh.pyramidCase);
 
-    std::uint64_t offset = 0;
-    auto next = [&](std::uint64_t bytes) {
-        const std::uint64_t at = offset;
-        offset += sizeof(std::uint64_t) + bytes;
-        return std::to_string(at);
-    };
-    // Offsets in the order the blocks are written (computed apart: the operands of one long
-    // string expression have no defined evaluation order).
-    const std::string pointsAt = next(mesh.nodes.size() * 8);
-    const std::string connectivityAt = next(connectivity.size() * 8);
-    const std::string offsetsAt = next(offsets.size() * 8);
-    const std::string typesAt = next(types.size());
-    const std::string kindsAt = next(kinds.size());
-    const std::string casesAt = next(cases.size());
+    // Offsets in the order the blocks are written.
     const bool labelled = !mesh.elementLabel.empty();
-    const std::string labelsAt = labelled ? next(mesh.elementLabel.size() * 4) : std::string();
+    std::vector<AppendedArray> arrays;
+    arrays.reserve(7);
+    arrays.emplace_back(mesh.nodes, options.compress);
+    arrays.emplace_back(connectivity, options.compress);
+    arrays.emplace_back(offsets, options.compress);
+    arrays.emplace_back(types, options.compress);
+    arrays.emplace_back(kinds, options.compress);
+    arrays.emplace_back(cases, options.compress);
+    if (labelled) arrays.emplace_back(mesh.elementLabel, options.compress);
+    std::vector<std::string> at;
+    std::uint64_t offset = 0;
+    for (const auto& a : arrays) {
+        at.push_back(std::to_string(offset));
+        offset += a.size();
+    }
+    const std::string &pointsAt = at[0], &connectivityAt = at[1], &offsetsAt = at[2], &typesAt = at[3], &kindsAt = at[4],
+                      &casesAt = at[5];
+    const std::string labelsAt = labelled ? at[6] : std::string();
     std::string xml = "<?xml version=\"1.0\"?>\n<!--";
     for (const auto& line : options.heading) xml += " " + xmlEscape(line) + " |";
     xml += " -->\n";
-    xml += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+    xml += std::string("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"") +
+           (options.compress ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n"
            "  <UnstructuredGrid>\n"
            "    <Piece NumberOfPoints=\"" + std::to_string(mesh.nodeCount()) + "\" NumberOfCells=\"" + std::to_string(cells) + "\">\n"
            "      <Points>\n"
@@ -323,13 +346,7 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
            "  </UnstructuredGrid>\n"
            "  <AppendedData encoding=\"raw\">\n   _";
     out.put(xml);
-    putBlock(out, mesh.nodes);
-    putBlock(out, connectivity);
-    putBlock(out, offsets);
-    putBlock(out, types);
-    putBlock(out, kinds);
-    putBlock(out, cases);
-    if (labelled) putBlock(out, mesh.elementLabel);
+    for (const auto& a : arrays) a.write(out);
     out.put("\n  </AppendedData>\n</VTKFile>\n");
 }
 

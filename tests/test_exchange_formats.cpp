@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -145,6 +146,40 @@ TEST(ExchangeFormatsOrder, QuadraticMshHasTheVtuConnectivity)
         EXPECT_EQ(vtu.size(), stem == std::string("q") ? 2u : 3u) << stem << ": hexes, tets (and pyramids)";
         EXPECT_EQ(msh, vtu) << stem;
     }
+}
+
+// --compress: the zlib-compressed .vtu holds what the raw one does (for meshio, and for our
+// own reader behind `vdbmesh quality`), in fewer bytes; a damaged one fails in one line.
+TEST(CompressedVtu, HoldsWhatTheRawOneHolds)
+{
+    REQUIRE_MESHIO();
+    TempDir dir;
+    const std::string cli = cliPath();
+    const auto r = runCommand(cli + " phantom vertebra --dims 48,48,32 -q -o v.nii.gz && " + cli +
+                                  " mesh v.nii.gz --iso 150 -q -o raw.vtu && " + cli +
+                                  " mesh v.nii.gz --iso 150 -q -o zip.vtu --compress --threads 1 && " + cli +
+                                  " mesh v.nii.gz --iso 150 -q -o zip2.vtu --compress --threads 2 && " + cli +
+                                  " quality raw.vtu -q --report raw.json && " + cli + " quality zip.vtu -q --report zip.json",
+        dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto s = meshioSummary(dir, {"raw.vtu", "zip.vtu"});
+    EXPECT_EQ(s["zip.vtu"], s["raw.vtu"]);
+    const std::string zipped = readBytes(dir.file("zip.vtu"));
+    EXPECT_LT(zipped.size(), readBytes(dir.file("raw.vtu")).size() / 2);
+    EXPECT_EQ(zipped, readBytes(dir.file("zip2.vtu"))) << "the bytes depend on the thread count";
+    std::ifstream rawReport(dir.file("raw.json")), zipReport(dir.file("zip.json"));
+    EXPECT_EQ(nlohmann::json::parse(zipReport)["quality"], nlohmann::json::parse(rawReport)["quality"]);
+
+    // Damage the middle of the compressed data.
+    std::string damaged = zipped;
+    for (std::size_t i = damaged.size() / 2; i < damaged.size() / 2 + 64; ++i) damaged[i] = char(damaged[i] ^ 0x5a);
+    std::ofstream(dir.file("bad.vtu"), std::ios::binary) << damaged;
+    const auto bad = runCommand(cli + " quality bad.vtu", dir.path().string());
+    EXPECT_EQ(bad.exitCode, 3) << bad.err;
+    EXPECT_NE(bad.err.find("bad.vtu"), std::string::npos) << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+    const auto notVtu = runCommand(cli + " mesh v.nii.gz --iso 150 -q -o x.inp --compress", dir.path().string());
+    EXPECT_EQ(notVtu.exitCode, 2);
 }
 
 // --grids: OpenVDB's own Python binding reads the .vdb, and the inside corners and every

@@ -21,6 +21,8 @@ enum class InpDialect : std::uint8_t {
 struct MeshFileOptions
 {
     InpDialect dialect = InpDialect::ABAQUS;
+    /// .vtu only: zlib-compress the appended arrays (vtkZLibDataCompressor; smaller, slower).
+    bool compress = false;
     /// Lines of the .inp *HEADING (tool, input and its hash, the options that change the
     /// mesh); also stored in the .vtu as a comment. Never the thread count.
     std::vector<std::string> heading;
