@@ -62,6 +62,13 @@ public:
     }
     void put(const char* s, std::size_t n)
     {
+        if (n >= kChunk) {
+            // A big binary array goes straight to the stream, not through the buffer.
+            flush();
+            mStream.write(s, std::streamsize(n));
+            if (!mStream) throw OutputError(mShown + ": write failed (disk full?)");
+            return;
+        }
         mBuffer.put(s, n);
         flushIfFull();
     }

@@ -14,6 +14,8 @@
 #include "inp_model_writer.h"
 #include "text_output.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -268,39 +270,48 @@ struct AppendedArray
 void
 writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
 {
+    // The cell arrays, filled in parallel: every element's slots follow from its index.
     const std::uint64_t cells = mesh.elementCount();
-    std::vector<std::int64_t> connectivity;
-    connectivity.reserve(mesh.hexes.size() + mesh.tets.size() + mesh.pyramids.size() + mesh.hexMidEdges.size() +
-                         mesh.tetMidEdges.size() + mesh.pyramidMidEdges.size());
-    // VTK's quadratic cells list the mid-edge nodes in ABAQUS's order.
     const bool q = mesh.quadratic();
-    auto append = [&](const std::vector<std::uint32_t>& corners, int perCorner, const std::vector<std::uint32_t>& mids, int perMid) {
-        const std::size_t count = corners.size() / std::size_t(perCorner);
-        for (std::size_t e = 0; e < count; ++e) {
-            connectivity.insert(connectivity.end(), &corners[e * perCorner], &corners[e * perCorner] + perCorner);
-            if (q) connectivity.insert(connectivity.end(), &mids[e * perMid], &mids[e * perMid] + perMid);
-        }
+    struct Kind
+    {
+        const std::vector<std::uint32_t>* corners;
+        int perCorner;
+        const std::vector<std::uint32_t>* mids;
+        int perMid;
+        std::uint8_t vtkType, kind;
+        const std::vector<std::uint8_t>* cases;
     };
-    append(mesh.hexes, 8, mesh.hexMidEdges, 12);
-    append(mesh.tets, 4, mesh.tetMidEdges, 6);
-    append(mesh.pyramids, 5, mesh.pyramidMidEdges, 8);
-    std::vector<std::int64_t> offsets;
-    std::vector<std::uint8_t> types, kinds, cases;
-    offsets.reserve(cells);
-    std::int64_t end = 0;
-    auto addCells = [&](std::uint64_t count, int nodes, std::uint8_t type, std::uint8_t kind,
-                        const std::vector<std::uint8_t>& caseOf) {
-        for (std::uint64_t i = 0; i < count; ++i) {
-            end += nodes;
-            offsets.push_back(end);
-            types.push_back(type);
-            kinds.push_back(kind);
-        }
-        cases.insert(cases.end(), caseOf.begin(), caseOf.end());
+    const Kind kindsOf[3] = {
+        {&mesh.hexes, 8, &mesh.hexMidEdges, q ? 12 : 0, q ? VTK_QUADRATIC_HEXAHEDRON : VTK_HEXAHEDRON, 0, &mesh.hexCase},
+        {&mesh.tets, 4, &mesh.tetMidEdges, q ? 6 : 0, q ? VTK_QUADRATIC_TETRA : VTK_TETRA, 1, &mesh.tetCase},
+        {&mesh.pyramids, 5, &mesh.pyramidMidEdges, q ? 8 : 0, q ? VTK_QUADRATIC_PYRAMID : VTK_PYRAMID, 2, &mesh.pyramidCase},
     };
-    addCells(mesh.hexCount(), q ? 20 : 8, q ? VTK_QUADRATIC_HEXAHEDRON : VTK_HEXAHEDRON, 0, mesh.hexCase);
-    addCells(mesh.tetCount(), q ? 10 : 4, q ? VTK_QUADRATIC_TETRA : VTK_TETRA, 1, mesh.tetCase);
-    addCells(mesh.pyramidCount(), q ? 13 : 5, q ? VTK_QUADRATIC_PYRAMID : VTK_PYRAMID, 2, mesh.pyramidCase);
+    std::uint64_t firstCell[4] = {0}, firstNode[4] = {0};
+    for (int k = 0; k < 3; ++k) {
+        const std::uint64_t count = kindsOf[k].corners->size() / std::size_t(kindsOf[k].perCorner);
+        firstCell[k + 1] = firstCell[k] + count;
+        firstNode[k + 1] = firstNode[k] + count * std::uint64_t(kindsOf[k].perCorner + kindsOf[k].perMid);
+    }
+    // VTK's quadratic cells list the mid-edge nodes in ABAQUS's order.
+    std::vector<std::int64_t> connectivity(firstNode[3]), offsets(cells);
+    std::vector<std::uint8_t> types(cells), kinds(cells), cases(cells);
+    for (int k = 0; k < 3; ++k) {
+        const Kind& K = kindsOf[k];
+        const std::uint64_t per = std::uint64_t(K.perCorner + K.perMid);
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, firstCell[k + 1] - firstCell[k]), [&](const tbb::blocked_range<std::uint64_t>& r) {
+            for (std::uint64_t e = r.begin(); e < r.end(); ++e) {
+                std::int64_t* c = &connectivity[firstNode[k] + e * per];
+                for (int i = 0; i < K.perCorner; ++i) *c++ = (*K.corners)[e * std::uint64_t(K.perCorner) + std::uint64_t(i)];
+                for (int i = 0; i < K.perMid; ++i) *c++ = (*K.mids)[e * std::uint64_t(K.perMid) + std::uint64_t(i)];
+                const std::uint64_t cell = firstCell[k] + e;
+                offsets[cell] = std::int64_t(firstNode[k] + (e + 1) * per);
+                types[cell] = K.vtkType;
+                kinds[cell] = K.kind;
+                cases[cell] = (*K.cases)[e];
+            }
+        });
+    }
 
     // Offsets in the order the blocks are written.
     const bool labelled = !mesh.elementLabel.empty();
