@@ -246,9 +246,10 @@ runBatch(const BatchOptions& opt)
         if (pid < 0) break;
         const auto it = running.find(pid);
         if (it == running.end()) continue;
-        JobResult& r = results[it->second];
+        const std::size_t k = it->second;
         running.erase(it);
-        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started[it->second]).count();
+        JobResult& r = results[k];
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started[k]).count();
         r.exitCode = exitCode;
         r.status = exitCode == 0 ? "ok" : "failed";
         if (exitCode == 0) {
