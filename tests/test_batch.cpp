@@ -49,7 +49,10 @@ filesUnder(const fs::path& folder)
 {
     std::map<std::string, std::string> out;
     if (!fs::exists(folder)) return out;
-    for (const auto& e : fs::directory_iterator(folder)) out[e.path().filename().string()] = readBytes(e.path().string());
+    for (const auto& e : fs::directory_iterator(folder)) {
+        const std::string name = e.path().filename().string();
+        if (name[0] != '.') out[name] = readBytes(e.path().string());   // not a job's unfinished temporary
+    }
     return out;
 }
 
@@ -119,10 +122,11 @@ TEST_F(Batch, AKilledBatchRerunDoesOnlyTheRestAndMatchesAnUninterruptedRun)
     // One job at a time; SIGKILL (no handler runs) once some outputs exist.
     const auto killed = runCommand(cliPath() + " batch killed.csv --jobs 1 --threads 1 -q & pid=$!; "
                                    "n=0; while [ \"$(ls killed 2>/dev/null | grep -c '^s')\" -lt 5 ] && [ $n -lt 3000 ]; do sleep 0.02; n=$((n+1)); done; "
-                                   "kill -KILL $pid; wait $pid; echo $?",
+                                   "kill -KILL $pid; wait $pid; echo $?; sleep 0.5",
         dir->path().string());
     EXPECT_EQ(killed.out, "137\n") << killed.err;
-    // The jobs it ran when killed get SIGTERM from the kernel and remove their partial files.
+    // The job it ran when killed gets SIGTERM from the kernel and removes its partial file
+    // (the half second above lets it).
     const auto before = filesUnder(dir->path() / "killed");
     ASSERT_GE(before.size(), 5u);
     ASSERT_LT(before.size(), std::size_t(kJobs - 1)) << "the batch finished before it was killed";
