@@ -1,47 +1,130 @@
-// Breadth-first flood fill over a dense mask. Serial and simple: one pass, a queue of voxel
-// indices, 4 bytes of id per voxel.
+// Connected components by union-find over runs: each row (fixed y and z) of the mask is cut into
+// runs of equal voxels, runs are joined with the overlapping runs of the earlier neighbour rows,
+// and the voxels take their run's component. Why runs: a CT row is a few runs, so the work and
+// memory follow the runs, not the voxels (a breadth-first fill over the voxels took 40 s and a
+// 2 GB queue for the outside of a 512x512x1000 scan).
 #include "vdbmesh/components.h"
 
+#include <stdexcept>
 #include <vector>
 
 namespace vdbmesh {
 
+namespace {
+
+struct Run
+{
+    std::int32_t begin, end;   // [begin, end) along x
+};
+
+struct RunForest
+{
+    std::vector<std::uint32_t> parent;
+
+    std::uint32_t find(std::uint32_t r)
+    {
+        while (parent[r] != r) r = parent[r] = parent[parent[r]];
+        return r;
+    }
+    // The root stays the smaller index: the run that comes first in raster order.
+    void join(std::uint32_t a, std::uint32_t b)
+    {
+        a = find(a);
+        b = find(b);
+        if (a < b) parent[b] = a;
+        else if (b < a) parent[a] = b;
+    }
+};
+
+// Joins every run of row `row` with the runs of row `other` that it touches: overlapping in x,
+// or, with `reach` 1, also diagonally adjacent in x.
+void
+joinRows(const std::vector<Run>& runs, const std::vector<std::uint64_t>& rowStart, std::uint64_t row, std::uint64_t other,
+    int reach, RunForest& forest)
+{
+    std::uint64_t i = rowStart[row], j = rowStart[other];
+    const std::uint64_t iEnd = rowStart[row + 1], jEnd = rowStart[other + 1];
+    while (i < iEnd && j < jEnd) {
+        const Run& a = runs[i];
+        const Run& b = runs[j];
+        if (a.begin < b.end + reach && b.begin < a.end + reach) forest.join(std::uint32_t(i), std::uint32_t(j));
+        // Advance the run that ends first; the other may still touch the next one.
+        if (a.end < b.end) ++i;
+        else ++j;
+    }
+}
+
+}  // namespace
+
 ComponentLabels
 labelComponents(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims, std::uint8_t value,
-    Connectivity connectivity)
+    Connectivity connectivity, bool voxelIds)
 {
-    const long nx = dims[0], ny = dims[1], nz = dims[2];
+    const std::int64_t nx = dims[0], ny = dims[1], nz = dims[2];
+    const std::uint64_t rows = std::uint64_t(ny * nz);
+    std::vector<Run> runs;
+    std::vector<std::uint64_t> rowStart(rows + 1, 0);
+    for (std::uint64_t r = 0; r < rows; ++r) {
+        rowStart[r] = runs.size();
+        const std::uint8_t* row = &mask[r * std::uint64_t(nx)];
+        for (std::int32_t x = 0; x < nx;) {
+            if (row[x] != value) {
+                ++x;
+                continue;
+            }
+            const std::int32_t begin = x;
+            while (x < nx && row[x] == value) ++x;
+            runs.push_back({begin, x});
+        }
+    }
+    rowStart[rows] = runs.size();
+    if (runs.size() >= std::uint64_t(UINT32_MAX)) throw std::length_error("labelComponents: too many runs");
+
+    RunForest forest;
+    forest.parent.resize(runs.size());
+    for (std::uint32_t i = 0; i < forest.parent.size(); ++i) forest.parent[i] = i;
+    const bool edges = connectivity == Connectivity::FACE_EDGE_18;
+    const int reach = edges ? 1 : 0;
+    for (std::int64_t z = 0; z < nz; ++z) {
+        for (std::int64_t y = 0; y < ny; ++y) {
+            const std::uint64_t row = std::uint64_t(y + ny * z);
+            if (y > 0) joinRows(runs, rowStart, row, row - 1, reach, forest);
+            if (z > 0) joinRows(runs, rowStart, row, row - std::uint64_t(ny), reach, forest);
+            if (edges && z > 0) {   // the y-z diagonals: edge neighbours (0, -1, -1) and (0, +1, -1)
+                if (y > 0) joinRows(runs, rowStart, row, row - std::uint64_t(ny) - 1, 0, forest);
+                if (y + 1 < ny) joinRows(runs, rowStart, row, row - std::uint64_t(ny) + 1, 0, forest);
+            }
+        }
+    }
+
+    // Ids in the order of each component's first run, which is its root.
     ComponentLabels out;
+    std::vector<std::int32_t> runId(runs.size(), -1);
+    for (std::int64_t z = 0; z < nz; ++z) {
+        for (std::int64_t y = 0; y < ny; ++y) {
+            const std::uint64_t row = std::uint64_t(y + ny * z);
+            const bool borderRow = y == 0 || z == 0 || y == ny - 1 || z == nz - 1;
+            for (std::uint64_t i = rowStart[row]; i < rowStart[row + 1]; ++i) {
+                const std::uint32_t root = forest.find(std::uint32_t(i));
+                if (runId[root] < 0) {
+                    runId[root] = std::int32_t(out.sizes.size());
+                    out.sizes.push_back(0);
+                    out.firstVoxel.push_back(row * std::uint64_t(nx) + std::uint64_t(runs[i].begin));
+                    out.touchesBorder.push_back(false);
+                }
+                const std::size_t id = std::size_t(runId[root]);
+                runId[i] = runId[root];
+                out.sizes[id] += std::uint64_t(runs[i].end - runs[i].begin);
+                if (borderRow || runs[i].begin == 0 || runs[i].end == nx) out.touchesBorder[id] = true;
+            }
+        }
+    }
+    if (!voxelIds) return out;
     out.id.assign(mask.size(), -1);
-    // Neighbour offsets: 6 faces, plus 12 edges for 18-connectivity.
-    std::vector<std::array<int, 3>> steps;
-    for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                const int n = (dx != 0) + (dy != 0) + (dz != 0);
-                if (n == 1 || (n == 2 && connectivity == Connectivity::FACE_EDGE_18)) steps.push_back({dx, dy, dz});
-            }
-    std::vector<std::int64_t> queue;
-    for (std::int64_t start = 0; start < std::int64_t(mask.size()); ++start) {
-        if (mask[std::size_t(start)] != value || out.id[std::size_t(start)] >= 0) continue;
-        const std::int32_t id = std::int32_t(out.sizes.size());
-        out.sizes.push_back(0);
-        out.touchesBorder.push_back(false);
-        queue.assign(1, start);
-        out.id[std::size_t(start)] = id;
-        for (std::size_t head = 0; head < queue.size(); ++head) {
-            const std::int64_t v = queue[head];
-            const long x = long(v % nx), y = long((v / nx) % ny), z = long(v / (nx * ny));
-            ++out.sizes[std::size_t(id)];
-            if (x == 0 || y == 0 || z == 0 || x == nx - 1 || y == ny - 1 || z == nz - 1) out.touchesBorder[std::size_t(id)] = true;
-            for (const auto& s : steps) {
-                const long a = x + s[0], b = y + s[1], c = z + s[2];
-                if (a < 0 || b < 0 || c < 0 || a >= nx || b >= ny || c >= nz) continue;
-                const std::int64_t w = a + nx * (b + ny * c);
-                if (mask[std::size_t(w)] != value || out.id[std::size_t(w)] >= 0) continue;
-                out.id[std::size_t(w)] = id;
-                queue.push_back(w);
-            }
+    for (std::uint64_t row = 0; row < rows; ++row) {
+        std::int32_t* ids = &out.id[row * std::uint64_t(nx)];
+        for (std::uint64_t i = rowStart[row]; i < rowStart[row + 1]; ++i) {
+            for (std::int32_t x = runs[i].begin; x < runs[i].end; ++x) ids[x] = runId[i];
         }
     }
     return out;

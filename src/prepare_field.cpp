@@ -33,7 +33,7 @@ part(const DenseImage& image, const ComponentLabels& labels, std::int32_t id, do
     PrepareReport::Part p;
     p.voxels = labels.sizes[std::size_t(id)];
     p.volumeMm3 = double(p.voxels) * voxelVolume;
-    const auto first = std::size_t(std::find(labels.id.begin(), labels.id.end(), id) - labels.id.begin());
+    const std::size_t first = labels.firstVoxel[std::size_t(id)];
     const int nx = image.dims[0], ny = image.dims[1];
     p.worldPoint = image.geometry.indexToWorld(double(first % nx), double((first / nx) % ny), double(first / (std::size_t(nx) * ny)));
     return p;
@@ -109,7 +109,8 @@ prepareField(DenseImage& image, const PrepareParams& params)
 
     // Cavities: outside components (6-connected, the mesh's outside connectivity) that do not
     // reach the border, after removal.
-    const ComponentLabels empty = labelComponents(inside, image.dims, 0, Connectivity::FACE_6);
+    // Voxel ids of the outside (4 bytes a voxel, most of the scan) only when filling.
+    const ComponentLabels empty = labelComponents(inside, image.dims, 0, Connectivity::FACE_6, params.fillCavities);
     const float filled = float(params.iso);
     for (std::size_t c = 0; c < empty.sizes.size(); ++c) {
         if (empty.touchesBorder[c]) continue;
