@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace vdbmesh {
@@ -241,31 +242,54 @@ xmlEscape(const std::string& s)
     return r;
 }
 
-// One appended array: raw (a UInt64 byte count, then the bytes) or zlib blocks.
+// One appended array: raw (a UInt64 byte count, then the bytes) or zlib blocks. A raw array
+// may be written from several pieces (the mesh's hex, tet and pyramid arrays), so that the
+// mesh's connectivity goes to the file without a copy.
 struct AppendedArray
 {
     template<typename T>
     AppendedArray(const std::vector<T>& values, bool compress)
-        : data(reinterpret_cast<const char*>(values.data())), bytes(values.size() * sizeof(T)), compressed(compress)
+        : AppendedArray({{reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T)}}, compress)
     {
-        if (compressed) packed = detail::zlibBlocks(data, bytes);
+    }
+    AppendedArray(std::vector<std::pair<const char*, std::uint64_t>> parts, bool compress)
+        : pieces(std::move(parts)), compressed(compress)
+    {
+        for (const auto& [data, size] : pieces) bytes += size;
+        if (!compressed) return;
+        // zlib blocks run across the pieces: deflate one contiguous copy, freed at once.
+        if (pieces.size() == 1) {
+            packed = detail::zlibBlocks(pieces[0].first, bytes);
+        } else {
+            std::string joined;
+            joined.reserve(bytes);
+            for (const auto& [data, size] : pieces) joined.append(data, size);
+            packed = detail::zlibBlocks(joined.data(), bytes);
+        }
     }
     std::uint64_t size() const { return compressed ? packed.size() : sizeof(std::uint64_t) + bytes; }
     void write(TextOutput& out) const
     {
         if (compressed) {
             out.put(packed.data(), packed.size());
-        } else {
-            out.put(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-            out.put(data, bytes);
+            return;
         }
+        out.put(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+        for (const auto& [data, size] : pieces) out.put(data, size);
     }
 
-    const char* data;
-    std::uint64_t bytes;
+    std::vector<std::pair<const char*, std::uint64_t>> pieces;
+    std::uint64_t bytes = 0;
     bool compressed;
     std::string packed;
 };
+
+template<typename T>
+std::pair<const char*, std::uint64_t>
+piece(const std::vector<T>& values)
+{
+    return {reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T)};
+}
 
 void
 writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
@@ -280,12 +304,11 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
         const std::vector<std::uint32_t>* mids;
         int perMid;
         std::uint8_t vtkType, kind;
-        const std::vector<std::uint8_t>* cases;
     };
     const Kind kindsOf[3] = {
-        {&mesh.hexes, 8, &mesh.hexMidEdges, q ? 12 : 0, q ? VTK_QUADRATIC_HEXAHEDRON : VTK_HEXAHEDRON, 0, &mesh.hexCase},
-        {&mesh.tets, 4, &mesh.tetMidEdges, q ? 6 : 0, q ? VTK_QUADRATIC_TETRA : VTK_TETRA, 1, &mesh.tetCase},
-        {&mesh.pyramids, 5, &mesh.pyramidMidEdges, q ? 8 : 0, q ? VTK_QUADRATIC_PYRAMID : VTK_PYRAMID, 2, &mesh.pyramidCase},
+        {&mesh.hexes, 8, &mesh.hexMidEdges, q ? 12 : 0, q ? VTK_QUADRATIC_HEXAHEDRON : VTK_HEXAHEDRON, 0},
+        {&mesh.tets, 4, &mesh.tetMidEdges, q ? 6 : 0, q ? VTK_QUADRATIC_TETRA : VTK_TETRA, 1},
+        {&mesh.pyramids, 5, &mesh.pyramidMidEdges, q ? 8 : 0, q ? VTK_QUADRATIC_PYRAMID : VTK_PYRAMID, 2},
     };
     std::uint64_t firstCell[4] = {0}, firstNode[4] = {0};
     for (int k = 0; k < 3; ++k) {
@@ -293,22 +316,30 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
         firstCell[k + 1] = firstCell[k] + count;
         firstNode[k + 1] = firstNode[k] + count * std::uint64_t(kindsOf[k].perCorner + kindsOf[k].perMid);
     }
-    // VTK's quadratic cells list the mid-edge nodes in ABAQUS's order.
-    std::vector<std::int64_t> connectivity(firstNode[3]), offsets(cells);
-    std::vector<std::uint8_t> types(cells), kinds(cells), cases(cells);
+    // Node ids are below 2^31 (the mesher's limit), so UInt32 holds them. A linear mesh's
+    // connectivity is the mesh's own hex, tet and pyramid arrays one after another; only
+    // quadratic cells, whose mid-edge nodes VTK lists after the corners, need a copy.
+    // Offsets fit UInt32 unless the mesh has more than 2^32 connectivity entries.
+    const bool offsets32 = firstNode[3] <= std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> quadraticConnectivity(q ? firstNode[3] : 0), offsets32Values(offsets32 ? cells : 0);
+    std::vector<std::int64_t> offsets64Values(offsets32 ? 0 : cells);
+    std::vector<std::uint8_t> types(cells), kinds(cells);
     for (int k = 0; k < 3; ++k) {
         const Kind& K = kindsOf[k];
         const std::uint64_t per = std::uint64_t(K.perCorner + K.perMid);
         tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, firstCell[k + 1] - firstCell[k]), [&](const tbb::blocked_range<std::uint64_t>& r) {
             for (std::uint64_t e = r.begin(); e < r.end(); ++e) {
-                std::int64_t* c = &connectivity[firstNode[k] + e * per];
-                for (int i = 0; i < K.perCorner; ++i) *c++ = (*K.corners)[e * std::uint64_t(K.perCorner) + std::uint64_t(i)];
-                for (int i = 0; i < K.perMid; ++i) *c++ = (*K.mids)[e * std::uint64_t(K.perMid) + std::uint64_t(i)];
+                if (q) {
+                    std::uint32_t* c = &quadraticConnectivity[firstNode[k] + e * per];
+                    for (int i = 0; i < K.perCorner; ++i) *c++ = (*K.corners)[e * std::uint64_t(K.perCorner) + std::uint64_t(i)];
+                    for (int i = 0; i < K.perMid; ++i) *c++ = (*K.mids)[e * std::uint64_t(K.perMid) + std::uint64_t(i)];
+                }
                 const std::uint64_t cell = firstCell[k] + e;
-                offsets[cell] = std::int64_t(firstNode[k] + (e + 1) * per);
+                const std::uint64_t end = firstNode[k] + (e + 1) * per;
+                if (offsets32) offsets32Values[cell] = std::uint32_t(end);
+                else offsets64Values[cell] = std::int64_t(end);
                 types[cell] = K.vtkType;
                 kinds[cell] = K.kind;
-                cases[cell] = (*K.cases)[e];
             }
         });
     }
@@ -318,11 +349,13 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
     std::vector<AppendedArray> arrays;
     arrays.reserve(7);
     arrays.emplace_back(mesh.nodes, options.compress);
-    arrays.emplace_back(connectivity, options.compress);
-    arrays.emplace_back(offsets, options.compress);
+    if (q) arrays.emplace_back(quadraticConnectivity, options.compress);
+    else arrays.emplace_back(std::vector{piece(mesh.hexes), piece(mesh.tets), piece(mesh.pyramids)}, options.compress);
+    if (offsets32) arrays.emplace_back(offsets32Values, options.compress);
+    else arrays.emplace_back(offsets64Values, options.compress);
     arrays.emplace_back(types, options.compress);
     arrays.emplace_back(kinds, options.compress);
-    arrays.emplace_back(cases, options.compress);
+    arrays.emplace_back(std::vector{piece(mesh.hexCase), piece(mesh.tetCase), piece(mesh.pyramidCase)}, options.compress);
     if (labelled) arrays.emplace_back(mesh.elementLabel, options.compress);
     std::vector<std::string> at;
     std::uint64_t offset = 0;
@@ -344,8 +377,8 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
            "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"" + pointsAt + "\"/>\n"
            "      </Points>\n"
            "      <Cells>\n"
-           "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"" + connectivityAt + "\"/>\n"
-           "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"" + offsetsAt + "\"/>\n"
+           "        <DataArray type=\"UInt32\" Name=\"connectivity\" format=\"appended\" offset=\"" + connectivityAt + "\"/>\n"
+           "        <DataArray type=\"" + (offsets32 ? "UInt32" : "Int64") + "\" Name=\"offsets\" format=\"appended\" offset=\"" + offsetsAt + "\"/>\n"
            "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" + typesAt + "\"/>\n"
            "      </Cells>\n"
            "      <CellData Scalars=\"kind\">\n"

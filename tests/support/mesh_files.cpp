@@ -164,6 +164,24 @@ readVtu(const std::string& path)
     const std::string pts = block("NumberOfComponents=\"3\"");
     const std::string conn = block("Name=\"connectivity\"");
     const std::string offs = block("Name=\"offsets\"");
+    // Integer arrays as their tag declares them (vdbmesh writes UInt32 where ids fit).
+    auto integerReader = [&](const std::string& marker, const std::string& array) {
+        const std::string type = attr(bytes.rfind("<DataArray", bytes.find(marker)), "type");
+        if (type != "Int64" && type != "UInt32") throw std::runtime_error(path + ": " + marker + " has type " + type);
+        const std::size_t width = type == "Int64" ? 8 : 4;
+        return [&array, width](std::int64_t i) {
+            if (width == 8) {
+                std::int64_t v;
+                std::memcpy(&v, array.data() + 8 * i, 8);
+                return v;
+            }
+            std::uint32_t v;
+            std::memcpy(&v, array.data() + 4 * i, 4);
+            return std::int64_t(v);
+        };
+    };
+    const auto connAt = integerReader("Name=\"connectivity\"", conn);
+    const auto offsAt = integerReader("Name=\"offsets\"", offs);
     const std::string types = block("Name=\"types\"");
     if (pts.size() != std::size_t(points) * 24 || types.size() != std::size_t(cells)) {
         throw std::runtime_error(path + ": array sizes do not match the counts");
@@ -176,8 +194,7 @@ readVtu(const std::string& path)
     }
     std::int64_t begin = 0;
     for (long c = 0; c < cells; ++c) {
-        std::int64_t end;
-        std::memcpy(&end, offs.data() + 8 * c, 8);
+        const std::int64_t end = offsAt(c);
         CheckElement el;
         const int t = static_cast<unsigned char>(types[std::size_t(c)]);
         el.kind = t == 12 ? ElementKind::HEX : t == 10 ? ElementKind::TET : ElementKind::PYRAMID;
@@ -185,9 +202,7 @@ readVtu(const std::string& path)
             throw std::runtime_error(path + ": unexpected cell");
         }
         for (int i = 0; i < el.nodeCount(); ++i) {
-            std::int64_t v;
-            std::memcpy(&v, conn.data() + 8 * (begin + i), 8);
-            el.nodes[i] = int(v);
+            el.nodes[i] = int(connAt(begin + i));
         }
         begin = end;
         out.mesh.elements.push_back(el);
