@@ -23,24 +23,58 @@ det(const Point3& a, const Point3& b, const Point3& c)
     return dot(a, cross(b, c));
 }
 
-// Angle at vertex `at` between the directions to p and q, degrees (0 if an edge is degenerate).
+// Angles are compared by their cosines and turned into degrees once per element: acos is
+// decreasing, so the smallest angle is acos of the largest cosine, and an element needs four
+// acos calls instead of one per angle (this pass runs after every mesh).
+struct AngleCosines
+{
+    double faceMax = -1, faceMin = 1, dihedralMax = -1, dihedralMin = 1;
+    bool anyFace = false, anyDihedral = false;
+
+    void face(double c)
+    {
+        faceMax = std::max(faceMax, c);
+        faceMin = std::min(faceMin, c);
+        anyFace = true;
+    }
+    void dihedral(double c)
+    {
+        dihedralMax = std::max(dihedralMax, c);
+        dihedralMin = std::min(dihedralMin, c);
+        anyDihedral = true;
+    }
+    void store(ElementQuality& q) const
+    {
+        if (anyFace) {
+            q.minFaceAngle = std::min(q.minFaceAngle, std::acos(faceMax) * kDeg);
+            q.maxFaceAngle = std::max(q.maxFaceAngle, std::acos(faceMin) * kDeg);
+        }
+        if (anyDihedral) {
+            q.minDihedral = std::min(q.minDihedral, std::acos(dihedralMax) * kDeg);
+            q.maxDihedral = std::max(q.maxDihedral, std::acos(dihedralMin) * kDeg);
+        }
+    }
+};
+
+// Cosine of the angle at vertex `at` between the directions to p and q (1, an angle of 0, if
+// an edge is degenerate).
 double
-angleAt(const Point3& at, const Point3& p, const Point3& q)
+cosineAt(const Point3& at, const Point3& p, const Point3& q)
 {
     const Point3 u = sub(p, at), v = sub(q, at);
     const double nu = norm(u), nv = norm(v);
-    if (!(nu > 0 && nv > 0)) return 0;
-    return std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0)) * kDeg;
+    if (!(nu > 0 && nv > 0)) return 1;
+    return std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0);
 }
 
-// The dihedral angle along edge (a, b) between the faces through p and through q: the angle
-// between p - a and q - a, both projected perpendicular to the edge.
+// Cosine of the dihedral angle along edge (a, b) between the faces through p and through q:
+// the angle between p - a and q - a, both projected perpendicular to the edge.
 double
-dihedral(const Point3& a, const Point3& b, const Point3& p, const Point3& q)
+dihedralCosine(const Point3& a, const Point3& b, const Point3& p, const Point3& q)
 {
     const Point3 e = sub(b, a);
     const double ee = dot(e, e);
-    if (!(ee > 0)) return 0;
+    if (!(ee > 0)) return 1;
     Point3 u = sub(p, a), v = sub(q, a);
     const double fu = dot(u, e) / ee, fv = dot(v, e) / ee;
     for (int k = 0; k < 3; ++k) {
@@ -48,8 +82,8 @@ dihedral(const Point3& a, const Point3& b, const Point3& p, const Point3& q)
         v[k] -= fv * e[k];
     }
     const double nu = norm(u), nv = norm(v);
-    if (!(nu > 0 && nv > 0)) return 0;
-    return std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0)) * kDeg;
+    if (!(nu > 0 && nv > 0)) return 1;
+    return std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0);
 }
 
 // det / product of lengths; 0 if an edge is degenerate.
@@ -60,22 +94,11 @@ cornerJacobian(const Point3& e1, const Point3& e2, const Point3& e3)
     return l > 0 ? det(e1, e2, e3) / l : 0.0;
 }
 
+template<std::size_t N>
 void
-faceAngles(ElementQuality& q, const std::vector<Point3>& polygon)
+faceAngles(AngleCosines& a, const std::array<Point3, N>& polygon)
 {
-    const std::size_t n = polygon.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const double a = angleAt(polygon[i], polygon[(i + 1) % n], polygon[(i + n - 1) % n]);
-        q.minFaceAngle = std::min(q.minFaceAngle, a);
-        q.maxFaceAngle = std::max(q.maxFaceAngle, a);
-    }
-}
-
-void
-addDihedral(ElementQuality& q, double angle)
-{
-    q.minDihedral = std::min(q.minDihedral, angle);
-    q.maxDihedral = std::max(q.maxDihedral, angle);
+    for (std::size_t i = 0; i < N; ++i) a.face(cosineAt(polygon[i], polygon[(i + 1) % N], polygon[(i + N - 1) % N]));
 }
 
 template<std::size_t N, std::size_t E>
@@ -103,6 +126,7 @@ ElementQuality
 tetQuality(const std::array<Point3, 4>& p)
 {
     ElementQuality q;
+    AngleCosines angles;
     const Point3 a = sub(p[1], p[0]), b = sub(p[2], p[0]), c = sub(p[3], p[0]);
     const double d = det(a, b, c);
     q.volume = d / 6.0;
@@ -115,7 +139,7 @@ tetQuality(const std::array<Point3, 4>& p)
     const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
     double area = 0;
     for (const auto& f : faces) {
-        faceAngles(q, {p[f[0]], p[f[1]], p[f[2]]});
+        faceAngles(angles, std::array{p[f[0]], p[f[1]], p[f[2]]});
         area += 0.5 * norm(cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]])));
     }
     const int edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
@@ -124,7 +148,7 @@ tetQuality(const std::array<Point3, 4>& p)
         for (int v = 0; v < 4; ++v) {
             if (v != e[0] && v != e[1]) others[n++] = v;
         }
-        addDihedral(q, dihedral(p[e[0]], p[e[1]], p[others[0]], p[others[1]]));
+        angles.dihedral(dihedralCosine(p[e[0]], p[e[1]], p[others[0]], p[others[1]]));
     }
     q.edgeRatio = edgeRatio(p, edges);
     // Circumradius from the edges at p0; inradius 3V / area.
@@ -140,6 +164,7 @@ tetQuality(const std::array<Point3, 4>& p)
         q.radiusRatio = INFINITY;
         q.shapeFactor = 0;
     }
+    angles.store(q);
     return q;
 }
 
@@ -147,6 +172,7 @@ ElementQuality
 pyramidQuality(const std::array<Point3, 5>& p)
 {
     ElementQuality q;
+    AngleCosines angles;
     const Point3& apex = p[4];
     q.volume = tetVolume(p[0], p[1], p[2], apex) + tetVolume(p[0], p[2], p[3], apex);
     q.scaledJacobian = 1e300;
@@ -161,14 +187,15 @@ pyramidQuality(const std::array<Point3, 5>& p)
         w[k] = apex[k] - 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k]);
     }
     q.scaledJacobian = std::min(q.scaledJacobian, cornerJacobian(u, v, w));
-    faceAngles(q, {p[0], p[1], p[2], p[3]});
+    faceAngles(angles, std::array{p[0], p[1], p[2], p[3]});
     for (int i = 0; i < 4; ++i) {
-        faceAngles(q, {p[i], p[(i + 1) % 4], apex});
-        addDihedral(q, dihedral(p[i], p[(i + 1) % 4], p[(i + 2) % 4], apex));       // base edge
-        addDihedral(q, dihedral(p[i], apex, p[(i + 3) % 4], p[(i + 1) % 4]));       // lateral edge
+        faceAngles(angles, std::array{p[i], p[(i + 1) % 4], apex});
+        angles.dihedral(dihedralCosine(p[i], p[(i + 1) % 4], p[(i + 2) % 4], apex));       // base edge
+        angles.dihedral(dihedralCosine(p[i], apex, p[(i + 3) % 4], p[(i + 1) % 4]));       // lateral edge
     }
     const int edges[8][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 4}, {2, 4}, {3, 4}};
     q.edgeRatio = edgeRatio(p, edges);
+    angles.store(q);
     return q;
 }
 
@@ -176,6 +203,7 @@ ElementQuality
 hexQuality(const std::array<Point3, 8>& p)
 {
     ElementQuality q;
+    AngleCosines angles;
     const int tets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
     for (const auto& t : tets) q.volume += tetVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
     // Each corner's three neighbours, right-handed for a positive hex.
@@ -191,14 +219,15 @@ hexQuality(const std::array<Point3, 8>& p)
         const Point3 e1 = sub(p[k[1]], p[k[0]]), e2 = sub(p[k[2]], p[k[0]]), e3 = sub(p[k[3]], p[k[0]]);
         q.scaledJacobian = std::min(q.scaledJacobian, cornerJacobian(e1, e2, e3));
         // Dihedrals along the corner's three edges, between the faces through the other two.
-        addDihedral(q, dihedral(p[k[0]], p[k[1]], p[k[2]], p[k[3]]));
-        addDihedral(q, dihedral(p[k[0]], p[k[2]], p[k[1]], p[k[3]]));
-        addDihedral(q, dihedral(p[k[0]], p[k[3]], p[k[1]], p[k[2]]));
+        angles.dihedral(dihedralCosine(p[k[0]], p[k[1]], p[k[2]], p[k[3]]));
+        angles.dihedral(dihedralCosine(p[k[0]], p[k[2]], p[k[1]], p[k[3]]));
+        angles.dihedral(dihedralCosine(p[k[0]], p[k[3]], p[k[1]], p[k[2]]));
     }
     const int faces[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
-    for (const auto& f : faces) faceAngles(q, {p[f[0]], p[f[1]], p[f[2]], p[f[3]]});
+    for (const auto& f : faces) faceAngles(angles, std::array{p[f[0]], p[f[1]], p[f[2]], p[f[3]]});
     const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
     q.edgeRatio = edgeRatio(p, edges);
+    angles.store(q);
     return q;
 }
 
