@@ -24,6 +24,8 @@
 #include "vdbmesh/write_mesh.h"
 
 #include <CLI/CLI.hpp>
+
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -81,6 +83,7 @@ struct MeshOptions
     std::string maxMemory;   // empty: the memory available now
     bool plates = false;
     bool profile = false;
+    bool noQuality = false;
     std::string grids;
     bool compress = false;
 };
@@ -394,8 +397,11 @@ runMesh(const MeshOptions& opt)
         throw UsageError(opt.input + ": the mesh has " + std::to_string(components.size()) +
                          " components; a loose island makes the FE system singular (use --largest or --seed)");
     }
-    timer.start("quality");
-    const MeshQuality quality = measureMeshQuality(cornerMeshOf(mesh));
+    std::optional<MeshQuality> quality;
+    if (!opt.noQuality) {
+        timer.start("quality");
+        quality = measureMeshQuality(cornerMeshOf(mesh));
+    }
     timer.start("write");
     MeshFileOptions fileOptions;
     fileOptions.dialect = dialect;
@@ -428,7 +434,7 @@ runMesh(const MeshOptions& opt)
         report["labels"] = {{"file", opt.labels}, {"chosen", chosen}, {"elements", counts}};
     }
     report["preparation"] = steps;
-    report["quality"] = qualityJson(quality);
+    if (quality) report["quality"] = qualityJson(*quality);
     {
         nlohmann::json mats = nlohmann::json::array();
         std::vector<std::size_t> used(model.materials.size(), 0);
@@ -472,7 +478,7 @@ runMesh(const MeshOptions& opt)
             << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, " << mesh.tetCount()
             << " tets, " << mesh.pyramidCount() << " pyramids, " << mesh.transitionFaces << " transition faces, "
             << components.size() << " component(s)\n"
-            << "quality\n" << qualityTable(quality) << "wrote     " << opt.output << "\n";
+            << (quality ? "quality\n" + qualityTable(*quality) : std::string()) << "wrote     " << opt.output << "\n";
     // What each stage handled: the scan's voxels until the nodes are numbered, then elements.
     const std::uint64_t voxels = std::uint64_t(dims.x()) * dims.y() * dims.z(), nodes = mesh.nodeCount(), elements = mesh.elementCount();
     // Freeing a big mesh and grid takes measurable time; done here, it is a stage of its own
@@ -575,6 +581,8 @@ addMeshCommand(CLI::App& app)
     cmd->add_flag("--compress", opt->compress, "For .vtu: zlib-compress the appended arrays (about 3x smaller, slower to write)");
     cmd->add_option("--grids", opt->grids,
         "Also write the grids behind the mesh to this .vdb: scan, inside corners, each cell's case (for Houdini, vdb_view)");
+    cmd->add_flag("--no-quality", opt->noQuality,
+        "Skip the quality summary (terminal table and the report's \"quality\"), for batch runs that do not read it");
     cmd->add_flag("--profile", opt->profile,
         "Print a table of the stages: wall and CPU seconds, items per second, peak memory (also in --report)");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success (but the --profile table)");
