@@ -291,6 +291,11 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
                 EXPECT_TRUE(bytes[1] == first[1]) << elementModeName(mode) << " .vtu differs at " << threads << " threads";
             }
             if (threads == 8 && mode != ElementMode::VOXEL) {
+                // On a loaded machine one worker can take every leaf of a run; a few more runs
+                // give the others a chance (the bytes are checked above, once).
+                for (int again = 0; again < 10 && std::bitset<64>(seen.load()).count() <= 1; ++again) {
+                    arena.execute([&] { meshScan(scan, params); });
+                }
                 EXPECT_GT(std::bitset<64>(seen.load()).count(), 1u) << "only one thread took part";
             }
         }
