@@ -11,6 +11,7 @@ endif()
 option(VDBMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VDBMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VDBMESH_BENCH "Build the Google Benchmark target (scripts/bench.sh)" OFF)
+option(VDBMESH_BENCH_VTK "Build VTK's clip pipeline for comparison (scripts/bench.sh; needs libvtk9-dev)" OFF)
 option(VDBMESH_FUZZ "Build the libFuzzer targets, everything instrumented (clang; scripts/fuzz.sh)" OFF)
 option(VDBMESH_TSAN "Build with ThreadSanitizer (scripts/test.sh's third phase)" OFF)
 if(VDBMESH_SANITIZE)
@@ -115,6 +116,7 @@ add_executable(vdbmesh
   cli/batch_manifest.cpp
   cli/child_process.cpp
   cli/fe_run_command.cpp
+  cli/huge_pages.cpp
   cli/info_command.cpp
   cli/main.cpp
   cli/mesh_command.cpp
@@ -144,4 +146,10 @@ if(VDBMESH_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(vdbmesh_bench bench/bench_mesh.cpp)
   target_link_libraries(vdbmesh_bench PRIVATE vdbmesh_core benchmark::benchmark)
+endif()
+# VTK's clip pipeline, the comparison of docs/benchmarks.md; links nothing of vdbmesh.
+if(VDBMESH_BENCH_VTK)
+  find_package(VTK REQUIRED COMPONENTS IOImage IOXML FiltersGeneral)
+  add_executable(vtk_clip_pipeline bench/vtk_clip_pipeline.cpp)
+  target_link_libraries(vtk_clip_pipeline PRIVATE ${VTK_LIBRARIES})
 endif()

@@ -5,9 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 reps=${1:-5}
-bash scripts/setup.sh
-cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVDBMESH_BENCH=ON -DVDBMESH_BUILD_TESTS=OFF >/dev/null
-cmake --build build-bench -j "${VDBMESH_JOBS:-2}" --target vdbmesh vdbmesh_bench
+bash scripts/setup.sh libvtk9-dev   # VTK only for the comparison below, never for vdbmesh
+cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVDBMESH_BENCH=ON -DVDBMESH_BENCH_VTK=ON \
+    -DVDBMESH_BUILD_TESTS=OFF >/dev/null
+cmake --build build-bench -j "${VDBMESH_JOBS:-2}" --target vdbmesh vdbmesh_bench vtk_clip_pipeline
 
 echo "== mesher alone (Google Benchmark, median of $reps) =="
 build-bench/vdbmesh_bench --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
@@ -39,4 +40,65 @@ for input in vertebra256 spine; do
         printf "%-22s %8d %10d %12.3f %14.0f %10.0f\n" "$input" "$threads" "$elements" "$wall" \
             "$(awk -v e="$elements" -v w="$wall" 'BEGIN {print e / w}')" "$mem"
     done
+done
+
+# ---- end to end against VTK, and the I/O floor ------------------------------------------------
+# Same uncompressed .nii input for both; .vtu out (binary appended, uncompressed) for both.
+# vdbmesh runs its whole `mesh` command (components, FE sets and the quality summary included);
+# --bare is the same command without those (`--min-volume 0 --no-quality`)...
+build-bench/vdbmesh phantom vertebra --dims 256,256,256 --noise 40 -o "$work/vertebra256.nii" -q
+build-bench/vdbmesh phantom spine --dims 512,512,1000 --spacing 0.5,0.5,0.5 --noise 40 -o "$work/spine512.nii" -q
+inputs=(vertebra256:150 spine512:150)
+l3=../shared/data/tptbox-l3-ct/sub-ct_label-22_ct.nii.gz
+if [ -f "$l3" ]; then
+    gzip -dc "$l3" > "$work/l3ct.nii"
+    inputs+=(l3ct:250)
+else
+    echo "(the L3 CT is not here: $l3 is absent; its rows are skipped)"
+fi
+now() { date +%s.%N; }
+echo "== end to end, .nii -> .vtu (median of $reps) =="
+printf "%-12s %-22s %8s %10s %10s %12s %10s\n" input pipeline threads elements "wall s" "elements/s" "RSS MB"
+for entry in "${inputs[@]}"; do
+    input=${entry%%:*}
+    iso=${entry##*:}
+    walls=(); rss=(); cells=0
+    for ((r = 0; r < reps; r++)); do
+        line=$(/usr/bin/time -f "rss_kb=%M" build-bench/vtk_clip_pipeline "$work/$input.nii" "$iso" "$work/vtk.vtu" 2>"$work/time.txt")
+        walls+=("$(echo "$line" | sed 's/.*total_s=\([0-9.]*\).*/\1/')")
+        rss+=("$(sed -n 's/rss_kb=//p' "$work/time.txt")")
+        cells=$(echo "$line" | sed 's/cells=\([0-9]*\).*/\1/')
+    done
+    vtkWall=$(printf "%s\n" "${walls[@]}" | median)
+    vtkRate=$(awk -v e="$cells" -v w="$vtkWall" 'BEGIN {print e / w}')
+    printf "%-12s %-22s %8s %10d %10.3f %12.0f %10.0f\n" "$input" "VTK clip" 1 "$cells" "$vtkWall" "$vtkRate" \
+        "$(printf "%s\n" "${rss[@]}" | median | awk '{print $1 / 1024}')"
+    for variant in full bare; do
+        extra=()
+        [ "$variant" = bare ] && extra=(--min-volume 0 --no-quality)
+        for threads in 1 2; do
+            walls=(); rss=(); elements=0
+            for ((r = 0; r < reps; r++)); do
+                build-bench/vdbmesh mesh "$work/$input.nii" --iso "$iso" --threads "$threads" "${extra[@]}" \
+                    -o "$work/out.vtu" --report "$work/r.json" --profile -q >/dev/null
+                walls+=("$(field "$work/r.json" total_wall_s)")
+                rss+=("$(field "$work/r.json" peak_rss_mb)")
+                elements=$(field "$work/r.json" elements)
+            done
+            wall=$(printf "%s\n" "${walls[@]}" | median)
+            rate=$(awk -v e="$elements" -v w="$wall" 'BEGIN {print e / w}')
+            printf "%-12s %-22s %8d %10d %10.3f %12.0f %10.0f   %.1fx VTK\n" "$input" "vdbmesh ($variant)" "$threads" \
+                "$elements" "$wall" "$rate" "$(printf "%s\n" "${rss[@]}" | median)" \
+                "$(awk -v a="$rate" -v b="$vtkRate" 'BEGIN {print a / b}')"
+        done
+    done
+    # The I/O floor: reading the input's bytes and writing the output's, from and to the page
+    # cache as both pipelines do (neither syncs).
+    bytes=$(stat -c %s "$work/out.vtu")
+    t0=$(now); cat "$work/$input.nii" > /dev/null; t1=$(now)
+    head -c "$bytes" /dev/zero > "$work/floor.bin"; t2=$(now)
+    rm -f "$work/floor.bin"
+    printf "%-12s I/O floor: read %d MB in %.3f s, write %d MB in %.3f s, together %.3f s\n" "$input" \
+        "$(( $(stat -c %s "$work/$input.nii") / 1000000 ))" "$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" \
+        "$(( bytes / 1000000 ))" "$(awk -v a="$t1" -v b="$t2" 'BEGIN {print b - a}')" "$(awk -v a="$t0" -v b="$t2" 'BEGIN {print b - a}')"
 done

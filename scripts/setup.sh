@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages vdbmesh builds, tests and runs with, when they are missing.
 # Idempotent and quiet when everything is there; needs root (or sudo) only to install.
+# Usage: scripts/setup.sh [EXTRA_PACKAGE ...]   (scripts/bench.sh adds libvtk9-dev)
 set -euo pipefail
 
 packages=(
@@ -13,6 +14,7 @@ packages=(
     python3-meshio python3-openvdb   # tests: independent readers of the .msh, .stl, .ply and .vdb outputs
     clang libclang-rt-14-dev    # scripts/fuzz.sh: libFuzzer and its sanitizer runtimes
     dpkg-dev                    # scripts/tsan_tbb.sh: apt-get source unpacks with dpkg-source
+    "$@"
 )
 
 missing=()
