@@ -24,41 +24,57 @@ struct FaceRecord
 std::vector<ElementFace>
 boundaryFaces(const VolumeMesh& mesh)
 {
-    // Sort every face by its node set; a key that occurs once is a face of one element.
-    const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
-    std::vector<FaceRecord> records(6 * hexes + 4 * tets);
-    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, hexes + tets), [&](const tbb::blocked_range<std::uint64_t>& range) {
-        for (std::uint64_t element = range.begin(); element < range.end(); ++element) {
-            const bool hex = element < hexes;
-            const int faces = hex ? 6 : 4;
-            FaceRecord* r = &records[hex ? 6 * element : 6 * hexes + 4 * (element - hexes)];
-            for (int f = 1; f <= faces; ++f, ++r) {
+    // Sort the faces by their node sets; a key that occurs once is a face of one element. The
+    // boundary of a marching-cubes mesh is made of edge nodes only, and a face's twin has the
+    // same nodes, so only faces whose nodes are all edge nodes need sorting: a few percent of
+    // all faces (every face, in a voxel mesh, which has no edge nodes).
+    const bool voxelMesh = mesh.edgeNodes == 0;
+    const std::uint64_t firstEdge = mesh.cornerNodes, endEdge = mesh.cornerNodes + mesh.edgeNodes;
+    auto candidate = [&](const std::array<std::uint32_t, 4>& corners, int count) {
+        for (int i = 0; i < count; ++i) {
+            if (!voxelMesh && (corners[i] < firstEdge || corners[i] >= endEdge)) return false;
+        }
+        return true;
+    };
+    const std::uint64_t hexes = mesh.hexCount(), elements = hexes + mesh.tetCount();
+    // Two passes over fixed blocks of elements: count the candidates, then write them at the
+    // block's offset, so the records come in element order whatever the threads.
+    constexpr std::uint64_t kBlock = 1 << 14;
+    const std::uint64_t blocks = (elements + kBlock - 1) / kBlock;
+    std::vector<std::uint64_t> blockStart(blocks + 1, 0);
+    auto forEachCandidate = [&](std::uint64_t block, auto&& fn) {
+        for (std::uint64_t element = block * kBlock; element < std::min(elements, (block + 1) * kBlock); ++element) {
+            const int faces = element < hexes ? 6 : 4;
+            for (int f = 1; f <= faces; ++f) {
                 std::array<std::uint32_t, 4> corners;
                 const int count = faceCorners(mesh, element, f, corners);
-                *r = FaceRecord{detail::FaceKey::of(corners, count), {std::uint32_t(element), std::uint8_t(f)}};
+                if (candidate(corners, count)) fn(element, f, corners, count);
             }
         }
+    };
+    tbb::parallel_for(std::uint64_t(0), blocks, [&](std::uint64_t b) {
+        std::uint64_t n = 0;
+        forEachCandidate(b, [&](std::uint64_t, int, const std::array<std::uint32_t, 4>&, int) { ++n; });
+        blockStart[b + 1] = n;
+    });
+    for (std::uint64_t b = 0; b < blocks; ++b) blockStart[b + 1] += blockStart[b];
+    std::vector<FaceRecord> records(blockStart[blocks]);
+    tbb::parallel_for(std::uint64_t(0), blocks, [&](std::uint64_t b) {
+        FaceRecord* r = &records[blockStart[b]];
+        forEachCandidate(b, [&](std::uint64_t element, int f, const std::array<std::uint32_t, 4>& corners, int count) {
+            *r++ = FaceRecord{detail::FaceKey::of(corners, count), {std::uint32_t(element), std::uint8_t(f)}};
+        });
     });
     // A total order (key, element, face), so the parallel sort's result never depends on threads.
     tbb::parallel_sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
         if (a.key != b.key) return a.key < b.key;
         return a.face.element != b.face.element ? a.face.element < b.face.element : a.face.face < b.face.face;
     });
-    const bool voxelMesh = mesh.edgeNodes == 0;
-    const std::uint64_t firstEdge = mesh.cornerNodes, endEdge = mesh.cornerNodes + mesh.edgeNodes;
     std::vector<ElementFace> faces;
     for (std::size_t i = 0; i < records.size();) {
         std::size_t j = i + 1;
         while (j < records.size() && records[j].key == records[i].key) ++j;
-        if (j - i == 1) {
-            // All its nodes edge nodes (the unused fourth corner of a triangle is ~0).
-            bool surface = true;
-            const detail::FaceKey& k = records[i].key;
-            for (const std::uint64_t v : {k.high >> 32, k.high & 0xffffffffu, k.low >> 32, k.low & 0xffffffffu}) {
-                if (v != 0xffffffffu && !voxelMesh) surface = surface && v >= firstEdge && v < endEdge;
-            }
-            if (surface) faces.push_back(records[i].face);
-        }
+        if (j - i == 1) faces.push_back(records[i].face);
         i = j;
     }
     std::sort(faces.begin(), faces.end(),
