@@ -24,7 +24,7 @@
 int
 main(int argc, char** argv)
 {
-    vdbmesh::cli::restartWithHugePages(argv);
+    vdbmesh::cli::restartWithHugePages(argc, argv);
     CLI::App app{"vdbmesh " VDBMESH_VERSION
                  ": marching-cubes-smoothed voxel meshes of CT scans for ABAQUS and CalculiX"};
     vdbmesh::installInterruptionHandlers();
