@@ -136,20 +136,26 @@ tetQuality(const std::array<Point3, 4>& p)
     for (const auto& k : corner) {
         q.scaledJacobian = std::min(q.scaledJacobian, std::sqrt(2.0) * cornerJacobian(sub(p[k[1]], p[k[0]]), sub(p[k[2]], p[k[0]]), sub(p[k[3]], p[k[0]])));
     }
+    // The faces, all wound the same way, so the angle between two faces along their common edge
+    // is 180 degrees minus the angle between their normals: six dihedrals from four normals.
     const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+    std::array<Point3, 4> normal;
+    std::array<double, 4> length;
     double area = 0;
-    for (const auto& f : faces) {
+    for (int i = 0; i < 4; ++i) {
+        const auto& f = faces[i];
         faceAngles(angles, std::array{p[f[0]], p[f[1]], p[f[2]]});
-        area += 0.5 * norm(cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]])));
+        normal[i] = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
+        length[i] = norm(normal[i]);
+        area += 0.5 * length[i];
+    }
+    for (int i = 0; i < 4; ++i) {
+        for (int j = i + 1; j < 4; ++j) {
+            const double l = length[i] * length[j];
+            angles.dihedral(l > 0 ? std::clamp(-dot(normal[i], normal[j]) / l, -1.0, 1.0) : 1.0);
+        }
     }
     const int edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
-    for (const auto& e : edges) {
-        int others[2], n = 0;
-        for (int v = 0; v < 4; ++v) {
-            if (v != e[0] && v != e[1]) others[n++] = v;
-        }
-        angles.dihedral(dihedralCosine(p[e[0]], p[e[1]], p[others[0]], p[others[1]]));
-    }
     q.edgeRatio = edgeRatio(p, edges);
     // Circumradius from the edges at p0; inradius 3V / area.
     Point3 num{0, 0, 0};
