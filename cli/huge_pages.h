@@ -11,10 +11,10 @@ namespace vdbmesh::cli {
 /// machines a fault is expensive: measured on the 256^3 vertebra, a third of the run's time
 /// was the kernel clearing pages and handling faults; with huge pages the run took half the
 /// time, byte-identical output. Kernels whose THP mode is "madvise" (Debian's default) need
-/// the advice malloc then gives. Only when an argument names a file of 32 MB or more or a
-/// folder: a restart loads the libraries twice (about 0.1 s), which small inputs do not win
-/// back. Does nothing when the tunable is already set, when VDBMESH_NO_HUGE_PAGES is set, or
-/// when the restart fails (the run goes on as it is).
+/// the advice malloc then gives. Only when an argument names a file of 32 MB or more
+/// (uncompressed, for .gz) or a folder: a restart loads the libraries twice (about 0.1 s),
+/// which small inputs do not win back. Does nothing when the tunable is already set, when
+/// VDBMESH_NO_HUGE_PAGES is set, or when the restart fails (the run goes on as it is).
 void restartWithHugePages(int argc, char** argv);
 
 }  // namespace vdbmesh::cli
