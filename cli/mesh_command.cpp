@@ -578,7 +578,7 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--label-names", opt->labelNamesFile, "Table of label names, \"NUMBER NAME\" per line");
     cmd->add_flag("--ras", opt->ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", opt->allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
-    cmd->add_flag("--compress", opt->compress, "For .vtu: zlib-compress the appended arrays (about 3x smaller, slower to write)");
+    cmd->add_flag("--compress", opt->compress, "For .vtu: zlib-compress the appended arrays (about 5x smaller on CT meshes, slower to write)");
     cmd->add_option("--grids", opt->grids,
         "Also write the grids behind the mesh to this .vdb: scan, inside corners, each cell's case (for Houdini, vdb_view)");
     cmd->add_flag("--no-quality", opt->noQuality,
