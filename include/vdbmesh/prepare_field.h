@@ -5,6 +5,7 @@
 /// was removed or filled.
 #pragma once
 
+#include "vdbmesh/components.h"
 #include "vdbmesh/dense_image.h"
 
 #include <array>
@@ -48,6 +49,20 @@ struct PrepareReport
     std::uint64_t filledCavities = 0, filledVoxels = 0;
     std::uint64_t grownVoxels = 0;   ///< voxels added by hysteresis
 };
+
+/// @brief The clean-up as runs, worked out once from the inside voxels and then applied to a
+/// dense image (prepareField) or to a sparse grid read slice by slice (streamScan).
+struct PreparePlan
+{
+    PrepareReport report;
+    MaskRuns removed;   ///< inside voxels of the components dropped: they take the background
+    MaskRuns filled;    ///< voxels of the cavities filled: they take max(value, iso)
+};
+
+/// @brief The plan for an image of `inside.dims` with `geometry`, whose voxels >= iso are
+/// `inside` (hysteresis, which needs the values, is left to prepareField).
+/// @throw UsageError if a seed lies outside the scan or in no inside component.
+PreparePlan planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const PrepareParams& params);
 
 /// @brief Analyses the inside region (value >= iso, 18-connected) and its cavities (outside,
 /// 6-connected, not reaching the border) and applies the clean-up of `params` to `image`:
