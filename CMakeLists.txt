@@ -74,6 +74,7 @@ add_library(vdbmesh_core STATIC
   src/load_scan.cpp
   src/memory_budget.cpp
   src/nifti_raw_check.cpp
+  src/nifti_slices.cpp
   src/mesh_components.cpp
   src/mesh_memory.cpp
   src/mesh_quality.cpp
@@ -84,6 +85,7 @@ add_library(vdbmesh_core STATIC
   src/quadratic_mesh.cpp
   src/scan.cpp
   src/sdf_sweep.cpp
+  src/stream_scan.cpp
   src/write_fe_model.cpp
   src/write_gmsh.cpp
   src/write_mesh.cpp

@@ -21,11 +21,11 @@
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/prepare_field.h"
 #include "vdbmesh/quadratic_mesh.h"
+#include "vdbmesh/stream_scan.h"
 #include "vdbmesh/write_mesh.h"
 
 #include <CLI/CLI.hpp>
 
-#include <optional>
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -36,10 +36,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <future>
+#include <iostream>
 #include <limits>
 #include <map>
-#include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace vdbmesh::cli {
@@ -84,9 +86,44 @@ struct MeshOptions
     bool plates = false;
     bool profile = false;
     bool noQuality = false;
+    bool noStreaming = false;
     std::string grids;
     bool compress = false;
 };
+
+PrepareParams
+preparationParams(const MeshOptions& opt, double iso)
+{
+    PrepareParams prep;
+    prep.iso = iso;
+    prep.keepLargest = opt.largest;
+    prep.fillCavities = opt.fillCavities;
+    prep.minVolumeMm3 = opt.minVolume;
+    prep.hysteresisLow = opt.hysteresis;
+    for (const auto& s : opt.seeds) prep.seeds.push_back({s[0], s[1], s[2]});
+    return prep;
+}
+
+void
+addPreparationSteps(const MeshOptions& opt, double iso, const PrepareReport& prepared, nlohmann::json& steps)
+{
+    steps.push_back({{"step", "threshold"}, {"iso", iso}, {"hysteresis_low", std::isnan(opt.hysteresis) ? nlohmann::json() : nlohmann::json(opt.hysteresis)},
+        {"grown_voxels", prepared.grownVoxels}});
+    steps.push_back({{"step", "components"}, {"largest", opt.largest}, {"seeds", opt.seeds},
+        {"min_volume_mm3", opt.minVolume}, {"removed", prepared.removedComponents}});
+    steps.push_back({{"step", "cavities"}, {"fill", opt.fillCavities}, {"found", prepared.cavities.size()},
+        {"filled", prepared.filledCavities}});
+}
+
+// A NIfTI file meshed with no step that needs the whole image (resampling, smoothing, labels,
+// hysteresis, morphology, HU materials) is read slice by slice (stream_scan.h).
+bool
+streamsInput(const MeshOptions& opt)
+{
+    return !opt.noStreaming && opt.roi.empty() && opt.roiMm.empty() && opt.voxelSize.empty() && opt.smooth <= 0 &&
+           opt.labels.empty() && std::isnan(opt.hysteresis) && opt.close <= 0 && opt.open <= 0 && !opt.boneMaterials &&
+           opt.series.empty() && !opt.resample && canStreamScan(opt.input);
+}
 
 // "N=E,nu" -> label and its (E, nu).
 std::map<std::int32_t, std::pair<double, double>>
@@ -205,6 +242,9 @@ runMesh(const MeshOptions& opt)
         startup.peakRssMb = peakRssMb();
         timer.addFinished(startup);
     }
+    // The provenance hash reads the whole input once more: on its own thread, beside the read
+    // (which is serial), it costs no wall time (0.6 s of a 1 GB scan otherwise).
+    std::future<std::string> inputHash = std::async(std::launch::async, [input = opt.input] { return sha256File(input); });
     timer.start("read");
     LoadOptions load;
     load.seriesUid = opt.series;
@@ -225,6 +265,14 @@ runMesh(const MeshOptions& opt)
             throw UsageError("--largest, --seed and --fill-cavities are not available for .vdb input yet");
         }
         scan = loadScan(opt.input, load, &what);
+    } else if (streamsInput(opt)) {
+        // Slice by slice into the grid, cleaned up there: the same mesh without the dense image.
+        StreamedScan streamed = streamScan(opt.input, preparationParams(opt, iso), [&](const std::string& stage) { timer.start(stage); });
+        scan = std::move(streamed.scan);
+        prepared = std::move(streamed.report);
+        didPrepare = true;
+        what = "image file";
+        addPreparationSteps(opt, iso, prepared, steps);
     } else {
         DenseImage image = loadImage(opt.input, load, &what);
         // Field preparation, in DESIGN order; each step applied is recorded.
@@ -248,7 +296,7 @@ runMesh(const MeshOptions& opt)
             image = resampleImage(image, s);
             steps.push_back({{"step", "voxel-size"}, {"spacing_mm", s}, {"dims", image.dims}});
         }
-        ctImage = image;   // HU for materials, before smoothing and masks
+        if (opt.boneMaterials) ctImage = image;   // HU for materials, before smoothing and masks
         if (opt.smooth > 0) {
             timer.start("smooth");
             image = smoothImage(image, opt.smooth);
@@ -285,21 +333,9 @@ runMesh(const MeshOptions& opt)
         }
         if (wantsPreparation(opt)) {
             timer.start("prepare");
-            PrepareParams prep;
-            prep.iso = iso;
-            prep.keepLargest = opt.largest;
-            prep.fillCavities = opt.fillCavities;
-            prep.minVolumeMm3 = opt.minVolume;
-            prep.hysteresisLow = opt.hysteresis;
-            for (const auto& s : opt.seeds) prep.seeds.push_back({s[0], s[1], s[2]});
-            prepared = prepareField(image, prep);
+            prepared = prepareField(image, preparationParams(opt, iso));
             didPrepare = true;
-            steps.push_back({{"step", "threshold"}, {"iso", iso}, {"hysteresis_low", std::isnan(opt.hysteresis) ? nlohmann::json() : nlohmann::json(opt.hysteresis)},
-                {"grown_voxels", prepared.grownVoxels}});
-            steps.push_back({{"step", "components"}, {"largest", opt.largest}, {"seeds", opt.seeds},
-                {"min_volume_mm3", opt.minVolume}, {"removed", prepared.removedComponents}});
-            steps.push_back({{"step", "cavities"}, {"fill", opt.fillCavities}, {"found", prepared.cavities.size()},
-                {"filled", prepared.filledCavities}});
+            addPreparationSteps(opt, iso, prepared, steps);
         }
         if (opt.close > 0 || opt.open > 0) {
             // Morphology makes a mask; a mask is meshed through its smooth signed distance.
@@ -315,7 +351,7 @@ runMesh(const MeshOptions& opt)
         timer.start("grid");
         scan = denseToScan(image);
     }
-    const std::string hash = sha256File(opt.input);
+    const std::string hash = inputHash.get();
     const auto dims = scan.indexBox.dim();
 
     MeshParams params;
@@ -583,6 +619,8 @@ addMeshCommand(CLI::App& app)
         "Also write the grids behind the mesh to this .vdb: scan, inside corners, each cell's case (for Houdini, vdb_view)");
     cmd->add_flag("--no-quality", opt->noQuality,
         "Skip the quality summary (terminal table and the report's \"quality\"), for batch runs that do not read it");
+    cmd->add_flag("--no-streaming", opt->noStreaming,
+        "Read a NIfTI file whole before meshing, as other formats are, instead of slice by slice (same mesh, more memory)");
     cmd->add_flag("--profile", opt->profile,
         "Print a table of the stages: wall and CPU seconds, items per second, peak memory (also in --report)");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success (but the --profile table)");

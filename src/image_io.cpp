@@ -45,7 +45,7 @@ dimsText(const std::vector<std::size_t>& dims)
 }
 
 // Reads the header only and refuses what vdbmesh cannot mesh, before any voxel is allocated.
-void
+itk::ImageIOBase::Pointer
 checkHeader(const std::string& path)
 {
     auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
@@ -86,6 +86,16 @@ checkHeader(const std::string& path)
     }
     if (voxels == 0) throw InputError(path + ": has no voxels (" + dimsText(dims) + ")");
     requireMemoryFor(path, voxels);
+    return io;
+}
+
+void
+checkFileHeader(const std::string& path)
+{
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image file");
+    if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
 }
 
 }  // namespace
@@ -117,10 +127,7 @@ checkFiniteValues(const std::string& what, const DenseImage& image)
 DenseImage
 readImage(const std::string& path)
 {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
-    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image file");
-    if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
+    checkFileHeader(path);
     checkHeader(path);
     if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
 
@@ -134,6 +141,23 @@ readImage(const std::string& path)
     DenseImage image = detail::fromItkImage(*reader->GetOutput());
     checkFiniteValues(path, image);
     return image;
+}
+
+ImageHeader
+readImageHeader(const std::string& path)
+{
+    checkFileHeader(path);
+    const auto io = checkHeader(path);
+    // As itk::ImageFileReader::GenerateOutputInformation fills the image's geometry.
+    ImageHeader header;
+    for (unsigned a = 0; a < 3; ++a) {
+        header.dims[a] = int(io->GetDimensions(a));
+        header.geometry.origin[a] = io->GetOrigin(a);
+        header.geometry.spacing[a] = io->GetSpacing(a);
+        const std::vector<double> axis = io->GetDirection(a);
+        for (unsigned r = 0; r < 3; ++r) header.geometry.direction[3 * r + a] = axis[r];
+    }
+    return header;
 }
 
 void

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -64,15 +65,11 @@ isNiftiPath(const std::string& path)
     return endsWith(path, ".nii") || endsWith(path, ".nii.gz");
 }
 
-namespace {
-
-void
-checkNifti(const std::string& path, bool withData)
+std::optional<NiftiLayout>
+readNiftiLayout(const std::string& path, gzFile f)
 {
-    std::unique_ptr<gzFile_s, decltype(&gzclose)> f(gzopen(path.c_str(), "rb"), &gzclose);
-    if (!f) throw InputError(path + ": cannot open for reading");
     unsigned char header[348];
-    if (gzread(f.get(), header, sizeof header) != int(sizeof header)) {
+    if (gzread(f, header, sizeof header) != int(sizeof header)) {
         throw InputError(path + ": too short for a NIfTI header");
     }
     // NIfTI-1 in either byte order, told apart as niftilib (inside ITK) does: by dim[0], not
@@ -81,7 +78,7 @@ checkNifti(const std::string& path, bool withData)
     // refused by ITK itself.
     auto validRank = [](std::int16_t d) { return d >= 1 && d <= 7; };
     const bool swapped = !validRank(field<std::int16_t>(header, 40));
-    if (swapped && !validRank(field<std::int16_t>(header, 40, true))) return;
+    if (swapped && !validRank(field<std::int16_t>(header, 40, true))) return std::nullopt;
     auto get16 = [&](std::size_t at) { return field<std::int16_t>(header, at, swapped); };
     auto getFloat = [&](std::size_t at) { return field<float>(header, at, swapped); };
     const int ndim = get16(40);
@@ -119,7 +116,7 @@ checkNifti(const std::string& path, bool withData)
         }
     }
     const float voxOffset = getFloat(108);
-    if (ndim < 1 || ndim > 7) return;   // ITK refuses the header
+    if (ndim < 1 || ndim > 7) return std::nullopt;   // ITK refuses the header
     if (voxels > std::numeric_limits<std::uint64_t>::max() / 16 || !(voxOffset < 0x1p62f)) {
         throw InputError(path + ": the header's dimensions or data offset are impossibly large");
     }
@@ -129,12 +126,36 @@ checkNifti(const std::string& path, bool withData)
     if (voxelBytes == 0) {
         throw InputError(path + ": NIfTI datatype " + std::to_string(datatype) + " (bitpix " + std::to_string(bitpix) + ") has no voxel size");
     }
-    if (!withData) return;
+    NiftiLayout layout;
+    layout.swapped = swapped;
+    for (int a = 0; a < 3; ++a) layout.dims[a] = a < ndim ? std::max<std::int16_t>(get16(42 + 2 * a), 1) : 1;
+    layout.voxels = voxels;
+    layout.datatype = datatype;
+    layout.voxelBytes = voxelBytes;
+    // A single-file NIfTI-1 has its data at vox_offset, at least 352 (readers treat less so).
+    layout.dataOffset = std::uint64_t(std::max(voxOffset, 352.0f));
+    layout.sclSlope = getFloat(112);
+    layout.sclInter = getFloat(116);
+    return layout;
+}
+
+namespace {
+
+void
+checkNifti(const std::string& path, bool withData)
+{
+    std::unique_ptr<gzFile_s, decltype(&gzclose)> f(gzopen(path.c_str(), "rb"), &gzclose);
+    if (!f) throw InputError(path + ": cannot open for reading");
+    const auto layout = readNiftiLayout(path, f.get());
+    if (!layout || !withData) return;
+    const bool swapped = layout->swapped;
+    const int datatype = layout->datatype;
+    const std::uint64_t voxels = layout->voxels;
+    const unsigned voxelBytes = layout->voxelBytes;
     // Skip to the data, then stream it: count the bytes and, for float data, look for NaN/Inf.
     // Both go through one bounded buffer, whatever the header claims.
     std::vector<char> buffer(1 << 20);
-    // A single-file NIfTI-1 has its data at vox_offset, at least 352 (readers treat less so).
-    for (std::uint64_t skip = std::uint64_t(std::max(voxOffset, 352.0f)) - 348; skip > 0;) {
+    for (std::uint64_t skip = layout->dataOffset - 348; skip > 0;) {
         const unsigned want = unsigned(std::min<std::uint64_t>(buffer.size(), skip));
         if (gzread(f.get(), buffer.data(), want) != int(want)) {
             throw InputError(path + ": ends before its voxel data (truncated)");

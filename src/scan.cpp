@@ -27,17 +27,22 @@ denseToScan(const DenseImage& image)
     // Tolerance 0: every value other than the background is stored exactly.
     openvdb::tools::copyFromDense(dense, *scan.grid, /*tolerance=*/0.0f);
 
+    setScanTransform(*scan.grid, image.geometry);
+    return scan;
+}
+
+void
+setScanTransform(openvdb::FloatGrid& grid, const ScanGeometry& g)
+{
     // OpenVDB maps row vectors: world = index * M + t, so M is (direction * spacing)^T.
     openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-    const auto& g = image.geometry;
     for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) m(c, r) = g.direction[3 * r + c] * g.spacing[c];
         m(3, r) = g.origin[r];
     }
-    scan.grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
-    scan.grid->setName("ct");
-    scan.grid->setGridClass(openvdb::GRID_FOG_VOLUME);
-    return scan;
+    grid.setTransform(openvdb::math::Transform::createLinearTransform(m));
+    grid.setName("ct");
+    grid.setGridClass(openvdb::GRID_FOG_VOLUME);
 }
 
 }  // namespace vdbmesh

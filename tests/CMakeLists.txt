@@ -32,6 +32,7 @@ add_executable(vdbmesh_tests
   test_quadratic_mesh.cpp
   test_scan_input.cpp
   test_sdf_sweep.cpp
+  test_stream_scan.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core ${ITK_LIBRARIES} nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)

@@ -5,6 +5,7 @@
 
 #include "vdbmesh/dense_image.h"
 
+#include <array>
 #include <string>
 
 namespace vdbmesh {
@@ -15,6 +16,15 @@ namespace vdbmesh {
 /// truncated, 2D or 4D, vector voxels, spacing not positive, more voxels than memory can hold,
 /// NaN or infinite values.
 DenseImage readImage(const std::string& path);
+
+/// @brief The size and geometry of an image file, exactly as readImage() would give them,
+/// after the same header checks; no voxel is read.
+struct ImageHeader
+{
+    std::array<int, 3> dims{0, 0, 0};
+    ScanGeometry geometry;
+};
+ImageHeader readImageHeader(const std::string& path);
 
 /// @brief Turns off ITK's warnings on stderr (e.g. on slice spacing, which vdbmesh checks
 /// itself and reports as one-line errors).

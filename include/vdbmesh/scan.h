@@ -28,4 +28,8 @@ struct Scan
 /// transform is set from the geometry (affine, mirrored ones included).
 Scan denseToScan(const DenseImage& image);
 
+/// @brief Gives `grid` the transform of `geometry` (affine, mirrored ones included), the name
+/// "ct" and the fog-volume class.
+void setScanTransform(openvdb::FloatGrid& grid, const ScanGeometry& geometry);
+
 }  // namespace vdbmesh
