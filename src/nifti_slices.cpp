@@ -68,23 +68,28 @@ void
 NiftiSliceReader::readSlice(float* out)
 {
     const std::size_t n = std::size_t(layout_.dims[0]) * std::size_t(layout_.dims[1]);
-    raw_.resize(n * layout_.voxelBytes);
+    const std::size_t bytes = n * layout_.voxelBytes;
+    // Floats as they are need no conversion: read straight into `out`.
+    const bool asIs = layout_.datatype == 16 && !layout_.swapped && !rescale_;
+    if (!asIs) raw_.resize(bytes);
+    unsigned char* target = asIs ? reinterpret_cast<unsigned char*>(out) : raw_.data();
     std::size_t got = 0;
-    while (got < raw_.size()) {
-        const unsigned want = unsigned(std::min<std::size_t>(raw_.size() - got, 1u << 30));
-        const int r = gzread(file_.get(), raw_.data() + got, want);
+    while (got < bytes) {
+        const unsigned want = unsigned(std::min<std::size_t>(bytes - got, 1u << 30));
+        const int r = gzread(file_.get(), target + got, want);
         if (r <= 0) break;
         got += std::size_t(r);
     }
-    if (got < raw_.size()) {
+    if (got < bytes) {
         std::ostringstream m;
-        m << path_ << ": truncated: " << std::uint64_t(nextSlice_) * raw_.size() + got << " of " << layout_.voxels * layout_.voxelBytes
+        m << path_ << ": truncated: " << std::uint64_t(nextSlice_) * bytes + got << " of " << layout_.voxels * layout_.voxelBytes
           << " bytes of voxel data";
         throw InputError(m.str());
     }
     const bool sw = layout_.swapped;
     const double slope = layout_.sclSlope, inter = layout_.sclInter;
-    switch (layout_.datatype) {
+    switch (asIs ? 0 : layout_.datatype) {
+    case 0: break;
     case 2: convert<std::uint8_t>(raw_.data(), n, sw, rescale_, slope, inter, out); break;
     case 256: convert<std::int8_t>(raw_.data(), n, sw, rescale_, slope, inter, out); break;
     case 4: convert<std::int16_t>(raw_.data(), n, sw, rescale_, slope, inter, out); break;

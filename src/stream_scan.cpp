@@ -1,5 +1,6 @@
-// The grid is built a slab of 8 slices (one leaf deep) at a time from a ring of 10 slices:
-// the slab and one slice either side, which is all that "next to an inside voxel" needs.
+// The grid is built a slab of 8 slices (one leaf deep) at a time from a ring of 18 slices:
+// the slab and one slice either side, which is all that "next to an inside voxel" needs, and
+// the next slab, which a reading thread fills meanwhile (reading is serial; the rest is not).
 // Only the voxels the mesher can read are stored, so the grid holds the bone and a one-voxel
 // shell around it, not the soft tissue and noise a CT has everywhere else.
 #include "vdbmesh/stream_scan.h"
@@ -15,7 +16,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <future>
 #include <limits>
 
 namespace vdbmesh {
@@ -25,31 +28,20 @@ namespace {
 using Leaf = openvdb::FloatTree::LeafNodeType;
 constexpr int kSlab = int(Leaf::DIM);
 
-// Slices z-1, z, z+1 of the ring are ORed, then dilated by one along x and along y: a voxel of
-// `near` is set when any of its 27 neighbours (itself included) is inside.
-void
-nearInside(const std::uint8_t* below, const std::uint8_t* at, const std::uint8_t* above, int nx, int ny,
-    std::vector<std::uint8_t>& scratch, std::uint8_t* near)
+// The smallest float f with (double(v) >= iso) == (v >= f) for every float v: the comparison
+// of isInside() without a conversion per voxel.
+float
+insideThreshold(double iso)
 {
-    const std::size_t plane = std::size_t(nx) * std::size_t(ny);
-    scratch.resize(2 * plane);
-    std::uint8_t* zOr = scratch.data();
-    std::uint8_t* xOr = scratch.data() + plane;
-    for (std::size_t i = 0; i < plane; ++i) zOr[i] = std::uint8_t(at[i] | (below ? below[i] : 0) | (above ? above[i] : 0));
-    for (int y = 0; y < ny; ++y) {
-        const std::uint8_t* in = zOr + std::size_t(y) * std::size_t(nx);
-        std::uint8_t* out = xOr + std::size_t(y) * std::size_t(nx);
-        for (int x = 0; x < nx; ++x) {
-            out[x] = std::uint8_t(in[x] | (x > 0 ? in[x - 1] : 0) | (x + 1 < nx ? in[x + 1] : 0));
-        }
+    if (std::isnan(iso)) return std::numeric_limits<float>::infinity();   // nothing is >= NaN (values are finite)
+    if (!(iso > -double(std::numeric_limits<float>::max()))) return -std::numeric_limits<float>::infinity();
+    if (!(iso <= double(std::numeric_limits<float>::max()))) return std::numeric_limits<float>::infinity();
+    float f = float(iso);
+    if (double(f) < iso) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    while (f > -std::numeric_limits<float>::max() && double(std::nextafter(f, -std::numeric_limits<float>::infinity())) >= iso) {
+        f = std::nextafter(f, -std::numeric_limits<float>::infinity());
     }
-    for (int y = 0; y < ny; ++y) {
-        std::uint8_t* out = near + std::size_t(y) * std::size_t(nx);
-        const std::uint8_t* mid = xOr + std::size_t(y) * std::size_t(nx);
-        const std::uint8_t* lo = y > 0 ? mid - nx : nullptr;
-        const std::uint8_t* hi = y + 1 < ny ? mid + nx : nullptr;
-        for (int x = 0; x < nx; ++x) out[x] = std::uint8_t(mid[x] | (lo ? lo[x] : 0) | (hi ? hi[x] : 0));
-    }
+    return f;
 }
 
 }  // namespace
@@ -72,11 +64,11 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
         throw InputError(path + ": cannot be read slice by slice (its NIfTI header and ITK disagree on the size)");
     }
     openvdb::initialize();
+    const float threshold = insideThreshold(params.iso);
     const int nx = header.dims[0], ny = header.dims[1], nz = header.dims[2];
     const std::size_t plane = std::size_t(nx) * std::size_t(ny);
-    const int ringSlices = kSlab + 2;
+    const int ringSlices = 2 * kSlab + 2;
     std::vector<float> values(plane * std::size_t(ringSlices));
-    std::vector<std::uint8_t> inside(plane * std::size_t(ringSlices));
     auto slot = [&](int z) { return std::size_t(z % ringSlices) * plane; };
 
     MaskRuns insideRuns;
@@ -89,18 +81,23 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
     std::vector<std::vector<MaskRuns::Run>> sliceRuns(ringCount);
     std::vector<std::vector<std::uint32_t>> sliceRowEnds(ringCount);
     float minimum = std::numeric_limits<float>::infinity();
-    int slicesRead = 0;
-    auto readSlices = [&](int upTo) {
-        const int first = slicesRead;
-        for (; slicesRead < upTo; ++slicesRead) reader.readSlice(&values[slot(slicesRead)]);
+    int slicesRead = 0, slicesAnalysed = 0;
+    auto readSlices = [&](int from, int upTo) {
+        for (int z = from; z < upTo; ++z) reader.readSlice(&values[slot(z)]);
+    };
+    auto analyseSlices = [&](int upTo) {
+        const int first = slicesAnalysed;
+        slicesAnalysed = upTo;
         tbb::parallel_for(first, upTo, [&](int z) {
             const float* v = &values[slot(z)];
-            std::uint8_t* in = &inside[slot(z)];
+            thread_local std::vector<std::uint8_t> insidePlane;
+            insidePlane.resize(plane);
+            std::uint8_t* in = insidePlane.data();
             const std::size_t r = std::size_t(z % ringSlices);
             float m = std::numeric_limits<float>::infinity();
             for (std::size_t i = 0; i < plane; ++i) {
                 m = std::min(m, v[i]);
-                in[i] = isInside(v[i], params.iso);
+                in[i] = v[i] >= threshold;
             }
             sliceMinimum[r] = m;
             auto& runs = sliceRuns[r];
@@ -110,11 +107,10 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
             for (int y = 0; y < ny; ++y) {
                 const std::uint8_t* row = in + std::size_t(y) * std::size_t(nx);
                 for (std::int32_t x = 0; x < nx;) {
-                    if (!row[x]) {
-                        ++x;
-                        continue;
-                    }
-                    const std::int32_t begin = x;
+                    const void* next = std::memchr(row + x, 1, std::size_t(nx - x));   // most of a row is outside
+                    if (!next) break;
+                    const std::int32_t begin = std::int32_t(static_cast<const std::uint8_t*>(next) - row);
+                    x = begin;
                     while (x < nx && row[x]) ++x;
                     runs.push_back({begin, x});
                 }
@@ -137,22 +133,51 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
     std::vector<std::uint8_t> near(plane * std::size_t(kSlab));
     const int columnsX = (nx + kSlab - 1) / kSlab, columnsY = (ny + kSlab - 1) / kSlab;
     std::vector<Leaf*> leaves(std::size_t(columnsX) * std::size_t(columnsY));
+    std::future<void> nextSlices;
     for (int z0 = 0; z0 < nz; z0 += kSlab) {
         const int z1 = std::min(z0 + kSlab, nz);
-        readSlices(std::min(z1 + 1, nz));
+        const int needed = std::min(z1 + 1, nz);
+        if (nextSlices.valid()) nextSlices.get();
+        if (slicesRead < needed) {   // the first slab
+            readSlices(slicesRead, needed);
+            slicesRead = needed;
+        }
+        analyseSlices(needed);
+        // The next slab's slices, read while this one is built.
+        const int readFrom = slicesRead, readTo = std::min(slicesRead + kSlab, nz);
+        if (readFrom < readTo) nextSlices = std::async(std::launch::async, readSlices, readFrom, readTo);
+        slicesRead = readTo;
+        // Near an inside voxel: the runs of the 9 rows around, each widened by one along x.
         tbb::parallel_for(z0, z1, [&](int z) {
-            thread_local std::vector<std::uint8_t> scratch;
-            nearInside(z > 0 ? &inside[slot(z - 1)] : nullptr, &inside[slot(z)], z + 1 < nz ? &inside[slot(z + 1)] : nullptr, nx, ny,
-                scratch, &near[std::size_t(z - z0) * plane]);
+            std::uint8_t* out = &near[std::size_t(z - z0) * plane];
+            std::memset(out, 0, plane);
+            for (int zz = std::max(z - 1, 0); zz <= std::min(z + 1, nz - 1); ++zz) {
+                const std::size_t r = std::size_t(zz % ringSlices);
+                const MaskRuns::Run* runs = sliceRuns[r].data();
+                std::uint32_t begin = 0;
+                for (int y = 0; y < ny; ++y) {
+                    const std::uint32_t end = sliceRowEnds[r][std::size_t(y)];
+                    for (std::uint32_t i = begin; i < end; ++i) {
+                        const int x0 = std::max(runs[i].begin - 1, 0), x1 = std::min(runs[i].end + 1, nx);
+                        for (int yy = std::max(y - 1, 0); yy <= std::min(y + 1, ny - 1); ++yy) {
+                            std::memset(out + std::size_t(yy) * std::size_t(nx) + std::size_t(x0), 1, std::size_t(x1 - x0));
+                        }
+                    }
+                    begin = end;
+                }
+            }
         });
         tbb::parallel_for(std::size_t(0), leaves.size(), [&](std::size_t column) {
             const int x0 = int(column % std::size_t(columnsX)) * kSlab, y0 = int(column / std::size_t(columnsX)) * kSlab;
             Leaf* leaf = nullptr;
+            const int xEnd = std::min(x0 + kSlab, nx);
             for (int z = z0; z < z1; ++z) {
                 const std::uint8_t* n = &near[std::size_t(z - z0) * plane];
                 const float* v = &values[slot(z)];
                 for (int y = y0; y < std::min(y0 + kSlab, ny); ++y) {
-                    for (int x = x0; x < std::min(x0 + kSlab, nx); ++x) {
+                    const std::uint8_t* rowNear = n + std::size_t(x0) + std::size_t(y) * std::size_t(nx);
+                    if (std::find(rowNear, rowNear + (xEnd - x0), std::uint8_t(1)) == rowNear + (xEnd - x0)) continue;
+                    for (int x = x0; x < xEnd; ++x) {
                         const std::size_t i = std::size_t(x) + std::size_t(y) * std::size_t(nx);
                         if (!n[i]) continue;
                         if (!leaf) leaf = new Leaf(openvdb::Coord(x0, y0, z0), 0.0f);
