@@ -95,6 +95,15 @@ checkFileHeader(const std::string& path)
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
     if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image file");
+    // niftilib (inside ITK) looks for x.nii before x.nii.gz whatever it is given, so x.nii.gz
+    // beside an x.nii would silently be read from the other file.
+    if (path.size() > 7 && path.compare(path.size() - 7, 7, ".nii.gz") == 0) {
+        const std::string twin = path.substr(0, path.size() - 3);
+        if (fs::exists(twin, ec)) {
+            throw InputError(path + ": " + fs::path(twin).filename().string() +
+                             " lies beside it and ITK's NIfTI reader would read that file instead; move or rename one of them");
+        }
+    }
     if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
 }
 

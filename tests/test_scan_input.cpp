@@ -305,6 +305,9 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             << std::string(32, '\0');
         std::ofstream(dir.file("in_unknown.xyz")) << "not an image";
     }
+    // x.nii.gz beside x.nii: ITK's reader reads x.nii, whichever name it is given.
+    writeImage(dir.file("in_twin.nii.gz"), good);
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_twin.nii"));
     DenseImage withNan = good;
     withNan.values[123] = std::nanf("");
     writeImage(dir.file("in_nan_values.nii.gz"), withNan);
@@ -344,6 +347,7 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_negative_dim.nii", "", EXIT_INPUT, "truncated"},
         {"in_negative_spacing.mha", "", EXIT_INPUT, "spacing"},
         {"in_nan_values.nii.gz", "", EXIT_INPUT, "NaN"},
+        {"in_twin.nii.gz", "", EXIT_INPUT, "in_twin.nii lies beside it"},
         {"in_2d.nii", "", EXIT_INPUT, "2D"},
         {"in_4d.nii", "", EXIT_INPUT, "4D"},
         {"in_empty_dir", "", EXIT_INPUT, "empty"},
