@@ -14,6 +14,7 @@
 #include <itkImageIOFactory.h>
 #include <itkImportImageFilter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -45,8 +46,10 @@ dimsText(const std::vector<std::size_t>& dims)
 }
 
 // Reads the header only and refuses what vdbmesh cannot mesh, before any voxel is allocated.
+// `heldSlices`: 0 when the whole image is read, else how many slices' worth of memory
+// (kBytesPerScanVoxel a voxel) a slice-by-slice read holds at once.
 itk::ImageIOBase::Pointer
-checkHeader(const std::string& path)
+checkHeader(const std::string& path, std::size_t heldSlices = 0)
 {
     auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
     if (!io) throw InputError(path + ": unknown or unreadable image format");
@@ -85,7 +88,7 @@ checkHeader(const std::string& path)
         }
     }
     if (voxels == 0) throw InputError(path + ": has no voxels (" + dimsText(dims) + ")");
-    requireMemoryFor(path, voxels);
+    requireMemoryFor(path, heldSlices ? std::min(voxels, dims[0] * dims[1] * heldSlices) : voxels);
     return io;
 }
 
@@ -153,10 +156,10 @@ readImage(const std::string& path)
 }
 
 ImageHeader
-readImageHeader(const std::string& path)
+readImageHeader(const std::string& path, std::size_t heldSlices)
 {
     checkFileHeader(path);
-    const auto io = checkHeader(path);
+    const auto io = checkHeader(path, heldSlices);
     // As itk::ImageFileReader::GenerateOutputInformation fills the image's geometry.
     ImageHeader header;
     for (unsigned a = 0; a < 3; ++a) {

@@ -58,7 +58,10 @@ StreamedScan
 streamScan(const std::string& path, const PrepareParams& params, const std::function<void(const std::string&)>& onStage)
 {
     if (!std::isnan(params.hysteresisLow)) throw std::invalid_argument("streamScan: hysteresis needs the whole image");
-    const ImageHeader header = readImageHeader(path);
+    // Memory for the ring of 18 float slices, 8 near-inside byte slices and a byte slice per
+    // thread: about 84 bytes a slice voxel, 7 slices at the 12 bytes a voxel of memory_budget.h.
+    // The grid grows with the bone actually read, which the file's size bounds.
+    const ImageHeader header = readImageHeader(path, 7);
     detail::NiftiSliceReader reader(path);
     if (!reader.convertible() || reader.dims() != header.dims) {
         throw InputError(path + ": cannot be read slice by slice (its NIfTI header and ITK disagree on the size)");

@@ -49,7 +49,8 @@ TEST(ScanInput, EveryFormatReadsTheSameValuesAtTheSameWorldPoints)
     TempDir dir;
     const DenseImage truth = formatPhantom();
     for (const char* ext : {".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".vdb"}) {
-        const std::string path = dir.file(std::string("phantom") + ext);
+        // Not phantom.nii.gz beside phantom.nii: that pair is refused (ITK would read the .nii).
+        const std::string path = dir.file(std::string(std::strcmp(ext, ".nii.gz") == 0 ? "phantom-gz" : "phantom") + ext);
         if (isVdbPath(path)) {
             writeVdb(path, denseToScan(truth));
         } else {

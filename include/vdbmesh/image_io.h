@@ -18,13 +18,14 @@ namespace vdbmesh {
 DenseImage readImage(const std::string& path);
 
 /// @brief The size and geometry of an image file, exactly as readImage() would give them,
-/// after the same header checks; no voxel is read.
+/// after the same header checks; no voxel is read. The memory check asks for the whole image,
+/// or with `heldSlices` > 0 for that many slices (a reader that holds a few slices at a time).
 struct ImageHeader
 {
     std::array<int, 3> dims{0, 0, 0};
     ScanGeometry geometry;
 };
-ImageHeader readImageHeader(const std::string& path);
+ImageHeader readImageHeader(const std::string& path, std::size_t heldSlices = 0);
 
 /// @brief Turns off ITK's warnings on stderr (e.g. on slice spacing, which vdbmesh checks
 /// itself and reports as one-line errors).
