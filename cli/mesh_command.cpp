@@ -116,11 +116,12 @@ addPreparationSteps(const MeshOptions& opt, double iso, const PrepareReport& pre
 }
 
 // A NIfTI file meshed with no step that needs the whole image (resampling, smoothing, labels,
-// hysteresis, morphology, HU materials) is read slice by slice (stream_scan.h).
+// hysteresis, morphology, HU materials, --grids, which writes the scan as read) is read slice
+// by slice (stream_scan.h).
 bool
 streamsInput(const MeshOptions& opt)
 {
-    return !opt.noStreaming && opt.roi.empty() && opt.roiMm.empty() && opt.voxelSize.empty() && opt.smooth <= 0 &&
+    return !opt.noStreaming && opt.grids.empty() && opt.roi.empty() && opt.roiMm.empty() && opt.voxelSize.empty() && opt.smooth <= 0 &&
            opt.labels.empty() && std::isnan(opt.hysteresis) && opt.close <= 0 && opt.open <= 0 && !opt.boneMaterials &&
            opt.series.empty() && !opt.resample && canStreamScan(opt.input);
 }
