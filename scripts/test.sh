@@ -41,10 +41,10 @@ if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
     tbb=$(bash scripts/tsan_tbb.sh build-tsan/tbb)
     echo "== parallel stages under ThreadSanitizer =="
     # The tests that run the TBB passes (classify, number, emit, quality, quadratic elevation,
-    # the sweep) and the CLI with --threads, against the instrumented libtbb (libopenvdb.so
-    # loads it too). die_after_fork=0: the tests fork+exec the CLI from a threaded process.
+    # the sweep), the streamed read (a reading thread beside TBB) and the CLI with --threads,
+    # against the instrumented libtbb (libopenvdb.so loads it too). die_after_fork=0: the tests fork+exec the CLI from a threaded process.
     LD_LIBRARY_PATH="$tbb" \
     TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
         VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-tsan --output-on-failure -j "$jobs" \
-        -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults)\.'
+        -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan)\.'
 fi
