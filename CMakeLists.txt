@@ -78,6 +78,9 @@ add_library(vdbmesh_core STATIC
   src/mesh_components.cpp
   src/mesh_memory.cpp
   src/mesh_quality.cpp
+  src/corner_warp.cpp
+  src/surface_index.cpp
+  src/warp_merge.cpp
   src/mesh_scan.cpp
   src/mesh_voxels.cpp
   src/phantom.cpp

@@ -7,6 +7,7 @@
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/bone_materials.h"
 #include "vdbmesh/classification_grids.h"
+#include "vdbmesh/corner_warp.h"
 #include "vdbmesh/errors.h"
 #include "vdbmesh/fe_model.h"
 #include "vdbmesh/image_filters.h"
@@ -53,6 +54,7 @@ struct MeshOptions
     std::string input, output, report;
     double iso = 200.0;
     double sdf = 1.0;
+    double warp = 0.0;
     std::string mode = "hex-tet";
     std::string dialect = "abaqus";
     int order = 1;
@@ -220,6 +222,7 @@ runMesh(const MeshOptions& opt)
         throw UsageError("--compress applies to .vtu output only");
     }
     if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
+    if (!(opt.warp >= 0 && opt.warp <= kMaxWarpAlpha)) throw UsageError("--warp must be in [0, 0.5]");
     if (opt.order != 1 && opt.order != 2) throw UsageError("--order must be 1 or 2");
     // Fail on an unwritable output before the work, not after it.
     requireWritable(opt.output);
@@ -358,6 +361,7 @@ runMesh(const MeshOptions& opt)
     MeshParams params;
     params.iso = iso;
     params.sdf = opt.sdf;
+    params.warpAlpha = opt.warp;
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
     params.maxMemoryBytes = opt.maxMemory.empty() ? availableMemoryBytes() : parseByteSize(opt.maxMemory);
@@ -448,7 +452,7 @@ runMesh(const MeshOptions& opt)
     fileOptions.heading = {
         "vdbmesh " VDBMESH_VERSION,
         "input: " + opt.input + " (" + what + ") sha256 " + hash,
-        "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + " mode=" +
+        "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + (opt.warp > 0 ? " warp=" + formatNumber(opt.warp) : "") + " mode=" +
             elementModeName(mode) + (opt.order == 2 ? " order=2" : "") + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
             " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
             " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds) + labelText(opt),
@@ -493,7 +497,7 @@ runMesh(const MeshOptions& opt)
             {"filled_cavities", prepared.filledCavities}, {"filled_voxels", prepared.filledVoxels}};
     }
     report["options"] = {{"iso", opt.iso}, {"largest", opt.largest}, {"min_volume_mm3", opt.minVolume},
-        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"mode", elementModeName(mode)},
+        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"warp", opt.warp}, {"mode", elementModeName(mode)},
         {"dialect", inpDialectName(dialect)}, {"space", opt.ras ? "RAS" : "LPS"},
         {"threads", threads}, {"output", opt.output}};
     report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
@@ -564,6 +568,8 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("-o,--output", opt->output, "Mesh file: .inp (ABAQUS/CalculiX), .vtu (VTK), .msh (Gmsh 4.1), or the boundary surface as .stl / .ply")->required();
     cmd->add_option("--iso", opt->iso, "Isovalue; corners with value >= iso are inside (HU)")->capture_default_str();
     cmd->add_option("--sdf", opt->sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
+        ->capture_default_str();
+    cmd->add_option("--warp", opt->warp, "Move lattice corners closer than this many voxels to the surface onto it, where that keeps every element valid (0: off; at most 0.5)")
         ->capture_default_str();
     cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
     cmd->add_option("--order", opt->order, "Element order: 1 (C3D8, C3D4, C3D5) or 2 (C3D20R, C3D10, pyramids as collapsed C3D20R)")

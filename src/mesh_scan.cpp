@@ -8,6 +8,7 @@
 #include "vdbmesh/mesh_memory.h"
 
 #include "vdbmesh/cell_tables.h"
+#include "vdbmesh/corner_warp.h"
 #include "vdbmesh/cube.h"
 #include "vdbmesh/edge_parameter.h"
 #include "vdbmesh/errors.h"
@@ -15,6 +16,8 @@
 #include "vdbmesh/inside_rule.h"
 
 #include <openvdb/tree/LeafManager.h>
+
+#include <cmath>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -470,7 +473,15 @@ meshScan(const Scan& scan, const MeshParams& params)
         throw EmptyMeshError(s.str());
     }
     if (params.mode == ElementMode::VOXEL) return meshVoxels(scan, params);
-    return GridMesher(scan, params).run();
+    VolumeMesh mesh = GridMesher(scan, params).run();
+    if (params.warpAlpha > 0.0) {
+        if (params.onStage) params.onStage("warp");
+        CornerWarpParams warp;
+        warp.alpha = params.warpAlpha;
+        warp.geometry = scan.geometry;
+        warpCornersOntoSurface(mesh, warp);
+    }
+    return mesh;
 }
 
 }  // namespace vdbmesh

@@ -1,6 +1,7 @@
 #include "vdbmesh/sdf_sweep.h"
 
 #include "vdbmesh/errors.h"
+#include "vdbmesh/lattice_edge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,16 +13,24 @@ namespace vdbmesh {
 std::vector<SweepRow>
 sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, const QualityCriteria& criteria)
 {
-    params.sdf = 1.0;
-    const VolumeMesh reference = meshScan(scan, params);
+    // The reference is never warped: the SDF-1 surface is where its edge nodes are. Nodes pair
+    // up by their lattice edge, since the topology does not depend on the SDF and a warp only
+    // removes nodes.
+    MeshParams unwarped = params;
+    unwarped.sdf = 1.0;
+    unwarped.warpAlpha = 0.0;
+    const VolumeMesh reference = meshScan(scan, unwarped);
     const double voxel = std::cbrt(std::abs(scan.geometry.spacing[0] * scan.geometry.spacing[1] * scan.geometry.spacing[2]));
+    auto nodeAt = [](const VolumeMesh& m, std::uint64_t v) { return std::array<double, 3>{m.nodes[3 * v], m.nodes[3 * v + 1], m.nodes[3 * v + 2]}; };
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> referenceEdges;   // lattice edge key, node
+    for (std::uint64_t v = reference.cornerNodes; v < reference.cornerNodes + reference.edgeNodes; ++v) {
+        referenceEdges.emplace_back(latticeEdgeOf(scan.geometry, nodeAt(reference, v)).key(), v);
+    }
+    std::sort(referenceEdges.begin(), referenceEdges.end());
     std::vector<SweepRow> rows;
     for (const double sdf : sdfs) {
         params.sdf = sdf;
-        const VolumeMesh mesh = sdf == 1.0 ? reference : meshScan(scan, params);
-        if (mesh.nodeCount() != reference.nodeCount() || mesh.edgeNodes != reference.edgeNodes) {
-            throw std::logic_error("sweepSdf: the node set changed with the SDF");
-        }
+        const VolumeMesh mesh = sdf == 1.0 && params.warpAlpha == 0.0 ? reference : meshScan(scan, params);
         const CornerMesh corners = cornerMeshOf(mesh);
         const MeshQuality q = measureMeshQuality(corners, criteria);
         SweepRow row;
@@ -39,8 +48,12 @@ sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, c
         }
         double sum = 0;
         for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v) {
-            const double d = std::hypot(mesh.nodes[3 * v] - reference.nodes[3 * v], mesh.nodes[3 * v + 1] - reference.nodes[3 * v + 1],
-                                 mesh.nodes[3 * v + 2] - reference.nodes[3 * v + 2]) / voxel;
+            const auto p = nodeAt(mesh, v);
+            const std::uint64_t key = latticeEdgeOf(scan.geometry, p).key();
+            const auto it = std::lower_bound(referenceEdges.begin(), referenceEdges.end(), std::make_pair(key, std::uint64_t(0)));
+            if (it == referenceEdges.end() || it->first != key) throw std::logic_error("sweepSdf: an edge node has no SDF-1 twin");
+            const auto r = nodeAt(reference, it->second);
+            const double d = std::hypot(p[0] - r[0], p[1] - r[1], p[2] - r[2]) / voxel;
             sum += d;
             row.maxShift = std::max(row.maxShift, d);
         }

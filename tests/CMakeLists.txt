@@ -16,6 +16,7 @@ add_executable(vdbmesh_tests
   test_batch.cpp
   test_calculix.cpp
   test_cli.cpp
+  test_corner_warp.cpp
   test_edge_parameter.cpp
   test_exchange_formats.cpp
   test_element_quality.cpp

@@ -25,6 +25,9 @@ struct MeshParams
     /// Smooth-distortion factor in [0,1]: 1 puts edge nodes at the linear interpolation point
     /// (smoothest surface), 0 at edge midpoints (least distortion).
     double sdf = 1.0;
+    /// Corner warp distance in voxels (corner_warp.h): corners closer than this to an edge node
+    /// move onto it where that provably keeps the mesh valid. 0: off. Ignored in voxel mode.
+    double warpAlpha = 0.0;
     ElementMode mode = ElementMode::HEX_TET;
     /// Called with a stage name when it starts (for progress and timings); may be empty.
     std::function<void(const std::string&)> onStage;

@@ -1,0 +1,71 @@
+// One warp move of corner_warp.h: merge a few nodes into one surface node, or leave the mesh
+// untouched when the result could be invalid or worse.
+#pragma once
+
+#include "surface_index.h"
+
+#include "vdbmesh/element_quality.h"
+#include "vdbmesh/volume_mesh.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace vdbmesh::detail {
+
+/// First node of a tet that a merge emptied (it is removed when the pass ends).
+constexpr std::uint32_t kRemovedElement = std::numeric_limits<std::uint32_t>::max();
+
+/// @brief A mesh's elements by one index: hexes, then tets, then pyramids.
+class MeshElements
+{
+public:
+    explicit MeshElements(VolumeMesh& mesh) : mMesh(mesh) {}
+
+    std::uint64_t count() const { return mMesh.elementCount(); }
+    bool isTet(std::uint64_t e) const { return e >= mMesh.hexCount() && e < mMesh.hexCount() + mMesh.tetCount(); }
+    int size(std::uint64_t e) const { return e < mMesh.hexCount() ? 8 : isTet(e) ? 4 : 5; }
+    std::uint32_t* nodes(std::uint64_t e) const
+    {
+        const std::uint64_t h = mMesh.hexCount(), t = mMesh.tetCount();
+        if (e < h) return &mMesh.hexes[8 * e];
+        if (e < h + t) return &mMesh.tets[4 * (e - h)];
+        return &mMesh.pyramids[5 * (e - h - t)];
+    }
+    Point3 position(std::uint32_t v) const { return {mMesh.nodes[3 * v], mMesh.nodes[3 * v + 1], mMesh.nodes[3 * v + 2]}; }
+    bool surfaceNode(std::uint32_t v) const { return v >= mMesh.cornerNodes && v < mMesh.cornerNodes + mMesh.edgeNodes; }
+    ElementQuality tetQualityOf(const std::uint32_t* n) const
+    {
+        return tetQuality({position(n[0]), position(n[1]), position(n[2]), position(n[3])});
+    }
+    const VolumeMesh& mesh() const { return mMesh; }
+
+private:
+    VolumeMesh& mMesh;
+};
+
+/// @brief The elements of every node, as they were when built (compressed rows). A merge only
+/// replaces nodes of elements that hold a merged node, and a merged or target node never takes
+/// part in a later merge of the same pass, so the rows stay right for the nodes still to come.
+struct NodeElements
+{
+    std::vector<std::uint64_t> first, elements;
+    explicit NodeElements(const MeshElements& mesh);
+};
+
+/// @brief Merges every node of `merged` into `target` (a surface node, which does not move)
+/// when all of these hold, and returns whether it did:
+/// - no hex or pyramid holds a merged node or the target (their corners never move);
+/// - every tet that changes keeps a scaled Jacobian above kMinWarpedJacobian; tets left with
+///   two equal nodes are removed (marked with kRemovedElement);
+/// - around the target, every face is shared by two tets or is a boundary face (all its nodes
+///   surface nodes) of one; the faces opposite the target form one disc whose rim is the
+///   boundary faces' (the target's star is a ball, so the mesh stays a manifold);
+/// - the new boundary triangles at the target meet no other boundary triangle (`surface`);
+/// - the changed tets have fewer warning elements than before, or as many with no smaller
+///   minimum scaled Jacobian.
+/// `removedNode` flags the nodes earlier merges removed.
+bool tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surface,
+    const std::vector<bool>& removedNode, const std::vector<std::uint32_t>& merged, std::uint32_t target);
+
+}  // namespace vdbmesh::detail

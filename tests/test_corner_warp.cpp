@@ -1,0 +1,240 @@
+// The corner warp (corner_warp.h): every invariant still holds on random and analytic volumes
+// in every mode, the boundary nodes stay where SDF 1 put them, the warnings at SDF 1 fall, and
+// the surface self-intersection test that guards the moves is right on hand-made triangles.
+#include "support/mesh_files.h"
+#include "support/mesh_invariants.h"
+#include "support/mesh_pipeline.h"
+#include "support/temp_dir.h"
+
+#include "surface_index.h"
+
+#include "vdbmesh/corner_warp.h"
+#include "vdbmesh/mesh_quality.h"
+#include "vdbmesh/phantom.h"
+#include "vdbmesh/scan.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <random>
+
+namespace vdbmesh::test {
+namespace {
+
+constexpr ElementMode kWarpModes[3] = {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
+
+std::uint64_t
+warningsOf(const VolumeMesh& mesh)
+{
+    const MeshQuality q = measureMeshQuality(cornerMeshOf(mesh), {});
+    EXPECT_EQ(q.errors, 0u);
+    return q.warnings;
+}
+
+TEST(CornerWarp, RandomVolumesStayValid)
+{
+    // VDBMESH_RANDOM_VOLUMES lowers the count for slow (sanitizer) builds; default 200.
+    const char* env = std::getenv("VDBMESH_RANDOM_VOLUMES");
+    const int count = env ? std::atoi(env) / 2 : 100;
+    TempDir dir;
+    std::mt19937_64 rng(77);
+    std::uint64_t moves = 0;
+    for (int n = 0; n < count; ++n) {
+        DenseImage image;
+        image.dims = {10 + int(rng() % 12), 10 + int(rng() % 12), 10 + int(rng() % 12)};
+        image.values.resize(image.voxelCount());
+        // Smooth random fields (a few bumps) give surfaces with many near-lattice crossings;
+        // every other volume is integer-valued, with voxels exactly at the isovalue.
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        const int bumps = 2 + int(rng() % 5);
+        std::vector<std::array<double, 4>> centres;
+        for (int b = 0; b < bumps; ++b) {
+            centres.push_back({u(rng) * image.dims[0], u(rng) * image.dims[1], u(rng) * image.dims[2], 2.0 + 4.0 * u(rng)});
+        }
+        for (int z = 0; z < image.dims[2]; ++z)
+            for (int y = 0; y < image.dims[1]; ++y)
+                for (int x = 0; x < image.dims[0]; ++x) {
+                    double v = -1.0 + 0.6 * (u(rng) - 0.5);
+                    for (const auto& c : centres) {
+                        const double d2 = (x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]);
+                        v += 2.0 * std::exp(-d2 / (c[3] * c[3]));
+                    }
+                    image.values[image.index(x, y, z)] = float(n % 2 ? std::round(4.0 * v) : v);
+                }
+        for (ElementMode mode : kWarpModes) {
+            MeshParams params;
+            params.iso = 0.0;
+            params.sdf = n % 3 == 0 ? 0.7 : 1.0;
+            params.mode = mode;
+            params.warpAlpha = n % 4 == 0 ? kMaxWarpAlpha : 0.25;
+            const auto w = meshAndReadBack(image, params, dir.file("warped"));
+            expectMeshValid(w, mode, "random volume " + std::to_string(n) + " " + elementModeName(mode));
+            if (HasFailure()) return;
+            MeshParams plain = params;
+            plain.warpAlpha = 0.0;
+            const Scan scan = denseToScan(image);
+            const VolumeMesh unwarped = meshScan(scan, plain);
+            moves += unwarped.nodeCount() - w.mesh.nodeCount();
+        }
+    }
+    EXPECT_GT(moves, 100u) << "the warp hardly moved anything: the test proves little";
+}
+
+TEST(CornerWarp, AnalyticShapesStayValidAndKeepTheirVolume)
+{
+    TempDir dir;
+    for (auto s : {PhantomShape::SPHERE, PhantomShape::TORUS, PhantomShape::VERTEBRA}) {
+        PhantomParams p;
+        p.shape = s;
+        p.dims = {36, 36, 36};
+        if (s == PhantomShape::VERTEBRA) p.noise = 40;
+        const DenseImage image = makePhantom(p);
+        for (ElementMode mode : kWarpModes) {
+            MeshParams params;
+            params.iso = s == PhantomShape::VERTEBRA ? 150 : 500;
+            params.mode = mode;
+            params.warpAlpha = 0.25;
+            const auto w = meshAndReadBack(image, params, dir.file("shape"));
+            const std::string what = "shape " + std::to_string(int(s)) + " " + elementModeName(mode);
+            expectMeshValid(w, mode, what);
+            MeshParams plain = params;
+            plain.warpAlpha = 0.0;
+            const VolumeMesh unwarped = meshScan(denseToScan(image), plain);
+            const InvariantReport before = checkMeshInvariants(toCheckMesh(unwarped), mode == ElementMode::HEX_TET);
+            const InvariantReport after = checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET);
+            EXPECT_NEAR(after.volume, before.volume, 0.01 * before.volume) << what;
+            EXPECT_EQ(after.boundaryShells, before.boundaryShells) << what;
+        }
+    }
+}
+
+TEST(CornerWarp, BoundaryNodesStayWhereSdfOnePutThem)
+{
+    PhantomParams p;
+    p.shape = PhantomShape::VERTEBRA;
+    p.dims = {48, 48, 40};
+    p.noise = 40;
+    const Scan scan = denseToScan(makePhantom(p));
+    MeshParams params;
+    params.iso = 150;
+    params.mode = ElementMode::TET;
+    const VolumeMesh unwarped = meshScan(scan, params);
+    params.warpAlpha = 0.25;
+    const VolumeMesh warped = meshScan(scan, params);
+    ASSERT_LT(warped.edgeNodes, unwarped.edgeNodes);
+    std::vector<std::array<double, 3>> surface;
+    for (std::uint64_t v = unwarped.cornerNodes; v < unwarped.cornerNodes + unwarped.edgeNodes; ++v) {
+        surface.push_back({unwarped.nodes[3 * v], unwarped.nodes[3 * v + 1], unwarped.nodes[3 * v + 2]});
+    }
+    std::sort(surface.begin(), surface.end());
+    for (std::uint64_t v = warped.cornerNodes; v < warped.cornerNodes + warped.edgeNodes; ++v) {
+        const std::array<double, 3> x{warped.nodes[3 * v], warped.nodes[3 * v + 1], warped.nodes[3 * v + 2]};
+        ASSERT_TRUE(std::binary_search(surface.begin(), surface.end(), x)) << "surface node " << v << " moved";
+    }
+    // The corner nodes that stay are lattice points that were there before.
+    std::vector<std::array<double, 3>> lattice;
+    for (std::uint64_t v = 0; v < unwarped.cornerNodes; ++v) lattice.push_back({unwarped.nodes[3 * v], unwarped.nodes[3 * v + 1], unwarped.nodes[3 * v + 2]});
+    std::sort(lattice.begin(), lattice.end());
+    for (std::uint64_t v = 0; v < warped.cornerNodes; ++v) {
+        ASSERT_TRUE(std::binary_search(lattice.begin(), lattice.end(), std::array<double, 3>{warped.nodes[3 * v], warped.nodes[3 * v + 1], warped.nodes[3 * v + 2]}));
+    }
+}
+
+TEST(CornerWarp, FewerWarningsAtFullSmoothness)
+{
+    PhantomParams p;
+    p.shape = PhantomShape::VERTEBRA;
+    p.dims = {64, 64, 40};
+    p.spacing = {{0.664, 0.664, 1.0}};
+    p.noise = 40;
+    const Scan scan = denseToScan(makePhantom(p));
+    for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
+        MeshParams params;
+        params.iso = 150;
+        params.mode = mode;
+        const std::uint64_t before = warningsOf(meshScan(scan, params));
+        params.warpAlpha = 0.25;
+        const VolumeMesh warped = meshScan(scan, params);
+        const std::uint64_t after = warningsOf(warped);
+        ASSERT_GT(before, 50u) << elementModeName(mode);
+        // Measured: tet 5x fewer or better; hex-tet, whose hex corners never move, 1.3x.
+        EXPECT_LT(double(after), (mode == ElementMode::TET ? 0.2 : 0.8) * double(before)) << elementModeName(mode) << ": " << before << " -> " << after;
+    }
+}
+
+TEST(CornerWarp, OutputIsByteIdenticalForAnyThreadCount)
+{
+    TempDir dir;
+    PhantomParams p;
+    p.shape = PhantomShape::VERTEBRA;
+    p.dims = {64, 64, 64};
+    p.noise = 40;
+    const Scan scan = denseToScan(makePhantom(p));
+    std::string first;
+    for (int threads : {1, 2, 8}) {
+        MeshParams params;
+        params.iso = 150;
+        params.mode = ElementMode::TET;
+        params.warpAlpha = 0.25;
+        VolumeMesh m;
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        tbb::task_arena arena(threads);
+        arena.execute([&] { m = meshScan(scan, params); });
+        const std::string path = dir.file("w" + std::to_string(threads) + ".inp");
+        MeshFileOptions options;
+        options.heading = {"threads must not show"};
+        writeMesh(path, m, options);
+        if (threads == 1) first = readBytes(path);
+        else EXPECT_TRUE(readBytes(path) == first) << threads << " threads";
+    }
+}
+
+TEST(CornerWarp, RefusesQuadraticMeshesAndAlphaOutOfRange)
+{
+    VolumeMesh mesh;
+    CornerWarpParams params;
+    params.alpha = 0.6;
+    EXPECT_THROW(warpCornersOntoSurface(mesh, params), std::invalid_argument);
+    params.alpha = 0.25;
+    mesh.midEdgeKeys.push_back(1);
+    EXPECT_THROW(warpCornersOntoSurface(mesh, params), std::invalid_argument);
+}
+
+// Triangles over a fixed set of points, for the self-intersection test.
+struct TrianglePoints
+{
+    std::vector<std::array<double, 3>> at;
+    bool meet(detail::SurfaceTriangle a, detail::SurfaceTriangle b) const
+    {
+        return detail::trianglesMeet(a, b, [this](std::uint32_t v) { return at[v]; });
+    }
+};
+
+TEST(CornerWarp, TriangleMeetingTestOnHandMadeCases)
+{
+    TrianglePoints t;
+    t.at = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0},          // 0-2: a triangle in z = 0
+        {0.5, 0.5, -1}, {0.5, 0.5, 1}, {3, 3, 1},       // 3-5: pierces it
+        {0, 0, 1}, {2, 0, 1}, {0, 2, 1},                // 6-8: above it, parallel
+        {-1, -1, 0}, {-2, 0, 0},                        // 9-10: beside vertex 0, in its plane
+        {1, 1, 0}, {1, 0.2, 0},                         // 11-12: inside it, in its plane
+        {0, 0, 2}, {0, 0, 3}, {3, 0, 0}, {4, 0, 0},     // 13-16: collinear pieces on the axes
+        {2, 2, 0}};                                     // 17: across its edge 1-2, in its plane
+    EXPECT_TRUE(t.meet({0, 1, 2}, {3, 4, 5}));          // one pierces the other
+    EXPECT_FALSE(t.meet({0, 1, 2}, {6, 7, 8}));         // parallel planes
+    EXPECT_FALSE(t.meet({0, 1, 2}, {0, 9, 10}));        // one shared vertex, coplanar, apart
+    EXPECT_TRUE(t.meet({0, 1, 2}, {0, 11, 12}));        // one shared vertex, coplanar, overlapping
+    EXPECT_FALSE(t.meet({0, 1, 2}, {1, 2, 17}));        // shared edge, opposite sides
+    EXPECT_TRUE(t.meet({0, 1, 2}, {1, 2, 12}));         // shared edge, folded onto it
+    EXPECT_FALSE(t.meet({0, 1, 2}, {1, 2, 4}));         // shared edge, bent up
+    // Collinear edges that do not overlap (a false alarm found on the phantom's flat faces).
+    EXPECT_FALSE(t.meet({0, 6, 15}, {13, 14, 16}));
+    EXPECT_TRUE(t.meet({0, 1, 2}, {0, 1, 2}));          // the same triangle
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
