@@ -4,6 +4,7 @@
 #include "stage_timer.h"
 
 #include "vdbmesh/atomic_file.h"
+#include "vdbmesh/corner_warp.h"
 #include "vdbmesh/errors.h"
 #include "vdbmesh/load_scan.h"
 #include "vdbmesh/sdf_sweep.h"
@@ -37,6 +38,7 @@ runSweep(const SweepOptions& opt)
     params.iso = opt.iso;
     params.mode = parseElementMode(opt.mode);
     params.warpAlpha = opt.warp;
+    if (!(opt.warp >= 0 && opt.warp <= kMaxWarpAlpha)) throw UsageError("--warp must be in [0, 0.5]");
     if (!opt.csv.empty()) requireWritable(opt.csv);
     if (!opt.plot.empty()) requireWritable(opt.plot);
     const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();

@@ -466,6 +466,12 @@ meshScan(const Scan& scan, const MeshParams& params)
     if (!(params.sdf >= 0.0 && params.sdf <= 1.0)) {
         throw UsageError("--sdf must be in [0, 1]");
     }
+    if (!(params.warpAlpha >= 0.0 && params.warpAlpha <= kMaxWarpAlpha)) {
+        throw UsageError("--warp must be in [0, 0.5]");
+    }
+    if (params.warpAlpha > 0.0 && params.mode == ElementMode::VOXEL) {
+        throw UsageError("--warp does not apply to voxel mode (its nodes are voxel corners, not a surface)");
+    }
     if (isInside(scan.grid->background(), params.iso)) {
         std::ostringstream s;
         s << "isovalue " << params.iso << " is at or below the scan's minimum " << scan.grid->background()

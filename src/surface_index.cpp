@@ -87,8 +87,11 @@ cellKey(std::int64_t x, std::int64_t y, std::int64_t z)
 
 }  // namespace
 
+namespace {
+
+template<typename At>
 bool
-trianglesMeet(const SurfaceTriangle& a, const SurfaceTriangle& b, const std::function<P(std::uint32_t)>& at)
+meet(const SurfaceTriangle& a, const SurfaceTriangle& b, const At& at)
 {
     int shared = 0;
     for (std::uint32_t u : a) shared += std::count(b.begin(), b.end(), u) > 0;
@@ -119,6 +122,14 @@ trianglesMeet(const SurfaceTriangle& a, const SurfaceTriangle& b, const std::fun
         return dot(cross(e, sub(A, U)), cross(e, sub(B, U))) > 0;   // same side of the shared edge
     }
     return edgesMeet(a, b) || edgesMeet(b, a);
+}
+
+}  // namespace
+
+bool
+trianglesMeet(const SurfaceTriangle& a, const SurfaceTriangle& b, const std::function<P(std::uint32_t)>& at)
+{
+    return meet(a, b, at);
 }
 
 SurfaceIndex::SurfaceIndex(const VolumeMesh& mesh, const ScanGeometry& geometry) : mMesh(mesh), mGeometry(geometry)
@@ -168,24 +179,58 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan, const std::functi
     const auto at = [this](std::uint32_t v) { return position(v); };
     for (std::size_t i = 0; i < fan.size(); ++i) {
         for (std::size_t j = i + 1; j < fan.size(); ++j) {
-            if (trianglesMeet(fan[i], fan[j], at)) return true;
+            if (meet(fan[i], fan[j], at)) return true;
         }
     }
-    std::vector<std::uint32_t> near;
+    // Only triangles whose boxes overlap a fan triangle's box can meet it.
+    struct Box
+    {
+        P lo, hi;
+    };
+    auto boxOf = [&](const SurfaceTriangle& t) {
+        Box b{position(t[0]), position(t[0])};
+        for (int i = 1; i < 3; ++i) {
+            const P p = position(t[std::size_t(i)]);
+            for (int a = 0; a < 3; ++a) {
+                b.lo[a] = std::min(b.lo[a], p[a]);
+                b.hi[a] = std::max(b.hi[a], p[a]);
+            }
+        }
+        for (int a = 0; a < 3; ++a) {
+            const double pad = 1e-9 * (1.0 + std::abs(b.lo[a]) + std::abs(b.hi[a]));
+            b.lo[a] -= pad;
+            b.hi[a] += pad;
+        }
+        return b;
+    };
+    auto overlap = [](const Box& x, const Box& y) {
+        for (int a = 0; a < 3; ++a) {
+            if (x.hi[a] < y.lo[a] || y.hi[a] < x.lo[a]) return false;
+        }
+        return true;
+    };
+    std::vector<Box> fanBoxes;
+    for (const auto& t : fan) fanBoxes.push_back(boxOf(t));
+    ++mVisit;
+    if (mSeen.size() < mTriangles.size()) mSeen.resize(mTriangles.size(), 0);
+    bool found = false;
     for (const auto& t : fan) {
         forEachCell(t, [&](std::uint64_t key) {
             const auto it = mCells.find(key);
-            if (it != mCells.end()) near.insert(near.end(), it->second.begin(), it->second.end());
+            if (found || it == mCells.end()) return;
+            for (std::uint32_t id : it->second) {
+                if (mSeen[id] == mVisit) continue;
+                mSeen[id] = mVisit;
+                const SurfaceTriangle& other = mTriangles[id];
+                if (stale(other)) continue;
+                const Box box = boxOf(other);
+                for (std::size_t f = 0; f < fan.size() && !found; ++f) {
+                    found = overlap(box, fanBoxes[f]) && meet(fan[f], other, at);
+                }
+                if (found) return;
+            }
         });
-    }
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
-    for (std::uint32_t id : near) {
-        const SurfaceTriangle& other = mTriangles[id];
-        if (stale(other)) continue;
-        for (const auto& t : fan) {
-            if (trianglesMeet(t, other, at)) return true;
-        }
+        if (found) return true;
     }
     return false;
 }

@@ -39,6 +39,8 @@ private:
     ScanGeometry mGeometry;
     std::vector<SurfaceTriangle> mTriangles;
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> mCells;   // lattice cell -> triangles
+    mutable std::vector<std::uint32_t> mSeen;   // per triangle: the last query that tested it
+    mutable std::uint32_t mVisit = 0;
 };
 
 /// @brief Whether triangles `a` and `b` (node ids, positions from `at`) meet anywhere but at

@@ -165,6 +165,7 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
     std::vector<FaceKey> boundaryKeys;           // those whose nodes are all surface nodes
     std::vector<SurfaceTriangle> boundaryTriangles;
     std::vector<std::array<std::uint32_t, 3>> link;
+    std::vector<std::size_t> moved;   // region slots of the tets that change but stay
     for (std::size_t k = 0; k < region.size(); ++k) {
         const std::uint64_t el = region[k];
         const std::uint32_t* n = mesh.nodes(el);
@@ -172,7 +173,6 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
         c[0] = kRemovedElement;
         if (!mesh.isTet(el)) return false;   // a hex or pyramid at a moving node or the target
         if (n[0] == kRemovedElement) continue;   // emptied by an earlier merge
-        before.add(mesh.tetQualityOf(n));
         int atTarget = 0;
         for (int i = 0; i < 4; ++i) {
             c[std::size_t(i)] = isMerged(n[i]) ? target : n[i];
@@ -182,10 +182,10 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
             c[0] = kRemovedElement;   // no volume left
             continue;
         }
-        const bool moved = !std::equal(c.begin(), c.end(), n);
-        const ElementQuality q = mesh.tetQualityOf(c.data());
-        if (moved && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian))) return false;
-        after.add(q);
+        if (!std::equal(c.begin(), c.end(), n)) {
+            if (!(mesh.tetVolumeOf(c.data()) > 0.0)) return false;   // the cheap test first
+            moved.push_back(k);
+        }
         for (const auto& f : kTetFaces) {
             const SurfaceTriangle t{c[std::size_t(f[0])], c[std::size_t(f[1])], c[std::size_t(f[2])]};
             if (t[0] != target && t[1] != target && t[2] != target) {
@@ -240,6 +240,18 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
     bool closedRim = false;
     if (rim.size() < 3 || !onePathOrCycle(rim, &closedRim) || !closedRim || !linkIsDisc(link, rim.size())) return false;
 
+    // The changed tets, before and after (the others are the same on both sides).
+    for (std::size_t k = 0; k < region.size(); ++k) {
+        const std::uint32_t* n = mesh.nodes(region[k]);
+        if (n[0] != kRemovedElement && (changed[k][0] == kRemovedElement || !std::equal(changed[k].begin(), changed[k].end(), n))) {
+            before.add(mesh.tetQualityOf(n));
+        }
+    }
+    for (std::size_t k : moved) {
+        const ElementQuality q = mesh.tetQualityOf(changed[k].data());
+        if (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian)) return false;
+        after.add(q);
+    }
     const bool better = after.warnings < before.warnings ||
                         (after.warnings == before.warnings && after.minJacobian >= before.minJacobian);
     if (!better) return false;

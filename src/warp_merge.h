@@ -34,6 +34,14 @@ public:
     }
     Point3 position(std::uint32_t v) const { return {mMesh.nodes[3 * v], mMesh.nodes[3 * v + 1], mMesh.nodes[3 * v + 2]}; }
     bool surfaceNode(std::uint32_t v) const { return v >= mMesh.cornerNodes && v < mMesh.cornerNodes + mMesh.edgeNodes; }
+    /// Six times the signed volume of tet n.
+    double tetVolumeOf(const std::uint32_t* n) const
+    {
+        const Point3 a = position(n[0]), b = position(n[1]), c = position(n[2]), d = position(n[3]);
+        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+                     w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+        return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+    }
     ElementQuality tetQualityOf(const std::uint32_t* n) const
     {
         return tetQuality({position(n[0]), position(n[1]), position(n[2]), position(n[3])});
@@ -62,8 +70,8 @@ struct NodeElements
 ///   surface nodes) of one; the faces opposite the target form one disc whose rim is the
 ///   boundary faces' (the target's star is a ball, so the mesh stays a manifold);
 /// - the new boundary triangles at the target meet no other boundary triangle (`surface`);
-/// - the changed tets have fewer warning elements than before, or as many with no smaller
-///   minimum scaled Jacobian.
+/// - the tets that change (or go) had more warning elements than the changed ones have, or as
+///   many with no larger minimum scaled Jacobian.
 /// `removedNode` flags the nodes earlier merges removed.
 bool tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surface,
     const std::vector<bool>& removedNode, const std::vector<std::uint32_t>& merged, std::uint32_t target);

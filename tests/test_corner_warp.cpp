@@ -4,6 +4,7 @@
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
+#include "support/run_command.h"
 #include "support/temp_dir.h"
 
 #include "surface_index.h"
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <random>
 
@@ -191,6 +193,31 @@ TEST(CornerWarp, OutputIsByteIdenticalForAnyThreadCount)
         if (threads == 1) first = readBytes(path);
         else EXPECT_TRUE(readBytes(path) == first) << threads << " threads";
     }
+}
+
+TEST(CornerWarp, CommandLineOption)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 40,40,30 --noise 40 -o v.nii.gz -q", dir.path().string()).exitCode, 0);
+    auto r = runCommand(cli + " mesh v.nii.gz --iso 150 --mode tet --warp 0.25 -o w.inp --report w.json -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const ParsedMesh warped = readInp(dir.file("w.inp"));
+    bool named = false;
+    for (const auto& line : warped.heading) named = named || line.find(" warp=0.25 ") != std::string::npos;
+    EXPECT_TRUE(named) << "the heading must name the warp";
+    EXPECT_NE(readBytes(dir.file("w.json")).find("\"warp\": 0.25"), std::string::npos);
+    ASSERT_EQ(runCommand(cli + " mesh v.nii.gz --iso 150 --mode tet -o p.inp -q", dir.path().string()).exitCode, 0);
+    EXPECT_LT(warped.mesh.nodes.size(), readInp(dir.file("p.inp")).mesh.nodes.size());
+    for (const char* bad : {"--warp 0.7", "--warp -1", "--mode voxel --warp 0.2"}) {
+        r = runCommand(cli + " mesh v.nii.gz --iso 150 " + bad + " -o bad.inp", dir.path().string());
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("--warp"), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir.file("bad.inp"))) << bad;
+    }
+    r = runCommand(cli + " sweep v.nii.gz --iso 150 --sdf 0.5,1 --mode tet --warp 0.25 -o s.csv -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(runCommand(cli + " sweep v.nii.gz --iso 150 --warp 0.9 -o t.csv -q", dir.path().string()).exitCode, 2);
 }
 
 TEST(CornerWarp, RefusesQuadraticMeshesAndAlphaOutOfRange)

@@ -26,7 +26,7 @@ struct MeshParams
     /// (smoothest surface), 0 at edge midpoints (least distortion).
     double sdf = 1.0;
     /// Corner warp distance in voxels (corner_warp.h): corners closer than this to an edge node
-    /// move onto it where that provably keeps the mesh valid. 0: off. Ignored in voxel mode.
+    /// move onto it where that provably keeps the mesh valid. 0: off. Not in voxel mode.
     double warpAlpha = 0.0;
     ElementMode mode = ElementMode::HEX_TET;
     /// Called with a stage name when it starts (for progress and timings); may be empty.
@@ -41,7 +41,7 @@ struct MeshParams
 
 /// @brief Meshes the region `value >= iso` of `scan`.
 /// @throw EmptyMeshError if the background is inside (iso <= the scan's minimum); UsageError
-/// if sdf is outside [0,1]; std::invalid_argument if the mesh would need more than 2^31 - 1
+/// if sdf is outside [0,1], warpAlpha outside [0, kMaxWarpAlpha] or set in voxel mode; std::invalid_argument if the mesh would need more than 2^31 - 1
 /// node or element ids; MemoryLimitError past params.maxMemoryBytes.
 VolumeMesh meshScan(const Scan& scan, const MeshParams& params);
 
