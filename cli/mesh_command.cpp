@@ -246,8 +246,9 @@ runMesh(const MeshOptions& opt)
         startup.peakRssMb = peakRssMb();
         timer.addFinished(startup);
     }
-    // The provenance hash reads the whole input once more: on its own thread, beside the read
-    // (which is serial), it costs no wall time (0.6 s of a 1 GB scan otherwise).
+    // The provenance hash reads the whole input once more, on its own thread beside the read
+    // (which is serial). It overlaps the read but still takes a core's time (0.7 s for a 1 GB
+    // scan), and the preparation waits for it when the read finishes first.
     std::future<std::string> inputHash = std::async(std::launch::async, [input = opt.input] { return sha256File(input); });
     timer.start("read");
     LoadOptions load;
@@ -362,6 +363,8 @@ runMesh(const MeshOptions& opt)
     params.iso = iso;
     params.sdf = opt.sdf;
     params.warpAlpha = opt.warp;
+    CornerWarpReport warpReport;
+    params.warpReport = &warpReport;
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
     params.maxMemoryBytes = opt.maxMemory.empty() ? availableMemoryBytes() : parseByteSize(opt.maxMemory);
@@ -505,6 +508,8 @@ runMesh(const MeshOptions& opt)
         {"order", opt.order}, {"mid_edge_nodes", mesh.midEdgeKeys.size()},
         {"hexes", mesh.hexCount()}, {"tets", mesh.tetCount()}, {"pyramids", mesh.pyramidCount()},
         {"elements", mesh.elementCount()}, {"transition_faces", mesh.transitionFaces},
+        {"warp", {{"alpha", opt.warp}, {"passes", warpReport.passes}, {"candidates", warpReport.candidates},
+                     {"moves", warpReport.moves}, {"removed_tets", warpReport.removedTets}}},
         {"components", components.size()},
         {"largest_component_elements", components.empty() ? 0 : components.front()}};
     std::ostringstream summary;

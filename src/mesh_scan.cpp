@@ -485,7 +485,8 @@ meshScan(const Scan& scan, const MeshParams& params)
         CornerWarpParams warp;
         warp.alpha = params.warpAlpha;
         warp.geometry = scan.geometry;
-        warpCornersOntoSurface(mesh, warp);
+        const CornerWarpReport report = warpCornersOntoSurface(mesh, warp);
+        if (params.warpReport) *params.warpReport = report;
     }
     return mesh;
 }

@@ -206,7 +206,10 @@ TEST(CornerWarp, CommandLineOption)
     bool named = false;
     for (const auto& line : warped.heading) named = named || line.find(" warp=0.25 ") != std::string::npos;
     EXPECT_TRUE(named) << "the heading must name the warp";
-    EXPECT_NE(readBytes(dir.file("w.json")).find("\"warp\": 0.25"), std::string::npos);
+    const std::string report = readBytes(dir.file("w.json"));
+    EXPECT_NE(report.find("\"warp\": 0.25"), std::string::npos);
+    EXPECT_NE(report.find("\"moves\": "), std::string::npos);
+    EXPECT_EQ(report.find("\"moves\": 0,"), std::string::npos) << "the warp moved nothing";
     ASSERT_EQ(runCommand(cli + " mesh v.nii.gz --iso 150 --mode tet -o p.inp -q", dir.path().string()).exitCode, 0);
     EXPECT_LT(warped.mesh.nodes.size(), readInp(dir.file("p.inp")).mesh.nodes.size());
     for (const char* bad : {"--warp 0.7", "--warp -1", "--mode voxel --warp 0.2"}) {

@@ -8,6 +8,7 @@
 /// and no atomic: the output depends only on the input, never on the thread count.
 #pragma once
 
+#include "vdbmesh/corner_warp.h"
 #include "vdbmesh/scan.h"
 #include "vdbmesh/volume_mesh.h"
 
@@ -34,6 +35,8 @@ struct MeshParams
     /// Optional: receives one bit per TBB thread slot (index mod 64) that ran part of a pass,
     /// so tests can prove that several threads took part.
     std::atomic<std::uint64_t>* threadSlotsSeen = nullptr;
+    /// Optional: receives what the warp did (warpAlpha > 0).
+    CornerWarpReport* warpReport = nullptr;
     /// Refuse (MemoryLimitError) when the mesh's estimated memory exceeds this many bytes,
     /// checked after classification, before the mesh is allocated; 0: no limit.
     std::uint64_t maxMemoryBytes = 0;
