@@ -2,6 +2,7 @@
 
 #include "vdbmesh/boundary_faces.h"
 #include "vdbmesh/element_faces.h"
+#include "vdbmesh/lattice_edge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -78,12 +79,6 @@ segmentMeetsTriangle(const P& p, const P& q, const P& a, const P& b, const P& c)
            dot(n, cross(sub(a, c), sub(x, c))) >= -t3;
 }
 
-std::uint64_t
-cellKey(std::int64_t x, std::int64_t y, std::int64_t z)
-{
-    constexpr std::int64_t kOffset = 1 << 20;
-    return (std::uint64_t(z + kOffset) << 42) | (std::uint64_t(y + kOffset) << 21) | std::uint64_t(x + kOffset);
-}
 
 }  // namespace
 
@@ -162,7 +157,7 @@ SurfaceIndex::forEachCell(const SurfaceTriangle& t, Fn&& fn) const
     }
     for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
         for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-            for (std::int64_t x = lo[0]; x <= hi[0]; ++x) fn(cellKey(x, y, z));
+            for (std::int64_t x = lo[0]; x <= hi[0]; ++x) fn(latticePointKey(x, y, z));   // a cell by its lowest corner
 }
 
 void

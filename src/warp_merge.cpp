@@ -81,6 +81,7 @@ findRoot(std::vector<int>& parent, int v)
 bool
 linkIsDisc(const std::vector<std::array<std::uint32_t, 3>>& link, std::size_t rimEdges)
 {
+    if (link.empty()) return false;
     std::vector<std::uint32_t> vertices;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
     for (const auto& t : link) {

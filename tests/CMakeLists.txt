@@ -8,6 +8,7 @@ add_executable(vdbmesh_tests
   support/mesh_files.cpp
   support/mesh_invariants.cpp
   support/mesh_pipeline.cpp
+  support/mesh_validity.cpp
   support/run_command.cpp
   support/temp_dir.cpp
   test_cube.cpp

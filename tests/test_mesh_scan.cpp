@@ -4,6 +4,7 @@
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
+#include "support/mesh_validity.h"
 #include "support/temp_dir.h"
 
 #include "vdbmesh/image_io.h"

@@ -1,6 +1,6 @@
 /// @file fuzz_mesher.cpp
 /// @brief libFuzzer target: the mesher on small arbitrary volumes with arbitrary isovalue, SDF,
-/// mode, spacing and orientation. Every mesh must satisfy DESIGN.md §6, checked by the tests'
+/// mode, spacing, orientation and corner warp. Every mesh must satisfy DESIGN.md §6, checked by the tests'
 /// independent checker: positive volumes, no duplicate or unused node, conformity (transition
 /// faces only in hex-tet), a closed 2-manifold boundary made of edge nodes, volume equal to the
 /// enclosed volume; the same arrays with one thread as with two; and the .inp written and
@@ -70,6 +70,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     if (flags & 8) image.geometry.spacing = {0.664, 0.664, 1.0};   // the paper's scan
     if (flags & 16) image.geometry.direction = {-1, 0, 0, 0, 1, 0, 0, 0, 1};   // mirrors space
     if (flags & 32) image.geometry.origin = {-120.5, 33.25, -800.0};   // far from 0, as CT is
+    if (params.mode != ElementMode::VOXEL && (flags & 192)) params.warpAlpha = (flags & 128) ? kMaxWarpAlpha : 0.25;
     const std::uint8_t* voxels = data + 6;
     const std::size_t voxelBytes = size - 6;
     image.values.resize(image.voxelCount());

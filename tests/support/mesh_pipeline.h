@@ -25,8 +25,4 @@ CheckMesh toCheckMesh(const VolumeMesh& mesh);
 WrittenMesh meshAndReadBack(const DenseImage& image, const MeshParams& params,
     const std::string& stem, InpDialect dialect = InpDialect::ABAQUS);
 
-/// @brief Every invariant DESIGN.md §6 asks of `mode`, on both parsed files (gtest
-/// expectations, reported with `what`).
-void expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what);
-
 }  // namespace vdbmesh::test
