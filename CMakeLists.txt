@@ -81,6 +81,9 @@ add_library(vdbmesh_core STATIC
   src/corner_warp.cpp
   src/surface_index.cpp
   src/warp_merge.cpp
+  src/mesh_elements.cpp
+  src/interior_relax.cpp
+  src/hex_split.cpp
   src/mesh_scan.cpp
   src/mesh_voxels.cpp
   src/phantom.cpp

@@ -8,6 +8,7 @@
 #include "vdbmesh/bone_materials.h"
 #include "vdbmesh/classification_grids.h"
 #include "vdbmesh/corner_warp.h"
+#include "vdbmesh/interior_relax.h"
 #include "vdbmesh/errors.h"
 #include "vdbmesh/fe_model.h"
 #include "vdbmesh/image_filters.h"
@@ -55,6 +56,7 @@ struct MeshOptions
     double iso = 200.0;
     double sdf = 1.0;
     double warp = 0.0;
+    int relax = 0;
     std::string mode = "hex-tet";
     std::string dialect = "abaqus";
     int order = 1;
@@ -223,6 +225,7 @@ runMesh(const MeshOptions& opt)
     }
     if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
     if (!(opt.warp >= 0 && opt.warp <= kMaxWarpAlpha)) throw UsageError("--warp must be in [0, 0.5]");
+    if (opt.relax < 0 || opt.relax > kMaxRelaxPasses) throw UsageError("--relax must be in [0, 10]");
     if (opt.order != 1 && opt.order != 2) throw UsageError("--order must be 1 or 2");
     // Fail on an unwritable output before the work, not after it.
     requireWritable(opt.output);
@@ -365,6 +368,9 @@ runMesh(const MeshOptions& opt)
     params.warpAlpha = opt.warp;
     CornerWarpReport warpReport;
     params.warpReport = &warpReport;
+    params.relaxPasses = opt.relax;
+    InteriorRelaxReport relaxReport;
+    params.relaxReport = &relaxReport;
     params.mode = mode;
     params.onStage = [&](const std::string& name) { timer.start(name); };
     params.maxMemoryBytes = opt.maxMemory.empty() ? availableMemoryBytes() : parseByteSize(opt.maxMemory);
@@ -455,7 +461,8 @@ runMesh(const MeshOptions& opt)
     fileOptions.heading = {
         "vdbmesh " VDBMESH_VERSION,
         "input: " + opt.input + " (" + what + ") sha256 " + hash,
-        "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + (opt.warp > 0 ? " warp=" + formatNumber(opt.warp) : "") + " mode=" +
+        "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + (opt.warp > 0 ? " warp=" + formatNumber(opt.warp) : "") +
+            (opt.relax > 0 ? " relax=" + std::to_string(opt.relax) : "") + " mode=" +
             elementModeName(mode) + (opt.order == 2 ? " order=2" : "") + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
             " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
             " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds) + labelText(opt),
@@ -500,7 +507,7 @@ runMesh(const MeshOptions& opt)
             {"filled_cavities", prepared.filledCavities}, {"filled_voxels", prepared.filledVoxels}};
     }
     report["options"] = {{"iso", opt.iso}, {"largest", opt.largest}, {"min_volume_mm3", opt.minVolume},
-        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"warp", opt.warp}, {"mode", elementModeName(mode)},
+        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"warp", opt.warp}, {"relax", opt.relax}, {"mode", elementModeName(mode)},
         {"dialect", inpDialectName(dialect)}, {"space", opt.ras ? "RAS" : "LPS"},
         {"threads", threads}, {"output", opt.output}};
     report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
@@ -510,6 +517,7 @@ runMesh(const MeshOptions& opt)
         {"elements", mesh.elementCount()}, {"transition_faces", mesh.transitionFaces},
         {"warp", {{"alpha", opt.warp}, {"passes", warpReport.passes}, {"candidates", warpReport.candidates},
                      {"moves", warpReport.moves}, {"removed_tets", warpReport.removedTets}}},
+        {"relax", {{"passes", relaxReport.passes}, {"split_hexes", relaxReport.splitHexes}, {"candidates", relaxReport.candidates}, {"moves", relaxReport.moves}}},
         {"components", components.size()},
         {"largest_component_elements", components.empty() ? 0 : components.front()}};
     std::ostringstream summary;
@@ -574,7 +582,9 @@ addMeshCommand(CLI::App& app)
     cmd->add_option("--iso", opt->iso, "Isovalue; corners with value >= iso are inside (HU)")->capture_default_str();
     cmd->add_option("--sdf", opt->sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
         ->capture_default_str();
-    cmd->add_option("--warp", opt->warp, "Move lattice corners closer than this many voxels to the surface onto it, where that keeps every element valid (0: off; at most 0.5)")
+    cmd->add_option("--warp", opt->warp, "Merge each lattice point with an edge node closer than this fraction of an edge onto that node, where that keeps every element valid (0: off; at most 0.5)")
+        ->capture_default_str();
+    cmd->add_option("--relax", opt->relax, "Passes of interior-node relaxation: inner lattice nodes step away from warning elements wherever every tet stays valid; the boundary never moves (0: off; at most 10)")
         ->capture_default_str();
     cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
     cmd->add_option("--order", opt->order, "Element order: 1 (C3D8, C3D4, C3D5) or 2 (C3D20R, C3D10, pyramids as collapsed C3D20R)")

@@ -252,6 +252,16 @@ isWarningElement(ElementShape shape, const ElementQuality& q, const QualityCrite
     return q.minFaceAngle < c.tetFaceAngleMin || q.maxFaceAngle > c.tetFaceAngleMax;
 }
 
+double
+warningMargin(ElementShape shape, const ElementQuality& q, const QualityCriteria& c)
+{
+    const bool hex = shape == ElementShape::HEX;
+    const double angleMin = hex ? c.hexFaceAngleMin : c.tetFaceAngleMin, angleMax = hex ? c.hexFaceAngleMax : c.tetFaceAngleMax;
+    double margin = std::min({c.edgeRatioMax / q.edgeRatio, q.minFaceAngle / angleMin, (180.0 - q.maxFaceAngle) / (180.0 - angleMax)});
+    if (shape == ElementShape::TET) margin = std::min(margin, q.shapeFactor / c.tetShapeFactorMin);
+    return margin;
+}
+
 bool
 isStrictWarningElement(ElementShape shape, const ElementQuality& q, const QualityCriteria& c)
 {

@@ -5,9 +5,12 @@
 // a cell see its +x/+y/+z neighbour's case (transition faces).
 #include "vdbmesh/mesh_scan.h"
 
+#include "hex_split.h"
+
 #include "vdbmesh/mesh_memory.h"
 
 #include "vdbmesh/cell_tables.h"
+
 #include "vdbmesh/corner_warp.h"
 #include "vdbmesh/cube.h"
 #include "vdbmesh/edge_parameter.h"
@@ -472,6 +475,12 @@ meshScan(const Scan& scan, const MeshParams& params)
     if (params.warpAlpha > 0.0 && params.mode == ElementMode::VOXEL) {
         throw UsageError("--warp does not apply to voxel mode (its nodes are voxel corners, not a surface)");
     }
+    if (params.relaxPasses < 0 || params.relaxPasses > kMaxRelaxPasses) {
+        throw UsageError("--relax must be in [0, 10]");
+    }
+    if (params.relaxPasses > 0 && params.mode == ElementMode::VOXEL) {
+        throw UsageError("--relax does not apply to voxel mode (its elements are the voxels themselves)");
+    }
     if (isInside(scan.grid->background(), params.iso)) {
         std::ostringstream s;
         s << "isovalue " << params.iso << " is at or below the scan's minimum " << scan.grid->background()
@@ -480,6 +489,13 @@ meshScan(const Scan& scan, const MeshParams& params)
     }
     if (params.mode == ElementMode::VOXEL) return meshVoxels(scan, params);
     VolumeMesh mesh = GridMesher(scan, params).run();
+    // Hex corners never move: to relax a hex-tet mesh, the hexes at corners with a warning tet
+    // are split into Kuhn tets before the warp, so that the warp too can move those corners.
+    std::uint64_t splitHexes = 0;
+    if (params.mode == ElementMode::HEX_TET && params.relaxPasses > 0) {
+        if (params.onStage) params.onStage("split");
+        splitHexes = detail::splitHexesAtWarningCorners(mesh, scan.geometry);
+    }
     if (params.warpAlpha > 0.0) {
         if (params.onStage) params.onStage("warp");
         CornerWarpParams warp;
@@ -487,6 +503,16 @@ meshScan(const Scan& scan, const MeshParams& params)
         warp.geometry = scan.geometry;
         const CornerWarpReport report = warpCornersOntoSurface(mesh, warp);
         if (params.warpReport) *params.warpReport = report;
+    }
+    if (params.relaxPasses > 0) {
+        if (params.onStage) params.onStage("relax");
+        InteriorRelaxParams relax;
+        relax.passes = params.relaxPasses;
+        relax.splitHexes = params.mode == ElementMode::HEX_TET;
+        relax.geometry = scan.geometry;
+        InteriorRelaxReport report = relaxInteriorNodes(mesh, relax);
+        report.splitHexes += splitHexes;
+        if (params.relaxReport) *params.relaxReport = report;
     }
     return mesh;
 }

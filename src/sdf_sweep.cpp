@@ -19,6 +19,7 @@ sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, c
     MeshParams unwarped = params;
     unwarped.sdf = 1.0;
     unwarped.warpAlpha = 0.0;
+    unwarped.relaxPasses = 0;
     const VolumeMesh reference = meshScan(scan, unwarped);
     const double voxel = std::cbrt(std::abs(scan.geometry.spacing[0] * scan.geometry.spacing[1] * scan.geometry.spacing[2]));
     auto nodeAt = [](const VolumeMesh& m, std::uint64_t v) { return std::array<double, 3>{m.nodes[3 * v], m.nodes[3 * v + 1], m.nodes[3 * v + 2]}; };
@@ -30,7 +31,7 @@ sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, c
     std::vector<SweepRow> rows;
     for (const double sdf : sdfs) {
         params.sdf = sdf;
-        const VolumeMesh mesh = sdf == 1.0 && params.warpAlpha == 0.0 ? reference : meshScan(scan, params);
+        const VolumeMesh mesh = sdf == 1.0 && params.warpAlpha == 0.0 && params.relaxPasses == 0 ? reference : meshScan(scan, params);
         const CornerMesh corners = cornerMeshOf(mesh);
         const MeshQuality q = measureMeshQuality(corners, criteria);
         SweepRow row;

@@ -2,6 +2,7 @@
 // untouched when the result could be invalid or worse.
 #pragma once
 
+#include "mesh_elements.h"
 #include "surface_index.h"
 
 #include "vdbmesh/element_quality.h"
@@ -12,54 +13,6 @@
 #include <vector>
 
 namespace vdbmesh::detail {
-
-/// First node of a tet that a merge emptied (it is removed when the pass ends).
-constexpr std::uint32_t kRemovedElement = std::numeric_limits<std::uint32_t>::max();
-
-/// @brief A mesh's elements by one index: hexes, then tets, then pyramids.
-class MeshElements
-{
-public:
-    explicit MeshElements(VolumeMesh& mesh) : mMesh(mesh) {}
-
-    std::uint64_t count() const { return mMesh.elementCount(); }
-    bool isTet(std::uint64_t e) const { return e >= mMesh.hexCount() && e < mMesh.hexCount() + mMesh.tetCount(); }
-    int size(std::uint64_t e) const { return e < mMesh.hexCount() ? 8 : isTet(e) ? 4 : 5; }
-    std::uint32_t* nodes(std::uint64_t e) const
-    {
-        const std::uint64_t h = mMesh.hexCount(), t = mMesh.tetCount();
-        if (e < h) return &mMesh.hexes[8 * e];
-        if (e < h + t) return &mMesh.tets[4 * (e - h)];
-        return &mMesh.pyramids[5 * (e - h - t)];
-    }
-    Point3 position(std::uint32_t v) const { return {mMesh.nodes[3 * v], mMesh.nodes[3 * v + 1], mMesh.nodes[3 * v + 2]}; }
-    bool surfaceNode(std::uint32_t v) const { return v >= mMesh.cornerNodes && v < mMesh.cornerNodes + mMesh.edgeNodes; }
-    /// Six times the signed volume of tet n.
-    double tetVolumeOf(const std::uint32_t* n) const
-    {
-        const Point3 a = position(n[0]), b = position(n[1]), c = position(n[2]), d = position(n[3]);
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
-                     w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-        return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-    }
-    ElementQuality tetQualityOf(const std::uint32_t* n) const
-    {
-        return tetQuality({position(n[0]), position(n[1]), position(n[2]), position(n[3])});
-    }
-    const VolumeMesh& mesh() const { return mMesh; }
-
-private:
-    VolumeMesh& mMesh;
-};
-
-/// @brief The elements of every node, as they were when built (compressed rows). A merge only
-/// replaces nodes of elements that hold a merged node, and a merged or target node never takes
-/// part in a later merge of the same pass, so the rows stay right for the nodes still to come.
-struct NodeElements
-{
-    std::vector<std::uint64_t> first, elements;
-    explicit NodeElements(const MeshElements& mesh);
-};
 
 /// @brief Merges every node of `merged` into `target` (a surface node, which does not move)
 /// when all of these hold, and returns whether it did:

@@ -9,6 +9,7 @@ add_executable(vdbmesh_tests
   support/mesh_invariants.cpp
   support/mesh_pipeline.cpp
   support/mesh_validity.cpp
+  support/random_bumps.cpp
   support/run_command.cpp
   support/temp_dir.cpp
   test_cube.cpp
@@ -18,6 +19,7 @@ add_executable(vdbmesh_tests
   test_calculix.cpp
   test_cli.cpp
   test_corner_warp.cpp
+  test_interior_relax.cpp
   test_edge_parameter.cpp
   test_exchange_formats.cpp
   test_element_quality.cpp

@@ -5,6 +5,7 @@
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
 #include "support/mesh_validity.h"
+#include "support/random_bumps.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
@@ -16,6 +17,7 @@
 #include "vdbmesh/scan.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
@@ -47,27 +49,8 @@ TEST(CornerWarp, RandomVolumesStayValid)
     std::mt19937_64 rng(77);
     std::uint64_t moves = 0;
     for (int n = 0; n < count; ++n) {
-        DenseImage image;
-        image.dims = {10 + int(rng() % 12), 10 + int(rng() % 12), 10 + int(rng() % 12)};
-        image.values.resize(image.voxelCount());
-        // Smooth random fields (a few bumps) give surfaces with many near-lattice crossings;
-        // every other volume is integer-valued, with voxels exactly at the isovalue.
-        std::uniform_real_distribution<double> u(0.0, 1.0);
-        const int bumps = 2 + int(rng() % 5);
-        std::vector<std::array<double, 4>> centres;
-        for (int b = 0; b < bumps; ++b) {
-            centres.push_back({u(rng) * image.dims[0], u(rng) * image.dims[1], u(rng) * image.dims[2], 2.0 + 4.0 * u(rng)});
-        }
-        for (int z = 0; z < image.dims[2]; ++z)
-            for (int y = 0; y < image.dims[1]; ++y)
-                for (int x = 0; x < image.dims[0]; ++x) {
-                    double v = -1.0 + 0.6 * (u(rng) - 0.5);
-                    for (const auto& c : centres) {
-                        const double d2 = (x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]);
-                        v += 2.0 * std::exp(-d2 / (c[3] * c[3]));
-                    }
-                    image.values[image.index(x, y, z)] = float(n % 2 ? std::round(4.0 * v) : v);
-                }
+        // Every other volume is integer-valued, with voxels exactly at the isovalue.
+        const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
         for (ElementMode mode : kWarpModes) {
             MeshParams params;
             params.iso = 0.0;
@@ -207,10 +190,9 @@ TEST(CornerWarp, CommandLineOption)
     bool named = false;
     for (const auto& line : warped.heading) named = named || line.find(" warp=0.25 ") != std::string::npos;
     EXPECT_TRUE(named) << "the heading must name the warp";
-    const std::string report = readBytes(dir.file("w.json"));
-    EXPECT_NE(report.find("\"warp\": 0.25"), std::string::npos);
-    EXPECT_NE(report.find("\"moves\": "), std::string::npos);
-    EXPECT_EQ(report.find("\"moves\": 0,"), std::string::npos) << "the warp moved nothing";
+    const auto report = nlohmann::json::parse(readBytes(dir.file("w.json")));
+    EXPECT_EQ(report["options"]["warp"].get<double>(), 0.25);
+    EXPECT_GT(report["counts"]["warp"]["moves"].get<std::uint64_t>(), 0u) << "the warp moved nothing";
     ASSERT_EQ(runCommand(cli + " mesh v.nii.gz --iso 150 --mode tet -o p.inp -q", dir.path().string()).exitCode, 0);
     EXPECT_LT(warped.mesh.nodes.size(), readInp(dir.file("p.inp")).mesh.nodes.size());
     for (const char* bad : {"--warp 0.7", "--warp -1", "--mode voxel --warp 0.2"}) {

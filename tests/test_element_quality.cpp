@@ -107,5 +107,35 @@ TEST(ElementQuality, FlagsAnInvertedElementAndASliver)
     EXPECT_TRUE(isErrorElement(hexQuality(bad)));
 }
 
+TEST(ElementQuality, WarningMarginIsBelowOneExactlyForWarnings)
+{
+    // By hand: the right tet's edge ratio sqrt 2 is its nearest limit (10 / sqrt 2 = 7.07; its
+    // 45- and 90-degree face angles are 9x from theirs). Stretched to 20 along x, its edges
+    // run from 1 to sqrt(401): a margin of at most 10 / sqrt(401).
+    const ElementQuality right = tetQuality({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
+    EXPECT_NEAR(warningMargin(ElementShape::TET, right), 10.0 / std::sqrt(2.0), 1e-9);
+    const ElementQuality needle = tetQuality({{{0, 0, 0}, {20, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
+    EXPECT_LE(warningMargin(ElementShape::TET, needle), 10.0 / std::sqrt(401.0) + 1e-12);
+    EXPECT_TRUE(isWarningElement(ElementShape::TET, needle));
+    // On many random tets, the margin and the criteria agree.
+    std::uint64_t seed = 12345;
+    auto next = [&] {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return double(seed >> 11) / double(1ull << 53);
+    };
+    int warnings = 0;
+    for (int n = 0; n < 20000; ++n) {
+        std::array<Point3, 4> p;
+        const double squash = n % 3 == 0 ? 0.01 : 1.0;   // many flat ones
+        for (auto& c : p) c = {next(), next(), squash * next()};
+        const ElementQuality q = tetQuality(p);
+        if (!(q.volume > 0)) continue;
+        const bool warning = isWarningElement(ElementShape::TET, q);
+        warnings += warning;
+        EXPECT_EQ(warningMargin(ElementShape::TET, q) < 1.0, warning) << n;
+    }
+    EXPECT_GT(warnings, 1000);
+}
+
 }  // namespace
 }  // namespace vdbmesh::test

@@ -65,6 +65,11 @@ bool isErrorElement(const ElementQuality& q);
 /// @brief Fails the default criteria (pyramids: the tet face-angle limits on their triangles'
 /// angles are applied to all their faces, and the edge ratio).
 bool isWarningElement(ElementShape shape, const ElementQuality& q, const QualityCriteria& c = {});
+/// @brief How far the element is from the default criteria's nearest limit, as a ratio: the
+/// smallest of shape factor / its minimum (tets), face angle / its minimum, (180 - face angle) /
+/// (180 - its maximum) and edge-ratio maximum / edge ratio. Below 1 exactly when
+/// isWarningElement (up to rounding at a limit); larger is better (interior_relax.h climbs it).
+double warningMargin(ElementShape shape, const ElementQuality& q, const QualityCriteria& c = {});
 /// @brief Fails the strict tier.
 bool isStrictWarningElement(ElementShape shape, const ElementQuality& q, const QualityCriteria& c = {});
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "vdbmesh/corner_warp.h"
+#include "vdbmesh/interior_relax.h"
 #include "vdbmesh/scan.h"
 #include "vdbmesh/volume_mesh.h"
 
@@ -26,9 +27,13 @@ struct MeshParams
     /// Smooth-distortion factor in [0,1]: 1 puts edge nodes at the linear interpolation point
     /// (smoothest surface), 0 at edge midpoints (least distortion).
     double sdf = 1.0;
-    /// Corner warp distance in voxels (corner_warp.h): corners closer than this to an edge node
-    /// move onto it where that provably keeps the mesh valid. 0: off. Not in voxel mode.
+    /// Corner warp distance as a fraction of a lattice edge (corner_warp.h): lattice points
+    /// with an edge node closer than this are merged onto it where that provably keeps the
+    /// mesh valid. 0: off. Not in voxel mode.
     double warpAlpha = 0.0;
+    /// Passes of interior-node relaxation after the warp (interior_relax.h); 0: off. Not in
+    /// voxel mode.
+    int relaxPasses = 0;
     ElementMode mode = ElementMode::HEX_TET;
     /// Called with a stage name when it starts (for progress and timings); may be empty.
     std::function<void(const std::string&)> onStage;
@@ -37,6 +42,8 @@ struct MeshParams
     std::atomic<std::uint64_t>* threadSlotsSeen = nullptr;
     /// Optional: receives what the warp did (warpAlpha > 0).
     CornerWarpReport* warpReport = nullptr;
+    /// Optional: receives what the relaxation did (relaxPasses > 0).
+    InteriorRelaxReport* relaxReport = nullptr;
     /// Refuse (MemoryLimitError) when the mesh's estimated memory exceeds this many bytes,
     /// checked after classification, before the mesh is allocated; 0: no limit.
     std::uint64_t maxMemoryBytes = 0;
@@ -44,7 +51,7 @@ struct MeshParams
 
 /// @brief Meshes the region `value >= iso` of `scan`.
 /// @throw EmptyMeshError if the background is inside (iso <= the scan's minimum); UsageError
-/// if sdf is outside [0,1], warpAlpha outside [0, kMaxWarpAlpha] or set in voxel mode; std::invalid_argument if the mesh would need more than 2^31 - 1
+/// if sdf is outside [0,1], warpAlpha outside [0, kMaxWarpAlpha], relaxPasses outside [0, kMaxRelaxPasses], or either set in voxel mode; std::invalid_argument if the mesh would need more than 2^31 - 1
 /// node or element ids; MemoryLimitError past params.maxMemoryBytes.
 VolumeMesh meshScan(const Scan& scan, const MeshParams& params);
 

@@ -1,0 +1,220 @@
+// Interior-node relaxation (interior_relax.h) and the hex split it needs in hex-tet mode:
+// every invariant still holds on random, analytic and mirrored volumes in every mode, the
+// boundary and the volume do not change, the warnings fall, and the output does not depend on
+// the thread count.
+#include "support/mesh_files.h"
+#include "support/mesh_invariants.h"
+#include "support/mesh_pipeline.h"
+#include "support/mesh_validity.h"
+#include "support/random_bumps.h"
+#include "support/run_command.h"
+#include "support/temp_dir.h"
+
+#include "vdbmesh/interior_relax.h"
+#include "vdbmesh/mesh_quality.h"
+#include "vdbmesh/phantom.h"
+#include "vdbmesh/scan.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+
+namespace vdbmesh::test {
+namespace {
+
+constexpr ElementMode kRelaxModes[3] = {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
+
+std::uint64_t
+warningsOf(const VolumeMesh& mesh)
+{
+    const MeshQuality q = measureMeshQuality(cornerMeshOf(mesh), {});
+    EXPECT_EQ(q.errors, 0u);
+    return q.warnings;
+}
+
+// The boundary nodes' positions, sorted: relaxation must leave every one where it was.
+std::vector<std::array<double, 3>>
+surfaceNodes(const VolumeMesh& m)
+{
+    std::vector<std::array<double, 3>> s;
+    for (std::uint64_t v = m.cornerNodes; v < m.cornerNodes + m.edgeNodes; ++v) s.push_back({m.nodes[3 * v], m.nodes[3 * v + 1], m.nodes[3 * v + 2]});
+    std::sort(s.begin(), s.end());
+    return s;
+}
+
+TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
+{
+    // VDBMESH_RANDOM_VOLUMES lowers the count for slow (sanitizer) builds; default 200.
+    const char* env = std::getenv("VDBMESH_RANDOM_VOLUMES");
+    const int count = env ? std::atoi(env) / 2 : 100;
+    TempDir dir;
+    std::mt19937_64 rng(91);
+    std::uint64_t moved = 0, split = 0;
+    for (int n = 0; n < count; ++n) {
+        const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
+        const Scan scan = denseToScan(image);
+        for (ElementMode mode : kRelaxModes) {
+            MeshParams params;
+            params.iso = 0.0;
+            params.sdf = n % 3 == 0 ? 0.7 : 1.0;
+            params.mode = mode;
+            params.warpAlpha = n % 4 == 1 ? 0.25 : 0.0;
+            params.relaxPasses = n % 5 == 0 ? kMaxRelaxPasses : 3;
+            InteriorRelaxReport report;
+            params.relaxReport = &report;
+            const auto w = meshAndReadBack(image, params, dir.file("relaxed"));
+            const std::string what = "random volume " + std::to_string(n) + " " + elementModeName(mode);
+            expectMeshValid(w, mode, what);
+            if (HasFailure()) return;
+            moved += report.moves;
+            split += report.splitHexes;
+            // Without the warp the boundary is the plain mesh's, node for node, and so is
+            // the volume.
+            if (params.warpAlpha == 0.0) {
+                MeshParams plain = params;
+                plain.relaxPasses = 0;
+                const VolumeMesh unrelaxed = meshScan(scan, plain);
+                ASSERT_TRUE(surfaceNodes(unrelaxed) == surfaceNodes(w.mesh)) << what << ": a boundary node moved";
+                const double before = checkMeshInvariants(toCheckMesh(unrelaxed), mode == ElementMode::HEX_TET).volume;
+                const double after = checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET).volume;
+                EXPECT_NEAR(after, before, 1e-9 * before) << what;
+            }
+        }
+    }
+    EXPECT_GT(moved, 100u) << "relaxation hardly moved anything: the test proves little";
+    EXPECT_GT(split, 20u) << "no hex was split: the hex-tet path is untested";
+}
+
+TEST(InteriorRelax, MirroredObliqueScanStaysValid)
+{
+    // The split finds a hex's cell corners from the lattice; a mirrored, rotated, anisotropic
+    // scan changes the C3D8 order the mesher writes but not the lattice.
+    PhantomParams p;
+    p.shape = PhantomShape::VERTEBRA;
+    p.dims = {40, 40, 30};
+    p.noise = 40;
+    p.spacing = {{0.664, 0.664, 1.0}};
+    p.origin = {{-120.5, 60.25, -800.0}};
+    const double a = 0.3;
+    p.direction = {-std::cos(a), -std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1};
+    const DenseImage image = makePhantom(p);
+    ASSERT_LT(image.geometry.determinant(), 0);
+    TempDir dir;
+    for (ElementMode mode : kRelaxModes) {
+        MeshParams params;
+        params.iso = 150;
+        params.mode = mode;
+        params.warpAlpha = 0.25;
+        params.relaxPasses = 3;
+        InteriorRelaxReport report;
+        params.relaxReport = &report;
+        const auto w = meshAndReadBack(image, params, dir.file("oblique"));
+        expectMeshValid(w, mode, std::string("oblique ") + elementModeName(mode));
+        // In hex-pyramid-tet mode the corners near the surface hold pyramids, which never move.
+        if (mode != ElementMode::HEX_PYRAMID_TET) {
+            EXPECT_GT(report.moves, 0u) << elementModeName(mode);
+        }
+        if (mode == ElementMode::HEX_TET) {
+            EXPECT_GT(report.splitHexes, 0u);
+        }
+    }
+}
+
+TEST(InteriorRelax, FewerWarningsAtFullSmoothness)
+{
+    PhantomParams p;
+    p.shape = PhantomShape::VERTEBRA;
+    p.dims = {64, 64, 40};
+    p.spacing = {{0.664, 0.664, 1.0}};
+    p.noise = 40;
+    const Scan scan = denseToScan(makePhantom(p));
+    for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
+        MeshParams params;
+        params.iso = 150;
+        params.mode = mode;
+        params.warpAlpha = 0.25;
+        const std::uint64_t warped = warningsOf(meshScan(scan, params));
+        params.relaxPasses = 3;
+        const std::uint64_t relaxed = warningsOf(meshScan(scan, params));
+        ASSERT_GT(warped, 10u) << elementModeName(mode);
+        // Measured on the paper-size phantom: tet 0.07% -> 0%, hex-tet 1.73% -> 0%.
+        EXPECT_LT(double(relaxed), 0.2 * double(warped)) << elementModeName(mode) << ": " << warped << " -> " << relaxed;
+    }
+}
+
+TEST(InteriorRelax, OutputIsByteIdenticalForAnyThreadCount)
+{
+    TempDir dir;
+    PhantomParams p;
+    p.shape = PhantomShape::VERTEBRA;
+    p.dims = {64, 64, 64};
+    p.noise = 40;
+    const Scan scan = denseToScan(makePhantom(p));
+    for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
+        std::string first;
+        for (int threads : {1, 2, 8}) {
+            MeshParams params;
+            params.iso = 150;
+            params.mode = mode;
+            params.warpAlpha = 0.25;
+            params.relaxPasses = 3;
+            VolumeMesh m;
+            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+            tbb::task_arena arena(threads);
+            arena.execute([&] { m = meshScan(scan, params); });
+            const std::string path = dir.file("r" + std::to_string(threads) + ".inp");
+            MeshFileOptions options;
+            options.heading = {"threads must not show"};
+            writeMesh(path, m, options);
+            if (threads == 1) first = readBytes(path);
+            else EXPECT_TRUE(readBytes(path) == first) << elementModeName(mode) << " " << threads << " threads";
+        }
+    }
+}
+
+TEST(InteriorRelax, CommandLineOption)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 40,40,30 --noise 40 -o v.nii.gz -q", dir.path().string()).exitCode, 0);
+    auto r = runCommand(cli + " mesh v.nii.gz --iso 150 --warp 0.25 --relax 3 -o r.inp --report r.json -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const ParsedMesh relaxed = readInp(dir.file("r.inp"));
+    bool named = false;
+    for (const auto& line : relaxed.heading) named = named || line.find(" relax=3 ") != std::string::npos;
+    EXPECT_TRUE(named) << "the heading must name the relaxation";
+    const auto report = nlohmann::json::parse(readBytes(dir.file("r.json")));
+    EXPECT_EQ(report["options"]["relax"].get<int>(), 3);
+    EXPECT_GT(report["counts"]["relax"]["moves"].get<std::uint64_t>(), 0u) << "relaxation moved nothing";
+    EXPECT_GT(report["counts"]["relax"]["split_hexes"].get<std::uint64_t>(), 0u) << "hex-tet mode split no hex";
+    for (const char* bad : {"--relax 11", "--relax -1", "--mode voxel --relax 2"}) {
+        r = runCommand(cli + " mesh v.nii.gz --iso 150 " + bad + " -o bad.inp", dir.path().string());
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("--relax"), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir.file("bad.inp"))) << bad;
+    }
+    r = runCommand(cli + " sweep v.nii.gz --iso 150 --sdf 0.5,1 --warp 0.25 --relax 3 -o s.csv -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(runCommand(cli + " sweep v.nii.gz --iso 150 --relax 12 -o t.csv -q", dir.path().string()).exitCode, 2);
+}
+
+TEST(InteriorRelax, RefusesQuadraticMeshesAndPassesOutOfRange)
+{
+    VolumeMesh mesh;
+    InteriorRelaxParams params;
+    params.passes = kMaxRelaxPasses + 1;
+    EXPECT_THROW(relaxInteriorNodes(mesh, params), std::invalid_argument);
+    params.passes = 1;
+    mesh.midEdgeKeys.push_back(1);
+    EXPECT_THROW(relaxInteriorNodes(mesh, params), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
