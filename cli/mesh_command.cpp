@@ -57,6 +57,7 @@ struct MeshOptions
     double sdf = 1.0;
     double warp = 0.0;
     int relax = 0;
+    double relaxShift = kDefaultRelaxShift;
     std::string mode = "hex-tet";
     std::string dialect = "abaqus";
     int order = 1;
@@ -226,6 +227,7 @@ runMesh(const MeshOptions& opt)
     if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
     if (!(opt.warp >= 0 && opt.warp <= kMaxWarpAlpha)) throw UsageError("--warp must be in [0, 0.5]");
     if (opt.relax < 0 || opt.relax > kMaxRelaxPasses) throw UsageError("--relax must be in [0, 10]");
+    if (!(opt.relaxShift >= 0 && opt.relaxShift <= kMaxRelaxShift)) throw UsageError("--relax-shift must be in [0, 0.25]");
     if (opt.order != 1 && opt.order != 2) throw UsageError("--order must be 1 or 2");
     // Fail on an unwritable output before the work, not after it.
     requireWritable(opt.output);
@@ -369,6 +371,7 @@ runMesh(const MeshOptions& opt)
     CornerWarpReport warpReport;
     params.warpReport = &warpReport;
     params.relaxPasses = opt.relax;
+    params.relaxShift = opt.relaxShift;
     InteriorRelaxReport relaxReport;
     params.relaxReport = &relaxReport;
     params.mode = mode;
@@ -462,7 +465,7 @@ runMesh(const MeshOptions& opt)
         "vdbmesh " VDBMESH_VERSION,
         "input: " + opt.input + " (" + what + ") sha256 " + hash,
         "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + (opt.warp > 0 ? " warp=" + formatNumber(opt.warp) : "") +
-            (opt.relax > 0 ? " relax=" + std::to_string(opt.relax) : "") + " mode=" +
+            (opt.relax > 0 ? " relax=" + std::to_string(opt.relax) + " relax-shift=" + formatNumber(opt.relaxShift) : "") + " mode=" +
             elementModeName(mode) + (opt.order == 2 ? " order=2" : "") + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
             " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
             " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds) + labelText(opt),
@@ -507,7 +510,7 @@ runMesh(const MeshOptions& opt)
             {"filled_cavities", prepared.filledCavities}, {"filled_voxels", prepared.filledVoxels}};
     }
     report["options"] = {{"iso", opt.iso}, {"largest", opt.largest}, {"min_volume_mm3", opt.minVolume},
-        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"warp", opt.warp}, {"relax", opt.relax}, {"mode", elementModeName(mode)},
+        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"warp", opt.warp}, {"relax", opt.relax}, {"relax_shift", opt.relaxShift}, {"mode", elementModeName(mode)},
         {"dialect", inpDialectName(dialect)}, {"space", opt.ras ? "RAS" : "LPS"},
         {"threads", threads}, {"output", opt.output}};
     report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
@@ -517,7 +520,7 @@ runMesh(const MeshOptions& opt)
         {"elements", mesh.elementCount()}, {"transition_faces", mesh.transitionFaces},
         {"warp", {{"alpha", opt.warp}, {"passes", warpReport.passes}, {"candidates", warpReport.candidates},
                      {"moves", warpReport.moves}, {"removed_tets", warpReport.removedTets}}},
-        {"relax", {{"passes", relaxReport.passes}, {"split_hexes", relaxReport.splitHexes}, {"candidates", relaxReport.candidates}, {"moves", relaxReport.moves}}},
+        {"relax", {{"passes", relaxReport.passes}, {"split_hexes", relaxReport.splitHexes}, {"candidates", relaxReport.candidates}, {"moves", relaxReport.moves}, {"boundary_moves", relaxReport.boundaryMoves}}},
         {"components", components.size()},
         {"largest_component_elements", components.empty() ? 0 : components.front()}};
     std::ostringstream summary;
@@ -584,7 +587,9 @@ addMeshCommand(CLI::App& app)
         ->capture_default_str();
     cmd->add_option("--warp", opt->warp, "Merge each lattice point with an edge node closer than this fraction of an edge onto that node, where that keeps every element valid (0: off; at most 0.5)")
         ->capture_default_str();
-    cmd->add_option("--relax", opt->relax, "Passes of interior-node relaxation: inner lattice nodes step away from warning elements wherever every tet stays valid; the boundary never moves (0: off; at most 10)")
+    cmd->add_option("--relax", opt->relax, "Passes of interior-node relaxation: nodes step away from warning elements wherever every tet stays valid, boundary nodes at most --relax-shift from where they were (0: off; at most 10)")
+        ->capture_default_str();
+    cmd->add_option("--relax-shift", opt->relaxShift, "How far --relax may move a boundary node, in voxels, where its new surface triangles meet no other part of the surface (0: the boundary stays; at most 0.25)")
         ->capture_default_str();
     cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
     cmd->add_option("--order", opt->order, "Element order: 1 (C3D8, C3D4, C3D5) or 2 (C3D20R, C3D10, pyramids as collapsed C3D20R)")

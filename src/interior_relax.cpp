@@ -5,6 +5,7 @@
 #include "face_key.h"
 #include "hex_split.h"
 #include "mesh_elements.h"
+#include "surface_index.h"
 
 #include "vdbmesh/corner_warp.h"
 #include "vdbmesh/element_quality.h"
@@ -14,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -23,6 +26,15 @@ namespace {
 
 using detail::MeshElements;
 using detail::NodeElements;
+
+double
+sixVolume(const std::array<Point3, 4>& c)
+{
+    const double u[3] = {c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]};
+    const double v[3] = {c[2][0] - c[0][0], c[2][1] - c[0][1], c[2][2] - c[0][2]};
+    const double w[3] = {c[3][0] - c[0][0], c[3][1] - c[0][1], c[3][2] - c[0][2]};
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
 
 struct StarScore
 {
@@ -44,13 +56,17 @@ struct Star
     std::vector<int> slot;
 };
 
-// The star of v when v may move: every element at v a tet, every face at v shared by two.
+// The star of v when v may move: every element at v a tet, every face at v shared by two
+// tets or, with `fan`, a boundary face (all three nodes surface nodes), collected in `fan`.
+// Without `fan` a boundary face makes v immovable.
 bool
-movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32_t v, Star& star)
+movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32_t v, Star& star,
+    std::vector<detail::SurfaceTriangle>* fan = nullptr)
 {
     star.tets.clear();
     star.slot.clear();
-    std::vector<detail::FaceKey> faces;
+    if (fan) fan->clear();
+    std::vector<std::pair<detail::FaceKey, detail::SurfaceTriangle>> faces;
     for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
         const std::uint64_t e = stars.elements[j];
         if (!elements.isTet(e)) return false;
@@ -60,32 +76,44 @@ movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32
         star.slot.push_back(at);
         for (int skip = 0; skip < 4; ++skip) {
             if (skip == at) continue;   // the face opposite v is not at v
-            std::array<std::uint32_t, 4> f{};
+            detail::SurfaceTriangle t{};
             for (int i = 0, k = 0; i < 4; ++i) {
-                if (i != skip) f[std::size_t(k++)] = n[i];
+                if (i != skip) t[std::size_t(k++)] = n[i];
             }
-            faces.push_back(detail::FaceKey::of(f, 3));
+            faces.emplace_back(detail::FaceKey::of({t[0], t[1], t[2], 0}, 3), t);
         }
     }
     if (star.tets.empty()) return false;
-    std::sort(faces.begin(), faces.end());
-    for (std::size_t i = 0; i < faces.size(); i += 2) {
-        if (i + 1 >= faces.size() || faces[i] != faces[i + 1]) return false;   // a boundary face
-        if (i + 2 < faces.size() && faces[i + 2] == faces[i]) return false;    // a face of three tets
+    std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 0; i < faces.size();) {
+        std::size_t j = i + 1;
+        while (j < faces.size() && faces[j].first == faces[i].first) ++j;
+        if (j - i > 2) return false;   // a face of three tets
+        if (j - i == 1) {
+            const auto& t = faces[i].second;
+            if (!fan || !elements.surfaceNode(t[0]) || !elements.surfaceNode(t[1]) || !elements.surfaceNode(t[2])) return false;
+            fan->push_back(t);
+        }
+        i = j;
     }
     return true;
 }
 
 // The star scored with v at p; `strict` (a new position) also demands a scaled Jacobian above
-// kMinWarpedJacobian everywhere.
+// kMinWarpedJacobian everywhere. With `toBeat`, scoring stops (invalid) as soon as the star
+// cannot be better than it: warnings only add up and the margin only falls.
 StarScore
-scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict)
+scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict, const StarScore* toBeat = nullptr)
 {
     StarScore s;
     for (std::size_t k = 0; k < star.tets.size(); ++k) {
         const std::uint32_t* n = elements.nodes(star.tets[k]);
         std::array<Point3, 4> corners;
         for (int i = 0; i < 4; ++i) corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
+        if (strict && !(sixVolume(corners) > 0.0)) {   // the cheap test first
+            s.valid = false;
+            return s;
+        }
         const ElementQuality q = tetQuality(corners);
         if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian))) {
             s.valid = false;
@@ -93,8 +121,29 @@ scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool st
         }
         s.warnings += isWarningElement(ElementShape::TET, q);
         s.margin = std::min(s.margin, warningMargin(ElementShape::TET, q));
+        if (toBeat && (s.warnings > toBeat->warnings || (s.warnings == toBeat->warnings && s.margin <= toBeat->margin))) {
+            s.valid = false;
+            return s;
+        }
     }
     return s;
+}
+
+// The star's worst tets first, so that scoring a poor position stops early.
+void
+worstFirst(const MeshElements& elements, Star& star)
+{
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t k = 0; k < star.tets.size(); ++k) {
+        order.emplace_back(warningMargin(ElementShape::TET, elements.tetQualityOf(elements.nodes(star.tets[k]))), k);
+    }
+    std::sort(order.begin(), order.end());
+    Star sorted;
+    for (const auto& o : order) {
+        sorted.tets.push_back(star.tets[o.second]);
+        sorted.slot.push_back(star.slot[o.second]);
+    }
+    star = std::move(sorted);
 }
 
 Point3
@@ -103,18 +152,39 @@ along(const Point3& from, const Point3& to, double t)
     return {from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]), from[2] + t * (to[2] - from[2])};
 }
 
-// Compass steps start at this fraction of the node's mean edge and halve this many times.
+// Where a node may go: anywhere (interior nodes), or within `radius` of `anchor` (boundary
+// nodes, held near the SDF-1 surface).
+struct Leash
+{
+    Point3 anchor{};
+    double radius = std::numeric_limits<double>::infinity();
+
+    bool holds(const Point3& p) const
+    {
+        return std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]) <= radius;
+    }
+    Point3 clamp(const Point3& p) const
+    {
+        const double d = std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]);
+        return d <= radius ? p : along(anchor, p, radius / d);
+    }
+};
+
+// Compass steps start at this fraction of the node's mean edge (or of the leash) and halve
+// this many times.
 constexpr double kFirstCompassStep = 0.25;
+constexpr double kFirstLeashStep = 0.5;
 constexpr int kCompassHalvings = 4;
 constexpr int kCompassMoves = 12;
 
-// Moves v to the best position found, when it is better than v's own; true if it moved.
-bool
-improveNode(const MeshElements& elements, const Star& star, std::uint32_t v)
+// The best position found for v within `leash`, when it is better than v's own.
+std::optional<Point3>
+betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const Leash& leash)
 {
+    worstFirst(elements, star);
     const Point3 start = elements.position(v);
     StarScore best = scoreAt(elements, star, start, false);
-    if (best.warnings == 0) return false;
+    if (best.warnings == 0) return std::nullopt;
 
     Point3 centroid{0, 0, 0};
     double meanEdge = 0;
@@ -134,14 +204,14 @@ improveNode(const MeshElements& elements, const Star& star, std::uint32_t v)
 
     Point3 at = start;
     for (const double t : {1.0, 0.5, 0.25}) {
-        const Point3 p = along(start, centroid, t);
-        const StarScore s = scoreAt(elements, star, p, true);
+        const Point3 p = leash.clamp(along(start, centroid, t));
+        const StarScore s = scoreAt(elements, star, p, true, &best);
         if (s.betterThan(best)) {
             best = s;
             at = p;
         }
     }
-    double step = kFirstCompassStep * meanEdge;
+    double step = std::isfinite(leash.radius) ? kFirstLeashStep * leash.radius : kFirstCompassStep * meanEdge;
     for (int halvings = 0, moves = 0; halvings <= kCompassHalvings && moves < kCompassMoves && best.warnings > 0;) {
         Point3 bestHere = at;
         bool found = false;
@@ -149,7 +219,8 @@ improveNode(const MeshElements& elements, const Star& star, std::uint32_t v)
             for (const double sign : {1.0, -1.0}) {
                 Point3 p = at;
                 p[std::size_t(axis)] += sign * step;
-                const StarScore s = scoreAt(elements, star, p, true);
+                if (!leash.holds(p)) continue;
+                const StarScore s = scoreAt(elements, star, p, true, &best);
                 if (s.betterThan(best)) {
                     best = s;
                     bestHere = p;
@@ -165,9 +236,8 @@ improveNode(const MeshElements& elements, const Star& star, std::uint32_t v)
             ++halvings;
         }
     }
-    if (at == start) return false;
-    elements.setPosition(v, at);
-    return true;
+    if (at == start) return std::nullopt;
+    return at;
 }
 
 }  // namespace
@@ -195,18 +265,52 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
         [&](const tbb::blocked_range<std::uint64_t>& r) {
             for (std::uint64_t e = r.begin(); e != r.end(); ++e) flag(e);
         });
+    // Boundary nodes move only with a leash, and only where their new triangles meet no other
+    // part of the boundary (surface_index.h): the anchors are where they start.
+    const bool boundary = params.boundaryShift > 0.0;
+    const std::uint64_t firstEdge = mesh.cornerNodes, lastEdge = mesh.cornerNodes + mesh.edgeNodes;
+    std::optional<detail::SurfaceIndex> surface;
+    std::vector<Point3> anchors;
+    double radius = 0.0;
+    if (boundary) {
+        surface.emplace(mesh, params.geometry);
+        for (std::uint64_t v = firstEdge; v < lastEdge; ++v) anchors.push_back(elements.position(std::uint32_t(v)));
+        const auto& h = params.geometry.spacing;
+        radius = params.boundaryShift * std::cbrt(std::abs(h[0] * h[1] * h[2]));
+    }
     Star star;
+    std::vector<detail::SurfaceTriangle> fan;
     for (int pass = 0; pass < params.passes; ++pass) {
         ++report.passes;
         std::uint64_t moves = 0;
-        for (std::uint32_t v = 0; v < mesh.cornerNodes; ++v) {
+        const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;
+        for (std::uint64_t node = 0; node < last; ++node) {
+            const auto v = std::uint32_t(node);
+            if (node >= firstEdge && node < lastEdge && !boundary) continue;
+            if (node >= lastEdge) break;
             bool near = false;
             for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1] && !near; ++j) {
                 near = elements.isTet(stars.elements[j]) && warning[stars.elements[j] - hexes];
             }
-            if (!near || !movableStar(elements, stars, v, star)) continue;
+            const bool onBoundary = node >= firstEdge;
+            if (!near || !movableStar(elements, stars, v, star, onBoundary ? &fan : nullptr)) continue;
             ++report.candidates;
-            if (!improveNode(elements, star, v)) continue;
+            const Leash leash = onBoundary ? Leash{anchors[node - firstEdge], radius} : Leash{};
+            const std::optional<Point3> to = betterPosition(elements, star, v, leash);
+            if (!to) continue;
+            if (onBoundary) {
+                const Point3 from = elements.position(v);
+                elements.setPosition(v, *to);
+                const auto holdsV = [v](const detail::SurfaceTriangle& t) { return t[0] == v || t[1] == v || t[2] == v; };
+                if (surface->crosses(fan, holdsV)) {
+                    elements.setPosition(v, from);
+                    continue;
+                }
+                for (const auto& t : fan) surface->add(t);   // indexed where they are now
+                ++report.boundaryMoves;
+            } else {
+                elements.setPosition(v, *to);
+            }
             ++moves;
             for (std::uint64_t e : star.tets) flag(e);
         }

@@ -17,6 +17,7 @@
 #include "vdbmesh/errors.h"
 #include "vdbmesh/inside_mask.h"
 #include "vdbmesh/inside_rule.h"
+#include "vdbmesh/lattice_edge.h"
 
 #include <openvdb/tree/LeafManager.h>
 
@@ -478,6 +479,9 @@ meshScan(const Scan& scan, const MeshParams& params)
     if (params.relaxPasses < 0 || params.relaxPasses > kMaxRelaxPasses) {
         throw UsageError("--relax must be in [0, 10]");
     }
+    if (!(params.relaxShift >= 0.0 && params.relaxShift <= kMaxRelaxShift)) {
+        throw UsageError("--relax-shift must be in [0, 0.25]");
+    }
     if (params.relaxPasses > 0 && params.mode == ElementMode::VOXEL) {
         throw UsageError("--relax does not apply to voxel mode (its elements are the voxels themselves)");
     }
@@ -504,12 +508,20 @@ meshScan(const Scan& scan, const MeshParams& params)
         const CornerWarpReport report = warpCornersOntoSurface(mesh, warp);
         if (params.warpReport) *params.warpReport = report;
     }
+    if (params.edgeNodeEdges) {
+        params.edgeNodeEdges->clear();
+        for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v) {
+            const std::array<double, 3> p{mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
+            params.edgeNodeEdges->push_back(latticeEdgeOf(scan.geometry, p).key());
+        }
+    }
     if (params.relaxPasses > 0) {
         if (params.onStage) params.onStage("relax");
         InteriorRelaxParams relax;
         relax.passes = params.relaxPasses;
         relax.splitHexes = params.mode == ElementMode::HEX_TET;
         relax.geometry = scan.geometry;
+        relax.boundaryShift = params.relaxShift;
         InteriorRelaxReport report = relaxInteriorNodes(mesh, relax);
         report.splitHexes += splitHexes;
         if (params.relaxReport) *params.relaxReport = report;

@@ -13,9 +13,9 @@ namespace vdbmesh {
 std::vector<SweepRow>
 sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, const QualityCriteria& criteria)
 {
-    // The reference is never warped: the SDF-1 surface is where its edge nodes are. Nodes pair
-    // up by their lattice edge, since the topology does not depend on the SDF and a warp only
-    // removes nodes.
+    // The reference is never warped nor relaxed: the SDF-1 surface is where its edge nodes are.
+    // Nodes pair up by their lattice edge, since the topology does not depend on the SDF, a
+    // warp only removes nodes and meshScan tells each node's edge from before relaxation.
     MeshParams unwarped = params;
     unwarped.sdf = 1.0;
     unwarped.warpAlpha = 0.0;
@@ -31,7 +31,13 @@ sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, c
     std::vector<SweepRow> rows;
     for (const double sdf : sdfs) {
         params.sdf = sdf;
-        const VolumeMesh mesh = sdf == 1.0 && params.warpAlpha == 0.0 && params.relaxPasses == 0 ? reference : meshScan(scan, params);
+        std::vector<std::uint64_t> edges;   // each edge node's lattice edge, before relaxation
+        params.edgeNodeEdges = &edges;
+        const bool plain = sdf == 1.0 && params.warpAlpha == 0.0 && params.relaxPasses == 0;
+        const VolumeMesh mesh = plain ? reference : meshScan(scan, params);
+        if (plain) {
+            for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v) edges.push_back(latticeEdgeOf(scan.geometry, nodeAt(mesh, v)).key());
+        }
         const CornerMesh corners = cornerMeshOf(mesh);
         const MeshQuality q = measureMeshQuality(corners, criteria);
         SweepRow row;
@@ -50,7 +56,7 @@ sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, c
         double sum = 0;
         for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v) {
             const auto p = nodeAt(mesh, v);
-            const std::uint64_t key = latticeEdgeOf(scan.geometry, p).key();
+            const std::uint64_t key = edges[v - mesh.cornerNodes];
             const auto it = std::lower_bound(referenceEdges.begin(), referenceEdges.end(), std::make_pair(key, std::uint64_t(0)));
             if (it == referenceEdges.end() || it->first != key) throw std::logic_error("sweepSdf: an edge node has no SDF-1 twin");
             const auto r = nodeAt(reference, it->second);

@@ -10,6 +10,10 @@
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
+#include "surface_index.h"
+
+#include "vdbmesh/boundary_faces.h"
+#include "vdbmesh/element_faces.h"
 #include "vdbmesh/interior_relax.h"
 #include "vdbmesh/mesh_quality.h"
 #include "vdbmesh/phantom.h"
@@ -39,14 +43,18 @@ warningsOf(const VolumeMesh& mesh)
     return q.warnings;
 }
 
-// The boundary nodes' positions, sorted: relaxation must leave every one where it was.
-std::vector<std::array<double, 3>>
-surfaceNodes(const VolumeMesh& m)
+// The largest distance, in voxels of `spacing`, between an edge node of `a` and the same node of
+// `b` (relaxation keeps node ids).
+double
+largestBoundaryShift(const VolumeMesh& a, const VolumeMesh& b, const std::array<double, 3>& spacing)
 {
-    std::vector<std::array<double, 3>> s;
-    for (std::uint64_t v = m.cornerNodes; v < m.cornerNodes + m.edgeNodes; ++v) s.push_back({m.nodes[3 * v], m.nodes[3 * v + 1], m.nodes[3 * v + 2]});
-    std::sort(s.begin(), s.end());
-    return s;
+    EXPECT_EQ(a.nodeCount(), b.nodeCount());
+    EXPECT_EQ(a.edgeNodes, b.edgeNodes);
+    double worst = 0;
+    for (std::uint64_t v = a.cornerNodes; v < a.cornerNodes + a.edgeNodes && v < b.nodeCount(); ++v) {
+        worst = std::max(worst, std::hypot(a.nodes[3 * v] - b.nodes[3 * v], a.nodes[3 * v + 1] - b.nodes[3 * v + 1], a.nodes[3 * v + 2] - b.nodes[3 * v + 2]));
+    }
+    return worst / std::cbrt(spacing[0] * spacing[1] * spacing[2]);
 }
 
 TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
@@ -56,7 +64,7 @@ TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
     const int count = env ? std::atoi(env) / 2 : 100;
     TempDir dir;
     std::mt19937_64 rng(91);
-    std::uint64_t moved = 0, split = 0;
+    std::uint64_t moved = 0, split = 0, boundaryMoved = 0;
     for (int n = 0; n < count; ++n) {
         const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
         const Scan scan = denseToScan(image);
@@ -67,6 +75,8 @@ TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
             params.mode = mode;
             params.warpAlpha = n % 4 == 1 ? 0.25 : 0.0;
             params.relaxPasses = n % 5 == 0 ? kMaxRelaxPasses : 3;
+            // The boundary stays, moves by the default, or by the most allowed.
+            params.relaxShift = n % 3 == 2 ? 0.0 : n % 2 ? kMaxRelaxShift : kDefaultRelaxShift;
             InteriorRelaxReport report;
             params.relaxReport = &report;
             const auto w = meshAndReadBack(image, params, dir.file("relaxed"));
@@ -74,22 +84,93 @@ TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
             expectMeshValid(w, mode, what);
             if (HasFailure()) return;
             moved += report.moves;
+            boundaryMoved += report.boundaryMoves;
             split += report.splitHexes;
-            // Without the warp the boundary is the plain mesh's, node for node, and so is
-            // the volume.
+            // Without the warp the nodes are the plain mesh's: boundary nodes moved at most
+            // relaxShift, and with a fixed boundary the volume is the same.
             if (params.warpAlpha == 0.0) {
                 MeshParams plain = params;
                 plain.relaxPasses = 0;
                 const VolumeMesh unrelaxed = meshScan(scan, plain);
-                ASSERT_TRUE(surfaceNodes(unrelaxed) == surfaceNodes(w.mesh)) << what << ": a boundary node moved";
+                const double shift = largestBoundaryShift(unrelaxed, w.mesh, image.geometry.spacing);
+                EXPECT_LE(shift, params.relaxShift * (1 + 1e-9)) << what;
                 const double before = checkMeshInvariants(toCheckMesh(unrelaxed), mode == ElementMode::HEX_TET).volume;
                 const double after = checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET).volume;
-                EXPECT_NEAR(after, before, 1e-9 * before) << what;
+                // A moved boundary changes the volume by at most its area times the shift;
+                // these small volumes have about one voxel of area per 3-5 of volume.
+                EXPECT_NEAR(after, before, (1e-9 + 0.3 * params.relaxShift) * before) << what;
             }
         }
     }
     EXPECT_GT(moved, 100u) << "relaxation hardly moved anything: the test proves little";
     EXPECT_GT(split, 20u) << "no hex was split: the hex-tet path is untested";
+    EXPECT_GT(boundaryMoved, 100u) << "hardly a boundary node moved: the surface checks are untested";
+}
+
+// Boundary triangles that meet other boundary triangles anywhere but where they share
+// vertices: positive elements and matched faces do not rule out a surface through itself.
+std::uint64_t
+selfIntersections(const VolumeMesh& mesh, const ScanGeometry& geometry)
+{
+    const detail::SurfaceIndex surface(mesh, geometry);
+    std::uint64_t count = 0;
+    for (const ElementFace& f : boundaryFaces(mesh)) {
+        std::array<std::uint32_t, 4> c;
+        if (faceCorners(mesh, f.element, f.face, c) != 3) continue;
+        const detail::SurfaceTriangle t{c[0], c[1], c[2]};
+        auto sorted = [](detail::SurfaceTriangle x) {
+            std::sort(x.begin(), x.end());
+            return x;
+        };
+        const auto key = sorted(t);
+        count += surface.crosses({t}, [&](const detail::SurfaceTriangle& o) { return sorted(o) == key; });
+    }
+    return count;
+}
+
+TEST(InteriorRelax, ThinGapsStayOpen)
+{
+    // Wavy slabs with gaps a few hundredths of a voxel wide: a boundary node that moved by the
+    // largest shift toward the facing sheet would pass through it.
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::uint64_t boundaryMoves = 0;
+    for (int n = 0; n < 6; ++n) {
+        DenseImage image;
+        image.dims = {14, 14, 14};
+        image.values.resize(image.voxelCount());
+        const double phase = 6.28 * u(rng);
+        for (int z = 0; z < 14; ++z)
+            for (int y = 0; y < 14; ++y)
+                for (int x = 0; x < 14; ++x) {
+                    // Inside where the wave is far from an odd integer: sheets face each other
+                    // across gaps that pinch almost shut.
+                    const double w = x + 0.7 * std::sin(0.9 * y + phase) * std::cos(0.7 * z);
+                    const double gap = std::abs(std::fmod(w + 100.0, 3.0) - 1.5);
+                    const bool border = x == 0 || y == 0 || z == 0 || x == 13 || y == 13 || z == 13;
+                    image.values[image.index(x, y, z)] = border ? -1.0f : float(gap - 0.03 + 0.02 * u(rng));
+                }
+        const Scan scan = denseToScan(image);
+        for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
+            MeshParams params;
+            params.iso = 0.0;
+            params.mode = mode;
+            params.relaxPasses = kMaxRelaxPasses;
+            params.relaxShift = kMaxRelaxShift;
+            InteriorRelaxReport report;
+            params.relaxReport = &report;
+            const VolumeMesh plain = [&] {
+                MeshParams p = params;
+                p.relaxPasses = 0;
+                return meshScan(scan, p);
+            }();
+            ASSERT_EQ(selfIntersections(plain, scan.geometry), 0u) << "the test volume itself is wrong";
+            const VolumeMesh relaxed = meshScan(scan, params);
+            EXPECT_EQ(selfIntersections(relaxed, scan.geometry), 0u) << "volume " << n << " " << elementModeName(mode);
+            boundaryMoves += report.boundaryMoves;
+        }
+    }
+    EXPECT_GT(boundaryMoves, 100u);
 }
 
 TEST(InteriorRelax, MirroredObliqueScanStaysValid)

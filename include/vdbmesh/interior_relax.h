@@ -1,15 +1,15 @@
 /// @file interior_relax.h
-/// @brief Relaxing interior nodes: moving them to lift the elements around them above the warning criteria
-/// (issue 7): the boundary, and so the surface, the volume and every boundary node, stays
-/// exactly as it was.
+/// @brief Relaxing nodes to lift the elements around them above the warning criteria (issue
+/// 7): interior lattice nodes go where their tets are best; boundary nodes only a little, so
+/// that they stay within a tenth of a voxel of the SDF-1 surface.
 ///
 /// At SDF 1 most warning elements are tets squeezed between a lattice corner and an edge node
-/// that fell next to it (corner_warp.h merges such pairs where it can). A corner node inside
-/// the mesh can instead step away from the surface: its star (the tets around it) then fills
-/// the same polyhedron with better tets.
+/// that fell next to it (corner_warp.h merges such pairs where it can), or between two edge
+/// nodes near one lattice point. A corner node inside the mesh can step away from the surface,
+/// and edge nodes a little apart: the tets then fill (nearly) the same region with better tets.
 ///
-/// - Nodes that move: corner nodes of the lattice whose every element is a tet and every face at
-///   them is shared by two tets (not on the boundary), with a warning element in their star.
+/// - Interior nodes that move: corner nodes of the lattice whose every element is a tet and
+///   every face at them is shared by two tets, with a warning element in their star.
 ///   Hex and pyramid corners never move, so hexes stay parallelepipeds of the lattice and the
 ///   quad faces the tets of cut cells meet stay planar. In hex-tet meshes (`splitHexes`), the
 ///   hexes at a corner node with a warning tet in its star are first split into the six Kuhn
@@ -20,13 +20,19 @@
 ///   taken only when every tet of the star keeps a scaled Jacobian above kMinWarpedJacobian and
 ///   the star is better: fewer warning elements, or as many with a larger smallest
 ///   warningMargin (element_quality.h).
-/// - Up to `passes` passes over the nodes in id order; a pass that moves nothing ends it.
+/// - Boundary nodes (`boundaryShift` > 0) move the same way, but each stays within
+///   `boundaryShift` voxels of where it started (where SDF 1 put it), and a position is taken
+///   only when the node's new boundary triangles meet no other boundary triangle
+///   (surface_index.h).
+/// - Up to `passes` passes over the nodes in id order (lattice nodes, then edge nodes); a pass that moves nothing ends it.
 ///
-/// Why the mesh stays valid: the star's outer faces (the node's link) do not move, and with
-/// every tet positive the number of tets over a point inside the link is the link's winding
-/// number around it, which does not depend on where the node is: 1 inside, 0 outside. The
-/// tets still fill the same polyhedron once, faces still match, and the boundary is
-/// untouched.
+/// Why the mesh stays valid: for an interior node, the star's outer faces (the node's link) do
+/// not move, and with every tet positive the number of tets over a point inside the link is
+/// the link's winding number around it, which does not depend on where the node is: 1 inside,
+/// 0 outside. The tets still fill the same polyhedron once and faces still match. For a
+/// boundary node, the whole mesh's covering number is the winding number of its boundary,
+/// which stays 1 inside and 0 outside as long as the boundary does not meet itself (the same
+/// argument as the warp's, corner_warp.h).
 ///
 /// Deterministic: nodes are visited in id order on one thread (only the first scoring of all
 /// tets is parallel, and each tet's score is its own).
@@ -41,6 +47,12 @@ namespace vdbmesh {
 
 /// @brief Largest number of passes accepted.
 constexpr int kMaxRelaxPasses = 10;
+/// @brief How far a boundary node may move by default, in voxels: inside the 0.1 voxel of the
+/// SDF-1 surface that issue 7 allows, and enough for < 1% warnings on the L3 CT at SDF 1
+/// (docs/quality.md).
+constexpr double kDefaultRelaxShift = 0.09;
+/// @brief Largest boundary shift accepted, in voxels.
+constexpr double kMaxRelaxShift = 0.25;
 
 struct InteriorRelaxParams
 {
@@ -48,7 +60,11 @@ struct InteriorRelaxParams
     int passes = 0;
     /// Hex-tet meshes only: split the hexes in the way of a move (see above).
     bool splitHexes = false;
-    /// The scan's index-to-world map, to find a hex's cell corners (splitHexes).
+    /// Boundary (edge) nodes may move too, each at most this many voxels (the cube root of
+    /// the voxel volume) from where it starts; 0: the boundary never moves.
+    double boundaryShift = 0.0;
+    /// The scan's index-to-world map: a hex's cell corners (splitHexes), the voxel size and
+    /// the boundary's bucket grid (boundaryShift).
     ScanGeometry geometry;
 };
 
@@ -58,6 +74,7 @@ struct InteriorRelaxReport
     std::uint64_t splitHexes = 0;   ///< hexes split into Kuhn tets
     std::uint64_t candidates = 0;   ///< movable nodes with a warning tet, summed over the passes
     std::uint64_t moves = 0;        ///< nodes moved, summed over the passes
+    std::uint64_t boundaryMoves = 0;   ///< of those, boundary nodes
 };
 
 /// @brief Moves interior nodes of `mesh` (interior_relax.h). Node ids stay; element ids and

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace vdbmesh {
 
@@ -34,6 +35,8 @@ struct MeshParams
     /// Passes of interior-node relaxation after the warp (interior_relax.h); 0: off. Not in
     /// voxel mode.
     int relaxPasses = 0;
+    /// How far boundary nodes may move in the relaxation, in voxels; 0: the boundary stays.
+    double relaxShift = kDefaultRelaxShift;
     ElementMode mode = ElementMode::HEX_TET;
     /// Called with a stage name when it starts (for progress and timings); may be empty.
     std::function<void(const std::string&)> onStage;
@@ -42,6 +45,10 @@ struct MeshParams
     std::atomic<std::uint64_t>* threadSlotsSeen = nullptr;
     /// Optional: receives what the warp did (warpAlpha > 0).
     CornerWarpReport* warpReport = nullptr;
+    /// Optional: receives the lattice edge (LatticeEdge::key) of every edge node, in node
+    /// order, found where the node was before the relaxation moved any (a moved node may sit
+    /// nearer another edge's line).
+    std::vector<std::uint64_t>* edgeNodeEdges = nullptr;
     /// Optional: receives what the relaxation did (relaxPasses > 0).
     InteriorRelaxReport* relaxReport = nullptr;
     /// Refuse (MemoryLimitError) when the mesh's estimated memory exceeds this many bytes,
@@ -51,7 +58,7 @@ struct MeshParams
 
 /// @brief Meshes the region `value >= iso` of `scan`.
 /// @throw EmptyMeshError if the background is inside (iso <= the scan's minimum); UsageError
-/// if sdf is outside [0,1], warpAlpha outside [0, kMaxWarpAlpha], relaxPasses outside [0, kMaxRelaxPasses], or either set in voxel mode; std::invalid_argument if the mesh would need more than 2^31 - 1
+/// if sdf is outside [0,1], warpAlpha outside [0, kMaxWarpAlpha], relaxPasses outside [0, kMaxRelaxPasses], relaxShift outside [0, kMaxRelaxShift], or either set in voxel mode; std::invalid_argument if the mesh would need more than 2^31 - 1
 /// node or element ids; MemoryLimitError past params.maxMemoryBytes.
 VolumeMesh meshScan(const Scan& scan, const MeshParams& params);
 
