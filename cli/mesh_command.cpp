@@ -56,7 +56,7 @@ struct MeshOptions
     double iso = 200.0;
     double sdf = 1.0;
     double warp = 0.0;
-    int relax = 0;
+    int relax = kRelaxNotGiven;
     double relaxShift = kDefaultRelaxShift;
     std::string mode = "hex-tet";
     std::string dialect = "abaqus";
@@ -226,7 +226,8 @@ runMesh(const MeshOptions& opt)
     }
     if (!(opt.sdf >= 0 && opt.sdf <= 1)) throw UsageError("--sdf must be in [0, 1]");
     if (!(opt.warp >= 0 && opt.warp <= kMaxWarpAlpha)) throw UsageError("--warp must be in [0, 0.5]");
-    if (opt.relax < 0 || opt.relax > kMaxRelaxPasses) throw UsageError("--relax must be in [0, 10]");
+    const int relax = opt.relax == kRelaxNotGiven ? defaultRelaxPasses(mode) : opt.relax;
+    if (relax < 0 || relax > kMaxRelaxPasses) throw UsageError("--relax must be in [0, 10]");
     if (!(opt.relaxShift >= 0 && opt.relaxShift <= kMaxRelaxShift)) throw UsageError("--relax-shift must be in [0, 0.25]");
     if (opt.order != 1 && opt.order != 2) throw UsageError("--order must be 1 or 2");
     // Fail on an unwritable output before the work, not after it.
@@ -370,7 +371,7 @@ runMesh(const MeshOptions& opt)
     params.warpAlpha = opt.warp;
     CornerWarpReport warpReport;
     params.warpReport = &warpReport;
-    params.relaxPasses = opt.relax;
+    params.relaxPasses = relax;
     params.relaxShift = opt.relaxShift;
     InteriorRelaxReport relaxReport;
     params.relaxReport = &relaxReport;
@@ -465,7 +466,7 @@ runMesh(const MeshOptions& opt)
         "vdbmesh " VDBMESH_VERSION,
         "input: " + opt.input + " (" + what + ") sha256 " + hash,
         "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + (opt.warp > 0 ? " warp=" + formatNumber(opt.warp) : "") +
-            (opt.relax > 0 ? " relax=" + std::to_string(opt.relax) + " relax-shift=" + formatNumber(opt.relaxShift) : "") + " mode=" +
+            (relax > 0 ? " relax=" + std::to_string(relax) + " relax-shift=" + formatNumber(opt.relaxShift) : "") + " mode=" +
             elementModeName(mode) + (opt.order == 2 ? " order=2" : "") + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
             " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
             " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds) + labelText(opt),
@@ -510,7 +511,7 @@ runMesh(const MeshOptions& opt)
             {"filled_cavities", prepared.filledCavities}, {"filled_voxels", prepared.filledVoxels}};
     }
     report["options"] = {{"iso", opt.iso}, {"largest", opt.largest}, {"min_volume_mm3", opt.minVolume},
-        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"warp", opt.warp}, {"relax", opt.relax}, {"relax_shift", opt.relaxShift}, {"mode", elementModeName(mode)},
+        {"fill_cavities", opt.fillCavities}, {"seeds", opt.seeds}, {"sdf", opt.sdf}, {"warp", opt.warp}, {"relax", relax}, {"relax_shift", opt.relaxShift}, {"mode", elementModeName(mode)},
         {"dialect", inpDialectName(dialect)}, {"space", opt.ras ? "RAS" : "LPS"},
         {"threads", threads}, {"output", opt.output}};
     report["counts"] = {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
@@ -587,8 +588,7 @@ addMeshCommand(CLI::App& app)
         ->capture_default_str();
     cmd->add_option("--warp", opt->warp, "Merge each lattice point with an edge node closer than this fraction of an edge onto that node, where that keeps every element valid (0: off; at most 0.5)")
         ->capture_default_str();
-    cmd->add_option("--relax", opt->relax, "Passes of interior-node relaxation: nodes step away from warning elements wherever every tet stays valid, boundary nodes at most --relax-shift from where they were (0: off; at most 10)")
-        ->capture_default_str();
+    cmd->add_option("--relax", opt->relax, "Passes of node relaxation: nodes step away from warning elements wherever every tet stays valid, boundary nodes at most --relax-shift from where they were (0: off; at most 10; default 3, 0 in voxel mode)");
     cmd->add_option("--relax-shift", opt->relaxShift, "How far --relax may move a boundary node, in voxels, where its new surface triangles meet no other part of the surface (0: the boundary stays; at most 0.25)")
         ->capture_default_str();
     cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();

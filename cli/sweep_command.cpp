@@ -26,7 +26,7 @@ struct SweepOptions
 {
     std::string input, csv, plot, sdf = "0:1:0.1", mode = "hex-tet", title;
     double iso = 200.0, warp = 0.0;
-    int relax = 0;
+    int relax = kRelaxNotGiven;
     double relaxShift = kDefaultRelaxShift;
     int threads = 0;
     bool paper = false, quiet = false;
@@ -40,7 +40,7 @@ runSweep(const SweepOptions& opt)
     params.iso = opt.iso;
     params.mode = parseElementMode(opt.mode);
     params.warpAlpha = opt.warp;
-    params.relaxPasses = opt.relax;   // meshScan checks both ranges
+    params.relaxPasses = opt.relax == kRelaxNotGiven ? defaultRelaxPasses(params.mode) : opt.relax;   // meshScan checks both ranges
     params.relaxShift = opt.relaxShift;
     if (!(opt.warp >= 0 && opt.warp <= kMaxWarpAlpha)) throw UsageError("--warp must be in [0, 0.5]");
     if (!opt.csv.empty()) requireWritable(opt.csv);
@@ -85,7 +85,7 @@ addSweepCommand(CLI::App& app)
     cmd->add_option("--sdf", opt->sdf, "SDF values: a:b:step or a,b,c")->capture_default_str();
     cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
     cmd->add_option("--warp", opt->warp, "Corner warp distance as a fraction of an edge (0: off), as mesh --warp")->capture_default_str();
-    cmd->add_option("--relax", opt->relax, "Passes of node relaxation (0: off), as mesh --relax")->capture_default_str();
+    cmd->add_option("--relax", opt->relax, "Passes of node relaxation (0: off; default 3, 0 in voxel mode), as mesh --relax");
     cmd->add_option("--relax-shift", opt->relaxShift, "Largest boundary-node move of --relax, in voxels, as mesh --relax-shift")->capture_default_str();
     cmd->add_option("-o,--csv", opt->csv, "Write the table as CSV");
     cmd->add_option("--plot", opt->plot, "Write an SVG plot of warnings and boundary shift against the SDF");

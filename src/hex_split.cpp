@@ -1,10 +1,12 @@
 #include "hex_split.h"
 
-#include "face_key.h"
 #include "mesh_elements.h"
 
 #include "vdbmesh/cube.h"
 #include "vdbmesh/element_faces.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -58,20 +60,30 @@ void
 splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry)
 {
     const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
-    // Each hex face, to tell a face toward a hex (it becomes a transition unless that hex is
-    // split too) from one toward a cut cell (it was a transition).
-    std::vector<std::pair<FaceKey, std::uint64_t>> faces;
-    faces.reserve(6 * hexes);
-    auto faceKey = [&](std::uint64_t h, int f) {
-        std::array<std::uint32_t, 4> c;
-        for (int i = 0; i < 4; ++i) c[std::size_t(i)] = mesh.hexes[8 * h + std::uint64_t(kHexFaceNodes[f][i])];
-        return FaceKey::of(c, 4);
-    };
-    for (std::uint64_t h = 0; h < hexes; ++h) {
-        for (int f = 0; f < 6; ++f) faces.emplace_back(faceKey(h, f), h);
-    }
-    std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first || (a.first == b.first && a.second < b.second); });
     std::int64_t transitions = std::int64_t(mesh.transitionFaces);
+    {
+        // A face toward a hex becomes a transition unless that hex is split too; one toward a
+        // cut cell was a transition. The hex across a face holds its four nodes.
+        const MeshElements elements(mesh);
+        const NodeElements stars(elements);
+        for (std::uint64_t h = 0; h < hexes; ++h) {
+            if (!split[h]) continue;
+            const std::uint32_t* n = &mesh.hexes[8 * h];
+            for (const auto& f : kHexFaceNodes) {
+                const std::uint32_t a = n[f[0]], b = n[f[1]], c = n[f[2]], d = n[f[3]];
+                std::uint64_t other = hexes;
+                for (std::uint64_t j = stars.first[a]; j < stars.first[a + 1]; ++j) {
+                    const std::uint64_t e = stars.elements[j];
+                    if (e >= hexes || e == h) continue;
+                    const std::uint32_t* m = &mesh.hexes[8 * e];
+                    const auto holds = [m](std::uint32_t v) { return std::find(m, m + 8, v) != m + 8; };
+                    if (holds(b) && holds(c) && holds(d)) other = e;
+                }
+                if (other == hexes) --transitions;          // toward a cut cell: no longer a transition
+                else if (!split[other]) ++transitions;      // toward a hex that stays
+            }
+        }
+    }
 
     const bool labelled = !mesh.elementLabel.empty();
     std::vector<std::int32_t> newTetLabels;
@@ -85,17 +97,6 @@ splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const S
             keptHexCase.push_back(mesh.hexCase[h]);
             if (labelled) keptHexLabels.push_back(mesh.elementLabel[h]);
             continue;
-        }
-        for (int f = 0; f < 6; ++f) {
-            const FaceKey key = faceKey(h, f);
-            auto it = std::lower_bound(faces.begin(), faces.end(), std::make_pair(key, std::uint64_t(0)),
-                [](const auto& a, const auto& b) { return a.first < b.first || (a.first == b.first && a.second < b.second); });
-            std::uint64_t other = hexes;
-            for (; it != faces.end() && it->first == key; ++it) {
-                if (it->second != h) other = it->second;
-            }
-            if (other == hexes) --transitions;          // toward a cut cell: no longer a transition
-            else if (!split[other]) ++transitions;      // toward a hex that stays
         }
         const auto cell = cellCorners(mesh, n, geometry);
         for (const auto& k : kKuhnTets) {
@@ -126,12 +127,19 @@ splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry)
     {
         const MeshElements elements(mesh);
         const NodeElements stars(elements);
+        const std::uint64_t hexes = mesh.hexCount();
+        std::vector<std::uint8_t> warningTet(mesh.tetCount());
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()), [&](const tbb::blocked_range<std::uint64_t>& r) {
+            for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
+                warningTet[t] = isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(hexes + t)));
+            }
+        });
         for (std::uint32_t v = 0; v < mesh.cornerNodes; ++v) {
             bool warning = false, hex = false, pyramid = false;
             for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
                 const std::uint64_t e = stars.elements[j];
-                if (elements.isTet(e)) warning = warning || isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(e)));
-                else if (e < mesh.hexCount()) hex = true;
+                if (elements.isTet(e)) warning = warning || warningTet[e - hexes];
+                else if (e < hexes) hex = true;
                 else pyramid = true;
             }
             if (!warning || !hex || pyramid) continue;

@@ -519,7 +519,7 @@ meshScan(const Scan& scan, const MeshParams& params)
         if (params.onStage) params.onStage("relax");
         InteriorRelaxParams relax;
         relax.passes = params.relaxPasses;
-        relax.splitHexes = params.mode == ElementMode::HEX_TET;
+        relax.splitHexes = params.mode == ElementMode::HEX_TET && params.warpAlpha > 0.0;   // the warp's new warnings
         relax.geometry = scan.geometry;
         relax.boundaryShift = params.relaxShift;
         InteriorRelaxReport report = relaxInteriorNodes(mesh, relax);

@@ -206,7 +206,9 @@ TEST(ClassificationGrids, AgreeWithTheScanTheyCameFromAndWithTheMesh)
     EXPECT_GT(g["cut_cells"].get<int>(), 0);
     std::ifstream reportFile(dir.file("r.json"));
     const auto report = nlohmann::json::parse(reportFile);
-    EXPECT_EQ(g["full_cells"].get<std::size_t>(), report["counts"]["hexes"].get<std::size_t>());
+    // Every full cell is a hex, or six Kuhn tets where the relaxation split it.
+    EXPECT_EQ(g["full_cells"].get<std::size_t>(),
+        report["counts"]["hexes"].get<std::size_t>() + report["counts"]["relax"]["split_hexes"].get<std::size_t>());
     EXPECT_EQ(g["voxel_size"], nlohmann::json({1.5, 1.5, 1.25}));
     const auto bad = runCommand(cli + " mesh v.nii.gz --iso 150 -q -o w.inp --grids w.nii", dir.path().string());
     EXPECT_EQ(bad.exitCode, 2);
