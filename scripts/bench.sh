@@ -46,7 +46,8 @@ done
 # ---- end to end against VTK, and the I/O floor ------------------------------------------------
 # Same uncompressed .nii input for both; .vtu out (binary appended, uncompressed) for both.
 # vdbmesh runs its whole `mesh` command (components, FE sets and the quality summary included);
-# --bare is the same command without those (`--min-volume 0 --no-quality`)...
+# --bare is the same command without those (`--min-volume 0 --no-quality`), and without the
+# node relaxation that is on by default (`--relax 0`: VTK's clip does not improve its cells)...
 build-bench/vdbmesh phantom vertebra --dims 256,256,256 --noise 40 -o "$work/vertebra256.nii" -q
 build-bench/vdbmesh phantom spine --dims 512,512,1000 --spacing 0.5,0.5,0.5 --noise 40 -o "$work/spine512.nii" -q
 inputs=(vertebra256:150 spine512:150)
@@ -76,7 +77,7 @@ for entry in "${inputs[@]}"; do
         "$(printf "%s\n" "${rss[@]}" | median | awk '{print $1 / 1024}')"
     for variant in full bare; do
         extra=()
-        [ "$variant" = bare ] && extra=(--min-volume 0 --no-quality)
+        [ "$variant" = bare ] && extra=(--min-volume 0 --no-quality --relax 0)
         for threads in 1 2; do
             walls=(); rss=(); elements=0
             for ((r = 0; r < reps; r++)); do
