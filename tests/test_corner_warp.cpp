@@ -18,8 +18,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -160,23 +158,11 @@ TEST(CornerWarp, OutputIsByteIdenticalForAnyThreadCount)
     p.dims = {64, 64, 64};
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
-    std::string first;
-    for (int threads : {1, 2, 8}) {
-        MeshParams params;
-        params.iso = 150;
-        params.mode = ElementMode::TET;
-        params.warpAlpha = 0.25;
-        VolumeMesh m;
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-        tbb::task_arena arena(threads);
-        arena.execute([&] { m = meshScan(scan, params); });
-        const std::string path = dir.file("w" + std::to_string(threads) + ".inp");
-        MeshFileOptions options;
-        options.heading = {"threads must not show"};
-        writeMesh(path, m, options);
-        if (threads == 1) first = readBytes(path);
-        else EXPECT_TRUE(readBytes(path) == first) << threads << " threads";
-    }
+    MeshParams params;
+    params.iso = 150;
+    params.mode = ElementMode::TET;
+    params.warpAlpha = 0.25;
+    expectSameBytesForAnyThreadCount(scan, params, dir.path().string(), "warp");
 }
 
 TEST(CornerWarp, CommandLineOption)

@@ -21,8 +21,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -239,24 +237,12 @@ TEST(InteriorRelax, OutputIsByteIdenticalForAnyThreadCount)
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
     for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
-        std::string first;
-        for (int threads : {1, 2, 8}) {
-            MeshParams params;
-            params.iso = 150;
-            params.mode = mode;
-            params.warpAlpha = 0.25;
-            params.relaxPasses = 3;
-            VolumeMesh m;
-            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-            tbb::task_arena arena(threads);
-            arena.execute([&] { m = meshScan(scan, params); });
-            const std::string path = dir.file("r" + std::to_string(threads) + ".inp");
-            MeshFileOptions options;
-            options.heading = {"threads must not show"};
-            writeMesh(path, m, options);
-            if (threads == 1) first = readBytes(path);
-            else EXPECT_TRUE(readBytes(path) == first) << elementModeName(mode) << " " << threads << " threads";
-        }
+        MeshParams params;
+        params.iso = 150;
+        params.mode = mode;
+        params.warpAlpha = 0.25;
+        params.relaxPasses = 3;
+        expectSameBytesForAnyThreadCount(scan, params, dir.path().string(), elementModeName(mode));
     }
 }
 

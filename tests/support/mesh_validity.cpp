@@ -1,8 +1,14 @@
 #include "support/mesh_validity.h"
 
+#include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/write_mesh.h"
+
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +44,24 @@ expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what)
     EXPECT_LT(worst, 1e-14) << what << ": .vtu and .inp coordinates differ";
     for (std::size_t e = 0; e < w.vtu.mesh.elements.size(); ++e) {
         ASSERT_EQ(w.vtu.mesh.elements[e].nodes, w.inp.mesh.elements[e].nodes) << what;
+    }
+}
+
+void
+expectSameBytesForAnyThreadCount(const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what)
+{
+    std::string first;
+    for (int threads : {1, 2, 8}) {
+        VolumeMesh m;
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        tbb::task_arena arena(threads);
+        arena.execute([&] { m = meshScan(scan, params); });
+        const std::string path = dir + "/threads" + std::to_string(threads) + ".inp";
+        MeshFileOptions options;
+        options.heading = {"threads must not show"};
+        writeMesh(path, m, options);
+        if (threads == 1) first = readBytes(path);
+        else EXPECT_TRUE(readBytes(path) == first) << what << ": " << threads << " threads";
     }
 }
 
