@@ -1,6 +1,7 @@
 #include "hex_split.h"
 
 #include "mesh_elements.h"
+#include "vec3.h"
 
 #include "vdbmesh/cube.h"
 #include "vdbmesh/element_faces.h"
@@ -20,15 +21,6 @@ std::array<double, 3>
 nodeAt(const VolumeMesh& mesh, std::uint32_t v)
 {
     return {mesh.nodes[3 * std::size_t(v)], mesh.nodes[3 * std::size_t(v) + 1], mesh.nodes[3 * std::size_t(v) + 2]};
-}
-
-double
-sixVolume(const VolumeMesh& mesh, const std::array<std::uint32_t, 4>& t)
-{
-    const auto a = nodeAt(mesh, t[0]), b = nodeAt(mesh, t[1]), c = nodeAt(mesh, t[2]), d = nodeAt(mesh, t[3]);
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
-                 w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
 // The hex's nodes in cell corner order (cube.h), from their lattice positions: the mesher's
@@ -101,7 +93,7 @@ splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const S
         const auto cell = cellCorners(mesh, n, geometry);
         for (const auto& k : kKuhnTets) {
             std::array<std::uint32_t, 4> t{cell[std::size_t(k[0])], cell[std::size_t(k[1])], cell[std::size_t(k[2])], cell[std::size_t(k[3])]};
-            if (sixVolume(mesh, t) < 0) std::swap(t[2], t[3]);   // mirrored axes
+            if (detail::sixTetVolume(nodeAt(mesh, t[0]), nodeAt(mesh, t[1]), nodeAt(mesh, t[2]), nodeAt(mesh, t[3])) < 0) std::swap(t[2], t[3]);   // mirrored axes
             mesh.tets.insert(mesh.tets.end(), t.begin(), t.end());
             mesh.tetCase.push_back(255);
             if (labelled) newTetLabels.push_back(mesh.elementLabel[h]);

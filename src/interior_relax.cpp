@@ -6,6 +6,7 @@
 #include "hex_split.h"
 #include "mesh_elements.h"
 #include "surface_index.h"
+#include "vec3.h"
 
 #include "vdbmesh/corner_warp.h"
 #include "vdbmesh/element_quality.h"
@@ -26,15 +27,6 @@ namespace {
 
 using detail::MeshElements;
 using detail::NodeElements;
-
-double
-sixVolume(const std::array<Point3, 4>& c)
-{
-    const double u[3] = {c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]};
-    const double v[3] = {c[2][0] - c[0][0], c[2][1] - c[0][1], c[2][2] - c[0][2]};
-    const double w[3] = {c[3][0] - c[0][0], c[3][1] - c[0][1], c[3][2] - c[0][2]};
-    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
 
 struct StarScore
 {
@@ -110,7 +102,7 @@ scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool st
         const std::uint32_t* n = elements.nodes(star.tets[k]);
         std::array<Point3, 4> corners;
         for (int i = 0; i < 4; ++i) corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
-        if (strict && !(sixVolume(corners) > 0.0)) {   // the cheap test first
+        if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0)) {   // the cheap test first
             s.valid = false;
             return s;
         }
@@ -286,8 +278,6 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
         const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;
         for (std::uint64_t node = 0; node < last; ++node) {
             const auto v = std::uint32_t(node);
-            if (node >= firstEdge && node < lastEdge && !boundary) continue;
-            if (node >= lastEdge) break;
             bool near = false;
             for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1] && !near; ++j) {
                 near = elements.isTet(stars.elements[j]) && warning[stars.elements[j] - hexes];

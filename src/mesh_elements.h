@@ -2,6 +2,8 @@
 // that move or merge nodes (corner_warp.cpp, interior_relax.cpp) work on.
 #pragma once
 
+#include "vec3.h"
+
 #include "vdbmesh/element_quality.h"
 #include "vdbmesh/volume_mesh.h"
 
@@ -37,10 +39,7 @@ public:
     /// Six times the signed volume of tet n.
     double tetVolumeOf(const std::uint32_t* n) const
     {
-        const Point3 a = position(n[0]), b = position(n[1]), c = position(n[2]), d = position(n[3]);
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
-                     w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-        return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+        return sixTetVolume(position(n[0]), position(n[1]), position(n[2]), position(n[3]));
     }
     ElementQuality tetQualityOf(const std::uint32_t* n) const
     {
