@@ -31,7 +31,7 @@ phantomScan(PhantomShape shape, int n)
 }
 
 void
-meshBenchmark(benchmark::State& state, PhantomShape shape, ElementMode mode)
+meshBenchmark(benchmark::State& state, PhantomShape shape, ElementMode mode, int relaxPasses = 0)
 {
     const Scan& scan = phantomScan(shape, int(state.range(0)));
     const int threads = int(state.range(1));
@@ -40,6 +40,7 @@ meshBenchmark(benchmark::State& state, PhantomShape shape, ElementMode mode)
     MeshParams params;
     params.iso = 150;
     params.mode = mode;
+    params.relaxPasses = relaxPasses;
     std::uint64_t elements = 0;
     for (auto _ : state) {
         VolumeMesh m;
@@ -61,6 +62,13 @@ BM_SpineHexTet(benchmark::State& s)
 {
     meshBenchmark(s, PhantomShape::SPINE, ElementMode::HEX_TET);
 }
+// With the CLI's default node relaxation (3 passes; interior_relax.h): the hex split and
+// the relaxation's search on top of the mesher.
+void
+BM_VertebraHexTetRelaxed(benchmark::State& s)
+{
+    meshBenchmark(s, PhantomShape::VERTEBRA, ElementMode::HEX_TET, kDefaultRelaxPasses);
+}
 void
 BM_VertebraTet(benchmark::State& s)
 {
@@ -69,6 +77,7 @@ BM_VertebraTet(benchmark::State& s)
 
 BENCHMARK(BM_VertebraHexTet)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpineHexTet)->Args({160, 1})->Args({160, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VertebraHexTetRelaxed)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_VertebraTet)->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

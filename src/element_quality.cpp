@@ -120,13 +120,39 @@ tetVolume(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
     return det(sub(b, a), sub(c, a), sub(d, a)) / 6.0;
 }
 
+// A tet's six edge lengths, computed once: the face angles, the corner Jacobians and the edge
+// ratio all divide by them (46 square roots a tet otherwise). norm(b - a) and norm(a - b) are
+// the same bits, so every measure is exactly what it was with its own norms.
+struct TetEdgeLengths
+{
+    double l[4][4];
+
+    explicit TetEdgeLengths(const std::array<Point3, 4>& p)
+    {
+        for (int i = 0; i < 4; ++i) {
+            l[i][i] = 0;
+            for (int j = i + 1; j < 4; ++j) l[i][j] = l[j][i] = norm(sub(p[j], p[i]));
+        }
+    }
+};
+
+// cosineAt with the lengths of (at, p) and (at, q) given.
+double
+cosineAt(const Point3& at, const Point3& p, const Point3& q, double nu, double nv)
+{
+    if (!(nu > 0 && nv > 0)) return 1;
+    return std::clamp(dot(sub(p, at), sub(q, at)) / (nu * nv), -1.0, 1.0);
+}
+
 }  // namespace
 
 ElementQuality
-tetQuality(const std::array<Point3, 4>& p)
+tetQuality(const std::array<Point3, 4>& p, TetMeasures measures)
 {
+    const bool all = measures == TetMeasures::ALL;
     ElementQuality q;
     AngleCosines angles;
+    const TetEdgeLengths edge(p);
     const Point3 a = sub(p[1], p[0]), b = sub(p[2], p[0]), c = sub(p[3], p[0]);
     const double d = det(a, b, c);
     q.volume = d / 6.0;
@@ -134,7 +160,9 @@ tetQuality(const std::array<Point3, 4>& p)
     const int corner[4][4] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}};
     q.scaledJacobian = 1e300;
     for (const auto& k : corner) {
-        q.scaledJacobian = std::min(q.scaledJacobian, std::sqrt(2.0) * cornerJacobian(sub(p[k[1]], p[k[0]]), sub(p[k[2]], p[k[0]]), sub(p[k[3]], p[k[0]])));
+        const double l = edge.l[k[0]][k[1]] * edge.l[k[0]][k[2]] * edge.l[k[0]][k[3]];
+        const double jacobian = l > 0 ? det(sub(p[k[1]], p[k[0]]), sub(p[k[2]], p[k[0]]), sub(p[k[3]], p[k[0]])) / l : 0.0;
+        q.scaledJacobian = std::min(q.scaledJacobian, std::sqrt(2.0) * jacobian);
     }
     // The faces, all wound the same way, so the angle between two faces along their common edge
     // is 180 degrees minus the angle between their normals: six dihedrals from four normals.
@@ -143,31 +171,42 @@ tetQuality(const std::array<Point3, 4>& p)
     std::array<double, 4> length;
     double area = 0;
     for (int i = 0; i < 4; ++i) {
-        const auto& f = faces[i];
-        faceAngles(angles, std::array{p[f[0]], p[f[1]], p[f[2]]});
+        const int f[3] = {faces[i][0], faces[i][1], faces[i][2]};
+        for (int v = 0; v < 3; ++v) {
+            const int at = f[v], next = f[(v + 1) % 3], prev = f[(v + 2) % 3];
+            angles.face(cosineAt(p[at], p[next], p[prev], edge.l[at][next], edge.l[at][prev]));
+        }
         normal[i] = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
         length[i] = norm(normal[i]);
         area += 0.5 * length[i];
     }
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 4 && all; ++i) {
         for (int j = i + 1; j < 4; ++j) {
             const double l = length[i] * length[j];
             angles.dihedral(l > 0 ? std::clamp(-dot(normal[i], normal[j]) / l, -1.0, 1.0) : 1.0);
         }
     }
-    const int edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
-    q.edgeRatio = edgeRatio(p, edges);
+    double shortest = 1e300, longest = 0;
+    for (int i = 0; i < 4; ++i) {
+        for (int j = i + 1; j < 4; ++j) {
+            shortest = std::min(shortest, edge.l[i][j]);
+            longest = std::max(longest, edge.l[i][j]);
+        }
+    }
+    q.edgeRatio = shortest > 0 ? longest / shortest : INFINITY;
     // Circumradius from the edges at p0; inradius 3V / area.
     Point3 num{0, 0, 0};
     const Point3 bc = cross(b, c), ca = cross(c, a), ab = cross(a, b);
     for (int k = 0; k < 3; ++k) num[k] = dot(a, a) * bc[k] + dot(b, b) * ca[k] + dot(c, c) * ab[k];
     if (d != 0 && area > 0) {
         const double R = norm(num) / (2.0 * std::abs(d));
-        const double r = 3.0 * std::abs(q.volume) / area;
-        q.radiusRatio = R / (3.0 * r);
+        if (all) {
+            const double r = 3.0 * std::abs(q.volume) / area;
+            q.radiusRatio = R / (3.0 * r);
+        }
         q.shapeFactor = q.volume / (8.0 * R * R * R / (9.0 * std::sqrt(3.0)));
     } else {
-        q.radiusRatio = INFINITY;
+        if (all) q.radiusRatio = INFINITY;
         q.shapeFactor = 0;
     }
     angles.store(q);

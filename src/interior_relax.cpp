@@ -106,7 +106,7 @@ scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool st
             s.valid = false;
             return s;
         }
-        const ElementQuality q = tetQuality(corners);
+        const ElementQuality q = tetQuality(corners, TetMeasures::WARNING_CRITERIA);
         if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian))) {
             s.valid = false;
             return s;

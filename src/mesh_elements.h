@@ -41,9 +41,10 @@ public:
     {
         return sixTetVolume(position(n[0]), position(n[1]), position(n[2]), position(n[3]));
     }
+    /// Tet n's measures for the warning and error criteria (TetMeasures::WARNING_CRITERIA).
     ElementQuality tetQualityOf(const std::uint32_t* n) const
     {
-        return tetQuality({position(n[0]), position(n[1]), position(n[2]), position(n[3])});
+        return tetQuality({position(n[0]), position(n[1]), position(n[2]), position(n[3])}, TetMeasures::WARNING_CRITERIA);
     }
     const VolumeMesh& mesh() const { return mMesh; }
 

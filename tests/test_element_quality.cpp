@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace vdbmesh::test {
 namespace {
@@ -135,6 +136,37 @@ TEST(ElementQuality, WarningMarginIsBelowOneExactlyForWarnings)
         EXPECT_EQ(warningMargin(ElementShape::TET, q) < 1.0, warning) << n;
     }
     EXPECT_GT(warnings, 1000);
+}
+
+TEST(ElementQuality, WarningCriteriaMeasuresAreTheSameBitsAsAll)
+{
+    // The relaxation scores candidate positions with TetMeasures::WARNING_CRITERIA; the mesh it
+    // writes must not depend on that shortcut. Random tets, flat ones and ones with a
+    // repeated corner among them.
+    std::uint64_t seed = 2024;
+    auto next = [&] {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return double(seed >> 11) / double(1ull << 53) - 0.5;
+    };
+    const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    int degenerate = 0;
+    for (int n = 0; n < 50000; ++n) {
+        std::array<Point3, 4> p;
+        const double squash = n % 3 == 0 ? 1e-9 : 1.0;
+        for (auto& c : p) c = {next(), next(), squash * next()};
+        if (n % 7 == 0) p[3] = p[1];
+        const ElementQuality all = tetQuality(p), lean = tetQuality(p, TetMeasures::WARNING_CRITERIA);
+        degenerate += all.volume == 0.0;
+        EXPECT_TRUE(same(all.volume, lean.volume)) << n;
+        EXPECT_TRUE(same(all.scaledJacobian, lean.scaledJacobian)) << n;
+        EXPECT_TRUE(same(all.minFaceAngle, lean.minFaceAngle)) << n;
+        EXPECT_TRUE(same(all.maxFaceAngle, lean.maxFaceAngle)) << n;
+        EXPECT_TRUE(same(all.edgeRatio, lean.edgeRatio)) << n;
+        EXPECT_TRUE(same(all.shapeFactor, lean.shapeFactor)) << n;
+        EXPECT_EQ(isWarningElement(ElementShape::TET, all), isWarningElement(ElementShape::TET, lean)) << n;
+        EXPECT_TRUE(same(warningMargin(ElementShape::TET, all), warningMargin(ElementShape::TET, lean))) << n;
+    }
+    EXPECT_GT(degenerate, 1000);   // the branch without a circumsphere
 }
 
 }  // namespace

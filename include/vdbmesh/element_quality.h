@@ -41,9 +41,15 @@ struct ElementQuality
     double scaledJacobian = 1;
 };
 
+/// @brief Which of a tet's measures tetQuality computes: all, or only those isErrorElement,
+/// isWarningElement and warningMargin read (volume, scaled Jacobian, face angles, edge ratio,
+/// shape factor; the dihedrals and the radius ratio keep their defaults). The second is for
+/// searches that score many candidate positions; the measures it gives are the same bits.
+enum class TetMeasures : std::uint8_t { ALL, WARNING_CRITERIA };
+
 /// @brief Corners in ABAQUS order: tet 4, pyramid 5 (base counter-clockwise seen from the
 /// apex, apex last), hex 8.
-ElementQuality tetQuality(const std::array<Point3, 4>& p);
+ElementQuality tetQuality(const std::array<Point3, 4>& p, TetMeasures measures = TetMeasures::ALL);
 ElementQuality pyramidQuality(const std::array<Point3, 5>& p);
 ElementQuality hexQuality(const std::array<Point3, 8>& p);
 
