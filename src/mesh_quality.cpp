@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -69,34 +69,71 @@ facesOf(ElementShape s)
     return s == ElementShape::TET ? tet : s == ElementShape::PYRAMID ? pyramid : hex;
 }
 
-void
-countFaces(const CornerMesh& mesh, MeshQuality& q)
+using Corners = std::array<std::uint32_t, 4>;
+
+// Every element's faces as keys, in the order one sort of them all would give, without that
+// sort (20 M keys for a 4 M-element mesh): counted into buckets by their smallest corner, a
+// key's leading 32 bits, then each bucket sorted on its own, in parallel. A bucket's keys are
+// sorted values, so where the threads put them within it does not matter. `quads` receives
+// each quad face's corners in cyclic order, in element order, for the transition test.
+std::vector<detail::FaceKey>
+sortedFaceKeys(const CornerMesh& mesh, std::vector<Corners>& quads)
 {
     using Key = detail::FaceKey;
-    using Corners = std::array<std::uint32_t, 4>;
-    // Every element's faces, in element order, at offsets from a prefix sum over face counts.
     const std::size_t n = mesh.shapes.size();
-    std::vector<std::uint64_t> firstFace(n + 1, 0), firstQuad(n + 1, 0);
+    std::vector<std::uint64_t> firstQuad(n + 1, 0);
+    std::uint64_t faceCount = 0;
+    std::uint32_t largest = 0;
     for (std::size_t e = 0; e < n; ++e) {
         const auto& faces = facesOf(mesh.shapes[e]);
-        firstFace[e + 1] = firstFace[e] + faces.size();
+        faceCount += faces.size();
         firstQuad[e + 1] = firstQuad[e] + std::size_t(std::count_if(faces.begin(), faces.end(), [](const auto& f) { return f.size() == 4; }));
+        const std::size_t corners = mesh.shapes[e] == ElementShape::TET ? 4 : mesh.shapes[e] == ElementShape::PYRAMID ? 5 : 8;
+        for (std::size_t i = 0; i < corners; ++i) largest = std::max(largest, mesh.corners[e][i]);
     }
-    std::vector<Key> faces(firstFace[n]);
-    std::vector<Corners> quads(firstQuad[n]);   // each quad face's corners in cyclic order, for the transition test
+    auto smallestCorner = [&](std::size_t e, const std::vector<int>& f) {
+        std::uint32_t m = mesh.corners[e][std::size_t(f[0])];
+        for (std::size_t i = 1; i < f.size(); ++i) m = std::min(m, mesh.corners[e][std::size_t(f[i])]);
+        return m;
+    };
+    // next[b]: where bucket b's next key goes (first its count, then its start).
+    std::vector<std::atomic<std::uint64_t>> next(std::size_t(largest) + 2);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t e = r.begin(); e < r.end(); ++e) {
-            std::uint64_t face = firstFace[e], quad = firstQuad[e];
+            for (const auto& f : facesOf(mesh.shapes[e])) next[smallestCorner(e, f) + 1].fetch_add(1, std::memory_order_relaxed);
+        }
+    });
+    std::vector<std::uint64_t> start(next.size());
+    for (std::size_t b = 1; b < next.size(); ++b) {
+        start[b] = start[b - 1] + next[b].load(std::memory_order_relaxed);
+        next[b].store(start[b], std::memory_order_relaxed);
+    }
+    next[0].store(0, std::memory_order_relaxed);
+    std::vector<Key> keys(faceCount);
+    quads.resize(firstQuad[n]);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t e = r.begin(); e < r.end(); ++e) {
+            std::uint64_t quad = firstQuad[e];
             for (const auto& f : facesOf(mesh.shapes[e])) {
                 Corners k{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu};
                 for (std::size_t i = 0; i < f.size(); ++i) k[i] = mesh.corners[e][std::size_t(f[i])];
                 if (f.size() == 4) quads[quad++] = k;
-                faces[face++] = Key::of(k, int(f.size()));
+                keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] = Key::of(k, int(f.size()));
             }
         }
     });
-    // Equal keys are equal values, so the sorted order is the same whatever the threads.
-    tbb::parallel_sort(faces.begin(), faces.end());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, start.size() - 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t b = r.begin(); b < r.end(); ++b) std::sort(keys.begin() + std::ptrdiff_t(start[b]), keys.begin() + std::ptrdiff_t(start[b + 1]));
+    });
+    return keys;
+}
+
+void
+countFaces(const CornerMesh& mesh, MeshQuality& q)
+{
+    using Key = detail::FaceKey;
+    std::vector<Corners> quads;
+    const std::vector<Key> faces = sortedFaceKeys(mesh, quads);
     std::vector<Key> single;
     for (std::size_t i = 0; i < faces.size();) {
         std::size_t j = i + 1;
