@@ -24,6 +24,7 @@
 #include <cmath>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <limits>
@@ -262,13 +263,17 @@ public:
         mesh.edgeNodes = total.edges;
         mesh.centreNodes = total.centres;
         mesh.transitionFaces = total.transitions;
-        mesh.nodes.resize(3 * nodes);
-        mesh.hexes.resize(8 * total.hexes);
-        mesh.hexCase.resize(total.hexes);
-        mesh.tets.resize(4 * total.tets);
-        mesh.tetCase.resize(total.tets);
-        mesh.pyramids.resize(5 * total.pyramids);
-        mesh.pyramidCase.resize(total.pyramids);
+        // Hundreds of MB zero-filled, and first touched, on the threads rather than on one: this
+        // was the mesher's largest serial part (0.05 s of the vertebra 256^3's "classify" stage,
+        // 0.3 s on memory the machine had not touched yet).
+        tbb::parallel_invoke([&] { mesh.nodes.resize(3 * nodes); }, [&] { mesh.hexes.resize(8 * total.hexes); },
+            [&] { mesh.tets.resize(4 * total.tets); },
+            [&] {
+                mesh.hexCase.resize(total.hexes);
+                mesh.tetCase.resize(total.tets);
+                mesh.pyramids.resize(5 * total.pyramids);
+                mesh.pyramidCase.resize(total.pyramids);
+            });
 
         stage("number");
         UInt32Tree cornerIds(std::numeric_limits<std::uint32_t>::max());
