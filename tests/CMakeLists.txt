@@ -43,6 +43,8 @@ target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core ${ITK_LIBRARIES} nlohma
 target_compile_options(vdbmesh_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(vdbmesh_tests PRIVATE
   VDBMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  VDBMESH_CLI="$<TARGET_FILE:vdbmesh>")
-add_dependencies(vdbmesh_tests vdbmesh)
+  VDBMESH_CLI="$<TARGET_FILE:vdbmesh>"
+  VDBMESH_RSS_PROBE="$<TARGET_FILE:peak_rss_probe>")
+add_executable(peak_rss_probe support/peak_rss_probe.cpp)
+add_dependencies(vdbmesh_tests vdbmesh peak_rss_probe)
 gtest_discover_tests(vdbmesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

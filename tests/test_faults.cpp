@@ -17,7 +17,7 @@ leftovers(const TempDir& dir, const std::string& input)
     std::vector<std::string> out;
     for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
         const std::string name = e.path().filename().string();
-        if (name != input && name != ".stdout" && name != ".stderr") out.push_back(name);   // runCommand's capture
+        if (name != input && !isCommandCapture(name)) out.push_back(name);
     }
     return out;
 }

@@ -239,7 +239,7 @@ visibleFiles(const TempDir& dir, const std::string& keep)
     std::size_t n = 0;
     for (const auto& e : fs::directory_iterator(dir.path())) {
         const std::string name = e.path().filename().string();
-        if (name != ".stdout" && name != ".stderr" && name.rfind(keep, 0) != 0) ++n;
+        if (!isCommandCapture(name) && name.rfind(keep, 0) != 0) ++n;
     }
     return n;
 }

@@ -12,11 +12,19 @@ struct CommandResult
     int exitCode = -1;
     std::string out;   ///< stdout
     std::string err;   ///< stderr
-    long maxRssKb = 0; ///< peak resident memory of the command (and what it waited for), KiB
+    long maxRssKb = 0; ///< peak resident memory of the command (and what it waited for), KiB; 0 if unknown
 };
 
 /// @brief Runs `command` with /bin/sh in `workDir`, stdin from /dev/null.
 CommandResult runCommand(const std::string& command, const std::string& workDir);
+
+/// @brief True for the files runCommand leaves in its `workDir` (the command's output and its
+/// peak memory), which tests of "no other file is left" skip.
+inline bool
+isCommandCapture(const std::string& fileName)
+{
+    return fileName == ".stdout" || fileName == ".stderr" || fileName == ".peak_rss";
+}
 
 /// @brief True when CalculiX's `ccx` is on the PATH.
 inline bool
