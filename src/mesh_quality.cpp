@@ -5,11 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <numeric>
 
@@ -71,33 +73,57 @@ facesOf(ElementShape s)
 
 using Corners = std::array<std::uint32_t, 4>;
 
+std::size_t
+cornerCount(ElementShape s)
+{
+    return s == ElementShape::TET ? 4 : s == ElementShape::PYRAMID ? 5 : 8;
+}
+
+// Face `f` (of facesOf) of element `e`, its corners in the face's cyclic order; a triangle's
+// fourth is ~0u.
+Corners
+faceCorners(const CornerMesh& mesh, std::size_t e, const std::vector<int>& f)
+{
+    Corners c{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu};
+    for (std::size_t i = 0; i < f.size(); ++i) c[i] = mesh.corners[e][std::size_t(f[i])];
+    return c;
+}
+
 // Every element's faces as keys, in the order one sort of them all would give, without that
 // sort (20 M keys for a 4 M-element mesh): counted into buckets by their smallest corner, a
 // key's leading 32 bits, then each bucket sorted on its own, in parallel. A bucket's keys are
-// sorted values, so where the threads put them within it does not matter. `quads` receives
-// each quad face's corners in cyclic order, in element order, for the transition test.
+// sorted values, so where the threads put them within it does not matter.
 std::vector<detail::FaceKey>
-sortedFaceKeys(const CornerMesh& mesh, std::vector<Corners>& quads)
+sortedFaceKeys(const CornerMesh& mesh)
 {
     using Key = detail::FaceKey;
     const std::size_t n = mesh.shapes.size();
-    std::vector<std::uint64_t> firstQuad(n + 1, 0);
-    std::uint64_t faceCount = 0;
-    std::uint32_t largest = 0;
-    for (std::size_t e = 0; e < n; ++e) {
-        const auto& faces = facesOf(mesh.shapes[e]);
-        faceCount += faces.size();
-        firstQuad[e + 1] = firstQuad[e] + std::size_t(std::count_if(faces.begin(), faces.end(), [](const auto& f) { return f.size() == 4; }));
-        const std::size_t corners = mesh.shapes[e] == ElementShape::TET ? 4 : mesh.shapes[e] == ElementShape::PYRAMID ? 5 : 8;
-        for (std::size_t i = 0; i < corners; ++i) largest = std::max(largest, mesh.corners[e][i]);
-    }
+    struct Extent
+    {
+        std::uint64_t faces = 0;
+        std::uint32_t largestCorner = 0;
+    };
+    const Extent extent = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n), Extent{},
+        [&](const tbb::blocked_range<std::size_t>& r, Extent x) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                x.faces += facesOf(mesh.shapes[e]).size();
+                for (std::size_t i = 0; i < cornerCount(mesh.shapes[e]); ++i) x.largestCorner = std::max(x.largestCorner, mesh.corners[e][i]);
+            }
+            return x;
+        },
+        [](Extent a, const Extent& b) {
+            a.faces += b.faces;
+            a.largestCorner = std::max(a.largestCorner, b.largestCorner);
+            return a;
+        });
     auto smallestCorner = [&](std::size_t e, const std::vector<int>& f) {
         std::uint32_t m = mesh.corners[e][std::size_t(f[0])];
         for (std::size_t i = 1; i < f.size(); ++i) m = std::min(m, mesh.corners[e][std::size_t(f[i])]);
         return m;
     };
     // next[b]: where bucket b's next key goes (first its count, then its start).
-    std::vector<std::atomic<std::uint64_t>> next(std::size_t(largest) + 2);
+    std::vector<std::atomic<std::uint64_t>> next(std::size_t(extent.largestCorner) + 2);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t e = r.begin(); e < r.end(); ++e) {
             for (const auto& f : facesOf(mesh.shapes[e])) next[smallestCorner(e, f) + 1].fetch_add(1, std::memory_order_relaxed);
@@ -109,16 +135,11 @@ sortedFaceKeys(const CornerMesh& mesh, std::vector<Corners>& quads)
         next[b].store(start[b], std::memory_order_relaxed);
     }
     next[0].store(0, std::memory_order_relaxed);
-    std::vector<Key> keys(faceCount);
-    quads.resize(firstQuad[n]);
+    std::vector<Key> keys(extent.faces);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t e = r.begin(); e < r.end(); ++e) {
-            std::uint64_t quad = firstQuad[e];
             for (const auto& f : facesOf(mesh.shapes[e])) {
-                Corners k{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu};
-                for (std::size_t i = 0; i < f.size(); ++i) k[i] = mesh.corners[e][std::size_t(f[i])];
-                if (f.size() == 4) quads[quad++] = k;
-                keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] = Key::of(k, int(f.size()));
+                keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] = Key::of(faceCorners(mesh, e, f), int(f.size()));
             }
         }
     });
@@ -132,34 +153,66 @@ void
 countFaces(const CornerMesh& mesh, MeshQuality& q)
 {
     using Key = detail::FaceKey;
-    std::vector<Corners> quads;
-    const std::vector<Key> faces = sortedFaceKeys(mesh, quads);
-    std::vector<Key> single;
-    for (std::size_t i = 0; i < faces.size();) {
-        std::size_t j = i + 1;
-        while (j < faces.size() && faces[j] == faces[i]) ++j;
-        if (j - i == 1) {
-            ++q.boundaryFaces;
-            single.push_back(faces[i]);
-        } else if (j - i == 2) {
-            ++q.interiorFaces;
-        } else {
-            ++q.oversharedFaces;
+    const std::vector<Key> faces = sortedFaceKeys(mesh);
+    // Runs of equal keys, counted on the threads in chunks that begin where a run begins; each
+    // chunk keeps its single keys in order, so that joined in chunk order they stay sorted.
+    constexpr std::size_t kChunk = 1 << 16;
+    auto runBegin = [&](std::size_t i) {
+        i = std::min(i, faces.size());
+        while (i > 0 && i < faces.size() && faces[i] == faces[i - 1]) ++i;
+        return i;
+    };
+    struct Part
+    {
+        std::uint64_t boundary = 0, interior = 0, overshared = 0;
+        std::vector<Key> single;
+    };
+    std::vector<Part> parts((faces.size() + kChunk - 1) / kChunk);
+    tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t c) {
+        Part& part = parts[c];
+        const std::size_t end = runBegin((c + 1) * kChunk);
+        for (std::size_t i = runBegin(c * kChunk); i < end;) {
+            std::size_t j = i + 1;
+            while (j < faces.size() && faces[j] == faces[i]) ++j;
+            if (j - i == 1) {
+                ++part.boundary;
+                part.single.push_back(faces[i]);
+            } else if (j - i == 2) {
+                ++part.interior;
+            } else {
+                ++part.overshared;
+            }
+            i = j;
         }
-        i = j;
+    });
+    std::vector<Key> single;
+    for (const Part& part : parts) {
+        q.boundaryFaces += part.boundary;
+        q.interiorFaces += part.interior;
+        q.oversharedFaces += part.overshared;
+        single.insert(single.end(), part.single.begin(), part.single.end());
     }
     // A quad met by the two triangles of a diagonal split is a transition face, not boundary.
     auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) { return Key::of({a, b, c, 0}, 3); };
     auto unmatched = [&](const Key& k) { return std::binary_search(single.begin(), single.end(), k); };
-    for (const auto& c : quads) {
-        if (!unmatched(Key::of(c, 4))) continue;
-        const bool split02 = unmatched(tri(c[0], c[1], c[2])) && unmatched(tri(c[0], c[2], c[3]));
-        const bool split13 = unmatched(tri(c[1], c[2], c[3])) && unmatched(tri(c[1], c[3], c[0]));
-        if (split02 || split13) {
-            ++q.transitionFaces;
-            q.boundaryFaces -= 3;   // the quad and its two triangles were counted as boundary
-        }
-    }
+    const std::uint64_t transitions = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.shapes.size()), std::uint64_t(0),
+        [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t n) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                for (const auto& f : facesOf(mesh.shapes[e])) {
+                    if (f.size() != 4) continue;
+                    const Corners c = faceCorners(mesh, e, f);
+                    if (!unmatched(Key::of(c, 4))) continue;
+                    const bool split02 = unmatched(tri(c[0], c[1], c[2])) && unmatched(tri(c[0], c[2], c[3]));
+                    const bool split13 = unmatched(tri(c[1], c[2], c[3])) && unmatched(tri(c[1], c[3], c[0]));
+                    n += split02 || split13;
+                }
+            }
+            return n;
+        },
+        std::plus<>());
+    q.transitionFaces += transitions;
+    q.boundaryFaces -= 3 * transitions;   // each quad and its two triangles were counted as boundary
 }
 
 }  // namespace
@@ -184,23 +237,41 @@ CornerMesh::add(ElementShape shape, const std::array<std::uint32_t, 8>& elementC
 CornerMesh
 cornerMeshOf(const VolumeMesh& mesh)
 {
+    // What add() would give element by element, filled on the threads block by block: each
+    // block is one element type, named in the order the blocks come.
     CornerMesh c;
     c.nodes = mesh.nodes;
     const bool q = mesh.quadratic();
-    const std::size_t n = mesh.elementCount();
-    c.shapes.reserve(n);
-    c.corners.reserve(n);
-    c.typeOf.reserve(n);
-    auto add = [&](const std::vector<std::uint32_t>& conn, int count, ElementShape s, const char* type) {
-        for (std::size_t e = 0; e + std::size_t(count) <= conn.size(); e += std::size_t(count)) {
-            std::array<std::uint32_t, 8> k{};
-            std::copy(&conn[e], &conn[e] + count, k.begin());
-            c.add(s, k, type);
-        }
+    struct Block
+    {
+        const std::vector<std::uint32_t>& connectivity;
+        std::size_t count;
+        ElementShape shape;
+        const char* type;
     };
-    add(mesh.hexes, 8, ElementShape::HEX, q ? "C3D20R" : "C3D8");
-    add(mesh.tets, 4, ElementShape::TET, q ? "C3D10" : "C3D4");
-    add(mesh.pyramids, 5, ElementShape::PYRAMID, q ? "C3D20R (pyramid)" : "C3D5");
+    const Block blocks[] = {{mesh.hexes, 8, ElementShape::HEX, q ? "C3D20R" : "C3D8"},
+        {mesh.tets, 4, ElementShape::TET, q ? "C3D10" : "C3D4"},
+        {mesh.pyramids, 5, ElementShape::PYRAMID, q ? "C3D20R (pyramid)" : "C3D5"}};
+    std::size_t n = 0;
+    for (const Block& b : blocks) n += b.connectivity.size() / b.count;
+    c.shapes.resize(n);
+    c.corners.resize(n);
+    c.typeOf.resize(n);
+    std::size_t first = 0;
+    for (const Block& b : blocks) {
+        const std::size_t elements = b.connectivity.size() / b.count;
+        if (elements == 0) continue;
+        const auto type = std::uint8_t(c.typeNames.size());
+        c.typeNames.push_back(b.type);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, elements), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                c.shapes[first + e] = b.shape;
+                std::copy_n(&b.connectivity[e * b.count], b.count, c.corners[first + e].begin());
+                c.typeOf[first + e] = type;
+            }
+        });
+        first += elements;
+    }
     return c;
 }
 
