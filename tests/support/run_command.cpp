@@ -2,6 +2,7 @@
 
 #include "support/mesh_files.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sys/wait.h>
@@ -17,6 +18,7 @@ runCommand(const std::string& command, const std::string& workDir)
     // Through the probe, so that this one command's peak memory is known (peak_rss_probe.cpp
     // says why not wait4 here).
     CommandResult r;
+    std::remove(rss.c_str());   // no figure from an earlier command in the same folder
     const pid_t pid = fork();
     if (pid == 0) {
         execl(VDBMESH_RSS_PROBE, "peak_rss_probe", rss.c_str(), "/bin/sh", "-c", full.c_str(), static_cast<char*>(nullptr));
