@@ -14,6 +14,7 @@ option(VDBMESH_BENCH "Build the Google Benchmark target (scripts/bench.sh)" OFF)
 option(VDBMESH_BENCH_VTK "Build VTK's clip pipeline for comparison (scripts/bench.sh; needs libvtk9-dev)" OFF)
 option(VDBMESH_FUZZ "Build the libFuzzer targets, everything instrumented (clang; scripts/fuzz.sh)" OFF)
 option(VDBMESH_TSAN "Build with ThreadSanitizer (scripts/test.sh's third phase)" OFF)
+option(VDBMESH_JEMALLOC "Link the CLI with jemalloc, on transparent huge pages (cli/allocator.cpp)" ON)
 if(VDBMESH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -120,11 +121,11 @@ target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb nlohmann_jso
 
 # ---- the one CLI binary -----------------------------------------------------------------------
 add_executable(vdbmesh
+  cli/allocator.cpp
   cli/batch_command.cpp
   cli/batch_manifest.cpp
   cli/child_process.cpp
   cli/fe_run_command.cpp
-  cli/huge_pages.cpp
   cli/info_command.cpp
   cli/main.cpp
   cli/mesh_command.cpp
@@ -136,6 +137,14 @@ add_executable(vdbmesh
   cli/tables_command.cpp
 )
 target_link_libraries(vdbmesh PRIVATE vdbmesh_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The sanitizers bring their own malloc, so those builds keep glibc's.
+if(VDBMESH_JEMALLOC AND NOT (VDBMESH_SANITIZE OR VDBMESH_FUZZ OR VDBMESH_TSAN))
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+  target_link_libraries(vdbmesh PRIVATE PkgConfig::JEMALLOC)
+  target_compile_definitions(vdbmesh PRIVATE VDBMESH_WITH_JEMALLOC=1)
+  set(VDBMESH_CLI_USES_JEMALLOC ON)   # tests/test_profile.cpp checks the report says so
+endif()
 target_compile_options(vdbmesh PRIVATE -Wall -Wextra -Wpedantic)
 
 # ---- tests ------------------------------------------------------------------------------------

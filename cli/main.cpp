@@ -2,7 +2,6 @@
 // lives in its own cli/*_command.cpp and calls library stages.
 #include "batch_command.h"
 #include "fe_run_command.h"
-#include "huge_pages.h"
 #include "info_command.h"
 #include "mesh_command.h"
 #include "phantom_command.h"
@@ -24,7 +23,6 @@
 int
 main(int argc, char** argv)
 {
-    vdbmesh::cli::restartWithHugePages(argc, argv);
     CLI::App app{"vdbmesh " VDBMESH_VERSION
                  ": marching-cubes-smoothed voxel meshes of CT scans for ABAQUS and CalculiX"};
     vdbmesh::installInterruptionHandlers();

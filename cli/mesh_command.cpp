@@ -1,5 +1,6 @@
 #include "mesh_command.h"
 
+#include "allocator.h"
 #include "output_files.h"
 #include "stage_timer.h"
 
@@ -560,6 +561,7 @@ runMesh(const MeshOptions& opt)
     timings["total"] = timer.total();
     report["timings_s"] = timings;
     report["profile"] = profileJson(timer);
+    report["allocator"] = allocatorDescription();
     report["peak_rss_mb"] = peakRssMb();
     if (!opt.report.empty()) writeJsonFile(opt.report, report);
 

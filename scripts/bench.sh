@@ -11,7 +11,8 @@ cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVDBMESH_BENCH=ON -DVDBMES
 cmake --build build-bench -j "${VDBMESH_JOBS:-2}" --target vdbmesh vdbmesh_bench vtk_clip_pipeline
 
 echo "== mesher alone (Google Benchmark, median of $reps) =="
-# The CLI restarts itself on huge pages (cli/huge_pages.h); the benchmark binary gets them here.
+# The CLI runs on huge pages through jemalloc (cli/allocator.cpp); the benchmark binary gets
+# them from glibc's malloc here.
 GLIBC_TUNABLES=glibc.malloc.hugetlb=1 build-bench/vdbmesh_bench --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
     --benchmark_filter='.*' 2>/dev/null | grep -E "Benchmark|median"
 

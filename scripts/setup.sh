@@ -8,7 +8,7 @@ packages=(
     cmake g++ make pkg-config
     libopenvdb-dev libtbb-dev libboost-iostreams-dev libblosc-dev zlib1g-dev libimath-dev
     libinsighttoolkit5-dev
-    libcli11-dev nlohmann-json3-dev libssl-dev
+    libcli11-dev nlohmann-json3-dev libssl-dev libjemalloc-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     calculix-ccx
     python3-meshio python3-openvdb   # tests: independent readers of the .msh, .stl, .ply and .vdb outputs

@@ -45,6 +45,9 @@ target_compile_definitions(vdbmesh_tests PRIVATE
   VDBMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VDBMESH_CLI="$<TARGET_FILE:vdbmesh>"
   VDBMESH_RSS_PROBE="$<TARGET_FILE:peak_rss_probe>")
+if(VDBMESH_CLI_USES_JEMALLOC)
+  target_compile_definitions(vdbmesh_tests PRIVATE VDBMESH_CLI_JEMALLOC=1)
+endif()
 add_executable(peak_rss_probe support/peak_rss_probe.cpp)
 add_dependencies(vdbmesh_tests vdbmesh peak_rss_probe)
 gtest_discover_tests(vdbmesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -55,5 +55,29 @@ TEST(Profile, TotalIsWithinFivePercentOfTheWallTimeMeasuredOutside)
     EXPECT_NE(r.out.find("total"), std::string::npos) << r.out;
 }
 
+// The report says which allocator the run used; the normal build's is jemalloc on huge pages
+// (cli/allocator.cpp), and MALLOC_CONF in the environment overrides that, as the README says.
+TEST(Profile, ReportNamesTheAllocatorAndItsHugePageMode)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 48,48,40 -q -o v.nii", dir.path().string()).exitCode, 0);
+    auto allocatorOf = [&](const std::string& environment) {
+        const auto r = runCommand(environment + cli + " mesh v.nii --iso 150 -o v.vtu --report r.json -q", dir.path().string());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        std::ifstream in(dir.file("r.json"));
+        return nlohmann::json::parse(in)["allocator"].get<std::string>();
+    };
+#ifdef VDBMESH_CLI_JEMALLOC
+    const std::string normal = allocatorOf("");
+    EXPECT_EQ(normal.rfind("jemalloc ", 0), 0u) << normal;
+    EXPECT_NE(normal.find(", thp always"), std::string::npos) << normal;
+    const std::string without = allocatorOf("MALLOC_CONF=thp:default ");
+    EXPECT_NE(without.find(", thp default"), std::string::npos) << without;
+#else
+    EXPECT_EQ(allocatorOf(""), "glibc malloc") << "a build without jemalloc (sanitizers, or -DVDBMESH_JEMALLOC=OFF)";
+#endif
+}
+
 }  // namespace
 }  // namespace vdbmesh::test
