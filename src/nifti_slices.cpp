@@ -100,13 +100,6 @@ NiftiSliceReader::readSlice(float* out)
     case 64: convert<double>(raw_.data(), n, sw, rescale_, slope, inter, out); break;
     default: throw InputError(path_ + ": NIfTI datatype " + std::to_string(layout_.datatype) + " cannot be read in slices");
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        if (std::isfinite(out[i])) continue;
-        std::ostringstream m;
-        m << path_ << ": voxel value(s) are NaN or infinite (the first at index " << i % std::size_t(layout_.dims[0]) << ","
-          << i / std::size_t(layout_.dims[0]) << "," << nextSlice_ << ")";
-        throw InputError(m.str());
-    }
     ++nextSlice_;
 }
 

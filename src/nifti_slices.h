@@ -28,8 +28,10 @@ public:
     bool convertible() const { return convertible_; }
     const std::array<int, 3>& dims() const { return layout_.dims; }
 
-    /// @brief The next slice, nx * ny values, x fastest.
-    /// @throw InputError naming the file: data truncated, a NaN or infinite value.
+    /// @brief The next slice, nx * ny values, x fastest. Values are not checked for NaN or
+    /// infinity here: the caller's own pass over every voxel does that (stream_scan.cpp), on
+    /// the threads, rather than this serial reader a second time.
+    /// @throw InputError naming the file: data truncated.
     void readSlice(float* out);
 
 private:

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <future>
 #include <limits>
+#include <sstream>
 
 namespace vdbmesh {
 
@@ -42,6 +43,54 @@ insideThreshold(double iso)
         f = std::nextafter(f, -std::numeric_limits<float>::infinity());
     }
     return f;
+}
+
+// One pass over every voxel of a slice: its minimum, its inside flags (value >= threshold) and
+// whether any value is NaN or infinite. This pass reads every voxel of the scan, so it is
+// written for the vectorizer: restrict pointers, no early exit, and 16 running minima rather
+// than one (GCC does not vectorize a float min reduction without -ffast-math).
+struct SliceSummary
+{
+    float minimum = std::numeric_limits<float>::infinity();
+    bool finite = true;
+};
+
+SliceSummary
+summariseSlice(const float* __restrict values, std::size_t n, float threshold, std::uint8_t* __restrict inside)
+{
+    constexpr std::size_t kLanes = 16;
+    float lane[kLanes];
+    std::fill(lane, lane + kLanes, std::numeric_limits<float>::infinity());
+    std::uint32_t nonFinite = 0;   // an exponent of all ones: NaN or infinity
+    auto visit = [&](std::size_t i, float& least) {
+        const float v = values[i];
+        least = v < least ? v : least;
+        std::uint32_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        nonFinite |= std::uint32_t((bits & 0x7f800000u) == 0x7f800000u);
+        inside[i] = v >= threshold;
+    };
+    std::size_t i = 0;
+    for (; i + kLanes <= n; i += kLanes) {
+        for (std::size_t j = 0; j < kLanes; ++j) visit(i + j, lane[j]);
+    }
+    for (; i < n; ++i) visit(i, lane[0]);
+    SliceSummary out;
+    for (const float m : lane) out.minimum = std::min(out.minimum, m);
+    out.finite = nonFinite == 0;
+    return out;
+}
+
+// Whether a row of up to one leaf's width holds a 1 (a full row is one 8-byte word).
+bool
+anyNear(const std::uint8_t* row, int width)
+{
+    if (width == kSlab) {
+        std::uint64_t word;
+        std::memcpy(&word, row, sizeof word);
+        return word != 0;
+    }
+    return std::find(row, row + width, std::uint8_t(1)) != row + width;
 }
 
 }  // namespace
@@ -81,6 +130,14 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
     // appended in slice order.
     const std::size_t ringCount = std::size_t(ringSlices);
     std::vector<float> sliceMinimum(ringCount);
+    std::vector<char> sliceFinite(ringCount);
+    auto throwNonFinite = [&](const float* v, int z) {
+        const std::size_t i = std::size_t(std::find_if(v, v + plane, [](float x) { return !std::isfinite(x); }) - v);
+        std::ostringstream m;
+        m << path << ": voxel value(s) are NaN or infinite (the first at index " << i % std::size_t(nx) << "," << i / std::size_t(nx)
+          << "," << z << ")";
+        throw InputError(m.str());
+    };
     std::vector<std::vector<MaskRuns::Run>> sliceRuns(ringCount);
     std::vector<std::vector<std::uint32_t>> sliceRowEnds(ringCount);
     float minimum = std::numeric_limits<float>::infinity();
@@ -97,12 +154,9 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
             insidePlane.resize(plane);
             std::uint8_t* in = insidePlane.data();
             const std::size_t r = std::size_t(z % ringSlices);
-            float m = std::numeric_limits<float>::infinity();
-            for (std::size_t i = 0; i < plane; ++i) {
-                m = std::min(m, v[i]);
-                in[i] = v[i] >= threshold;
-            }
-            sliceMinimum[r] = m;
+            const SliceSummary summary = summariseSlice(v, plane, threshold, in);
+            sliceMinimum[r] = summary.minimum;
+            sliceFinite[r] = summary.finite;
             auto& runs = sliceRuns[r];
             auto& rowEnds = sliceRowEnds[r];
             runs.clear();
@@ -122,6 +176,7 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
         });
         for (int z = first; z < upTo; ++z) {
             const std::size_t r = std::size_t(z % ringSlices);
+            if (!sliceFinite[r]) throwNonFinite(&values[slot(z)], z);   // the first such slice, whatever the threads
             minimum = std::min(minimum, sliceMinimum[r]);
             std::uint32_t begin = 0;
             for (const std::uint32_t end : sliceRowEnds[r]) {
@@ -178,8 +233,7 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
                 const std::uint8_t* n = &near[std::size_t(z - z0) * plane];
                 const float* v = &values[slot(z)];
                 for (int y = y0; y < std::min(y0 + kSlab, ny); ++y) {
-                    const std::uint8_t* rowNear = n + std::size_t(x0) + std::size_t(y) * std::size_t(nx);
-                    if (std::find(rowNear, rowNear + (xEnd - x0), std::uint8_t(1)) == rowNear + (xEnd - x0)) continue;
+                    if (!anyNear(n + std::size_t(x0) + std::size_t(y) * std::size_t(nx), xEnd - x0)) continue;
                     for (int x = x0; x < xEnd; ++x) {
                         const std::size_t i = std::size_t(x) + std::size_t(y) * std::size_t(nx);
                         if (!n[i]) continue;
