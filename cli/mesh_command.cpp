@@ -253,9 +253,9 @@ runMesh(const MeshOptions& opt)
         startup.peakRssMb = peakRssMb();
         timer.addFinished(startup);
     }
-    // The provenance hash reads the whole input once more, on its own thread beside the read
-    // (which is serial). It overlaps the read but still takes a core's time (0.7 s for a 1 GB
-    // scan), and the preparation waits for it when the read finishes first.
+    // The provenance hash reads the whole input once more, on its own thread. SHA-256 is
+    // serial and takes a core for 0.6 s a GB, longer than the streamed read of the same scan, so
+    // it is waited for only when the heading is written: the mesher runs beside it meanwhile.
     std::future<std::string> inputHash = std::async(std::launch::async, [input = opt.input] { return sha256File(input); });
     timer.start("read");
     LoadOptions load;
@@ -363,7 +363,6 @@ runMesh(const MeshOptions& opt)
         timer.start("grid");
         scan = denseToScan(image);
     }
-    const std::string hash = inputHash.get();
     const auto dims = scan.indexBox.dim();
 
     MeshParams params;
@@ -457,6 +456,8 @@ runMesh(const MeshOptions& opt)
         timer.start("quality");
         quality = measureMeshQuality(cornerMeshOf(mesh));
     }
+    timer.start("input hash");   // what is left of it
+    const std::string hash = inputHash.get();
     timer.start("write");
     MeshFileOptions fileOptions;
     fileOptions.dialect = dialect;
