@@ -25,12 +25,16 @@ build-bench/vdbmesh phantom spine --dims 160,160,400 --noise 40 -o "$work/spine.
 field() { grep -o "\"$2\": *[0-9.e+-]*" "$1" | head -1 | sed 's/.*: *//'; }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 
+# Every timed run writes a new file, as the I/O floor below does: rewriting a file that was just
+# written makes ext4 start writing the old one back (auto_da_alloc, on rename and on truncate
+# alike), which costs either pipeline 0.3 s of the vertebra's 0.2 GB and is not theirs.
 echo "== whole run: vdbmesh mesh ... -o X.inp (median of $reps) =="
 printf "%-22s %8s %10s %12s %14s %10s\n" input threads elements "wall s" "elements/s" "RSS MB"
 for input in vertebra256 spine; do
     for threads in 1 2; do
         walls=(); rss=(); elements=0
         for ((r = 0; r < reps; r++)); do
+            rm -f "$work/out.inp"
             build-bench/vdbmesh mesh "$work/$input.nii.gz" --iso 150 --threads "$threads" \
                 -o "$work/out.inp" --report "$work/r.json" -q
             walls+=("$(field "$work/r.json" total)")
@@ -67,6 +71,7 @@ for entry in "${inputs[@]}"; do
     iso=${entry##*:}
     walls=(); rss=(); cells=0
     for ((r = 0; r < reps; r++)); do
+        rm -f "$work/vtk.vtu"
         line=$(/usr/bin/time -f "rss_kb=%M" build-bench/vtk_clip_pipeline "$work/$input.nii" "$iso" "$work/vtk.vtu" 2>"$work/time.txt")
         walls+=("$(echo "$line" | sed 's/.*total_s=\([0-9.]*\).*/\1/')")
         rss+=("$(sed -n 's/rss_kb=//p' "$work/time.txt")")
@@ -82,6 +87,7 @@ for entry in "${inputs[@]}"; do
         for threads in 1 2; do
             walls=(); rss=(); elements=0
             for ((r = 0; r < reps; r++)); do
+                rm -f "$work/out.vtu"
                 build-bench/vdbmesh mesh "$work/$input.nii" --iso "$iso" --threads "$threads" "${extra[@]}" \
                     -o "$work/out.vtu" --report "$work/r.json" --profile -q >/dev/null
                 walls+=("$(field "$work/r.json" total_wall_s)")
