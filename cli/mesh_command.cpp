@@ -456,8 +456,14 @@ runMesh(const MeshOptions& opt)
         timer.start("quality");
         quality = measureMeshQuality(cornerMeshOf(mesh));
     }
-    timer.start("input hash");   // what is left of it
-    const std::string hash = inputHash.get();
+    // .inp and .vtu keep the heading whole: their digest is written into it last, so that what
+    // is left of the hash overlaps the write. Other formats wait for it here.
+    const bool digestLast = takesLateText(opt.output);
+    std::string hash;
+    if (!digestLast) {
+        timer.start("input hash");
+        hash = inputHash.get();
+    }
     timer.start("write");
     MeshFileOptions fileOptions;
     fileOptions.dialect = dialect;
@@ -466,13 +472,20 @@ runMesh(const MeshOptions& opt)
     for (const auto& [label, name] : labelNames) fileOptions.labelSetNames[label] = abaqusSetName(name);
     fileOptions.heading = {
         "vdbmesh " VDBMESH_VERSION,
-        "input: " + opt.input + " (" + what + ") sha256 " + hash,
+        "input: " + opt.input + " (" + what + ") sha256 " + (digestLast ? kLateTextPlaceholder : hash),
         "options: iso=" + formatNumber(opt.iso) + " sdf=" + formatNumber(opt.sdf) + (opt.warp > 0 ? " warp=" + formatNumber(opt.warp) : "") +
             (relax > 0 ? " relax=" + std::to_string(relax) + " relax-shift=" + formatNumber(opt.relaxShift) : "") + " mode=" +
             elementModeName(mode) + (opt.order == 2 ? " order=2" : "") + " dialect=" + inpDialectName(dialect) + " space=" + (opt.ras ? "RAS" : "LPS") +
             " largest=" + (opt.largest ? "yes" : "no") + " min-volume=" + formatNumber(opt.minVolume) +
             " fill-cavities=" + (opt.fillCavities ? "yes" : "no") + seedText(opt.seeds) + labelText(opt),
     };
+    if (digestLast) {
+        fileOptions.lateText = [&] {
+            timer.start("input hash");   // the wait, and the rename after it
+            hash = inputHash.get();
+            return hash;
+        };
+    }
     writeMesh(opt.output, mesh, fileOptions);
     timer.stop();
 

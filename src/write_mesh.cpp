@@ -394,7 +394,36 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
     out.put("\n  </AppendedData>\n</VTKFile>\n");
 }
 
+// Replaces the heading's placeholder in the written file: its first occurrence, which is
+// the heading's, since the heading comes before any mesh data and nothing before it holds NULs.
+void
+putLateText(const std::string& written, const std::string& shown, const MeshFileOptions& options)
+{
+    if (!takesLateText(shown)) throw std::logic_error("writeMesh: late text is for .inp and .vtu");
+    std::size_t headingBytes = 4096;
+    for (const auto& line : options.heading) headingBytes += line.size();
+    std::fstream file(written, std::ios::binary | std::ios::in | std::ios::out);
+    std::string head(headingBytes, '\0');
+    file.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(file.gcount()));
+    file.clear();
+    const auto at = head.find(kLateTextPlaceholder);
+    if (at == std::string::npos) throw std::logic_error("writeMesh: late text without its placeholder in the heading");
+    const std::string text = options.lateText();
+    if (text.size() != kLateTextPlaceholder.size()) throw std::logic_error("writeMesh: late text of the wrong length");
+    file.seekp(std::streamoff(at));
+    file.write(text.data(), std::streamsize(text.size()));
+    file.close();
+    if (!file) throw OutputError(shown + ": write failed (disk full?)");
+}
+
 }  // namespace
+
+bool
+takesLateText(const std::string& path)
+{
+    return endsWith(path, ".inp") || endsWith(path, ".vtu");
+}
 
 bool
 isMeshFileExtension(const std::string& path)
@@ -425,6 +454,7 @@ writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions
         detail::writePly(out, mesh, options);
     }
     out.close();
+    if (options.lateText) putLateText(file.temporaryPath(), path, options);
     file.commit();
 }
 

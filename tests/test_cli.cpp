@@ -5,6 +5,8 @@
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
+#include "vdbmesh/file_hash.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -61,6 +63,27 @@ TEST(Cli, PhantomThenMeshWritesAValidMeshAndReport)
     EXPECT_NE(m.heading[1].find("sha256"), std::string::npos);
     EXPECT_NE(m.heading[2].find("iso=150"), std::string::npos);
     for (const auto& h : m.heading) EXPECT_EQ(h.find("thread"), std::string::npos) << h;
+}
+
+// The digest is written into the heading after the mesh (MeshFileOptions::lateText), so both
+// formats that take it are checked against the input's SHA-256 worked out here.
+TEST(Cli, HeadingAndReportHoldTheInputsSha256)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 48,48,40 -q -o v.nii", dir.path().string()).exitCode, 0);
+    const std::string digest = sha256File(dir.file("v.nii"));
+    ASSERT_EQ(digest.size(), 64u);
+    for (const char* output : {"v.inp", "v.vtu"}) {
+        const auto r = runCommand(cli + " mesh v.nii --iso 150 -q -o " + output + " --report r.json", dir.path().string());
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const std::string bytes = readBytes(dir.file(output));
+        const std::string head = bytes.substr(0, 1024);
+        EXPECT_NE(head.find("(image file) sha256 " + digest), std::string::npos) << output << ":\n" << head;
+        EXPECT_EQ(head.find('\0'), std::string::npos) << output << ": the placeholder is still in the heading";
+        std::ifstream in(dir.file("r.json"));
+        EXPECT_EQ(nlohmann::json::parse(in)["input"]["sha256"].get<std::string>(), digest) << output;
+    }
 }
 
 TEST(Cli, MissingInputFailsWithOneLineAndNoOutput)

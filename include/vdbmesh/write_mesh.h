@@ -7,6 +7,7 @@
 #include "vdbmesh/volume_mesh.h"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -31,7 +32,20 @@ struct MeshFileOptions
     /// .inp only, optional: node sets INFERIOR/SUPERIOR, element-face surfaces, materials and
     /// sections, and the load step, written after the mesh.
     const FeModel* model = nullptr;
+    /// .inp and .vtu, optional: text known only once the mesh is written. The heading then
+    /// holds kLateTextPlaceholder once, and writeMesh() puts what this returns (as long) in
+    /// its place before the file takes its name. The CLI's input digest comes this way, so
+    /// that the hash still running on its own thread overlaps the write.
+    std::function<std::string()> lateText;
 };
+
+/// Where MeshFileOptions::lateText goes: 64 NUL characters (the length of a SHA-256 in hex),
+/// which no path or option text in a heading can hold.
+inline const std::string kLateTextPlaceholder(64, '\0');
+
+/// @brief Whether the format of `path` writes the heading whole and so takes
+/// MeshFileOptions::lateText: .inp and .vtu.
+bool takesLateText(const std::string& path);
 
 /// The formats writeMesh() knows, for messages.
 constexpr const char* kMeshFormatsHint =
