@@ -12,26 +12,43 @@ option(VDBMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(VDBMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VDBMESH_BENCH "Build the Google Benchmark target (scripts/bench.sh)" OFF)
 option(VDBMESH_BENCH_VTK "Build VTK's clip pipeline for comparison (scripts/bench.sh; needs libvtk9-dev)" OFF)
-option(VDBMESH_FUZZ "Build the libFuzzer targets, everything instrumented (clang; scripts/fuzz.sh)" OFF)
-option(VDBMESH_TSAN "Build with ThreadSanitizer (scripts/test.sh's third phase)" OFF)
+option(VDBMESH_FUZZ "Also build the libFuzzer targets: ASan + UBSan + coverage over everything (clang; scripts/fuzz.sh)" OFF)
+option(VDBMESH_TSAN "Build with ThreadSanitizer (scripts/test.sh's tsan phase)" OFF)
 option(VDBMESH_JEMALLOC "Link the CLI with jemalloc, on transparent huge pages (cli/allocator.cpp)" ON)
-if(VDBMESH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
-endif()
 if(VDBMESH_FUZZ)
+  set(VDBMESH_SANITIZE ON)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "VDBMESH_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-    -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/sanitizer_ignorelist.txt
-    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt
-    -Wno-builtin-macro-redefined "SHELL:-include ${PROJECT_SOURCE_DIR}/tests/fuzz/itk_clang_compat.h")
+endif()
+if(VDBMESH_SANITIZE)
+  # One build serves the sanitized suite and the fuzz targets (scripts/test.sh): with
+  # VDBMESH_FUZZ the whole build also carries libFuzzer's coverage counters, which cost the
+  # suite little; only the fuzz targets link libFuzzer's main.
+  set(sanitizers address,undefined)
+  if(VDBMESH_FUZZ)
+    set(sanitizers fuzzer-no-link,${sanitizers})
+  endif()
+  add_compile_options(-fsanitize=${sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(
+      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/sanitizer_ignorelist.txt
+      -Wno-builtin-macro-redefined "SHELL:-include ${PROJECT_SOURCE_DIR}/tests/fuzz/itk_clang_compat.h")
+    if(VDBMESH_FUZZ)
+      add_compile_options(-fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+    endif()
+  endif()
 endif()
 if(VDBMESH_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+if(VDBMESH_SANITIZE OR VDBMESH_TSAN)
+  # The sanitizer trees compile at -O1 with line tables only (-g1, the file:line their reports
+  # print), whatever the build type: the ASan suite ran in 10 minutes instead of 22 at -O0, and
+  # a TSan translation unit compiles in 58% of its -O2 -g time (docs/testing.md).
+  add_compile_options(-O1 -g1)
 endif()
 
 # Debian's FindOpenVDB.cmake lives outside CMake's default module path (OPENVDB.md §1).
@@ -108,7 +125,7 @@ add_library(vdbmesh_core STATIC
   src/cell_table/render_cell_tables.cpp
 )
 target_include_directories(vdbmesh_core PUBLIC include PRIVATE src)
-if(VDBMESH_SANITIZE OR VDBMESH_FUZZ)
+if(VDBMESH_SANITIZE)
   # ITK 5.2's neighborhood iterators (itkConstNeighborhoodIterator.hxx, instantiated here by the
   # distance map and morphology filters) offset a null pointer, which UBSan's pointer-overflow
   # check aborts on. That is ITK's header code, not ours: only this check, only these files.
@@ -138,7 +155,7 @@ add_executable(vdbmesh
 )
 target_link_libraries(vdbmesh PRIVATE vdbmesh_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The sanitizers bring their own malloc, so those builds keep glibc's.
-if(VDBMESH_JEMALLOC AND NOT (VDBMESH_SANITIZE OR VDBMESH_FUZZ OR VDBMESH_TSAN))
+if(VDBMESH_JEMALLOC AND NOT (VDBMESH_SANITIZE OR VDBMESH_TSAN))
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
   target_link_libraries(vdbmesh PRIVATE PkgConfig::JEMALLOC)

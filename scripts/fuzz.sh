@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz, clang with -fsanitize=fuzzer,address,undefined over
-# the whole library) and runs each for a while on its corpus.
+# Builds the libFuzzer targets in the asan tree (scripts/build_tree.sh: clang, ASan + UBSan and
+# libFuzzer's coverage over the whole library, the tree the sanitized suite runs in) and runs
+# each for a while on its corpus.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     (default 600 s, every target)
 #   FUZZ_PARALLEL=N  targets run at once (default 2: this project's machines have 2 cores)
-# The corpus grows in build-fuzz/corpus/TARGET (seeded from tests/fuzz/seeds/TARGET); crashing
-# inputs go to build-fuzz/artifacts/TARGET; each run's libFuzzer log is build-fuzz/logs/TARGET.log.
+# The corpus grows in build-asan/fuzz/corpus/TARGET (seeded from tests/fuzz/seeds/TARGET);
+# crashing inputs go to build-asan/fuzz/artifacts/TARGET; each run's libFuzzer log is
+# build-asan/fuzz/logs/TARGET.log.
 # Prints executions, coverage and findings per target; exits non-zero on any finding.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,16 +18,15 @@ targets=("$@")
 parallel=${FUZZ_PARALLEL:-2}
 
 bash scripts/setup.sh
-echo "== build (clang, libFuzzer + ASan + UBSan) =="
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DVDBMESH_FUZZ=ON -DVDBMESH_BUILD_TESTS=OFF >/dev/null
-cmake --build build-fuzz -j "${VDBMESH_JOBS:-2}" --target "${targets[@]}"
+echo "== build (asan tree: clang, libFuzzer + ASan + UBSan) =="
+bash scripts/build_tree.sh asan "${targets[@]}"
+fuzz=build-asan/fuzz
 
 run_target() {
-    local t=$1 dir=build-fuzz
+    local t=$1 dir=$fuzz
     mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t" "$dir/logs" "$dir/tmp/$t"
     # -rss_limit_mb: a header that makes a reader allocate without bound is a finding.
-    TMPDIR="$dir/tmp/$t" "$dir/tests/fuzz/$t" -max_total_time="$seconds" -timeout=30 \
+    TMPDIR="$dir/tmp/$t" "build-asan/tests/fuzz/$t" -max_total_time="$seconds" -timeout=30 \
         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t/" \
         "$dir/corpus/$t" "tests/fuzz/seeds/$t" >"$dir/logs/$t.log" 2>&1
 }
@@ -35,22 +36,22 @@ pids=() names=() failed=0
 for t in "${targets[@]}"; do
     run_target "$t" & pids+=($!) names+=("$t")
     if [ ${#pids[@]} -ge "$parallel" ]; then
-        wait "${pids[0]}" || { echo "${names[0]}: FAILED (build-fuzz/logs/${names[0]}.log)"; failed=1; }
+        wait "${pids[0]}" || { echo "${names[0]}: FAILED ($fuzz/logs/${names[0]}.log)"; failed=1; }
         pids=("${pids[@]:1}") names=("${names[@]:1}")
     fi
 done
 for i in "${!pids[@]}"; do
-    wait "${pids[$i]}" || { echo "${names[$i]}: FAILED (build-fuzz/logs/${names[$i]}.log)"; failed=1; }
+    wait "${pids[$i]}" || { echo "${names[$i]}: FAILED ($fuzz/logs/${names[$i]}.log)"; failed=1; }
 done
 
 printf '%-20s %12s %10s %8s %10s %9s\n' target executions exec/s cov features findings
 for t in "${targets[@]}"; do
-    log=build-fuzz/logs/$t.log
+    log=$fuzz/logs/$t.log
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{print $2}' | tail -1 || true)
     rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{print $2}' | tail -1 || true)
     cov=$(grep -o 'cov: [0-9]*' "$log" | awk '{print $2}' | tail -1 || true)
     ft=$(grep -o 'ft: [0-9]*' "$log" | awk '{print $2}' | tail -1 || true)
-    findings=$(find "build-fuzz/artifacts/$t" -type f | wc -l)
+    findings=$(find "$fuzz/artifacts/$t" -type f | wc -l)
     printf '%-20s %12s %10s %8s %10s %9s\n' "$t" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" "$findings"
     [ "$findings" -eq 0 ] || failed=1
 done

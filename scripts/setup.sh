@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-    cmake g++ make pkg-config
+    cmake g++ make ninja-build pkg-config
     libopenvdb-dev libtbb-dev libboost-iostreams-dev libblosc-dev zlib1g-dev libimath-dev
     libinsighttoolkit5-dev
     libcli11-dev nlohmann-json3-dev libssl-dev libjemalloc-dev

@@ -1,50 +1,151 @@
 #!/usr/bin/env bash
-# Sets everything up and runs every test: installs missing Debian packages, configures, builds
-# and runs ctest; then the same suite under AddressSanitizer + UBSan; then a short run of each
-# libFuzzer target (scripts/fuzz.sh); then the tests of the parallel stages under
-# ThreadSanitizer.
-# Usage: scripts/test.sh            (everything)
-#        VDBMESH_SKIP_SANITIZE=1 scripts/test.sh   (the release-like build only)
-#        VDBMESH_FUZZ_SECONDS=N    seconds per fuzz target (default 20)
-set -euo pipefail
+# Sets everything up and runs every test; this is what CI runs (.ci/run). Phases
+# (docs/testing.md says what each checks and how long it takes):
+#   normal  build/ (GCC, RelWithDebInfo): every case
+#   asan    build-asan/ (clang, ASan + UBSan + libFuzzer coverage, -O1): every case but the
+#           quadratic torsion solves
+#   fuzz    each libFuzzer target for 20 s, built in the asan tree (scripts/fuzz.sh)
+#   tsan    build-tsan/ against oneTBB built with TSan: the cases of the parallel stages
+# Every phase runs to its end whatever failed before it; then one line per phase and
+# "N passed, M failed" over all of them; the exit status is non-zero if anything failed.
+# Under CI (CI set) a skipped case counts as failed: CI has ../shared and every tool.
+# Usage: scripts/test.sh           everything (what CI runs)
+#        scripts/test.sh --quick   the edit loop: build/ built incrementally, the `unit` cases
+#                                  minus `exhaustive` and `slow` (under 3 minutes after a touch)
+#   VDBMESH_SKIP_SANITIZE=1  the normal phase only
+#   VDBMESH_FUZZ_SECONDS=N   seconds per fuzz target (default 20)
+#   VDBMESH_JOBS=N           parallel jobs (default 2, the CI machine's cores)
+set -uo pipefail
 cd "$(dirname "$0")/.."
 
-bash scripts/setup.sh
-jobs=${VDBMESH_JOBS:-2}   # OpenVDB translation units need ~1 GB each: keep -j small
+quick=0
+case "${1:-}" in
+    --quick) quick=1 ;;
+    "") ;;
+    *) echo "usage: scripts/test.sh [--quick]" >&2; exit 2 ;;
+esac
 
-echo "== build (RelWithDebInfo) =="
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j "$jobs"
-echo "== tests =="
-ctest --test-dir build --output-on-failure -j "$jobs"
+bash scripts/setup.sh || { echo "test: scripts/setup.sh failed" >&2; exit 1; }
+jobs=${VDBMESH_JOBS:-2}
+logs=build-logs
+mkdir -p "$logs"
+rm -f "$logs"/summary.txt
+total_passed=0 total_failed=0
 
-if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
-    echo "== build (ASan + UBSan) =="
-    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVDBMESH_SANITIZE=ON >/dev/null
-    cmake --build build-asan -j "$jobs"
-    echo "== tests under ASan + UBSan =="
-    # The exhaustive tests keep their full size; the random-block count is lowered because
-    # the sanitizers make each block ~10x slower. The quadratic torsion runs are left to the
-    # first build: they are minutes of CalculiX (not instrumented) on code the linear runs and
-    # QuadraticMesh.* already take through the sanitizers.
-    VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-asan --output-on-failure -j "$jobs" -E 'CylinderTorsion.*order2'
+# record PHASE PASSED FAILED START_SECONDS: one summary line, added to the totals.
+record() {
+    local minutes
+    minutes=$(awk -v s="$4" -v e="$(date +%s)" 'BEGIN { printf "%.1f", (e - s) / 60 }')
+    printf '%-8s %5d passed %4d failed %6s min\n' "$1" "$2" "$3" "$minutes" | tee -a "$logs/summary.txt"
+    total_passed=$((total_passed + $2))
+    total_failed=$((total_failed + $3))
+}
+
+# run_ctest PHASE TREE_DIR START [ctest args...]: runs the cases, records them.
+run_ctest() {
+    local phase=$1 dir=$2 start=$3
+    shift 3
+    local junit="$PWD/$logs/$phase.xml"
+    rm -f "$junit"
+    ctest --test-dir "$dir" --output-on-failure -j "$jobs" --output-junit "$junit" "$@"
+    if [ ! -f "$junit" ]; then
+        record "$phase" 0 1 "$start"
+        return
+    fi
+    local passed failed skipped disabled
+    read -r passed failed skipped disabled < <(python3 scripts/test_timings.py counts "$junit")
+    if [ "$skipped" -gt 0 ]; then
+        python3 scripts/test_timings.py failures "$junit" | grep '(skipped)' | sed "s/^/$phase: /"
+        if [ -n "${CI:-}" ]; then
+            echo "$phase: $skipped skipped, counted as failed (CI has ../shared and every tool)"
+            failed=$((failed + skipped))
+        fi
+    fi
+    record "$phase" "$passed" "$failed" "$start"
+}
+
+# build_phase PHASE TREE [TARGET...]: builds a tree; a failed build is one failure of PHASE.
+build_phase() {
+    local phase=$1
+    shift
+    echo "== $phase: build ($1 tree) =="
+    if ! bash scripts/build_tree.sh "$@"; then
+        echo "$phase: build failed"
+        return 1
+    fi
+}
+
+# One CalculiX solve per deck over the phases (scripts/ccx_cache/ccx says why that is sound).
+if real_ccx=$(command -v ccx); then
+    rm -rf "$logs/ccx-cache"
+    export VDBMESH_REAL_CCX=$real_ccx VDBMESH_CCX_CACHE=$PWD/$logs/ccx-cache
+    export PATH="$PWD/scripts/ccx_cache:$PATH"
 fi
 
-if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
-    echo "== fuzz smoke (${VDBMESH_FUZZ_SECONDS:-20} s per target) =="
-    bash scripts/fuzz.sh "${VDBMESH_FUZZ_SECONDS:-20}"
+start=$(date +%s)
+if [ "$quick" -eq 1 ]; then
+    if build_phase quick normal vdbmesh_tests; then
+        echo "== quick: unit cases, not exhaustive or slow =="
+        run_ctest quick build "$start" -L unit -LE 'exhaustive|slow'
+    else
+        record quick 0 1 "$start"
+    fi
+else
+    if build_phase normal normal; then
+        echo "== normal: every case =="
+        run_ctest normal build "$start"
+    else
+        record normal 0 1 "$start"
+    fi
 
-    echo "== build (ThreadSanitizer) =="
-    cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVDBMESH_TSAN=ON >/dev/null
-    cmake --build build-tsan -j "$jobs"
-    echo "== oneTBB from its Debian source, instrumented (scripts/tsan_tbb.sh) =="
-    tbb=$(bash scripts/tsan_tbb.sh build-tsan/tbb)
-    echo "== parallel stages under ThreadSanitizer =="
-    # The tests that run the TBB passes (classify, number, emit, quality, quadratic elevation,
-    # the sweep), the streamed read (a reading thread beside TBB) and the CLI with --threads,
-    # against the instrumented libtbb (libopenvdb.so loads it too). die_after_fork=0: the tests fork+exec the CLI from a threaded process.
-    LD_LIBRARY_PATH="$tbb" \
-    TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
-        VDBMESH_RANDOM_VOLUMES=12 ctest --test-dir build-tsan --output-on-failure -j "$jobs" \
-        -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan)\.'
+    if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
+        start=$(date +%s)
+        if build_phase asan asan; then
+            echo "== asan: every case under ASan + UBSan =="
+            # The exhaustive proofs keep their full size; the random counts are lowered because
+            # the sanitizers make each block ~10x slower. The quadratic torsion solves are left
+            # to the normal phase: minutes of CalculiX (not instrumented) on code the linear
+            # solves and QuadraticMesh.* already take through the sanitizers.
+            VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 \
+                run_ctest asan build-asan "$start" -E 'CylinderTorsion.*order2'
+        else
+            record asan 0 1 "$start"
+        fi
+
+        start=$(date +%s)
+        # The instrumented oneTBB builds while the fuzzers run: fuzzing is timed, not counted.
+        bash scripts/tsan_tbb.sh build-tsan/tbb >"$logs/tsan_tbb.out" 2>"$logs/tsan_tbb.err" &
+        tbb_pid=$!
+        echo "== fuzz: ${VDBMESH_FUZZ_SECONDS:-20} s per target =="
+        fuzz_failed=0
+        bash scripts/fuzz.sh "${VDBMESH_FUZZ_SECONDS:-20}" | tee "$logs/fuzz.txt" || fuzz_failed=1
+        targets=$(awk '/^fuzz_/ && NF == 6' "$logs/fuzz.txt" | wc -l)
+        with_findings=$(awk '/^fuzz_/ && NF == 6 && $6 != "0"' "$logs/fuzz.txt" | wc -l)
+        if [ "$fuzz_failed" -eq 1 ] && [ "$with_findings" -eq 0 ]; then with_findings=1; fi
+        record fuzz $((targets - with_findings)) "$with_findings" "$start"
+
+        start=$(date +%s)
+        tbb_ok=1
+        wait "$tbb_pid" || { tbb_ok=0; cat "$logs/tsan_tbb.err" >&2; }
+        tbb=$(tail -1 "$logs/tsan_tbb.out")
+        if [ "$tbb_ok" -eq 1 ] && build_phase tsan tsan; then
+            echo "== tsan: the parallel stages under ThreadSanitizer =="
+            # The cases that run the TBB passes (classify, number, emit, quality, quadratic
+            # elevation, the sweep), the streamed read (a reading thread beside TBB) and the CLI
+            # with --threads, against the instrumented libtbb (libopenvdb.so loads it too).
+            # die_after_fork=0: the cases fork+exec the CLI from a threaded process.
+            LD_LIBRARY_PATH="$tbb" \
+            TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
+            VDBMESH_RANDOM_VOLUMES=12 \
+                run_ctest tsan build-tsan "$start" \
+                -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan)\.'
+        else
+            record tsan 0 1 "$start"
+        fi
+    fi
 fi
+
+echo "== summary =="
+cat "$logs/summary.txt"
+echo "$total_passed passed, $total_failed failed"
+[ "$total_failed" -eq 0 ]

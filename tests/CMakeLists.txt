@@ -51,3 +51,16 @@ endif()
 add_executable(peak_rss_probe support/peak_rss_probe.cpp)
 add_dependencies(vdbmesh_tests vdbmesh peak_rss_probe)
 gtest_discover_tests(vdbmesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# Labels and costs per case (test_labels.cmake), read by ctest after the discovered cases; the
+# costs are this kind of tree's own.
+if(VDBMESH_TSAN)
+  set(tree tsan)
+elseif(VDBMESH_SANITIZE)
+  set(tree asan)
+else()
+  set(tree normal)
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/test_tree.cmake" "set(VDBMESH_TEST_TREE ${tree})\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/test_tree.cmake" "${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake")

@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <utility>
 
 namespace vdbmesh::test {
 
@@ -11,21 +12,36 @@ namespace {
 
 using Face = std::vector<int>;   // oriented outward from its element, 3 or 4 nodes
 
-std::vector<Face>
-outwardFaces(const CheckElement& e)
+/// A face without a heap allocation, for the per-element passes over millions of faces.
+struct SmallFace
+{
+    std::array<int, 4> n{{-1, -1, -1, -1}};
+    int size = 0;
+};
+
+/// The element's faces, oriented outward; returns how many (4, 5 or 6).
+int
+outwardFaces(const CheckElement& e, std::array<SmallFace, 6>& out)
 {
     const auto& n = e.nodes;
+    auto set = [&](int i, std::initializer_list<int> nodes) {
+        out[i] = SmallFace{};
+        for (int v : nodes) out[i].n[out[i].size++] = v;
+    };
     switch (e.kind) {
     case ElementKind::TET:
-        return {{n[0], n[2], n[1]}, {n[0], n[1], n[3]}, {n[1], n[2], n[3]}, {n[0], n[3], n[2]}};
+        set(0, {n[0], n[2], n[1]}), set(1, {n[0], n[1], n[3]}), set(2, {n[1], n[2], n[3]}), set(3, {n[0], n[3], n[2]});
+        return 4;
     case ElementKind::PYRAMID:
-        return {{n[0], n[3], n[2], n[1]}, {n[0], n[1], n[4]}, {n[1], n[2], n[4]},
-            {n[2], n[3], n[4]}, {n[3], n[0], n[4]}};
+        set(0, {n[0], n[3], n[2], n[1]}), set(1, {n[0], n[1], n[4]}), set(2, {n[1], n[2], n[4]});
+        set(3, {n[2], n[3], n[4]}), set(4, {n[3], n[0], n[4]});
+        return 5;
     case ElementKind::HEX:   // ABAQUS C3D8 faces S1-S6
-        return {{n[0], n[3], n[2], n[1]}, {n[4], n[5], n[6], n[7]}, {n[0], n[1], n[5], n[4]},
-            {n[1], n[2], n[6], n[5]}, {n[2], n[3], n[7], n[6]}, {n[3], n[0], n[4], n[7]}};
+        set(0, {n[0], n[3], n[2], n[1]}), set(1, {n[4], n[5], n[6], n[7]}), set(2, {n[0], n[1], n[5], n[4]});
+        set(3, {n[1], n[2], n[6], n[5]}), set(4, {n[2], n[3], n[7], n[6]}), set(5, {n[3], n[0], n[4], n[7]});
+        return 6;
     }
-    return {};
+    return 0;
 }
 
 // A face with its cyclic order normalised to start at its smallest node: two faces are the
@@ -35,6 +51,12 @@ normalised(Face f)
 {
     std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
     return f;
+}
+
+void
+normalise(SmallFace& f)
+{
+    std::rotate(f.n.begin(), std::min_element(f.n.begin(), f.n.begin() + f.size), f.n.begin() + f.size);
 }
 
 Face
@@ -128,8 +150,20 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     r.duplicateNodes = std::size_t(sortedNodes.end() - std::unique(sortedNodes.begin(), sortedNodes.end()));
     if (r.duplicateNodes) note(r, r.duplicateNodes, " duplicate nodes");
 
-    // Elements: positive, not repeated.
-    std::map<std::vector<int>, int> elementKeys;
+    // Elements: positive, not repeated (a repeat is an element whose sorted nodes equal those
+    // of an earlier one; found by sorting, not a map: the checker runs on millions).
+    std::vector<std::pair<std::array<int, 8>, std::size_t>> elementKeys(mesh.elements.size());
+    for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+        const auto& e = mesh.elements[i];
+        std::array<int, 8> key{{-1, -1, -1, -1, -1, -1, -1, -1}};
+        std::copy(e.nodes.begin(), e.nodes.begin() + e.nodeCount(), key.begin());
+        std::sort(key.begin(), key.begin() + e.nodeCount());
+        elementKeys[i] = {key, i};
+    }
+    std::sort(elementKeys.begin(), elementKeys.end());
+    std::vector<bool> repeats(mesh.elements.size(), false);
+    for (std::size_t k = 1; k < elementKeys.size(); ++k)
+        if (elementKeys[k].first == elementKeys[k - 1].first) repeats[elementKeys[k].second] = true;
     for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
         const auto& e = mesh.elements[i];
         const auto [v, minJ] = elementVolume(mesh, e);
@@ -139,9 +173,7 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
             ++r.nonPositiveElements;
             note(r, "element ", i, " has non-positive volume ", minJ);
         }
-        std::vector<int> key(e.nodes.begin(), e.nodes.begin() + e.nodeCount());
-        std::sort(key.begin(), key.end());
-        if (elementKeys[key]++) {
+        if (repeats[i]) {
             ++r.duplicateElements;
             note(r, "element ", i, " repeats another");
         }
@@ -157,13 +189,14 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     };
     std::vector<FaceRecord> records;
     records.reserve(mesh.elements.size() * 5);
+    std::array<SmallFace, 6> faces;
     for (const auto& e : mesh.elements) {
-        for (auto& f : outwardFaces(e)) {
-            FaceRecord r{{-1, -1, -1, -1}, {-1, -1, -1, -1}, int(f.size())};
-            const Face n = normalised(f);
-            std::copy(n.begin(), n.end(), r.face.begin());
-            std::sort(f.begin(), f.end());
-            std::copy(f.begin(), f.end(), r.key.begin());
+        const int count = outwardFaces(e, faces);
+        for (int k = 0; k < count; ++k) {
+            SmallFace& f = faces[k];
+            normalise(f);
+            FaceRecord r{f.n, f.n, f.size};
+            std::sort(r.key.begin(), r.key.begin() + f.size);
             records.push_back(r);
         }
     }
@@ -236,19 +269,22 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
             note(r, "boundary edge ", edge.first, "-", edge.second, " is not manifold");
         }
     }
-    // Shells: boundary triangles joined through shared vertices (union-find over vertices).
-    std::map<int, int> parent;
-    std::function<int(int)> find = [&](int x) {
-        auto it = parent.find(x);
-        if (it == parent.end()) return parent[x] = x;
-        return it->second == x ? x : (it->second = find(it->second));
+    // Shells: boundary triangles joined through shared vertices (union-find over vertices;
+    // -1: not a boundary vertex).
+    std::vector<int> parent(mesh.nodes.size(), -1);
+    auto find = [&](int x) {
+        if (parent[x] < 0) return parent[x] = x;
+        int root = x;
+        while (parent[root] != root) root = parent[root];
+        while (parent[x] != root) x = std::exchange(parent[x], root);
+        return root;
     };
     for (const auto& [f, n] : unmatched) {
         const int r = find(f[0]);
         parent[find(f[1])] = r;
         parent[find(f[2])] = r;
     }
-    for (const auto& [v, p] : parent) r.boundaryShells += find(v) == v;
+    for (int v = 0; v < int(parent.size()); ++v) r.boundaryShells += parent[v] >= 0 && find(v) == v;
     for (const auto& [v, edges] : links) {
         // The link edges b -> c around v must form a single cycle.
         std::map<int, int> next;
