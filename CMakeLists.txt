@@ -12,7 +12,7 @@ option(VDBMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(VDBMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VDBMESH_BENCH "Build the Google Benchmark target (scripts/bench.sh)" OFF)
 option(VDBMESH_BENCH_VTK "Build VTK's clip pipeline for comparison (scripts/bench.sh; needs libvtk9-dev)" OFF)
-option(VDBMESH_FUZZ "Also build the libFuzzer targets: ASan + UBSan + coverage over everything (clang; scripts/fuzz.sh)" OFF)
+option(VDBMESH_FUZZ "Also build the libFuzzer targets: ASan + UBSan everywhere, coverage in the library (clang; scripts/fuzz.sh)" OFF)
 option(VDBMESH_TSAN "Build with ThreadSanitizer (scripts/test.sh's tsan phase)" OFF)
 option(VDBMESH_JEMALLOC "Link the CLI with jemalloc, on transparent huge pages (cli/allocator.cpp)" ON)
 if(VDBMESH_FUZZ)
@@ -22,31 +22,31 @@ if(VDBMESH_FUZZ)
   endif()
 endif()
 if(VDBMESH_SANITIZE)
-  # One build serves the sanitized suite and the fuzz targets (scripts/test.sh): with
-  # VDBMESH_FUZZ the whole build also carries libFuzzer's coverage counters, which cost the
-  # suite little; only the fuzz targets link libFuzzer's main.
-  set(sanitizers address,undefined)
-  if(VDBMESH_FUZZ)
-    set(sanitizers fuzzer-no-link,${sanitizers})
-  endif()
-  add_compile_options(-fsanitize=${sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # One build serves the sanitized suite and the fuzz targets (scripts/test.sh); with
+  # VDBMESH_FUZZ the library and the fuzz targets also carry libFuzzer's coverage counters
+  # (VDBMESH_FUZZ_COVERAGE, below), and only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     add_compile_options(
       -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/sanitizer_ignorelist.txt
       -Wno-builtin-macro-redefined "SHELL:-include ${PROJECT_SOURCE_DIR}/tests/fuzz/itk_clang_compat.h")
-    if(VDBMESH_FUZZ)
-      add_compile_options(-fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
-    endif()
   endif()
 endif()
 if(VDBMESH_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+# What the fuzzers steer by: coverage counters in the library and the fuzz targets, none in the
+# CLI or the suite, which no fuzzer runs.
+set(VDBMESH_FUZZ_COVERAGE)
+if(VDBMESH_FUZZ)
+  set(VDBMESH_FUZZ_COVERAGE -fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+endif()
 if(VDBMESH_SANITIZE OR VDBMESH_TSAN)
   # The sanitizer trees compile at -O1 with line tables only (-g1, the file:line their reports
-  # print), whatever the build type: the ASan suite ran in 10 minutes instead of 22 at -O0, and
+  # print), whatever the build type: the ASan cases took 8 minutes on 2 cores, 22 at -O0, and
   # a TSan translation unit compiles in 58% of its -O2 -g time (docs/testing.md).
   add_compile_options(-O1 -g1)
 endif()
@@ -132,7 +132,7 @@ if(VDBMESH_SANITIZE)
   set_source_files_properties(src/label_map.cpp src/image_filters.cpp
     PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
 endif()
-target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic ${VDBMESH_FUZZ_COVERAGE})
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)
 
@@ -163,6 +163,16 @@ if(VDBMESH_JEMALLOC AND NOT (VDBMESH_SANITIZE OR VDBMESH_TSAN))
   set(VDBMESH_CLI_USES_JEMALLOC ON)   # tests/test_profile.cpp checks the report says so
 endif()
 target_compile_options(vdbmesh PRIVATE -Wall -Wextra -Wpedantic)
+# With GCC the CLI's files are compiled in batches (CMake's unity build): each batch parses
+# CLI11, the JSON library and the stage headers once, not once per file: 133 s -> 51 s of
+# compile in the normal tree (docs/testing.md). Not the library, whose files are heavy in code
+# generation, not parsing (it gained nothing), nor with clang (ASan: 10% slower in batches).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(VDBMESH_UNITY_BUILD ON)
+else()
+  set(VDBMESH_UNITY_BUILD OFF)
+endif()
+set_target_properties(vdbmesh PROPERTIES UNITY_BUILD ${VDBMESH_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
 
 # ---- tests ------------------------------------------------------------------------------------
 if(VDBMESH_BUILD_TESTS)

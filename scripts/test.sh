@@ -113,10 +113,13 @@ else
         fi
 
         start=$(date +%s)
-        # The instrumented oneTBB builds while the fuzzers run: fuzzing is timed, not counted.
+        # The instrumented oneTBB and the tsan tree build while the fuzzers run: fuzzing is
+        # timed, not counted, so the builds take nothing from its minutes.
         bash scripts/tsan_tbb.sh build-tsan/tbb >"$logs/tsan_tbb.out" 2>"$logs/tsan_tbb.err" &
         tbb_pid=$!
-        echo "== fuzz: ${VDBMESH_FUZZ_SECONDS:-20} s per target =="
+        bash scripts/build_tree.sh tsan >"$logs/tsan_build.log" 2>&1 &
+        tsan_build_pid=$!
+        echo "== fuzz: ${VDBMESH_FUZZ_SECONDS:-20} s per target (the tsan tree builds beside it) =="
         fuzz_failed=0
         bash scripts/fuzz.sh "${VDBMESH_FUZZ_SECONDS:-20}" | tee "$logs/fuzz.txt" || fuzz_failed=1
         targets=$(awk '/^fuzz_/ && NF == 6' "$logs/fuzz.txt" | wc -l)
@@ -125,10 +128,13 @@ else
         record fuzz $((targets - with_findings)) "$with_findings" "$start"
 
         start=$(date +%s)
+        echo "== tsan: build (tsan tree; begun beside the fuzz phase) =="
         tbb_ok=1
         wait "$tbb_pid" || { tbb_ok=0; cat "$logs/tsan_tbb.err" >&2; }
         tbb=$(tail -1 "$logs/tsan_tbb.out")
-        if [ "$tbb_ok" -eq 1 ] && build_phase tsan tsan; then
+        tsan_built=1
+        wait "$tsan_build_pid" || { tsan_built=0; tail -40 "$logs/tsan_build.log"; echo "tsan: build failed"; }
+        if [ "$tbb_ok" -eq 1 ] && [ "$tsan_built" -eq 1 ]; then
             echo "== tsan: the parallel stages under ThreadSanitizer =="
             # The cases that run the TBB passes (classify, number, emit, quality, quadratic
             # elevation, the sweep), the streamed read (a reading thread beside TBB) and the CLI

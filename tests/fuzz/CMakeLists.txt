@@ -5,6 +5,7 @@ foreach(target ${VDBMESH_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE vdbmesh_core ZLIB::ZLIB)
+  target_compile_options(${target} PRIVATE ${VDBMESH_FUZZ_COVERAGE})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 # The mesher target checks with the tests' independent invariant checker.
