@@ -105,6 +105,14 @@ add_library(vdbmesh_core STATIC
   src/mesh_scan.cpp
   src/mesh_voxels.cpp
   src/phantom.cpp
+  src/pipeline/check_params.cpp
+  src/pipeline/fe_stage.cpp
+  src/pipeline/mesh_field.cpp
+  src/pipeline/pipeline_report.cpp
+  src/pipeline/progress.cpp
+  src/pipeline/read_field.cpp
+  src/pipeline/run_pipeline.cpp
+  src/pipeline/write_result.cpp
   src/prepare_field.cpp
   src/quadratic_mesh.cpp
   src/scan.cpp
@@ -173,6 +181,11 @@ else()
   set(VDBMESH_UNITY_BUILD OFF)
 endif()
 set_target_properties(vdbmesh PROPERTIES UNITY_BUILD ${VDBMESH_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+
+# ---- the library's example: one call meshes a file (README) ---------------------------------
+add_executable(mesh_file examples/mesh_file.cpp)
+target_link_libraries(mesh_file PRIVATE vdbmesh_core)
+target_compile_options(mesh_file PRIVATE -Wall -Wextra -Wpedantic)
 
 # ---- tests ------------------------------------------------------------------------------------
 if(VDBMESH_BUILD_TESTS)

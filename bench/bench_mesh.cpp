@@ -3,9 +3,9 @@
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/phantom.h"
 #include "vdbmesh/scan.h"
+#include "vdbmesh/vdbmesh.h"
 
 #include <benchmark/benchmark.h>
-#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <map>
@@ -14,10 +14,10 @@ namespace {
 
 using namespace vdbmesh;
 
-const Scan&
-phantomScan(PhantomShape shape, int n)
+const DenseImage&
+phantomImage(PhantomShape shape, int n)
 {
-    static std::map<std::pair<int, int>, Scan> cache;
+    static std::map<std::pair<int, int>, DenseImage> cache;
     auto key = std::make_pair(int(shape), n);
     auto it = cache.find(key);
     if (it == cache.end()) {
@@ -25,8 +25,18 @@ phantomScan(PhantomShape shape, int n)
         p.shape = shape;
         p.dims = shape == PhantomShape::SPINE ? std::array<int, 3>{n, n, 5 * n / 2} : std::array<int, 3>{n, n, n};
         p.noise = 40;
-        it = cache.emplace(key, denseToScan(makePhantom(p))).first;
+        it = cache.emplace(key, makePhantom(p)).first;
     }
+    return it->second;
+}
+
+const Scan&
+phantomScan(PhantomShape shape, int n)
+{
+    static std::map<std::pair<int, int>, Scan> cache;
+    auto key = std::make_pair(int(shape), n);
+    auto it = cache.find(key);
+    if (it == cache.end()) it = cache.emplace(key, denseToScan(phantomImage(shape, n))).first;
     return it->second;
 }
 
@@ -35,7 +45,6 @@ meshBenchmark(benchmark::State& state, PhantomShape shape, ElementMode mode, int
 {
     const Scan& scan = phantomScan(shape, int(state.range(0)));
     const int threads = int(state.range(1));
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     tbb::task_arena arena(threads);
     MeshParams params;
     params.iso = 150;
@@ -75,10 +84,30 @@ BM_VertebraTet(benchmark::State& s)
     meshBenchmark(s, PhantomShape::VERTEBRA, ElementMode::TET);
 }
 
+// What `vdbmesh mesh --iso 150` runs after the read, with every default (preparation, relaxation,
+// FE sets, components, quality), through the library's entry point; no file is written.
+void
+BM_VertebraPipelineDefaults(benchmark::State& state)
+{
+    const DenseImage& image = phantomImage(PhantomShape::VERTEBRA, int(state.range(0)));
+    PipelineParams params;
+    params.prepare.iso = 150;
+    params.threads = int(state.range(1));
+    std::uint64_t elements = 0;
+    for (auto _ : state) {
+        const PipelineResult r = meshImage(image, "vertebra", params);
+        elements = r.mesh.elementCount();
+        benchmark::DoNotOptimize(r.mesh.nodes.data());
+    }
+    state.SetItemsProcessed(std::int64_t(elements) * state.iterations());
+    state.counters["elements"] = double(elements);
+}
+
 BENCHMARK(BM_VertebraHexTet)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpineHexTet)->Args({160, 1})->Args({160, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_VertebraHexTetRelaxed)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_VertebraTet)->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VertebraPipelineDefaults)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

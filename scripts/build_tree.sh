@@ -20,8 +20,8 @@ case "$tree" in
                 -DVDBMESH_FUZZ=ON) ;;
     tsan) dir=build-tsan
           args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DVDBMESH_TSAN=ON)
-          # What its ctest selection runs: the suite, the CLI it launches and the memory probe.
-          [ ${#targets[@]} -gt 0 ] || targets=(vdbmesh_tests vdbmesh peak_rss_probe) ;;
+          # What its ctest selection runs: the suite, the CLI and the example it launches, the memory probe.
+          [ ${#targets[@]} -gt 0 ] || targets=(vdbmesh_tests vdbmesh peak_rss_probe mesh_file) ;;
     *) echo "build_tree: unknown tree '$tree' (normal, asan, tsan)" >&2; exit 2 ;;
 esac
 

@@ -6,6 +6,7 @@
 #           quadratic torsion solves
 #   fuzz    each libFuzzer target for 20 s, built in the asan tree (scripts/fuzz.sh)
 #   tsan    build-tsan/ against oneTBB built with TSan: the cases of the parallel stages
+#   tidy    clang-tidy over cli/: no function longer than 120 lines (scripts/tidy_cli.sh)
 # Every phase runs to its end whatever failed before it; then one line per phase and
 # "N passed, M failed" over all of them; the exit status is non-zero if anything failed.
 # Under CI (CI set) a skipped case counts as failed: CI has ../shared and every tool.
@@ -98,6 +99,10 @@ else
         record normal 0 1 "$start"
     fi
 
+    start=$(date +%s)
+    echo "== tidy: no CLI function longer than 120 lines (cli/.clang-tidy) =="
+    if bash scripts/tidy_cli.sh; then record tidy 1 0 "$start"; else record tidy 0 1 "$start"; fi
+
     if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
         start=$(date +%s)
         if build_phase asan asan; then
@@ -137,14 +142,14 @@ else
         if [ "$tbb_ok" -eq 1 ] && [ "$tsan_built" -eq 1 ]; then
             echo "== tsan: the parallel stages under ThreadSanitizer =="
             # The cases that run the TBB passes (classify, number, emit, quality, quadratic
-            # elevation, the sweep), the streamed read (a reading thread beside TBB) and the CLI
-            # with --threads, against the instrumented libtbb (libopenvdb.so loads it too).
+            # elevation, the sweep), the streamed read (a reading thread beside TBB), the CLI
+            # with --threads and two pipeline calls side by side with a cancel, against the instrumented libtbb (libopenvdb.so loads it too).
             # die_after_fork=0: the cases fork+exec the CLI from a threaded process.
             LD_LIBRARY_PATH="$tbb" \
             TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
             VDBMESH_RANDOM_VOLUMES=12 \
                 run_ctest tsan build-tsan "$start" \
-                -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan)\.'
+                -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan|Pipeline)\.'
         else
             record tsan 0 1 "$start"
         fi

@@ -273,6 +273,7 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
     Star star;
     std::vector<detail::SurfaceTriangle> fan;
     for (int pass = 0; pass < params.passes; ++pass) {
+        params.progress.checkCancel();
         ++report.passes;
         std::uint64_t moves = 0;
         const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;

@@ -219,21 +219,21 @@ public:
 
     VolumeMesh run()
     {
-        stage("inside mask");
+        mParams.progress.start(Stage::INSIDE_MASK);
         const FloatTree& tree = mScan.grid->tree();
         auto inside = buildInsideMask(tree, mParams.iso, mScan.indexBox);
-        stage("cell mask");
+        mParams.progress.start(Stage::CELL_MASK);
         mCells = buildCellMask(*inside);
         inside.reset();
         CellMaskManager cells(*mCells);
 
-        stage("classify");
+        mParams.progress.start(Stage::CLASSIFY);
         std::vector<LeafCounts> counts(cells.leafCount());
         tbb::parallel_for(cells.leafRange(), [&](const auto& range) {
             noteThread();
             FloatAccessor acc(tree);
             auto halo = std::make_unique<LeafHalo>();
-            for (auto it = range.begin(); it; ++it) {
+            for (auto it = range.begin(); it && !mParams.progress.cancelled(); ++it) {
                 halo->load(acc, it->origin(), mParams.iso);
                 counts[it.pos()] = countLeaf(*halo, mParams.mode, mInfo);
             }
@@ -275,7 +275,7 @@ public:
                 mesh.pyramidCase.resize(total.pyramids);
             });
 
-        stage("number");
+        mParams.progress.start(Stage::NUMBER);
         UInt32Tree cornerIds(std::numeric_limits<std::uint32_t>::max());
         UInt32Tree firstEdgeIds(std::numeric_limits<std::uint32_t>::max());
         cornerIds.topologyUnion(*mCells);
@@ -290,24 +290,25 @@ public:
             noteThread();
             FloatAccessor acc(tree);
             auto halo = std::make_unique<LeafHalo>();
-            for (auto it = range.begin(); it; ++it) {
+            for (auto it = range.begin(); it && !mParams.progress.cancelled(); ++it) {
                 halo->load(acc, it->origin(), mParams.iso);
                 numberLeaf(*halo, base[it.pos()], total, cornerLeaves.leaf(it.pos()),
                     edgeLeaves.leaf(it.pos()), mesh);
             }
         });
 
-        stage("emit");
+        mParams.progress.start(Stage::EMIT);
         mMirrored = mScan.geometry.determinant() < 0;
         tbb::parallel_for(cells.leafRange(), [&](const auto& range) {
             FloatAccessor acc(tree);
             IdAccessor cornerAcc(cornerIds), edgeAcc(firstEdgeIds);
             auto halo = std::make_unique<LeafHalo>();
-            for (auto it = range.begin(); it; ++it) {
+            for (auto it = range.begin(); it && !mParams.progress.cancelled(); ++it) {
                 halo->load(acc, it->origin(), mParams.iso);
                 emitLeaf(*halo, base[it.pos()], total, cornerAcc, edgeAcc, mesh);
             }
         });
+        mParams.progress.checkCancel();   // a cancel skips the leaves left, so the mesh is not whole
         return mesh;
     }
 
@@ -318,11 +319,6 @@ private:
             const int slot = tbb::this_task_arena::current_thread_index();
             mParams.threadSlotsSeen->fetch_or(std::uint64_t(1) << (unsigned(slot) & 63u));
         }
-    }
-
-    void stage(const std::string& name) const
-    {
-        if (mParams.onStage) mParams.onStage(name);
     }
 
     void writeNode(VolumeMesh& mesh, std::uint64_t id, double i, double j, double k) const
@@ -502,11 +498,11 @@ meshScan(const Scan& scan, const MeshParams& params)
     // are split into Kuhn tets before the warp, so that the warp too can move those corners.
     std::uint64_t splitHexes = 0;
     if (params.mode == ElementMode::HEX_TET && params.relaxPasses > 0) {
-        if (params.onStage) params.onStage("split");
+        params.progress.start(Stage::SPLIT);
         splitHexes = detail::splitHexesAtWarningCorners(mesh, scan.geometry);
     }
     if (params.warpAlpha > 0.0) {
-        if (params.onStage) params.onStage("warp");
+        params.progress.start(Stage::WARP);
         CornerWarpParams warp;
         warp.alpha = params.warpAlpha;
         warp.geometry = scan.geometry;
@@ -521,12 +517,13 @@ meshScan(const Scan& scan, const MeshParams& params)
         }
     }
     if (params.relaxPasses > 0) {
-        if (params.onStage) params.onStage("relax");
+        params.progress.start(Stage::RELAX);
         InteriorRelaxParams relax;
         relax.passes = params.relaxPasses;
         relax.splitHexes = params.mode == ElementMode::HEX_TET && params.warpAlpha > 0.0;   // the warp's new warnings
         relax.geometry = scan.geometry;
         relax.boundaryShift = params.relaxShift;
+        relax.progress.cancel = params.progress.cancel;
         InteriorRelaxReport report = relaxInteriorNodes(mesh, relax);
         report.splitHexes += splitHexes;
         if (params.relaxReport) *params.relaxReport = report;

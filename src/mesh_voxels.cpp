@@ -24,19 +24,16 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     using openvdb::Coord;
     using openvdb::MaskTree;
     using openvdb::UInt32Tree;
-    auto stage = [&](const char* name) {
-        if (params.onStage) params.onStage(name);
-    };
 
-    stage("inside mask");
+    params.progress.start(Stage::INSIDE_MASK);
     auto inside = buildInsideMask(scan.grid->tree(), params.iso, scan.indexBox);
     // Dual nodes of inside voxels lie at v + {0,1}^3: dilating covers them (a superset).
-    stage("node mask");
+    params.progress.start(Stage::NODE_MASK);
     MaskTree nodeMask(*inside);
     openvdb::tools::dilateActiveValues(nodeMask, 1, openvdb::tools::NN_FACE_EDGE_VERTEX,
         openvdb::tools::IGNORE_TILES);
 
-    stage("number");
+    params.progress.start(Stage::NUMBER);
     openvdb::tree::LeafManager<const MaskTree> nodeLeaves(nodeMask);
     openvdb::tree::LeafManager<const MaskTree> voxelLeaves(*inside);
     auto used = [](const openvdb::tree::ValueAccessor<const MaskTree>& acc, const Coord& d) {
@@ -49,7 +46,7 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     std::vector<std::uint64_t> nodeBase(nodeLeaves.leafCount() + 1, 0);
     tbb::parallel_for(nodeLeaves.leafRange(), [&](const auto& range) {
         openvdb::tree::ValueAccessor<const MaskTree> acc(*inside);
-        for (auto it = range.begin(); it; ++it) {
+        for (auto it = range.begin(); it && !params.progress.cancelled(); ++it) {
             std::uint64_t n = 0;
             for (openvdb::Index i = 0; i < MaskTree::LeafNodeType::SIZE; ++i) n += used(acc, it->offsetToGlobalCoord(i));
             nodeBase[it.pos() + 1] = n;
@@ -76,7 +73,7 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     openvdb::tree::LeafManager<UInt32Tree> idLeaves(ids);
     tbb::parallel_for(nodeLeaves.leafRange(), [&](const auto& range) {
         openvdb::tree::ValueAccessor<const MaskTree> acc(*inside);
-        for (auto it = range.begin(); it; ++it) {
+        for (auto it = range.begin(); it && !params.progress.cancelled(); ++it) {
             auto& idLeaf = idLeaves.leaf(it.pos());
             if (idLeaf.origin() != it->origin()) throw std::logic_error("id tree leaf order differs");
             std::uint64_t id = nodeBase[it.pos()];
@@ -91,11 +88,11 @@ meshVoxels(const Scan& scan, const MeshParams& params)
         }
     });
 
-    stage("emit");
+    params.progress.start(Stage::EMIT);
     const bool mirrored = scan.geometry.determinant() < 0;
     tbb::parallel_for(voxelLeaves.leafRange(), [&](const auto& range) {
         openvdb::tree::ValueAccessor<const UInt32Tree> acc(ids);
-        for (auto it = range.begin(); it; ++it) {
+        for (auto it = range.begin(); it && !params.progress.cancelled(); ++it) {
             std::uint64_t hex = hexBase[it.pos()];
             for (auto v = it->cbeginValueOn(); v; ++v) {
                 const Coord c0 = v.getCoord();
@@ -110,6 +107,7 @@ meshVoxels(const Scan& scan, const MeshParams& params)
             }
         }
     });
+    params.progress.checkCancel();   // a cancel skips the leaves left, so the mesh is not whole
     return mesh;
 }
 

@@ -104,7 +104,7 @@ canStreamScan(const std::string& path)
 }
 
 StreamedScan
-streamScan(const std::string& path, const PrepareParams& params, const std::function<void(const std::string&)>& onStage)
+streamScan(const std::string& path, const PrepareParams& params, const Progress& progress)
 {
     if (!std::isnan(params.hysteresisLow)) throw std::invalid_argument("streamScan: hysteresis needs the whole image");
     // Memory for the ring of 18 float slices, 8 near-inside byte slices and a byte slice per
@@ -251,7 +251,7 @@ streamScan(const std::string& path, const PrepareParams& params, const std::func
     }
     openvdb::tools::changeBackground(grid->tree(), minimum);
 
-    if (onStage) onStage("prepare");
+    progress.start(Stage::PREPARE);
     StreamedScan out;
     PreparePlan plan = planPreparation(insideRuns, header.geometry, params);
     insideRuns = {};

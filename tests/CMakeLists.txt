@@ -31,6 +31,7 @@ add_executable(vdbmesh_tests
   test_label_maps.cpp
   test_mesh_quality.cpp
   test_mesh_scan.cpp
+  test_pipeline.cpp
   test_prepare_field.cpp
   test_profile.cpp
   test_quadratic_mesh.cpp
@@ -44,14 +45,15 @@ target_compile_options(vdbmesh_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(vdbmesh_tests PRIVATE
   VDBMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VDBMESH_CLI="$<TARGET_FILE:vdbmesh>"
-  VDBMESH_RSS_PROBE="$<TARGET_FILE:peak_rss_probe>")
+  VDBMESH_RSS_PROBE="$<TARGET_FILE:peak_rss_probe>"
+  VDBMESH_MESH_FILE="$<TARGET_FILE:mesh_file>")
 if(VDBMESH_CLI_USES_JEMALLOC)
   target_compile_definitions(vdbmesh_tests PRIVATE VDBMESH_CLI_JEMALLOC=1)
 endif()
 # In batches of 8 files with GCC, like the CLI (top CMakeLists.txt): 245 s -> 124 s of compile.
 set_target_properties(vdbmesh_tests PROPERTIES UNITY_BUILD ${VDBMESH_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
 add_executable(peak_rss_probe support/peak_rss_probe.cpp)
-add_dependencies(vdbmesh_tests vdbmesh peak_rss_probe)
+add_dependencies(vdbmesh_tests vdbmesh peak_rss_probe mesh_file)
 gtest_discover_tests(vdbmesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # Labels and costs per case (test_labels.cmake), read by ctest after the discovered cases; the

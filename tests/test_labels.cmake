@@ -24,7 +24,7 @@ set(vdbmesh_cli_cases
   "^LabelMaps\\." "^CornerWarp\\.CommandLineOption$" "^InteriorRelax\\.CommandLineOption$"
   "^FeModel\\.IslandsAreRefusedForADeck$" "^PrepareField\\.SharedL3ScanBecomesOneSolid$"
   "^ScanInput\\.(BrokenInputFailsClearlyWithBoundedMemory|DicomSeriesLandsWhereItsHeadersSay|PermutedNiftiLandsWhereItsAffineSays)$"
-  "^SdfSweep\\.CommandWritesCsvAndPlot$" "^StreamScan\\.MeshCommandWritesTheSameFileStreamedOrNot$")
+  "^SdfSweep\\.CommandWritesCsvAndPlot$" "^Pipeline\\.ExampleEqualsTheCliByteForByte$" "^StreamScan\\.MeshCommandWritesTheSameFileStreamedOrNot$")
 set(vdbmesh_exhaustive_cases "^CellTables\\." "^CellAssembly\\.EveryPairOfFaceAdjacentCells$")
 set(vdbmesh_slow_cases
   "^MeshScan\\.(RandomIntegerVolumesWithTies|OutputIsByteIdenticalForAnyThreadCount|AnalyticShapesInEveryModeAndSdf)$"

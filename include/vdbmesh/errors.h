@@ -50,6 +50,12 @@ struct BadElementsError : std::runtime_error
     using std::runtime_error::runtime_error;
 };
 
+/// A library call was stopped through its Progress::cancel flag; nothing was written.
+struct CancelledError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
 /// `batch`: some jobs failed; the message names the first and the summary file.
 struct JobsFailedError : std::runtime_error
 {

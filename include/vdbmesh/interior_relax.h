@@ -38,6 +38,7 @@
 /// tets is parallel, and each tet's score is its own).
 #pragma once
 
+#include "vdbmesh/pipeline_stage.h"
 #include "vdbmesh/scan_geometry.h"
 #include "vdbmesh/volume_mesh.h"
 
@@ -81,6 +82,8 @@ struct InteriorRelaxParams
     /// The scan's index-to-world map: a hex's cell corners (splitHexes), the voxel size and
     /// the boundary's bucket grid (boundaryShift).
     ScanGeometry geometry;
+    /// Its cancel flag is checked before each pass.
+    Progress progress;
 };
 
 struct InteriorRelaxReport
@@ -94,7 +97,8 @@ struct InteriorRelaxReport
 
 /// @brief Moves interior nodes of `mesh` (interior_relax.h). Node ids stay; element ids and
 /// connectivity stay unless hexes are split (their tets then follow the others).
-/// @throw std::invalid_argument for a quadratic mesh or passes outside [0, kMaxRelaxPasses].
+/// @throw std::invalid_argument for a quadratic mesh or passes outside [0, kMaxRelaxPasses];
+/// CancelledError when params.progress is cancelled.
 InteriorRelaxReport relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params);
 
 }  // namespace vdbmesh

@@ -10,6 +10,7 @@
 
 #include "vdbmesh/corner_warp.h"
 #include "vdbmesh/interior_relax.h"
+#include "vdbmesh/pipeline_stage.h"
 #include "vdbmesh/scan.h"
 #include "vdbmesh/volume_mesh.h"
 
@@ -38,8 +39,9 @@ struct MeshParams
     /// How far boundary nodes may move in the relaxation, in voxels; 0: the boundary stays.
     double relaxShift = kDefaultRelaxShift;
     ElementMode mode = ElementMode::HEX_TET;
-    /// Called with a stage name when it starts (for progress and timings); may be empty.
-    std::function<void(const std::string&)> onStage;
+    /// The stages as they start (for progress and timings), and a cancel flag checked between
+    /// them and between the leaves of each pass.
+    Progress progress;
     /// Optional: receives one bit per TBB thread slot (index mod 64) that ran part of a pass,
     /// so tests can prove that several threads took part.
     std::atomic<std::uint64_t>* threadSlotsSeen = nullptr;
@@ -59,7 +61,8 @@ struct MeshParams
 /// @brief Meshes the region `value >= iso` of `scan`.
 /// @throw EmptyMeshError if the background is inside (iso <= the scan's minimum); UsageError
 /// if sdf is outside [0,1], warpAlpha outside [0, kMaxWarpAlpha], relaxPasses outside [0, kMaxRelaxPasses], relaxShift outside [0, kMaxRelaxShift], or either set in voxel mode; std::invalid_argument if the mesh would need more than 2^31 - 1
-/// node or element ids; MemoryLimitError past params.maxMemoryBytes.
+/// node or element ids; MemoryLimitError past params.maxMemoryBytes; CancelledError when
+/// params.progress is cancelled.
 VolumeMesh meshScan(const Scan& scan, const MeshParams& params);
 
 /// @brief "hex-tet", "hex-pyramid-tet", "tet", "voxel".

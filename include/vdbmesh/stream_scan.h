@@ -4,10 +4,10 @@
 /// bone, not the scan (a 512x512x1000 float scan is 1 GB dense).
 #pragma once
 
+#include "vdbmesh/pipeline_stage.h"
 #include "vdbmesh/prepare_field.h"
 #include "vdbmesh/scan.h"
 
-#include <functional>
 #include <string>
 
 namespace vdbmesh {
@@ -29,9 +29,9 @@ bool canStreamScan(const std::string& path);
 /// scan's minimum. The mesher reads no other voxel: a cell with an inside corner has all its
 /// corners next to it, and a cell without one is empty whatever its values.
 /// @param params hysteresis (which needs all values) must be off: its low value NaN.
-/// @param onStage called with "prepare" when the reading (with the grid) is done.
-/// @throw InputError naming the file, as readImage() does; UsageError for a bad seed.
-StreamedScan streamScan(const std::string& path, const PrepareParams& params,
-    const std::function<void(const std::string&)>& onStage = {});
+/// @param progress starts Stage::PREPARE when the reading (with the grid) is done.
+/// @throw InputError naming the file, as readImage() does; UsageError for a bad seed;
+/// CancelledError.
+StreamedScan streamScan(const std::string& path, const PrepareParams& params, const Progress& progress = {});
 
 }  // namespace vdbmesh

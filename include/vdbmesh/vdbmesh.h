@@ -1,0 +1,245 @@
+/// @file vdbmesh.h
+/// @brief The whole pipeline as one library call: a scan file (or an image in memory) to a
+/// written FE mesh with its model and reports. The parameters below are the tool's only
+/// defaults: the command line reads its option defaults from them.
+///
+///     vdbmesh::PipelineParams params;          // the defaults of `vdbmesh mesh`
+///     params.prepare.iso = 250;
+///     vdbmesh::PipelineResult r = vdbmesh::meshFile("L3.nii.gz", params);
+///     vdbmesh::writeResult("L3.inp", r, params);
+#pragma once
+
+#include "vdbmesh/bone_materials.h"
+#include "vdbmesh/corner_warp.h"
+#include "vdbmesh/dense_image.h"
+#include "vdbmesh/fe_model.h"
+#include "vdbmesh/interior_relax.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/mesh_quality.h"
+#include "vdbmesh/pipeline_stage.h"
+#include "vdbmesh/prepare_field.h"
+#include "vdbmesh/scan.h"
+#include "vdbmesh/sdf_sweep.h"
+#include "vdbmesh/volume_mesh.h"
+#include "vdbmesh/write_mesh.h"
+
+#include <array>
+#include <cstdint>
+#include <future>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vdbmesh {
+
+struct PipelineParams
+{
+    /// Reading the scan (load_scan.h, stream_scan.h).
+    struct Read
+    {
+        /// DICOM: the series to read, UID or number in `info`'s list; empty: the largest.
+        std::string series;
+        /// DICOM: interpolate uneven or gapped slices onto a uniform grid at the median spacing.
+        bool resampleSlices = false;
+        /// A NIfTI file with no step that needs the whole image is read slice by slice into the
+        /// grid (same mesh, less memory); false reads it whole, as other formats are.
+        bool streaming = true;
+    } read;
+
+    /// The field meshed: crop, resample, smooth, labels, clean-up, morphology (DESIGN order).
+    struct Prepare
+    {
+        /// Corners with value >= iso are inside (HU for CT).
+        double iso = 200.0;
+        /// Crop to the inclusive index box {i0, j0, k0, i1, j1, k1}; none: the whole scan.
+        std::optional<std::array<int, 6>> roiIndex;
+        /// Crop to the world box {x0, y0, z0, x1, y1, z1} (mm, LPS); none: the whole scan.
+        std::optional<std::array<double, 6>> roiMm;
+        /// Resample (trilinear) to this voxel size (mm); none: the scan's own.
+        std::optional<std::array<double, 3>> voxelSizeMm;
+        /// Gaussian smoothing, sigma in mm; 0: off.
+        double smoothSigmaMm = 0.0;
+        /// Label map (any image format, resampled onto the scan by physical point); empty: none.
+        /// With labels the chosen ones are meshed as one body at the zero level of their
+        /// smooth signed distance.
+        std::string labelsFile;
+        /// The labels meshed, numbers or names from labelNamesFile; empty: every nonzero one.
+        std::vector<std::string> labels;
+        /// Table of label names, "NUMBER NAME" per line; empty: none.
+        std::string labelNamesFile;
+        /// Hysteresis threshold: voxels >= this, connected to voxels >= iso, are inside too;
+        /// NaN: off.
+        double hysteresisLow = std::numeric_limits<double>::quiet_NaN();
+        /// Keep only the largest connected component (18-connected).
+        bool keepLargest = false;
+        /// Keep the components containing these world points (mm, LPS); empty: all.
+        std::vector<std::array<double, 3>> seeds;
+        /// Drop components smaller than this (mm^3); 0 keeps all.
+        double minVolumeMm3 = 20.0;
+        /// Fill enclosed cavities (marrow spaces).
+        bool fillCavities = false;
+        /// Morphological closing and opening, ball radius in voxels; 0: off. Either meshes the
+        /// mask's signed distance.
+        int closeVoxels = 0, openVoxels = 0;
+    } prepare;
+
+    /// The mesher (mesh_scan.h).
+    struct Mesh
+    {
+        /// Smooth-distortion factor in [0, 1]: 1 linear edge points, 0 midpoints.
+        double sdf = 1.0;
+        ElementMode mode = ElementMode::HEX_TET;
+        /// 1 (C3D8, C3D4, C3D5) or 2 (C3D20R, C3D10, pyramids as collapsed C3D20R).
+        int order = 1;
+        /// Refuse a mesh whose estimated memory exceeds this many bytes; 0: no limit; none: the
+        /// memory available when the call starts.
+        std::optional<std::uint64_t> maxMemoryBytes;
+        /// An empty mesh is a result, not an EmptyMeshError.
+        bool allowEmpty = false;
+    } mesh;
+
+    /// What improves the mesh after the mesher (corner_warp.h, interior_relax.h).
+    struct Improve
+    {
+        /// Corner warp distance as a fraction of an edge, in [0, kMaxWarpAlpha]; 0: off.
+        double warpAlpha = 0.0;
+        /// Passes of node relaxation in [0, kMaxRelaxPasses]; none: kDefaultRelaxPasses, 0 in
+        /// voxel mode.
+        std::optional<int> relaxPasses;
+        /// How far the relaxation may move a boundary node, in voxels, in [0, kMaxRelaxShift].
+        double relaxShift = kDefaultRelaxShift;
+
+        /// relaxPasses, or its default for `mode`.
+        int passes(ElementMode mode) const { return relaxPasses ? *relaxPasses : defaultRelaxPasses(mode); }
+    } improve;
+
+    /// The FE model written with the mesh (fe_model.h, bone_materials.h).
+    struct Fe
+    {
+        /// Inferior-to-superior world axis (LPS superior by default).
+        std::array<double, 3> axis{0, 0, 1};
+        /// INFERIOR / SUPERIOR node sets: nodes within this distance (mm) of the ends.
+        double bandMm = 1.0;
+        /// One material {E (MPa), nu}; none: no material unless boneMaterials.
+        std::optional<std::array<double, 2>> material;
+        /// Materials from HU: density a + b HU, E = c rho^p, binned (the scan's values before
+        /// smoothing and masks).
+        bool boneMaterials = false;
+        BoneMaterialParams bone;
+        /// Material of single labels, label (number or name) to {E, nu}; needs a material for
+        /// the other elements.
+        std::vector<std::pair<std::string, std::array<double, 2>>> labelMaterials;
+        /// A runnable load case; NONE: the mesh, its sets and materials only.
+        LoadCase loadCase = LoadCase::NONE;
+        /// Compression: the superior end moved this far (mm) towards inferior.
+        double displacementMm = 0.0;
+        /// Torsion: the superior end rotated this far (degrees) about the axis, right hand.
+        double angleDeg = 0.0;
+        /// Load through rigid end plates (*RIGID BODY) instead of the end nodes themselves.
+        bool plates = false;
+        /// CalculiX only: *STATIC, SOLVER=ITERATIVE CHOLESKY instead of the direct solver.
+        bool iterativeSolver = false;
+    } fe;
+
+    /// The element quality summary (mesh_quality.h).
+    struct Quality
+    {
+        bool measure = true;
+    } quality;
+
+    /// What the mesh file holds (write_mesh.h).
+    struct Output
+    {
+        InpDialect dialect = InpDialect::ABAQUS;
+        /// Coordinates in RAS instead of ITK's LPS.
+        bool ras = false;
+        /// .vtu: zlib-compress the appended arrays.
+        bool compress = false;
+        /// Also write the grids behind the mesh (scan, inside corners, each cell's case) to this
+        /// .vdb, before meshing; empty: none.
+        std::string gridsPath;
+    } output;
+
+    /// Worker threads of the call (a tbb::task_arena of its own); 0: all cores. Never changes
+    /// the output.
+    int threads = 0;
+};
+
+/// @brief Everything a run made and found.
+struct PipelineResult
+{
+    /// What was read: its path ("" for an image in memory), a one-line description, the
+    /// scan's geometry, index box and smallest value.
+    std::string inputPath, inputDescription;
+    ScanGeometry geometry;
+    std::array<int, 3> dims{0, 0, 0};
+    double minimum = 0;
+    /// The steps that changed the field, as the report lists them: the index box cropped to
+    /// and the dims after it, the dims after resampling.
+    std::optional<std::array<std::array<int, 3>, 2>> roiBox;
+    std::array<int, 3> roiDims{0, 0, 0}, resampledDims{0, 0, 0};
+    /// The isovalue meshed: prepare.iso, or 0 (the zero level of a signed distance) with
+    /// labels or morphology.
+    double meshedIso = 0;
+    /// The clean-up's findings, and the isovalue it thresholded at; prepared is false for .vdb
+    /// input, which is not prepared.
+    bool prepared = false;
+    PrepareReport preparation;
+    double preparedIso = 0;
+    /// Labels: the ones meshed, and the label names read.
+    std::vector<std::int32_t> chosenLabels;
+    std::map<std::int32_t, std::string> labelNames;
+
+    VolumeMesh mesh;
+    FeModel model;
+    CornerWarpReport warp;
+    InteriorRelaxReport relax;
+    /// Elements per connected component, largest first.
+    std::vector<std::uint64_t> components;
+    std::optional<MeshQuality> quality;
+    /// The threads the call ran on.
+    int threads = 0;
+
+    /// The input file's SHA-256 (hex), computed beside the other stages; invalid for an image
+    /// in memory. writeResult() waits for it.
+    std::shared_future<std::string> inputDigest;
+};
+
+/// @brief Checks every parameter's range and their combinations, before any work.
+/// @throw UsageError naming the parameter's option and the allowed values.
+void checkParams(const PipelineParams& params);
+
+/// @brief Reads `path` (an image file, a DICOM directory or a .vdb) and runs every stage up to
+/// the quality summary, on params.threads threads of its own arena.
+/// @throw InputError, UsageError, EmptyMeshError, MemoryLimitError, CancelledError (the flag
+/// of `progress` was raised); nothing is written but params.output.gridsPath.
+PipelineResult meshFile(const std::string& path, const PipelineParams& params, const Progress& progress = {});
+
+/// @brief The same for an image in memory (no streaming, no digest; bone materials read its
+/// values). `name` stands for the input in messages and the heading.
+PipelineResult meshImage(DenseImage image, const std::string& name, const PipelineParams& params,
+    const Progress& progress = {});
+
+/// @brief The mesher's parameters of a run that meshes at `iso` (PipelineResult::meshedIso).
+MeshParams mesherParams(const PipelineParams& params, double iso);
+
+/// @brief The paper's Table 3 for a file: the field meshFile() would mesh, read and prepared
+/// the same way, meshed at each SDF in `sdfs` (and at 1, the reference) with the mesher's and
+/// improvement parameters of `params` (params.mesh.sdf is not used).
+/// @param description receives a one-line description of what was read, if not null.
+std::vector<SweepRow> sweepFile(const std::string& path, const PipelineParams& params, const std::vector<double>& sdfs,
+    const Progress& progress = {}, std::string* description = nullptr);
+
+/// @brief The heading lines of the mesh file: the tool, the input and its digest (or
+/// `digest` as given), the options that made the mesh.
+std::vector<std::string> headingLines(const PipelineResult& result, const PipelineParams& params, const std::string& digest);
+
+/// @brief Writes the mesh in the format of `path`'s extension with its FE model and heading;
+/// the file appears whole or not at all. Waits for the input digest (Stage::INPUT_HASH).
+/// @throw OutputError, CancelledError.
+void writeResult(const std::string& path, PipelineResult& result, const PipelineParams& params,
+    const Progress& progress = {});
+
+}  // namespace vdbmesh

@@ -1,0 +1,61 @@
+// The FE stage of vdbmesh.h: sets and surfaces always, materials and a load case when asked;
+// then the checks the model needs (one component under a load) and the quality summary.
+#include "pipeline_stages.h"
+
+#include "vdbmesh/errors.h"
+#include "vdbmesh/label_names.h"
+#include "vdbmesh/mesh_components.h"
+
+#include <cmath>
+#include <map>
+
+namespace vdbmesh::detail {
+
+void
+buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result)
+{
+    progress.start(Stage::FE_MODEL);
+    const auto& fe = params.fe;
+    const VolumeMesh& mesh = result.mesh;
+    FeModel& model = result.model;
+    FeSetsParams sets;
+    sets.axis = fe.axis;
+    sets.bandMm = fe.bandMm;
+    computeFeSets(mesh, sets, model);
+    if (fe.material) {
+        assignHomogeneousMaterial(mesh, (*fe.material)[0], (*fe.material)[1], model);
+    } else if (fe.boneMaterials) {
+        assignBoneMaterials(mesh, field.ctImage, fe.bone, model);
+    }
+    if (!fe.labelMaterials.empty()) {
+        std::map<std::int32_t, std::pair<double, double>> perLabel;
+        for (const auto& [label, m] : fe.labelMaterials) perLabel[parseLabel(label, result.labelNames)] = {m[0], m[1]};
+        overrideLabelMaterials(mesh, perLabel, model);
+    }
+    if (fe.loadCase != LoadCase::NONE) {
+        LoadParams load;
+        load.loadCase = fe.loadCase;
+        load.displacement = fe.displacementMm;
+        load.angle = fe.angleDeg * M_PI / 180.0;
+        load.plates = fe.plates;
+        setLoadCase(mesh, load, model);
+        model.iterativeSolver = fe.iterativeSolver;
+    }
+}
+
+void
+inspectMesh(const PipelineParams& params, const Progress& progress, PipelineResult& result)
+{
+    progress.start(Stage::COMPONENTS);
+    result.components = componentSizes(result.mesh);
+    if (params.fe.loadCase != LoadCase::NONE && result.components.size() > 1) {
+        throw UsageError(result.inputPath + ": the mesh has " + std::to_string(result.components.size()) +
+                         " components; a loose island makes the FE system singular (use --largest or --seed)");
+    }
+    if (params.quality.measure) {
+        progress.start(Stage::QUALITY);
+        result.quality = measureMeshQuality(cornerMeshOf(result.mesh));
+    }
+}
+
+}  // namespace vdbmesh::detail

@@ -1,0 +1,68 @@
+// The mesh stage of vdbmesh.h: the mesher with its improvements, then what the elements carry.
+#include "pipeline_stages.h"
+
+#include "vdbmesh/classification_grids.h"
+#include "vdbmesh/errors.h"
+#include "vdbmesh/label_map.h"
+#include "vdbmesh/memory_budget.h"
+#include "vdbmesh/mesh_memory.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/quadratic_mesh.h"
+
+#include <sstream>
+
+namespace vdbmesh {
+
+MeshParams
+mesherParams(const PipelineParams& params, double iso)
+{
+    MeshParams mesher;
+    mesher.iso = iso;
+    mesher.sdf = params.mesh.sdf;
+    mesher.mode = params.mesh.mode;
+    mesher.warpAlpha = params.improve.warpAlpha;
+    mesher.relaxPasses = params.improve.passes(params.mesh.mode);
+    mesher.relaxShift = params.improve.relaxShift;
+    mesher.maxMemoryBytes = params.mesh.maxMemoryBytes ? *params.mesh.maxMemoryBytes : availableMemoryBytes();
+    return mesher;
+}
+
+}  // namespace vdbmesh
+
+namespace vdbmesh::detail {
+
+void
+meshField(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result)
+{
+    MeshParams mesher = mesherParams(params, result.meshedIso);
+    mesher.warpReport = &result.warp;
+    mesher.relaxReport = &result.relax;
+    mesher.progress = progress;
+    if (!params.output.gridsPath.empty()) {
+        // Before meshing: the grids help most when the mesh fails.
+        progress.start(Stage::GRIDS);
+        writeClassificationGrids(params.output.gridsPath, field.scan, result.meshedIso);
+    }
+    const std::string& input = result.inputPath;
+    try {
+        result.mesh = meshScan(field.scan, mesher);
+    } catch (const EmptyMeshError& e) {
+        throw EmptyMeshError(input + ": " + e.what());
+    } catch (const MemoryLimitError& e) {
+        throw MemoryLimitError(input + ": " + e.what());
+    }
+    VolumeMesh& mesh = result.mesh;
+    if (!params.prepare.labelsFile.empty()) assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
+    if (params.output.ras) convertToRas(mesh);
+    if (mesh.elementCount() == 0 && !params.mesh.allowEmpty) {
+        std::ostringstream iso;
+        iso << result.meshedIso;
+        throw EmptyMeshError(input + ": no voxel has a value >= iso " + iso.str() + "; nothing to mesh (lower --iso, or --allow-empty)");
+    }
+    if (params.mesh.order == 2) {
+        progress.start(Stage::ORDER_2);
+        elevateToQuadratic(mesh);
+    }
+}
+
+}  // namespace vdbmesh::detail

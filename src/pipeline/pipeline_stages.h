@@ -1,0 +1,43 @@
+/// @file pipeline_stages.h
+/// @brief The stages vdbmesh.h's entry points run, one function each, in the order they run.
+#pragma once
+
+#include "vdbmesh/vdbmesh.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vdbmesh::detail {
+
+/// @brief What the mesher meshes and what the later stages read beside the mesh.
+struct Field
+{
+    Scan scan;
+    /// Bone materials: the values after ROI and resampling, before smoothing and masks.
+    DenseImage ctImage;
+    /// Labels: the grid they were resampled onto (values empty) and the label of each voxel.
+    DenseImage labelGrid;
+    std::vector<std::int32_t> gridLabels;
+};
+
+/// @brief The scan at `path` as the field to mesh: a .vdb as it is, a NIfTI file slice by slice
+/// where nothing needs the whole image, anything else through prepareImage().
+Field readField(const std::string& path, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+
+/// @brief ROI, resampling, smoothing, labels, clean-up and morphology on a dense image, in
+/// DESIGN order, then its sparse grid; each step applied is recorded in `result`.
+Field prepareImage(DenseImage image, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+
+/// @brief The mesher and its improvements, the labels on the elements, RAS, order 2.
+/// @throw EmptyMeshError naming the input when nothing is inside (unless allowEmpty).
+void meshField(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+
+/// @brief Node sets, surfaces, materials and the load case of result.mesh.
+void buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+
+/// @brief The components of the mesh (refused with a load case when there are several) and
+/// the quality summary.
+void inspectMesh(const PipelineParams& params, const Progress& progress, PipelineResult& result);
+
+}  // namespace vdbmesh::detail
