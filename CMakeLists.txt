@@ -69,6 +69,10 @@ find_package(CLI11 REQUIRED)
 
 # ---- library: everything but option parsing ------------------------------------------------
 add_library(vdbmesh_core STATIC
+  # First: the longest files (vdb_trees.h), so that they do not end the build alone.
+  src/vdb_trees/float_tree.cpp
+  src/vdb_trees/mask_tree.cpp
+  src/vdb_trees/uint32_tree.cpp
   src/atomic_file.cpp
   src/bone_materials.cpp
   src/boundary_faces.cpp

@@ -5,7 +5,7 @@
 
 #include "vdbmesh/scan.h"
 
-#include <openvdb/openvdb.h>
+#include "vdbmesh/vdb_trees.h"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 /// @brief Stage 1 of the mesher: which voxels are inside.
 #pragma once
 
-#include <openvdb/openvdb.h>
+#include "vdbmesh/vdb_trees.h"
 
 namespace vdbmesh {
 

@@ -6,7 +6,7 @@
 #include "vdbmesh/dense_image.h"
 #include "vdbmesh/scan_geometry.h"
 
-#include <openvdb/openvdb.h>
+#include "vdbmesh/vdb_trees.h"
 
 #include <array>
 
