@@ -5,6 +5,8 @@
 
 #include "vdbmesh/atomic_file.h"
 #include "vdbmesh/errors.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/sdf_sweep.h"
 #include "vdbmesh/vdbmesh.h"
 
 #include <CLI/CLI.hpp>

@@ -7,6 +7,7 @@
 #include "vdbmesh/errors.h"
 #include "vdbmesh/image_io.h"
 #include "vdbmesh/phantom.h"
+#include "vdbmesh/sdf_sweep.h"
 #include "vdbmesh/vdbmesh.h"
 
 #include <gtest/gtest.h>

@@ -14,12 +14,10 @@
 #include "vdbmesh/dense_image.h"
 #include "vdbmesh/fe_model.h"
 #include "vdbmesh/interior_relax.h"
-#include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/mesh_quality.h"
 #include "vdbmesh/pipeline_stage.h"
 #include "vdbmesh/prepare_field.h"
-#include "vdbmesh/scan.h"
-#include "vdbmesh/sdf_sweep.h"
+#include "vdbmesh/scan_geometry.h"
 #include "vdbmesh/volume_mesh.h"
 #include "vdbmesh/write_mesh.h"
 
@@ -33,6 +31,10 @@
 #include <vector>
 
 namespace vdbmesh {
+
+// Declared in mesh_scan.h and sdf_sweep.h, which bring OpenVDB: this header does not.
+struct MeshParams;
+struct SweepRow;
 
 struct PipelineParams
 {

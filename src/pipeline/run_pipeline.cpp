@@ -3,6 +3,8 @@
 
 #include "vdbmesh/file_hash.h"
 #include "vdbmesh/label_names.h"
+#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/sdf_sweep.h"
 
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
