@@ -37,7 +37,10 @@ struct MeshOptions
     std::vector<std::vector<double>> seeds;
     std::vector<int> roi;
     std::vector<double> roiMm, voxelSize, material;
-    std::vector<double> axis{PipelineParams{}.fe.axis.begin(), PipelineParams{}.fe.axis.end()};
+    std::vector<double> axis = [] {
+        const auto a = PipelineParams{}.fe.axis;   // one object: begin and end of the same array
+        return std::vector<double>(a.begin(), a.end());
+    }();
     std::vector<double> density{PipelineParams{}.fe.bone.densityIntercept, PipelineParams{}.fe.bone.densitySlope};
     std::vector<double> modulus{PipelineParams{}.fe.bone.modulusCoefficient, PipelineParams{}.fe.bone.modulusExponent};
     std::vector<std::string> labelMaterials;
