@@ -49,6 +49,11 @@ if(VDBMESH_SANITIZE OR VDBMESH_TSAN)
   # print), whatever the build type: the ASan cases took 8 minutes on 2 cores, 22 at -O0, and
   # a TSan translation unit compiles in 58% of its -O2 -g time (docs/testing.md).
   add_compile_options(-O1 -g1)
+else()
+  # RelWithDebInfo keeps line tables only as well: backtraces and perf still name file:line,
+  # the code is the same bits (-g never changes it), and the OpenVDB-heavy files compile in
+  # ~72% of their -O2 -g time (docs/testing.md). Configure Debug to see locals in a debugger.
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
 endif()
 
 # Debian's FindOpenVDB.cmake lives outside CMake's default module path (OPENVDB.md §1).
