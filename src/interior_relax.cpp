@@ -41,11 +41,47 @@ struct StarScore
     }
 };
 
-// The tets around one node, each with the slot the node takes in it.
+// The tets around one node, each with the slot the node takes in it. Their order decides only
+// how soon a scoring gives up (scoreAt): its result does not depend on it, since warnings add
+// up and the margin is a minimum.
 struct Star
 {
     std::vector<std::uint64_t> tets;
     std::vector<int> slot;
+
+    // Tet k first, the others in their order.
+    void toFront(std::size_t k)
+    {
+        std::rotate(tets.begin(), tets.begin() + std::ptrdiff_t(k), tets.begin() + std::ptrdiff_t(k) + 1);
+        std::rotate(slot.begin(), slot.begin() + std::ptrdiff_t(k), slot.begin() + std::ptrdiff_t(k) + 1);
+    }
+    // The tets by rising margin[k] (ties in their order): the worst first.
+    void sortBy(const std::vector<double>& margin)
+    {
+        order.clear();
+        for (std::size_t k = 0; k < tets.size(); ++k) order.emplace_back(margin[k], k);
+        std::sort(order.begin(), order.end());
+        sortedTets.clear();
+        sortedSlot.clear();
+        for (const auto& o : order) {
+            sortedTets.push_back(tets[o.second]);
+            sortedSlot.push_back(slot[o.second]);
+        }
+        tets.swap(sortedTets);
+        slot.swap(sortedSlot);
+    }
+
+private:
+    std::vector<std::pair<double, std::size_t>> order;
+    std::vector<std::uint64_t> sortedTets;
+    std::vector<int> sortedSlot;
+};
+
+// What a scoring saw: the tet that ended it early, or every tet's margin when it ran through.
+struct ScoreTrace
+{
+    std::size_t endedAt = 0;
+    std::vector<double> margins;
 };
 
 // The star of v when v may move: every element at v a tet, every face at v shared by two
@@ -95,47 +131,29 @@ movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32
 // kMinWarpedJacobian everywhere. With `toBeat`, scoring stops (invalid) as soon as the star
 // cannot be better than it: warnings only add up and the margin only falls.
 StarScore
-scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict, const StarScore* toBeat = nullptr)
+scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict, const StarScore* toBeat, ScoreTrace& trace)
 {
     StarScore s;
+    trace.margins.clear();
+    const auto endAt = [&](std::size_t k) {
+        s.valid = false;
+        trace.endedAt = k;
+        return s;
+    };
     for (std::size_t k = 0; k < star.tets.size(); ++k) {
         const std::uint32_t* n = elements.nodes(star.tets[k]);
         std::array<Point3, 4> corners;
         for (int i = 0; i < 4; ++i) corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
-        if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0)) {   // the cheap test first
-            s.valid = false;
-            return s;
-        }
+        if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0)) return endAt(k);   // the cheap test first
         const ElementQuality q = tetQuality(corners, TetMeasures::WARNING_CRITERIA);
-        if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian))) {
-            s.valid = false;
-            return s;
-        }
+        if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian))) return endAt(k);
+        const double margin = warningMargin(ElementShape::TET, q);
+        trace.margins.push_back(margin);
         s.warnings += isWarningElement(ElementShape::TET, q);
-        s.margin = std::min(s.margin, warningMargin(ElementShape::TET, q));
-        if (toBeat && (s.warnings > toBeat->warnings || (s.warnings == toBeat->warnings && s.margin <= toBeat->margin))) {
-            s.valid = false;
-            return s;
-        }
+        s.margin = std::min(s.margin, margin);
+        if (toBeat && (s.warnings > toBeat->warnings || (s.warnings == toBeat->warnings && s.margin <= toBeat->margin))) return endAt(k);
     }
     return s;
-}
-
-// The star's worst tets first, so that scoring a poor position stops early.
-void
-worstFirst(const MeshElements& elements, Star& star)
-{
-    std::vector<std::pair<double, std::size_t>> order;
-    for (std::size_t k = 0; k < star.tets.size(); ++k) {
-        order.emplace_back(warningMargin(ElementShape::TET, elements.tetQualityOf(elements.nodes(star.tets[k]))), k);
-    }
-    std::sort(order.begin(), order.end());
-    Star sorted;
-    for (const auto& o : order) {
-        sorted.tets.push_back(star.tets[o.second]);
-        sorted.slot.push_back(star.slot[o.second]);
-    }
-    star = std::move(sorted);
 }
 
 Point3
@@ -173,10 +191,13 @@ constexpr int kCompassMoves = 12;
 std::optional<Point3>
 betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const Leash& leash)
 {
-    worstFirst(elements, star);
     const Point3 start = elements.position(v);
-    StarScore best = scoreAt(elements, star, start, false);
+    ScoreTrace trace;
+    StarScore best = scoreAt(elements, star, start, false, nullptr, trace);
     if (best.warnings == 0) return std::nullopt;
+    // The worst tets first, so that scoring a poor position stops early; the centroid below
+    // sums in this order.
+    star.sortBy(trace.margins);
 
     Point3 centroid{0, 0, 0};
     double meanEdge = 0;
@@ -194,16 +215,30 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
     for (double& c : centroid) c /= double(neighbours);
     meanEdge /= double(neighbours);
 
+    // A candidate scored: taken (valid) or not. Its worst tets go first for the next one, which
+    // is usually next to it: all of them by margin when it was taken, else the tet that ended it.
+    const auto scoreCandidate = [&](const Point3& p) {
+        const StarScore s = scoreAt(elements, star, p, true, &best, trace);
+        if (s.valid) {
+            star.sortBy(trace.margins);
+        } else if (trace.endedAt > 0) {
+            star.toFront(trace.endedAt);
+        }
+        return s;
+    };
     Point3 at = start;
     for (const double t : {1.0, 0.5, 0.25}) {
         const Point3 p = leash.clamp(along(start, centroid, t));
-        const StarScore s = scoreAt(elements, star, p, true, &best);
+        const StarScore s = scoreCandidate(p);
         if (s.betterThan(best)) {
             best = s;
             at = p;
         }
     }
     double step = std::isfinite(leash.radius) ? kFirstLeashStep * leash.radius : kFirstCompassStep * meanEdge;
+    // Where the last compass move came from: scored, and worse than every later best, so
+    // stepping back there cannot be better.
+    std::optional<Point3> cameFrom;
     for (int halvings = 0, moves = 0; halvings <= kCompassHalvings && moves < kCompassMoves && best.warnings > 0;) {
         Point3 bestHere = at;
         bool found = false;
@@ -211,8 +246,8 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
             for (const double sign : {1.0, -1.0}) {
                 Point3 p = at;
                 p[std::size_t(axis)] += sign * step;
-                if (!leash.holds(p)) continue;
-                const StarScore s = scoreAt(elements, star, p, true, &best);
+                if (!leash.holds(p) || p == cameFrom) continue;
+                const StarScore s = scoreCandidate(p);
                 if (s.betterThan(best)) {
                     best = s;
                     bestHere = p;
@@ -221,6 +256,7 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
             }
         }
         if (found) {
+            cameFrom = at;
             at = bestHere;
             ++moves;
         } else {
