@@ -29,6 +29,7 @@ add_executable(vdbmesh_tests
   test_fe_study.cpp
   test_fe_torsion.cpp
   test_label_maps.cpp
+  test_mesh_invariants.cpp
   test_mesh_quality.cpp
   test_mesh_scan.cpp
   test_pipeline.cpp

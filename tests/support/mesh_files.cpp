@@ -1,9 +1,12 @@
 #include "support/mesh_files.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace vdbmesh::test {
 
@@ -26,18 +29,48 @@ upper(std::string s)
     return s;
 }
 
-std::vector<std::string>
-splitCommas(const std::string& line)
+// The comma-separated fields of a line, trimmed, as views into it: the reader splits every
+// line of decks with millions of them, and a string per field was most of its time.
+void
+splitCommas(std::string_view line, std::vector<std::string_view>& out)
 {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
+    out.clear();
+    if (line.empty()) return;
+    for (std::size_t from = 0;;) {
+        const std::size_t comma = std::min(line.find(',', from), line.size());
+        std::string_view item = line.substr(from, comma - from);
         const auto b = item.find_first_not_of(" \t\r");
         const auto e = item.find_last_not_of(" \t\r");
-        out.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
+        out.push_back(b == std::string_view::npos ? std::string_view() : item.substr(b, e - b + 1));
+        if (comma == line.size()) break;
+        from = comma + 1;
     }
-    return out;
+    // std::getline's fields: a trailing comma ends the last one, it does not open another.
+    if (!line.empty() && line.back() == ',') out.pop_back();
+}
+
+// A whole field as a number, or an error naming it: what std::stol and std::stod read from
+// vdbmesh's fields, without their copies.
+long
+toLong(std::string_view field, const std::string& path)
+{
+    long v = 0;
+    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+    if (ec != std::errc() || end != field.data() + field.size()) {
+        throw std::runtime_error(path + ": not an integer: '" + std::string(field) + "'");
+    }
+    return v;
+}
+
+double
+toDouble(std::string_view field, const std::string& path)
+{
+    double v = 0;
+    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+    if (ec != std::errc() || end != field.data() + field.size()) {
+        throw std::runtime_error(path + ": not a number: '" + std::string(field) + "'");
+    }
+    return v;
 }
 
 }  // namespace
@@ -54,11 +87,13 @@ readInp(const std::string& path)
     std::vector<std::pair<long, std::vector<long>>> elements;   // node ids as in the file
     std::vector<ElementKind> kinds;
     std::vector<long> surfaceIds;
+    std::vector<std::string_view> f;
     while (std::getline(in, line)) {
         if (line.rfind("**", 0) == 0) continue;
         if (!line.empty() && line[0] == '*') {
             const std::string key = upper(line);
-            section = splitCommas(key)[0];
+            section = key.substr(0, key.find(','));
+            section.erase(section.find_last_not_of(" \t\r") + 1);
             type.clear();
             generate = key.find("GENERATE") != std::string::npos;
             if (section == "*ELEMENT") {
@@ -75,14 +110,14 @@ readInp(const std::string& path)
         if (section == "*HEADING") {
             out.heading.push_back(line);
         } else if (section == "*NODE") {
-            const auto f = splitCommas(line);
-            nodeIds.push_back(std::stol(f[0]));
-            out.mesh.nodes.push_back({std::stod(f[1]), std::stod(f[2]), std::stod(f[3])});
+            splitCommas(line, f);
+            nodeIds.push_back(toLong(f.at(0), path));
+            out.mesh.nodes.push_back({toDouble(f.at(1), path), toDouble(f.at(2), path), toDouble(f.at(3), path)});
         } else if (section == "*ELEMENT") {
-            const auto f = splitCommas(line);
+            splitCommas(line, f);
             std::vector<long> n;
             for (std::size_t i = 1; i < f.size(); ++i) {
-                if (!f[i].empty()) n.push_back(std::stol(f[i]));
+                if (!f[i].empty()) n.push_back(toLong(f[i], path));
             }
             ElementKind kind = ElementKind::TET;
             if (type == "C3D8") {
@@ -93,22 +128,24 @@ readInp(const std::string& path)
             } else if (type != "C3D4") {
                 throw std::runtime_error(path + ": unexpected element type " + type);
             }
-            elements.push_back({std::stol(f[0]), n});
+            elements.push_back({toLong(f.at(0), path), n});
             kinds.push_back(kind);
         } else if (section == "*ELSET") {
-            for (const auto& item : splitCommas(line)) {
+            splitCommas(line, f);
+            for (const auto item : f) {
                 if (item.empty()) continue;
                 if (!std::isdigit(static_cast<unsigned char>(item[0]))) break;   // a set of sets
-                out.elementSets[elset].push_back(int(std::stol(item) - 1));
+                out.elementSets[elset].push_back(int(toLong(item, path) - 1));
             }
         } else if (section == "*NSET") {
-            const auto f = splitCommas(line);
+            splitCommas(line, f);
             if (generate) {
-                const long step = f.size() > 2 ? std::stol(f[2]) : 1;
-                for (long id = std::stol(f[0]); id <= std::stol(f[1]); id += step) surfaceIds.push_back(id);
+                const long step = f.size() > 2 ? toLong(f[2], path) : 1;
+                const long last = toLong(f.at(1), path);
+                for (long id = toLong(f.at(0), path); id <= last; id += step) surfaceIds.push_back(id);
             } else {
-                for (const auto& s : f) {
-                    if (!s.empty()) surfaceIds.push_back(std::stol(s));
+                for (const auto field : f) {
+                    if (!field.empty()) surfaceIds.push_back(toLong(field, path));
                 }
             }
         }

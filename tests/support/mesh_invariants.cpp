@@ -45,7 +45,8 @@ outwardFaces(const CheckElement& e, std::array<SmallFace, 6>& out)
 }
 
 // A face with its cyclic order normalised to start at its smallest node: two faces are the
-// same oriented face iff equal, opposite iff one equals the other reversed and normalised.
+// same oriented face iff equal, opposite iff one equals the other reversed and normalised
+// (`opposite` in checkMeshInvariants).
 Face
 normalised(Face f)
 {
@@ -57,13 +58,6 @@ void
 normalise(SmallFace& f)
 {
     std::rotate(f.n.begin(), std::min_element(f.n.begin(), f.n.begin() + f.size), f.n.begin() + f.size);
-}
-
-Face
-reversed(const Face& f)
-{
-    Face r(f.rbegin(), f.rend());
-    return normalised(r);
 }
 
 Point3
@@ -202,13 +196,21 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     }
     std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) { return a.key < b.key; });
     std::map<Face, int> unmatched;   // oriented face -> count
+    // Both normalised to start at their smallest node, [a, x1 .. xs-1] and [a, xs-1 .. x1] are
+    // one face seen from its two sides (compared in place: most faces are such pairs).
+    const auto opposite = [](const FaceRecord& f, const FaceRecord& g) {
+        if (f.size != g.size || f.face[0] != g.face[0]) return false;
+        for (int k = 1; k < f.size; ++k) {
+            if (g.face[std::size_t(k)] != f.face[std::size_t(f.size - k)]) return false;
+        }
+        return true;
+    };
     for (std::size_t i = 0; i < records.size();) {
         std::size_t j = i + 1;
         while (j < records.size() && records[j].key == records[i].key) ++j;
-        const Face fi(records[i].face.begin(), records[i].face.begin() + records[i].size);
         if (j - i == 1) {
-            unmatched[fi]++;
-        } else if (j - i == 2 && fi == reversed(Face(records[i + 1].face.begin(), records[i + 1].face.begin() + records[i + 1].size))) {
+            unmatched[Face(records[i].face.begin(), records[i].face.begin() + records[i].size)]++;
+        } else if (j - i == 2 && opposite(records[i], records[i + 1])) {
             // matched inner face
         } else {
             ++r.overusedFaces;
