@@ -149,6 +149,21 @@ if(VDBMESH_SANITIZE)
   set_source_files_properties(src/label_map.cpp src/image_filters.cpp
     PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
 endif()
+# With UBSan's object-size check, clang 14 finds even std::array's subscript and vec3.h's sub()
+# too large to inline, at any -O level: the element-quality and relaxation loops then spend
+# more time in calls than in sums (the DICOM case's relaxation 36 -> 26 s once inlined). The
+# mesh-level kernels (files without OpenVDB, each compiled in a few seconds) get a higher
+# inline threshold instead; every check stays.
+if(VDBMESH_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(VDBMESH_KERNEL_INLINING -mllvm -inline-threshold=2000)
+  set_source_files_properties(
+    src/boundary_faces.cpp src/components.cpp src/corner_warp.cpp src/element_quality.cpp
+    src/fe_sets.cpp src/hex_split.cpp src/interior_relax.cpp src/mesh_components.cpp
+    src/mesh_elements.cpp src/quadratic_mesh.cpp src/surface_index.cpp src/warp_merge.cpp
+    src/cell_table/cell_boundary.cpp src/cell_table/cell_table_generator.cpp
+    src/cell_table/exact_cell_geometry.cpp src/cell_table/front_search.cpp
+    PROPERTIES COMPILE_OPTIONS "${VDBMESH_KERNEL_INLINING}")
+endif()
 target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic ${VDBMESH_FUZZ_COVERAGE})
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)

@@ -53,6 +53,11 @@ if(VDBMESH_CLI_USES_JEMALLOC)
 endif()
 # In batches of 8 files with GCC, like the CLI (top CMakeLists.txt): 245 s -> 124 s of compile.
 set_target_properties(vdbmesh_tests PROPERTIES UNITY_BUILD ${VDBMESH_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+if(VDBMESH_KERNEL_INLINING)
+  # The suite's own mesh checkers and readers, like the library's kernels (top CMakeLists.txt).
+  set_source_files_properties(support/block_mesher.cpp support/mesh_files.cpp support/mesh_invariants.cpp
+    support/mesh_validity.cpp PROPERTIES COMPILE_OPTIONS "${VDBMESH_KERNEL_INLINING}")
+endif()
 add_executable(peak_rss_probe support/peak_rss_probe.cpp)
 add_dependencies(vdbmesh_tests vdbmesh peak_rss_probe mesh_file)
 gtest_discover_tests(vdbmesh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
