@@ -195,16 +195,17 @@ if(VDBMESH_JEMALLOC AND NOT (VDBMESH_SANITIZE OR VDBMESH_TSAN))
   set(VDBMESH_CLI_USES_JEMALLOC ON)   # tests/test_profile.cpp checks the report says so
 endif()
 target_compile_options(vdbmesh PRIVATE -Wall -Wextra -Wpedantic)
-# With GCC the CLI's files are compiled in batches (CMake's unity build): each batch parses
-# CLI11, the JSON library and the stage headers once, not once per file: 133 s -> 51 s of
-# compile in the normal tree (docs/testing.md). Not the library, whose files are heavy in code
-# generation, not parsing (it gained nothing), nor with clang (ASan: 10% slower in batches).
+# The CLI's files are compiled in batches (CMake's unity build): each batch parses CLI11, the
+# JSON library and the stage headers once and, above all, emits CLI11's inline functions once
+# (every function of CLI11 2.1 is inline): 133 s -> 51 s of compile with GCC, 145 s -> 66 s
+# with clang and ASan (docs/testing.md). Not the library, whose files are heavy in code
+# generation, not parsing (it gained nothing); the suite only with GCC (clang: slower in batches).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(VDBMESH_UNITY_BUILD ON)
 else()
   set(VDBMESH_UNITY_BUILD OFF)
 endif()
-set_target_properties(vdbmesh PROPERTIES UNITY_BUILD ${VDBMESH_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+set_target_properties(vdbmesh PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 
 # ---- the library's example: one call meshes a file (README) ---------------------------------
 add_executable(mesh_file examples/mesh_file.cpp)
