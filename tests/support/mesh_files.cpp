@@ -49,28 +49,30 @@ splitCommas(std::string_view line, std::vector<std::string_view>& out)
     if (!line.empty() && line.back() == ',') out.pop_back();
 }
 
-// A whole field as a number, or an error naming it: what std::stol and std::stod read from
-// vdbmesh's fields, without their copies.
-long
-toLong(std::string_view field, const std::string& path)
+// A whole field as a number (long or double), or an error naming it: what std::stol and
+// std::stod read from vdbmesh's fields, without their copies.
+template<typename Number>
+Number
+toNumber(std::string_view field, const std::string& path)
 {
-    long v = 0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-    if (ec != std::errc() || end != field.data() + field.size()) {
-        throw std::runtime_error(path + ": not an integer: '" + std::string(field) + "'");
-    }
-    return v;
-}
-
-double
-toDouble(std::string_view field, const std::string& path)
-{
-    double v = 0;
+    Number v = 0;
     const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
     if (ec != std::errc() || end != field.data() + field.size()) {
         throw std::runtime_error(path + ": not a number: '" + std::string(field) + "'");
     }
     return v;
+}
+
+long
+toLong(std::string_view field, const std::string& path)
+{
+    return toNumber<long>(field, path);
+}
+
+double
+toDouble(std::string_view field, const std::string& path)
+{
+    return toNumber<double>(field, path);
 }
 
 }  // namespace
