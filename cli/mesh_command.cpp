@@ -95,6 +95,15 @@ parseDeck(const std::string& deck)
     throw UsageError("--deck " + deck + ": expected compression or torsion");
 }
 
+CcxSolver
+parseSolver(const std::string& solver)
+{
+    if (solver == "direct") return CcxSolver::DIRECT;
+    if (solver == "iterative") return CcxSolver::ITERATIVE_CHOLESKY;
+    if (solver == "iterative-scaling") return CcxSolver::ITERATIVE_SCALING;
+    throw UsageError("--solver " + solver + ": expected direct, iterative or iterative-scaling");
+}
+
 // The options parsed first, into the fields they stand for.
 PipelineParams
 pipelineParams(const MeshOptions& opt)
@@ -121,8 +130,7 @@ pipelineParams(const MeshOptions& opt)
     p.fe.bone.modulusExponent = opt.modulus.at(1);
     p.fe.labelMaterials = parseLabelMaterials(opt.labelMaterials);
     p.fe.loadCase = parseDeck(opt.deck);
-    if (opt.solver != "direct" && opt.solver != "iterative") throw UsageError("--solver must be direct or iterative");
-    p.fe.iterativeSolver = opt.solver == "iterative";
+    p.fe.solver = parseSolver(opt.solver);
     if (!opt.maxMemory.empty()) p.mesh.maxMemoryBytes = parseByteSize(opt.maxMemory);
     return p;
 }
@@ -297,7 +305,7 @@ addFeOptions(CLI::App* cmd, MeshOptions& opt)
     cmd->add_option("--deck", opt.deck, "Write a runnable load case: compression | torsion");
     cmd->add_flag("--plates", p.fe.plates, "Load through rigid end plates (*RIGID BODY) instead of the end nodes themselves");
     cmd->add_option("--displacement", p.fe.displacementMm, "Compression: superior end moved this far (mm) towards inferior");
-    cmd->add_option("--solver", opt.solver, "Deck's *STATIC solver: direct (ccx's default) | iterative (CalculiX: ITERATIVE CHOLESKY)")->capture_default_str();
+    cmd->add_option("--solver", opt.solver, "Deck's *STATIC solver: direct (ccx's default) | iterative (CalculiX: ITERATIVE CHOLESKY) | iterative-scaling (CalculiX: ITERATIVE SCALING)")->capture_default_str();
     cmd->add_option("--angle", p.fe.angleDeg, "Torsion: superior end rotated this far (degrees) about the axis, right hand");
 }
 

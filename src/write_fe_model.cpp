@@ -84,7 +84,12 @@ putLoadComment(TextOutput& out, const FeModel& model, const std::string& set, co
 std::string
 staticLine(const FeModel& model)
 {
-    return model.iterativeSolver ? "*STATIC, SOLVER=ITERATIVE CHOLESKY\n" : "*STATIC\n";
+    switch (model.solver) {
+    case CcxSolver::ITERATIVE_CHOLESKY: return "*STATIC, SOLVER=ITERATIVE CHOLESKY\n";
+    case CcxSolver::ITERATIVE_SCALING: return "*STATIC, SOLVER=ITERATIVE SCALING\n";
+    case CcxSolver::DIRECT: break;
+    }
+    return "*STATIC\n";
 }
 
 void

@@ -116,7 +116,7 @@ TEST(Cli, BadOptionsFailClearly)
     TempDir dir;
     const std::string cli = cliPath();
     ASSERT_EQ(runCommand(cli + " phantom sphere -o s.nii.gz --dims 16,16,16 -q", dir.path().string()).exitCode, 0);
-    for (const char* args : {"--sdf 2", "--mode quads", "--iso -5000", "--iso 5000"}) {
+    for (const char* args : {"--sdf 2", "--mode quads", "--iso -5000", "--iso 5000", "--solver cholesky"}) {
         auto r = runCommand(cli + " mesh s.nii.gz -o s.inp " + args, dir.path().string());
         EXPECT_NE(r.exitCode, 0) << args;
         EXPECT_FALSE(r.err.empty()) << args;

@@ -107,7 +107,7 @@ TEST(FeModel, CompressedCylinderMatchesEAStrain)
     for (const char* mode : {"hex-tet", "hex-pyramid-tet", "tet", "voxel"}) {
         SolvedDeck solved;
         solveCylinder(dir, std::string("cyl_") + mode, std::string("--iso 500 --sdf 1 --mode ") + mode +
-                          " --material 10000,0.3 --deck compression --displacement 0.4 --band 0.1", solved);
+                          " --material 10000,0.3 --deck compression --displacement 0.4 --band 0.1 --solver iterative-scaling", solved);
         ASSERT_FALSE(HasFatalFailure());
         const double force = -solved.report.at("axial_force_N").get<double>();
         // fe-run's sum over the nodes against CalculiX's own total.
@@ -139,7 +139,7 @@ TEST(FeModel, ObliqueAxisGivesTheAxisAlignedAnswers)
                             direction.str() + " -o cyl.nii.gz -q",
         dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const std::string common = "--iso 500 --mode hex-tet --material 10000,0.3 --band 0.1 --axis " + axis.str();
+    const std::string common = "--iso 500 --mode hex-tet --material 10000,0.3 --band 0.1 --solver iterative-scaling --axis " + axis.str();
     SolvedDeck compressed, twisted;
     solveCylinder(dir, "c", common + " --deck compression --displacement 0.4", compressed);
     ASSERT_FALSE(HasFatalFailure());
@@ -177,12 +177,14 @@ TEST(FeModel, RigidPlatesCarryTheSameLoad)
     ASSERT_EQ(runCommand(cliPath() + " mesh cyl.nii.gz " + abaqus + " -o a.inp -q", dir.path().string()).exitCode, 0);
     EXPECT_NE(readBytes(dir.file("a.inp")).find("*RIGID BODY, TIE NSET=SUPERIOR"), std::string::npos);   // no ABAQUS here to run it
     SolvedDeck plates, twisted;
-    solveCylinder(dir, "p", "--iso 500 --mode hex-tet --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1", plates);
+    solveCylinder(dir, "p", "--iso 500 --mode hex-tet --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1 --solver iterative-scaling",
+        plates);
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_NE(readBytes(dir.file("p.inp")).find("*RIGID BODY, NSET=SUPERIOR"), std::string::npos);
     const double expected = kCylinderModulus * M_PI * 144.0 * 0.4 / plates.length();
     EXPECT_NEAR(-plates.report.at("axial_force_N").get<double>(), expected, 0.02 * expected);
-    solveCylinder(dir, "t", "--iso 500 --mode hex-tet --material 10000,0 --deck torsion --plates --angle 0.5 --band 0.1", twisted);
+    solveCylinder(dir, "t", "--iso 500 --mode hex-tet --material 10000,0 --deck torsion --plates --angle 0.5 --band 0.1 --solver iterative-scaling",
+        twisted);
     ASSERT_FALSE(HasFatalFailure());
     const double G = kCylinderModulus / 2, J = M_PI * std::pow(kCylinderRadius, 4) / 2;
     const double expectedTorque = G * J * (0.5 * M_PI / 180) / twisted.length();

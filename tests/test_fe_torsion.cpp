@@ -2,6 +2,7 @@
 // torque against G J theta / L and its surface shear stress against G theta r / L, solved by
 // CalculiX through `vdbmesh fe-run`.
 #include "support/fe_cylinder.h"
+#include "support/mesh_files.h"
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -24,6 +25,9 @@ expectTorsionMatchesTheory(const std::string& mode, const std::string& extra, bo
     solveCylinder(dir, "tor", "--iso 500 --sdf 1 --mode " + mode + " " + extra +
                       " --material 10000,0.3 --deck torsion --angle 0.5 --band 0.1", solved);
     if (::testing::Test::HasFatalFailure()) return;
+    const bool scaling = extra.find("iterative-scaling") != std::string::npos;
+    EXPECT_NE(readBytes(dir.file("tor.inp")).find(scaling ? "*STATIC, SOLVER=ITERATIVE SCALING\n" : "*STATIC, SOLVER=ITERATIVE CHOLESKY\n"),
+        std::string::npos);
     const double G = kCylinderModulus / (2 * (1 + kPoisson)), theta = kAngleDeg * M_PI / 180;
     const double J = M_PI * std::pow(kCylinderRadius, 4) / 2;
     const double expected = G * J * theta / solved.length();
@@ -45,13 +49,16 @@ expectTorsionMatchesTheory(const std::string& mode, const std::string& extra, bo
 class CylinderTorsion : public ::testing::TestWithParam<std::tuple<const char*, int>>
 {};
 
-// Quadratic decks use CalculiX's iterative solver: its direct one takes minutes on them.
+// Each deck on the iterative solver that solved it fastest here (docs/testing.md): SPOOLES,
+// ccx's direct default, took 5x longer on the linear decks and minutes on the quadratic ones;
+// the quadratic tet deck is the one where the Cholesky preconditioner pays for its factorisation.
 TEST_P(CylinderTorsion, TorqueAndSurfaceShearMatchTheory)
 {
     if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
     const std::string mode = std::get<0>(GetParam());
     const int order = std::get<1>(GetParam());
-    expectTorsionMatchesTheory(mode, order == 2 ? "--order 2 --solver iterative" : "", mode != "voxel");
+    const std::string solver = order == 2 && mode == "tet" ? "iterative" : "iterative-scaling";
+    expectTorsionMatchesTheory(mode, (order == 2 ? "--order 2 --solver " : "--solver ") + solver, mode != "voxel");
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, CylinderTorsion,

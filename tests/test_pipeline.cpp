@@ -197,6 +197,11 @@ TEST(Pipeline, ParametersAreCheckedBeforeAnyWork)
     refused([](PipelineParams& q) { q.improve.relaxShift = -1; });
     refused([](PipelineParams& q) { q.threads = -1; });
     refused([](PipelineParams& q) { q.fe.loadCase = LoadCase::COMPRESSION; });
+    refused([](PipelineParams& q) {   // an ABAQUS deck has no CalculiX solver line
+        q.fe.material = {{10000, 0.3}};
+        q.fe.loadCase = LoadCase::COMPRESSION;
+        q.fe.solver = CcxSolver::ITERATIVE_SCALING;
+    });
     EXPECT_THROW(meshFile("/nonexistent/scan.nii.gz", p), InputError);
 }
 

@@ -30,6 +30,14 @@ struct ElasticMaterial
 
 enum class LoadCase : std::uint8_t { NONE, COMPRESSION, TORSION };
 
+/// @brief The solver a CalculiX deck's *STATIC asks for. ccx's direct default (SPOOLES) is
+/// exact but slow on big models; the iterative ones stop at ccx's own residual tolerance.
+/// ITERATIVE CHOLESKY (incomplete-Cholesky preconditioner) takes fewer iterations, ITERATIVE
+/// SCALING (diagonal) costs less each and needs no factorisation: on the 1 mm validation
+/// cylinders here it solved the linear decks 5x faster than SPOOLES and most quadratic ones
+/// faster than CHOLESKY (README, `--solver`).
+enum class CcxSolver : std::uint8_t { DIRECT, ITERATIVE_CHOLESKY, ITERATIVE_SCALING };
+
 /// @brief The degrees of freedom a load case is written in. Along a coordinate axis the global
 /// dofs serve (no transform); along any other axis the end node sets get a rectangular
 /// *TRANSFORM whose local x, y are e1, e2 and whose local z is the axis.
@@ -62,10 +70,10 @@ struct FeModel
     /// the inferior plate is fixed, the superior one moves only in the load's own dof.
     bool plates = false;
     std::array<double, 3> inferiorCentroid{}, superiorCentroid{};
-    /// CalculiX only: *STATIC, SOLVER=ITERATIVE CHOLESKY instead of ccx's direct default; for
-    /// large (quadratic) models, about 7x faster here; answers differ from the direct solver's
-    /// by up to 0.2%.
-    bool iterativeSolver = false;
+    /// CalculiX only: an iterative *STATIC solver instead of ccx's direct default; for large
+    /// (quadratic) models, about 7x faster here; answers differ from the direct solver's by up
+    /// to 0.2%.
+    CcxSolver solver = CcxSolver::DIRECT;
 };
 
 struct FeSetsParams

@@ -141,8 +141,8 @@ struct PipelineParams
         double angleDeg = 0.0;
         /// Load through rigid end plates (*RIGID BODY) instead of the end nodes themselves.
         bool plates = false;
-        /// CalculiX only: *STATIC, SOLVER=ITERATIVE CHOLESKY instead of the direct solver.
-        bool iterativeSolver = false;
+        /// CalculiX only: an iterative *STATIC solver instead of the direct one.
+        CcxSolver solver = CcxSolver::DIRECT;
     } fe;
 
     /// The element quality summary (mesh_quality.h).

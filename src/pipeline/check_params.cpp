@@ -23,8 +23,8 @@ checkParams(const PipelineParams& params)
         throw UsageError("--label-material needs --material or --bone-materials for the other elements");
     }
     if (fe.loadCase != LoadCase::NONE && !materials) throw UsageError("--deck needs materials: --material E,nu or --bone-materials");
-    if (fe.loadCase != LoadCase::NONE && fe.iterativeSolver && params.output.dialect != InpDialect::CALCULIX) {
-        throw UsageError("--solver iterative is a CalculiX parameter (use --dialect calculix)");
+    if (fe.loadCase != LoadCase::NONE && fe.solver != CcxSolver::DIRECT && params.output.dialect != InpDialect::CALCULIX) {
+        throw UsageError("--solver iterative and iterative-scaling are CalculiX parameters (use --dialect calculix)");
     }
 }
 

@@ -39,7 +39,7 @@ buildFeModel(const Field& field, const PipelineParams& params, const Progress& p
         load.angle = fe.angleDeg * M_PI / 180.0;
         load.plates = fe.plates;
         setLoadCase(mesh, load, model);
-        model.iterativeSolver = fe.iterativeSolver;
+        model.solver = fe.solver;
     }
 }
 
