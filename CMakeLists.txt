@@ -134,6 +134,7 @@ add_library(vdbmesh_core STATIC
   src/write_surface.cpp
   src/vtu_compression.cpp
   src/vtu_mesh.cpp
+  src/whole_file.cpp
   src/cell_table/cell_boundary.cpp
   src/cell_table/cell_table_generator.cpp
   src/cell_table/cell_tables.cpp

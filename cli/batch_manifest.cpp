@@ -1,12 +1,12 @@
 #include "batch_manifest.h"
 
 #include "vdbmesh/errors.h"
+#include "vdbmesh/whole_file.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -210,11 +210,7 @@ splitWords(const std::string& text)
 std::vector<BatchJob>
 readManifest(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open the manifest");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    const std::string text = readWholeFile(path, "the manifest");
     const fs::path folder = fs::path(path).parent_path();
     // JSON starts with [ or {; a CSV header cannot.
     const auto start = text.find_first_not_of(" \t\r\n");

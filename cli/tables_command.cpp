@@ -1,6 +1,7 @@
 #include "tables_command.h"
 
 #include "vdbmesh/cell_table_generator.h"
+#include "vdbmesh/whole_file.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,7 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 namespace vdbmesh::cli {
@@ -20,16 +20,6 @@ struct TablesOptions
     std::string writePath;
     std::string checkPath;
 };
-
-std::string
-readWholeFile(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error(path + ": cannot open for reading");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // Writes to a temporary name and renames, so a failed write leaves no partial file.
 void

@@ -1,12 +1,12 @@
 #include "vdbmesh/vtu_mesh.h"
 
 #include "vdbmesh/errors.h"
+#include "vdbmesh/whole_file.h"
 
 #include "vtu_compression.h"
 
 #include <charconv>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <type_traits>
 
@@ -36,11 +36,7 @@ class VtuReader
 public:
     VtuReader(std::string path) : mPath(std::move(path))
     {
-        std::ifstream in(mPath, std::ios::binary);
-        if (!in) throw InputError(mPath + ": cannot open");
-        std::ostringstream s;
-        s << in.rdbuf();
-        mText = s.str();
+        mText = readWholeFile(mPath);
         if (mText.find("<VTKFile") == std::string::npos || attribute(mText.substr(mText.find("<VTKFile"), 400), "type") != "UnstructuredGrid") {
             throw InputError(mPath + ": not a VTK XML unstructured grid");
         }

@@ -56,5 +56,38 @@ TEST(MeshInvariants, AFaceOfThreeTetsIsOverused)
     EXPECT_EQ(r.overusedFaces, 1u);
 }
 
+// Tet 0 with a second positive tet below z = 0 that shares nodes, not faces, with it.
+CheckMesh
+touchingTets(const CheckElement& second)
+{
+    CheckMesh m = twoTets(second);
+    m.nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+    return m;
+}
+
+TEST(MeshInvariants, TwoTetsMeetingAtAnEdgeAreNotManifoldThere)
+{
+    // Edge 0-1 is used in each direction by two boundary triangles; 0 and 1 have two link
+    // edges leaving the same node.
+    const InvariantReport r = checkMeshInvariants(touchingTets(tet(0, 1, 5, 6)), false);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.overusedFaces, 0u);
+    EXPECT_EQ(r.nonPositiveElements, 0u);
+    EXPECT_EQ(r.nonManifoldEdges, 2u);
+    EXPECT_EQ(r.nonDiscVertices, 2u);
+    EXPECT_EQ(r.boundaryShells, 1u);
+}
+
+TEST(MeshInvariants, TwoTetsMeetingAtAVertexGiveItALinkOfTwoDiscs)
+{
+    CheckMesh m = touchingTets(tet(0, 5, 4, 6));
+    const InvariantReport r = checkMeshInvariants(m, false);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.nonPositiveElements, 0u);
+    EXPECT_EQ(r.nonManifoldEdges, 0u);
+    EXPECT_EQ(r.nonDiscVertices, 1u);
+    EXPECT_EQ(r.boundaryTriangles, 8u);
+}
+
 }  // namespace
 }  // namespace vdbmesh::test

@@ -1,10 +1,11 @@
 #include "support/mesh_files.h"
 
+#include "vdbmesh/whole_file.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
@@ -13,11 +14,7 @@ namespace vdbmesh::test {
 std::string
 readBytes(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return readWholeFile(path);
 }
 
 namespace {
@@ -86,8 +83,13 @@ readInp(const std::string& path)
     std::vector<long> nodeIds;
     std::string line, section, type, elset;
     bool generate = false;
-    std::vector<std::pair<long, std::vector<long>>> elements;   // node ids as in the file
-    std::vector<ElementKind> kinds;
+    struct FileElement
+    {
+        std::array<long, 8> nodes;   // node ids as in the file
+        int count = 0;
+        ElementKind kind = ElementKind::TET;
+    };
+    std::vector<FileElement> elements;
     std::vector<long> surfaceIds;
     std::vector<std::string_view> f;
     while (std::getline(in, line)) {
@@ -117,21 +119,24 @@ readInp(const std::string& path)
             out.mesh.nodes.push_back({toDouble(f.at(1), path), toDouble(f.at(2), path), toDouble(f.at(3), path)});
         } else if (section == "*ELEMENT") {
             splitCommas(line, f);
-            std::vector<long> n;
+            toLong(f.at(0), path);   // the element's id: a number, not otherwise used
+            FileElement e;
             for (std::size_t i = 1; i < f.size(); ++i) {
-                if (!f[i].empty()) n.push_back(toLong(f[i], path));
+                if (f[i].empty()) continue;
+                if (e.count == 8) throw std::runtime_error(path + ": more than 8 nodes in an element");
+                e.nodes[std::size_t(e.count++)] = toLong(f[i], path);
             }
-            ElementKind kind = ElementKind::TET;
+            const auto& n = e.nodes;
             if (type == "C3D8") {
-                kind = n[4] == n[5] && n[5] == n[6] && n[6] == n[7] ? ElementKind::PYRAMID : ElementKind::HEX;
-                if (kind == ElementKind::PYRAMID) n.resize(5);
+                if (e.count != 8) throw std::runtime_error(path + ": a C3D8 without 8 nodes");
+                e.kind = n[4] == n[5] && n[5] == n[6] && n[6] == n[7] ? ElementKind::PYRAMID : ElementKind::HEX;
+                if (e.kind == ElementKind::PYRAMID) e.count = 5;
             } else if (type == "C3D5") {
-                kind = ElementKind::PYRAMID;
+                e.kind = ElementKind::PYRAMID;
             } else if (type != "C3D4") {
                 throw std::runtime_error(path + ": unexpected element type " + type);
             }
-            elements.push_back({toLong(f.at(0), path), n});
-            kinds.push_back(kind);
+            elements.push_back(e);
         } else if (section == "*ELSET") {
             splitCommas(line, f);
             for (const auto item : f) {
@@ -156,13 +161,14 @@ readInp(const std::string& path)
     for (std::size_t i = 0; i < nodeIds.size(); ++i) {
         if (nodeIds[i] != long(i) + 1) throw std::runtime_error(path + ": node ids are not 1..N in order");
     }
-    for (std::size_t e = 0; e < elements.size(); ++e) {
+    out.mesh.elements.reserve(elements.size());
+    for (const FileElement& e : elements) {
         CheckElement el;
-        el.kind = kinds[e];
-        const auto& n = elements[e].second;
-        for (std::size_t i = 0; i < n.size(); ++i) {
-            if (n[i] < 1 || n[i] > long(nodeIds.size())) throw std::runtime_error(path + ": element references a missing node");
-            el.nodes[i] = int(n[i] - 1);
+        el.kind = e.kind;
+        for (std::size_t i = 0; i < std::size_t(e.count); ++i) {
+            const long n = e.nodes[i];
+            if (n < 1 || n > long(nodeIds.size())) throw std::runtime_error(path + ": element references a missing node");
+            el.nodes[i] = int(n - 1);
         }
         out.mesh.elements.push_back(el);
         out.hexes += el.kind == ElementKind::HEX;
@@ -226,6 +232,8 @@ readVtu(const std::string& path)
         throw std::runtime_error(path + ": array sizes do not match the counts");
     }
     ParsedMesh out;
+    out.mesh.nodes.reserve(std::size_t(points));
+    out.mesh.elements.reserve(std::size_t(cells));
     for (long i = 0; i < points; ++i) {
         Point3 p;
         std::memcpy(p.data(), pts.data() + 24 * i, 24);

@@ -1,6 +1,8 @@
 #include "support/mesh_invariants.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -174,13 +176,16 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     }
 
     // Faces: sort all element faces by node set; a matched face is one pair of opposite
-    // orientations. (Sorting, not maps: the checker runs on millions of faces.)
+    // orientations. (Sorting, not maps: the checker runs on millions of faces; the sorted
+    // nodes packed in two words, compared as two integers rather than four.)
     struct FaceRecord
     {
-        std::array<int, 4> key;     // sorted nodes, -1 padded
+        std::uint64_t key[2];       // sorted nodes, -1 padded, two to a word
         std::array<int, 4> face;    // normalised orientation, -1 padded
         int size;
+        bool sameNodes(const FaceRecord& o) const { return key[0] == o.key[0] && key[1] == o.key[1]; }
     };
+    const auto pack = [](int a, int b) { return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b); };
     std::vector<FaceRecord> records;
     records.reserve(mesh.elements.size() * 5);
     std::array<SmallFace, 6> faces;
@@ -189,12 +194,16 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
         for (int k = 0; k < count; ++k) {
             SmallFace& f = faces[k];
             normalise(f);
-            FaceRecord r{f.n, f.n, f.size};
-            std::sort(r.key.begin(), r.key.begin() + f.size);
-            records.push_back(r);
+            std::array<int, 4> sorted = f.n;   // insertion sort: 3 or 4 nodes
+            for (std::size_t a = 1; a < std::size_t(f.size); ++a) {
+                for (std::size_t b = a; b > 0 && sorted[b - 1] > sorted[b]; --b) std::swap(sorted[b - 1], sorted[b]);
+            }
+            records.push_back({{pack(sorted[0], sorted[1]), pack(sorted[2], sorted[3])}, f.n, f.size});
         }
     }
-    std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) { return a.key < b.key; });
+    std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
+        return a.key[0] != b.key[0] ? a.key[0] < b.key[0] : a.key[1] < b.key[1];
+    });
     std::map<Face, int> unmatched;   // oriented face -> count
     // Both normalised to start at their smallest node, [a, x1 .. xs-1] and [a, xs-1 .. x1] are
     // one face seen from its two sides (compared in place: most faces are such pairs).
@@ -207,7 +216,7 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     };
     for (std::size_t i = 0; i < records.size();) {
         std::size_t j = i + 1;
-        while (j < records.size() && records[j].key == records[i].key) ++j;
+        while (j < records.size() && records[j].sameNodes(records[i])) ++j;
         if (j - i == 1) {
             unmatched[Face(records[i].face.begin(), records[i].face.begin() + records[i].size)]++;
         } else if (j - i == 2 && opposite(records[i], records[i + 1])) {
@@ -246,14 +255,18 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     }
 
     // What is left is the boundary: triangles of surface nodes forming a closed 2-manifold.
-    std::map<std::pair<int, int>, int> directedEdges;
-    std::map<int, std::vector<std::pair<int, int>>> links;   // vertex -> link edges
+    // Its directed edges and vertex links as sorted vectors, not maps: random volumes have
+    // hundreds of thousands of boundary triangles.
+    std::vector<std::uint64_t> directedEdges;   // a << 32 | b, once per triangle using a -> b
+    std::vector<std::array<int, 3>> links;      // {v, b, c}: the link edge b -> c around v
+    directedEdges.reserve(3 * unmatched.size());
+    links.reserve(3 * unmatched.size());
     for (const auto& [f, n] : unmatched) {
         ++r.boundaryTriangles;
         for (int i = 0; i < 3; ++i) {
             const int a = f[i], b = f[(i + 1) % 3], c = f[(i + 2) % 3];
-            directedEdges[{a, b}]++;
-            links[a].push_back({b, c});
+            directedEdges.push_back(pack(a, b));
+            links.push_back({a, b, c});
             if (!mesh.surfaceNode.empty() && !mesh.surfaceNode[a]) {
                 ++r.nonSurfaceBoundaryNodes;
                 note(r, "boundary node ", a, " is not an edge node");
@@ -264,12 +277,19 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
         const auto& p = mesh.nodes;
         r.boundaryVolume += tetVolume(p.front(), p[f[0]], p[f[1]], p[f[2]]);
     }
-    for (const auto& [edge, n] : directedEdges) {
-        const auto back = directedEdges.find({edge.second, edge.first});
-        if (n != 1 || back == directedEdges.end() || back->second != 1) {
+    std::sort(directedEdges.begin(), directedEdges.end());
+    const auto uses = [&](std::uint64_t edge) {
+        const auto [lo, hi] = std::equal_range(directedEdges.begin(), directedEdges.end(), edge);
+        return hi - lo;
+    };
+    for (auto at = directedEdges.begin(); at != directedEdges.end();) {
+        const auto end = std::upper_bound(at, directedEdges.end(), *at);
+        const int a = int(*at >> 32), b = int(*at & 0xffffffffu);
+        if (end - at != 1 || uses(pack(b, a)) != 1) {
             ++r.nonManifoldEdges;
-            note(r, "boundary edge ", edge.first, "-", edge.second, " is not manifold");
+            note(r, "boundary edge ", a, "-", b, " is not manifold");
         }
+        at = end;
     }
     // Shells: boundary triangles joined through shared vertices (union-find over vertices;
     // -1: not a boundary vertex).
@@ -287,28 +307,36 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
         parent[find(f[2])] = r;
     }
     for (int v = 0; v < int(parent.size()); ++v) r.boundaryShells += parent[v] >= 0 && find(v) == v;
-    for (const auto& [v, edges] : links) {
-        // The link edges b -> c around v must form a single cycle.
-        std::map<int, int> next;
+    // Each vertex's link edges b -> c must form a single cycle (sorted by vertex, then b).
+    std::sort(links.begin(), links.end());
+    for (auto group = links.begin(); group != links.end();) {
+        const int v = (*group)[0];
+        const auto end = std::find_if(group, links.end(), [v](const auto& l) { return l[0] != v; });
+        const auto next = [&](int b) {   // c of the link edge leaving b, or -1
+            const auto it = std::lower_bound(group, end, std::array<int, 3>{v, b, -1});
+            return it != end && (*it)[1] == b ? (*it)[2] : -1;
+        };
         bool ok = true;
-        for (const auto& [b, c] : edges) ok = next.emplace(b, c).second && ok;
+        for (auto l = group + 1; l < end; ++l) ok = ok && (*l)[1] != (*(l - 1))[1];   // one edge leaves each b
+        const std::size_t size = std::size_t(end - group);
         std::size_t steps = 0;
         if (ok) {
-            int at = edges.front().first;
+            const int start = (*group)[1];
+            int at = start;
             do {
-                const auto it = next.find(at);
-                if (it == next.end()) {
+                at = next(at);
+                if (at < 0) {
                     ok = false;
                     break;
                 }
-                at = it->second;
                 ++steps;
-            } while (at != edges.front().first && steps <= edges.size());
+            } while (at != start && steps <= size);
         }
-        if (!ok || steps != edges.size()) {
+        if (!ok || steps != size) {
             ++r.nonDiscVertices;
             note(r, "boundary vertex ", v, " has a link that is not one disc");
         }
+        group = end;
     }
     return r;
 }
