@@ -28,7 +28,9 @@ TEST(Faults, InterruptedWriteLeavesNoFile)
     ASSERT_EQ(runCommand(cliPath() + " phantom vertebra --dims 160,160,96 --noise 40 -o v.nii.gz -q", dir.path().string()).exitCode, 0);
     for (const char* sig : {"TERM", "INT"}) {
         // Signal the run once its output's temporary has data: the interruption hits the writing.
-        const std::string script = cliPath() + " mesh v.nii.gz --iso 150 -o out.inp --report out.json & pid=$!; "
+        // No relaxation and no quality summary: stages before the write, which is the subject
+        // here (under TSan they were 17 of the 23 s a run).
+        const std::string script = cliPath() + " mesh v.nii.gz --iso 150 --relax 0 --no-quality -o out.inp --report out.json & pid=$!; "
                                    "for i in $(seq 1 3000); do find . -name '.vdbmesh-partial-*out.inp' -size +0 | grep -q . && break; sleep 0.01; done; "
                                    "kill -" + std::string(sig) + " $pid; wait $pid";
         const auto r = runCommand(script, dir.path().string());
