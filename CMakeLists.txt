@@ -133,6 +133,7 @@ add_library(vdbmesh_core STATIC
   src/write_results.cpp
   src/write_surface.cpp
   src/vtu_compression.cpp
+  src/vdb_file.cpp
   src/vtu_mesh.cpp
   src/whole_file.cpp
   src/cell_table/cell_boundary.cpp

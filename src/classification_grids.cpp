@@ -1,10 +1,10 @@
 #include "vdbmesh/classification_grids.h"
 
-#include "vdbmesh/atomic_file.h"
 #include "vdbmesh/cube.h"
-#include "vdbmesh/errors.h"
 #include "vdbmesh/inside_mask.h"
 #include "vdbmesh/inside_rule.h"
+
+#include "vdb_file.h"
 
 #include <openvdb/tree/LeafManager.h>
 
@@ -58,16 +58,7 @@ void
 writeClassificationGrids(const std::string& path, const Scan& scan, double iso)
 {
     openvdb::initialize();
-    const openvdb::GridPtrVec grids = classificationGrids(scan, iso);
-    AtomicFile out(path);
-    try {
-        openvdb::io::File file(out.temporaryPath());
-        file.write(grids);
-        file.close();
-    } catch (const std::exception& e) {
-        throw OutputError(path + ": cannot write (" + e.what() + ")");
-    }
-    out.commit();
+    detail::writeVdbFile(path, classificationGrids(scan, iso));
 }
 
 }  // namespace vdbmesh

@@ -1,9 +1,10 @@
 #include "vdbmesh/load_scan.h"
 
-#include "vdbmesh/atomic_file.h"
 #include "vdbmesh/dicom_series.h"
 #include "vdbmesh/errors.h"
 #include "vdbmesh/image_io.h"
+
+#include "vdb_file.h"
 
 #include <openvdb/io/File.h>
 
@@ -127,18 +128,10 @@ void
 writeVdb(const std::string& path, const Scan& scan)
 {
     openvdb::initialize();
-    AtomicFile out(path);
-    try {
-        auto grid = scan.grid->deepCopy();
-        grid->insertMeta(kIndexMinKey, openvdb::Vec3IMetadata(scan.indexBox.min().asVec3i()));
-        grid->insertMeta(kIndexMaxKey, openvdb::Vec3IMetadata(scan.indexBox.max().asVec3i()));
-        openvdb::io::File file(out.temporaryPath());
-        file.write(openvdb::GridPtrVec{grid});
-        file.close();
-    } catch (const std::exception& e) {
-        throw OutputError(path + ": cannot write (" + e.what() + ")");
-    }
-    out.commit();
+    auto grid = scan.grid->deepCopy();
+    grid->insertMeta(kIndexMinKey, openvdb::Vec3IMetadata(scan.indexBox.min().asVec3i()));
+    grid->insertMeta(kIndexMaxKey, openvdb::Vec3IMetadata(scan.indexBox.max().asVec3i()));
+    detail::writeVdbFile(path, openvdb::GridPtrVec{grid});
 }
 
 }  // namespace vdbmesh

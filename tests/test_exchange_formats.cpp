@@ -210,6 +210,12 @@ TEST(ClassificationGrids, AgreeWithTheScanTheyCameFromAndWithTheMesh)
     EXPECT_EQ(g["full_cells"].get<std::size_t>(),
         report["counts"]["hexes"].get<std::size_t>() + report["counts"]["relax"]["split_hexes"].get<std::size_t>());
     EXPECT_EQ(g["voxel_size"], nlohmann::json({1.5, 1.5, 1.25}));
+    // The same grids, the same bytes: OpenVDB's random UUID is replaced by one from the content.
+    const auto again = runCommand(cli + " mesh v.nii.gz --iso 150 -q -o v2.inp --grids v2.vdb", dir.path().string());
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    const std::string first = readBytes(dir.file("v.vdb")), second = readBytes(dir.file("v2.vdb"));
+    EXPECT_TRUE(first == second) << "two runs wrote different .vdb files";
+    EXPECT_EQ(first.substr(21 + 14, 1), "8") << "not a version-8 UUID: " << first.substr(21, 36);
     const auto bad = runCommand(cli + " mesh v.nii.gz --iso 150 -q -o w.inp --grids w.nii", dir.path().string());
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("--grids w.nii"), std::string::npos) << bad.err;
