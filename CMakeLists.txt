@@ -85,6 +85,7 @@ add_library(vdbmesh_core STATIC
   src/classification_grids.cpp
   src/components.cpp
   src/dicom_series.cpp
+  src/errors.cpp
   src/element_quality.cpp
   src/fe_sets.cpp
   src/file_hash.cpp
@@ -180,6 +181,7 @@ add_executable(vdbmesh
   cli/info_command.cpp
   cli/main.cpp
   cli/mesh_command.cpp
+  cli/option_names.cpp
   cli/output_files.cpp
   cli/phantom_command.cpp
   cli/quality_command.cpp

@@ -4,6 +4,7 @@
 #include "fe_run_command.h"
 #include "info_command.h"
 #include "mesh_command.h"
+#include "option_names.h"
 #include "phantom_command.h"
 #include "quality_command.h"
 #include "sweep_command.h"
@@ -39,7 +40,7 @@ main(int argc, char** argv)
     vdbmesh::cli::addTablesCommand(app);
     // One line on stderr and a documented exit code (include/vdbmesh/errors.h).
     auto fail = [](const std::exception& e, int code) {
-        std::cerr << "vdbmesh: " << e.what() << "\n";
+        std::cerr << "vdbmesh: " << vdbmesh::cli::commandLineMessage(e) << "\n";
         return code;
     };
     try {

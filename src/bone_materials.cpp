@@ -66,7 +66,7 @@ centroidValues(const VolumeMesh& mesh, const DenseImage& scan)
 void
 assignBoneMaterials(const VolumeMesh& mesh, const DenseImage& scan, const BoneMaterialParams& p, FeModel& model)
 {
-    if (p.bins < 1 || p.bins > 999) throw UsageError("--bins must be 1..999");
+    if (p.bins < 1 || p.bins > 999) throw ParameterError("fe.bone.bins", std::to_string(p.bins), "{fe.bone.bins} must be 1..999");
     const std::vector<double> hu = centroidValues(mesh, scan);
     std::vector<double> modulus(hu.size());
     for (std::size_t e = 0; e < hu.size(); ++e) {
@@ -97,7 +97,7 @@ void
 assignHomogeneousMaterial(const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model)
 {
     if (!(youngsModulus > 0) || !(poissonRatio > -1 && poissonRatio < 0.5)) {
-        throw UsageError("--material needs E > 0 (MPa) and -1 < nu < 0.5");
+        throw ParameterError("fe.material", "", "{fe.material} needs E > 0 (MPa) and -1 < nu < 0.5");
     }
     model.materials = {{"MATERIAL", youngsModulus, poissonRatio}};
     model.elementMaterial.assign(mesh.elementCount(), 0);
@@ -107,7 +107,7 @@ void
 overrideLabelMaterials(const VolumeMesh& mesh, const std::map<std::int32_t, std::pair<double, double>>& perLabel, FeModel& model)
 {
     if (perLabel.empty()) return;
-    if (mesh.elementLabel.size() != mesh.elementCount()) throw UsageError("--label-material needs --labels");
+    if (mesh.elementLabel.size() != mesh.elementCount()) throw ParameterError("fe.labelMaterials", "", "{fe.labelMaterials} needs {prepare.labelsFile}");
     for (const auto& [label, en] : perLabel) {
         const std::uint16_t index = std::uint16_t(model.materials.size());
         model.materials.push_back({"LABEL_" + std::to_string(label) + "_MATERIAL", en.first, en.second});

@@ -4,6 +4,7 @@
 #include "surface_index.h"
 #include "warp_merge.h"
 
+#include "vdbmesh/errors.h"
 #include "vdbmesh/lattice_edge.h"
 
 #include <algorithm>
@@ -172,12 +173,18 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
 
 }  // namespace
 
+void
+checkWarpAlpha(double alpha)
+{
+    if (!(alpha >= 0.0 && alpha <= kMaxWarpAlpha)) {
+        throw ParameterError("improve.warpAlpha", parameterValue(alpha), "{improve.warpAlpha} must be in [0, 0.5]");
+    }
+}
+
 CornerWarpReport
 warpCornersOntoSurface(VolumeMesh& mesh, const CornerWarpParams& params)
 {
-    if (!(params.alpha >= 0.0 && params.alpha <= kMaxWarpAlpha)) {
-        throw std::invalid_argument("warp alpha must be in [0, 0.5]");
-    }
+    checkWarpAlpha(params.alpha);
     if (mesh.quadratic()) throw std::invalid_argument("cannot warp a quadratic mesh");
     CornerWarpReport report;
     for (int pass = 0; params.alpha > 0.0 && pass < kWarpPasses; ++pass) {

@@ -13,7 +13,7 @@ void
 computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model)
 {
     const double len = std::sqrt(params.axis[0] * params.axis[0] + params.axis[1] * params.axis[1] + params.axis[2] * params.axis[2]);
-    if (!(len > 0)) throw UsageError("--axis must be a nonzero vector");
+    if (!(len > 0)) throw ParameterError("fe.axis", "", "{fe.axis} must be a nonzero vector");
     for (int a = 0; a < 3; ++a) model.axis[a] = params.axis[a] / len;
 
     // Node sets by height along the axis.

@@ -23,7 +23,7 @@ cropImage(const DenseImage& image, std::array<int, 3> lo, std::array<int, 3> hi)
         if (lo[a] > hi[a]) std::swap(lo[a], hi[a]);
         lo[a] = std::max(lo[a], 0);
         hi[a] = std::min(hi[a], image.dims[a] - 1);
-        if (lo[a] > hi[a]) throw UsageError("--roi does not overlap the scan");
+        if (lo[a] > hi[a]) throw ParameterError("prepare.roiIndex", "", "{prepare.roiIndex} does not overlap the scan");
     }
     DenseImage out;
     out.dims = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
@@ -59,7 +59,7 @@ resampleImage(const DenseImage& image, const std::array<double, 3>& spacing)
     out.geometry = image.geometry;
     out.geometry.spacing = spacing;
     for (int a = 0; a < 3; ++a) {
-        if (!(spacing[a] > 0)) throw UsageError("--voxel-size must be positive");
+        if (!(spacing[a] > 0)) throw ParameterError("prepare.voxelSizeMm", parameterValue(spacing[a]), "{prepare.voxelSizeMm} must be positive");
         const double extent = (image.dims[a] - 1) * image.geometry.spacing[a];
         out.dims[a] = std::max(1, int(std::floor(extent / spacing[a] + 1e-9)) + 1);
     }
@@ -94,7 +94,7 @@ resampleImage(const DenseImage& image, const std::array<double, 3>& spacing)
 DenseImage
 smoothImage(const DenseImage& image, double sigmaMm)
 {
-    if (!(sigmaMm > 0)) throw UsageError("--smooth must be positive (mm)");
+    if (!(sigmaMm > 0)) throw ParameterError("prepare.smoothSigmaMm", parameterValue(sigmaMm), "{prepare.smoothSigmaMm} must be positive (mm)");
     using Image = itk::Image<float, 3>;
     auto filter = itk::SmoothingRecursiveGaussianImageFilter<Image, Image>::New();
     filter->SetInput(detail::toItkImage<float>(image, image.values.data()));

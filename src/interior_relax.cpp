@@ -10,6 +10,7 @@
 
 #include "vdbmesh/corner_warp.h"
 #include "vdbmesh/element_quality.h"
+#include "vdbmesh/errors.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -270,12 +271,27 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
 
 }  // namespace
 
+void
+checkRelaxPasses(int passes)
+{
+    if (passes < 0 || passes > kMaxRelaxPasses) {
+        throw ParameterError("improve.relaxPasses", std::to_string(passes), "{improve.relaxPasses} must be in [0, 10]");
+    }
+}
+
+void
+checkRelaxShift(double shiftVoxels)
+{
+    if (!(shiftVoxels >= 0.0 && shiftVoxels <= kMaxRelaxShift)) {
+        throw ParameterError("improve.relaxShift", parameterValue(shiftVoxels), "{improve.relaxShift} must be in [0, 0.25]");
+    }
+}
+
 InteriorRelaxReport
 relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
 {
-    if (params.passes < 0 || params.passes > kMaxRelaxPasses) {
-        throw std::invalid_argument("relaxation passes must be in [0, 10]");
-    }
+    checkRelaxPasses(params.passes);
+    checkRelaxShift(params.boundaryShift);
     if (mesh.quadratic()) throw std::invalid_argument("cannot relax a quadratic mesh");
     InteriorRelaxReport report;
     if (params.passes == 0) return report;

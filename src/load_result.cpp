@@ -8,7 +8,7 @@ LoadResult
 loadResult(const InpDeck& deck, const CcxDat& dat, const std::string& datPath)
 {
     const InpLoad& load = deck.load;
-    if (load.loadCase.empty()) throw InputError(datPath + ": its deck has no \"** vdbmesh load:\" line (write it with mesh --deck)");
+    if (load.loadCase.empty()) throw InputError(datPath + ": its deck has no \"** vdbmesh load:\" line (write it with mesh {fe.loadCase})");
     LoadResult r;
     r.loadCase = load.loadCase;
     r.applied = load.value;

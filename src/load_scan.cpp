@@ -106,7 +106,7 @@ loadImage(const std::string& path, const LoadOptions& options, std::string* desc
         return image;
     }
     if (!options.seriesUid.empty() || options.resampleSlices) {
-        throw UsageError("--series and --resample need a DICOM directory, not " + path);
+        throw ParameterError("read.series", "", "{read.series} and {read.resampleSlices} need a DICOM directory, not " + path);
     }
     if (description) *description = "image file";
     return readImage(path);

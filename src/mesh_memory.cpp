@@ -26,7 +26,8 @@ requireMeshMemory(std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets, 
     auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
     throw MemoryLimitError("the mesh (" + std::to_string(nodes) + " nodes, " + std::to_string(hexes + tets + pyramids) +
                            " elements) needs about " + mib(need) + ", more than the limit of " + mib(limit) +
-                           " (--max-memory; raise it, raise --iso or crop the scan with --roi)");
+                           " ({mesh.maxMemoryBytes}; raise it, raise {prepare.iso} or crop the scan with {prepare.roiIndex})",
+        need, limit);
 }
 
 }  // namespace vdbmesh

@@ -254,8 +254,8 @@ public:
         }
         const std::uint64_t nodes = total.corners + total.edges + total.centres;
         if (nodes > kMaxId || total.hexes + total.tets + total.pyramids > kMaxId) {
-            throw std::invalid_argument("the mesh would need more than 2^31 - 1 node or element ids "
-                                        "(ABAQUS and VTK readers use 32-bit ids); raise --iso or crop the scan");
+            throw UsageError("the mesh would need more than 2^31 - 1 node or element ids "
+                                        "(ABAQUS and VTK readers use 32-bit ids); raise {prepare.iso} or crop the scan");
         }
         requireMeshMemory(nodes, total.hexes, total.tets, total.pyramids, mParams.maxMemoryBytes);
         VolumeMesh mesh;
@@ -464,28 +464,30 @@ parseElementMode(const std::string& name)
     throw UsageError("unknown mode '" + name + "' (expected hex-tet, hex-pyramid-tet, tet or voxel)");
 }
 
+void
+checkMeshParams(const MeshParams& params)
+{
+    if (!(params.sdf >= 0.0 && params.sdf <= 1.0)) {
+        throw ParameterError("mesh.sdf", parameterValue(params.sdf), "{mesh.sdf} must be in [0, 1]");
+    }
+    checkWarpAlpha(params.warpAlpha);
+    if (params.warpAlpha > 0.0 && params.mode == ElementMode::VOXEL) {
+        throw ParameterError("improve.warpAlpha", parameterValue(params.warpAlpha),
+            "{improve.warpAlpha} does not apply to voxel mode (its nodes are voxel corners, not a surface)");
+    }
+    checkRelaxPasses(params.relaxPasses);
+    checkRelaxShift(params.relaxShift);
+    if (params.relaxPasses > 0 && params.mode == ElementMode::VOXEL) {
+        throw ParameterError("improve.relaxPasses", std::to_string(params.relaxPasses),
+            "{improve.relaxPasses} does not apply to voxel mode (its elements are the voxels themselves)");
+    }
+}
+
 VolumeMesh
 meshScan(const Scan& scan, const MeshParams& params)
 {
     if (!scan.grid) throw std::invalid_argument("no scan grid");
-    if (!(params.sdf >= 0.0 && params.sdf <= 1.0)) {
-        throw UsageError("--sdf must be in [0, 1]");
-    }
-    if (!(params.warpAlpha >= 0.0 && params.warpAlpha <= kMaxWarpAlpha)) {
-        throw UsageError("--warp must be in [0, 0.5]");
-    }
-    if (params.warpAlpha > 0.0 && params.mode == ElementMode::VOXEL) {
-        throw UsageError("--warp does not apply to voxel mode (its nodes are voxel corners, not a surface)");
-    }
-    if (params.relaxPasses < 0 || params.relaxPasses > kMaxRelaxPasses) {
-        throw UsageError("--relax must be in [0, 10]");
-    }
-    if (!(params.relaxShift >= 0.0 && params.relaxShift <= kMaxRelaxShift)) {
-        throw UsageError("--relax-shift must be in [0, 0.25]");
-    }
-    if (params.relaxPasses > 0 && params.mode == ElementMode::VOXEL) {
-        throw UsageError("--relax does not apply to voxel mode (its elements are the voxels themselves)");
-    }
+    checkMeshParams(params);
     if (isInside(scan.grid->background(), params.iso)) {
         std::ostringstream s;
         s << "isovalue " << params.iso << " is at or below the scan's minimum " << scan.grid->background()

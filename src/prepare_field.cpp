@@ -87,10 +87,10 @@ planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const Prep
             long ijk[3];
             for (int c = 0; c < 3; ++c) {
                 ijk[c] = std::lround(idx[c]);
-                if (ijk[c] < 0 || ijk[c] >= dims[c]) throw UsageError("--seed " + where.str() + " mm lies outside the scan");
+                if (ijk[c] < 0 || ijk[c] >= dims[c]) throw ParameterError("prepare.seeds", where.str(), "{prepare.seeds} " + where.str() + " mm lies outside the scan");
             }
             const std::int64_t run = inside.runAt(std::uint64_t(ijk[1] + long(dims[1]) * ijk[2]), std::int32_t(ijk[0]));
-            if (run < 0) throw UsageError("--seed " + where.str() + " mm is not inside (value < iso)");
+            if (run < 0) throw ParameterError("prepare.seeds", where.str(), "{prepare.seeds} " + where.str() + " mm is not inside (value < iso)");
             seeded[std::size_t(solid.runId[std::size_t(run)])] = true;
         }
         for (std::size_t c = 0; c < keep.size(); ++c) keep[c] = keep[c] && seeded[c];
@@ -123,7 +123,7 @@ prepareField(DenseImage& image, const PrepareParams& params)
 {
     std::uint64_t grownVoxels = 0;
     if (!std::isnan(params.hysteresisLow)) {
-        if (!(params.hysteresisLow < params.iso)) throw UsageError("--hysteresis must be below --iso");
+        if (!(params.hysteresisLow < params.iso)) throw ParameterError("prepare.hysteresisLow", parameterValue(params.hysteresisLow), "{prepare.hysteresisLow} must be below {prepare.iso}");
         std::vector<std::uint8_t> candidate(image.values.size());
         for (std::size_t i = 0; i < candidate.size(); ++i) candidate[i] = isInside(image.values[i], params.hysteresisLow);
         const ComponentLabels grown = labelComponents(candidate, image.dims, 1, Connectivity::FACE_EDGE_18);

@@ -81,16 +81,16 @@ parseSdfList(const std::string& text)
             if (used != s.size() || !(v >= 0 && v <= 1)) throw std::invalid_argument(s);
             return v;
         } catch (const std::logic_error&) {
-            throw UsageError("--sdf " + text + ": expected values in [0, 1] as a:b:step or a,b,c");
+            throw ParameterError("sweep.sdfs", text, "{sweep.sdfs} " + text + ": expected values in [0, 1] as a:b:step or a,b,c");
         }
     };
     if (std::count(text.begin(), text.end(), ':') == 2) {
         const auto c1 = text.find(':'), c2 = text.find(':', c1 + 1);
         const double a = number(text.substr(0, c1)), b = number(text.substr(c1 + 1, c2 - c1 - 1)), step = number(text.substr(c2 + 1));
-        if (!(step > 0) || b < a) throw UsageError("--sdf " + text + ": expected a <= b and a positive step");
+        if (!(step > 0) || b < a) throw ParameterError("sweep.sdfs", text, "{sweep.sdfs} " + text + ": expected a <= b and a positive step");
         // Each SDF is a whole mesh: a step so small that the count overflows is a typo.
         const double count = std::floor((b - a) / step + 1e-9);
-        if (!(count < kMaxSweepSdfs)) throw UsageError("--sdf " + text + ": more than " + std::to_string(kMaxSweepSdfs) + " values");
+        if (!(count < kMaxSweepSdfs)) throw ParameterError("sweep.sdfs", text, "{sweep.sdfs} " + text + ": more than " + std::to_string(kMaxSweepSdfs) + " values");
         const int n = int(count);
         for (int i = 0; i <= n; ++i) out.push_back(std::round((a + i * step) * 1e12) / 1e12);
     } else {
@@ -98,7 +98,7 @@ parseSdfList(const std::string& text)
         std::string item;
         while (std::getline(s, item, ',')) out.push_back(number(item));
     }
-    if (out.empty()) throw UsageError("--sdf " + text + ": no values");
+    if (out.empty()) throw ParameterError("sweep.sdfs", text, "{sweep.sdfs} " + text + ": no values");
     return out;
 }
 

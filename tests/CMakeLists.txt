@@ -39,8 +39,10 @@ add_executable(vdbmesh_tests
   test_scan_input.cpp
   test_sdf_sweep.cpp
   test_stream_scan.cpp
+  test_errors.cpp
+  ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
-target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core ${ITK_LIBRARIES} nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_options(vdbmesh_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(vdbmesh_tests PRIVATE

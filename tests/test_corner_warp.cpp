@@ -30,14 +30,6 @@ namespace {
 
 constexpr ElementMode kWarpModes[3] = {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
 
-std::uint64_t
-warningsOf(const VolumeMesh& mesh)
-{
-    const MeshQuality q = measureMeshQuality(cornerMeshOf(mesh), {});
-    EXPECT_EQ(q.errors, 0u);
-    return q.warnings;
-}
-
 TEST(CornerWarp, RandomVolumesStayValid)
 {
     // VDBMESH_RANDOM_VOLUMES lowers the count for slow (sanitizer) builds; default 200.

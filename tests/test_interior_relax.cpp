@@ -33,14 +33,6 @@ namespace {
 
 constexpr ElementMode kRelaxModes[3] = {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
 
-std::uint64_t
-warningsOf(const VolumeMesh& mesh)
-{
-    const MeshQuality q = measureMeshQuality(cornerMeshOf(mesh), {});
-    EXPECT_EQ(q.errors, 0u);
-    return q.warnings;
-}
-
 // The largest distance, in voxels of `spacing`, between an edge node of `a` and the same node of
 // `b` (relaxation keeps node ids).
 double

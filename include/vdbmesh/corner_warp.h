@@ -64,9 +64,13 @@ struct CornerWarpReport
     std::uint64_t removedTets = 0;   ///< tets that lost their volume
 };
 
+/// @brief The range check of the warp distance, the one place it is written.
+/// @throw ParameterError (improve.warpAlpha) outside [0, kMaxWarpAlpha].
+void checkWarpAlpha(double alpha);
+
 /// @brief Warps the lattice points of `mesh` (corner_warp.h), then removes the emptied tets and
 /// the merged nodes, keeping the order of the rest (node groups as VolumeMesh says).
-/// @throw std::invalid_argument for a quadratic mesh or alpha outside [0, kMaxWarpAlpha].
+/// @throw std::invalid_argument for a quadratic mesh; checkWarpAlpha's error.
 CornerWarpReport warpCornersOntoSurface(VolumeMesh& mesh, const CornerWarpParams& params);
 
 }  // namespace vdbmesh

@@ -95,9 +95,16 @@ struct InteriorRelaxReport
     std::uint64_t boundaryMoves = 0;   ///< of those, boundary nodes
 };
 
+/// @brief The range checks of the relaxation's passes and boundary shift, the one place each
+/// is written.
+/// @throw ParameterError (improve.relaxPasses, improve.relaxShift) outside [0, kMaxRelaxPasses],
+/// [0, kMaxRelaxShift].
+void checkRelaxPasses(int passes);
+void checkRelaxShift(double shiftVoxels);
+
 /// @brief Moves interior nodes of `mesh` (interior_relax.h). Node ids stay; element ids and
 /// connectivity stay unless hexes are split (their tets then follow the others).
-/// @throw std::invalid_argument for a quadratic mesh or passes outside [0, kMaxRelaxPasses];
+/// @throw std::invalid_argument for a quadratic mesh; the range checks' errors;
 /// CancelledError when params.progress is cancelled.
 InteriorRelaxReport relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params);
 

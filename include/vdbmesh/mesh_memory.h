@@ -3,15 +3,21 @@
 /// mesh's memory is estimated before any large allocation and refused past a limit.
 #pragma once
 
+#include "vdbmesh/errors.h"
+
 #include <cstdint>
 #include <stdexcept>
 
 namespace vdbmesh {
 
-/// @brief A mesh would need more memory than allowed (exit 7). The message has the estimate.
-struct MemoryLimitError : std::runtime_error
+/// @brief A mesh would need more memory than allowed (exit 7): the estimate and the limit.
+struct MemoryLimitError : detail::WordedError<std::runtime_error>
 {
-    using std::runtime_error::runtime_error;
+    MemoryLimitError(const std::string& text, std::uint64_t estimatedBytes, std::uint64_t limitBytes)
+        : WordedError(text), estimatedBytes(estimatedBytes), limitBytes(limitBytes)
+    {}
+    std::uint64_t estimatedBytes;
+    std::uint64_t limitBytes;
 };
 
 /// @brief Peak bytes of a run that writes a mesh of these counts, over the stages after

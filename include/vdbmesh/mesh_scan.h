@@ -58,9 +58,16 @@ struct MeshParams
     std::uint64_t maxMemoryBytes = 0;
 };
 
+/// @brief The mesher's range checks, the one place each is written (the warp's and the
+/// relaxation's are theirs): sdf in [0, 1], warpAlpha in [0, kMaxWarpAlpha], relaxPasses in
+/// [0, kMaxRelaxPasses], relaxShift in [0, kMaxRelaxShift], neither warp nor relaxation in
+/// voxel mode.
+/// @throw ParameterError naming the parameter and its value.
+void checkMeshParams(const MeshParams& params);
+
 /// @brief Meshes the region `value >= iso` of `scan`.
-/// @throw EmptyMeshError if the background is inside (iso <= the scan's minimum); UsageError
-/// if sdf is outside [0,1], warpAlpha outside [0, kMaxWarpAlpha], relaxPasses outside [0, kMaxRelaxPasses], relaxShift outside [0, kMaxRelaxShift], or either set in voxel mode; std::invalid_argument if the mesh would need more than 2^31 - 1
+/// @throw EmptyMeshError if the background is inside (iso <= the scan's minimum); checkMeshParams'
+/// errors; std::invalid_argument if the mesh would need more than 2^31 - 1
 /// node or element ids; MemoryLimitError past params.maxMemoryBytes; CancelledError when
 /// params.progress is cancelled.
 VolumeMesh meshScan(const Scan& scan, const MeshParams& params);

@@ -50,7 +50,7 @@ inspectMesh(const PipelineParams& params, const Progress& progress, PipelineResu
     result.components = componentSizes(result.mesh);
     if (params.fe.loadCase != LoadCase::NONE && result.components.size() > 1) {
         throw UsageError(result.inputPath + ": the mesh has " + std::to_string(result.components.size()) +
-                         " components; a loose island makes the FE system singular (use --largest or --seed)");
+                         " components; a loose island makes the FE system singular (use {prepare.keepLargest} or {prepare.seeds})");
     }
     if (params.quality.measure) {
         progress.start(Stage::QUALITY);

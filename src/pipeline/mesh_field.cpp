@@ -47,9 +47,9 @@ meshField(const Field& field, const PipelineParams& params, const Progress& prog
     try {
         result.mesh = meshScan(field.scan, mesher);
     } catch (const EmptyMeshError& e) {
-        throw EmptyMeshError(input + ": " + e.what());
+        throw EmptyMeshError(input + ": " + e.text());
     } catch (const MemoryLimitError& e) {
-        throw MemoryLimitError(input + ": " + e.what());
+        throw MemoryLimitError(input + ": " + e.text(), e.estimatedBytes, e.limitBytes);
     }
     VolumeMesh& mesh = result.mesh;
     if (!params.prepare.labelsFile.empty()) assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
@@ -57,7 +57,7 @@ meshField(const Field& field, const PipelineParams& params, const Progress& prog
     if (mesh.elementCount() == 0 && !params.mesh.allowEmpty) {
         std::ostringstream iso;
         iso << result.meshedIso;
-        throw EmptyMeshError(input + ": no voxel has a value >= iso " + iso.str() + "; nothing to mesh (lower --iso, or --allow-empty)");
+        throw EmptyMeshError(input + ": no voxel has a value >= iso " + iso.str() + "; nothing to mesh (lower {prepare.iso}, or {mesh.allowEmpty})");
     }
     if (params.mesh.order == 2) {
         progress.start(Stage::ORDER_2);

@@ -93,9 +93,9 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
     Field field;
     if (isVdbPath(path)) {
         if (prepare.keepLargest || prepare.fillCavities || !prepare.seeds.empty()) {
-            throw UsageError("--largest, --seed and --fill-cavities are not available for .vdb input yet");
+            throw ParameterError("prepare.keepLargest", "", "{prepare.keepLargest}, {prepare.seeds} and {prepare.fillCavities} are not available for .vdb input yet");
         }
-        if (params.fe.boneMaterials) throw UsageError("--bone-materials needs a scan image (not .vdb)");
+        if (params.fe.boneMaterials) throw ParameterError("fe.boneMaterials", "", "{fe.boneMaterials} needs a scan image (not .vdb)");
         field.scan = loadScan(path, load, &result.inputDescription);
     } else if (streamsInput(path, params)) {
         // Slice by slice into the grid, cleaned up there: the same mesh without the dense image.

@@ -3,6 +3,7 @@
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 
+#include "vdbmesh/mesh_quality.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/write_mesh.h"
 
@@ -14,6 +15,15 @@
 #include <cmath>
 
 namespace vdbmesh::test {
+
+std::uint64_t
+warningsOf(const VolumeMesh& mesh)
+{
+    const MeshQuality q = measureMeshQuality(cornerMeshOf(mesh), {});
+    EXPECT_EQ(q.errors, 0u);
+    return q.warnings;
+}
+
 
 // Every invariant DESIGN.md §6 asks of `mode`, on both parsed files.
 void

@@ -13,6 +13,9 @@ namespace vdbmesh::test {
 /// expectations reported with `what`.
 void expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what);
 
+/// @brief The warning elements of `mesh` (mesh_quality.h), expecting no error element.
+std::uint64_t warningsOf(const VolumeMesh& mesh);
+
 /// @brief Meshes `scan` with 1, 2 and 8 threads, writes each as .inp under `dir`, and expects
 /// the same bytes every time (reported with `what`).
 void expectSameBytesForAnyThreadCount(const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what);
