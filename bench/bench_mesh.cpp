@@ -71,7 +71,7 @@ BM_SpineHexTet(benchmark::State& s)
 {
     meshBenchmark(s, PhantomShape::SPINE, ElementMode::HEX_TET);
 }
-// With the CLI's default node relaxation (3 passes; interior_relax.h): the hex split and
+// With the default node relaxation (kDefaultRelaxPasses, vdbmesh.h): the hex split and
 // the relaxation's search on top of the mesher.
 void
 BM_VertebraHexTetRelaxed(benchmark::State& s)

@@ -1,4 +1,4 @@
-#include "vdbmesh/fe_model.h"
+#include "vdbmesh/fe_sets.h"
 
 #include "vdbmesh/boundary_faces.h"
 #include "vdbmesh/element_faces.h"

@@ -1,6 +1,6 @@
 // The paper's load cases on a model whose end sets are computed (fe_sets.cpp): which dofs are
 // held, which are moved, and the frame they are written in.
-#include "vdbmesh/fe_model.h"
+#include "vdbmesh/load_case.h"
 
 #include "vdbmesh/errors.h"
 

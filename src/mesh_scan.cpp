@@ -475,10 +475,10 @@ checkMeshParams(const MeshParams& params)
         throw ParameterError("improve.warpAlpha", parameterValue(params.warpAlpha),
             "{improve.warpAlpha} does not apply to voxel mode (its nodes are voxel corners, not a surface)");
     }
-    checkRelaxPasses(params.relaxPasses);
+    checkRelaxPasses(params.passes());
     checkRelaxShift(params.relaxShift);
-    if (params.relaxPasses > 0 && params.mode == ElementMode::VOXEL) {
-        throw ParameterError("improve.relaxPasses", std::to_string(params.relaxPasses),
+    if (params.passes() > 0 && params.mode == ElementMode::VOXEL) {
+        throw ParameterError("improve.relaxPasses", std::to_string(params.passes()),
             "{improve.relaxPasses} does not apply to voxel mode (its elements are the voxels themselves)");
     }
 }
@@ -499,7 +499,7 @@ meshScan(const Scan& scan, const MeshParams& params)
     // Hex corners never move: to relax a hex-tet mesh, the hexes at corners with a warning tet
     // are split into Kuhn tets before the warp, so that the warp too can move those corners.
     std::uint64_t splitHexes = 0;
-    if (params.mode == ElementMode::HEX_TET && params.relaxPasses > 0) {
+    if (params.mode == ElementMode::HEX_TET && params.passes() > 0) {
         params.progress.start(Stage::SPLIT);
         splitHexes = detail::splitHexesAtWarningCorners(mesh, scan.geometry);
     }
@@ -518,10 +518,10 @@ meshScan(const Scan& scan, const MeshParams& params)
             params.edgeNodeEdges->push_back(latticeEdgeOf(scan.geometry, p).key());
         }
     }
-    if (params.relaxPasses > 0) {
+    if (params.passes() > 0) {
         params.progress.start(Stage::RELAX);
         InteriorRelaxParams relax;
-        relax.passes = params.relaxPasses;
+        relax.passes = params.passes();
         relax.splitHexes = params.mode == ElementMode::HEX_TET && params.warpAlpha > 0.0;   // the warp's new warnings
         relax.geometry = scan.geometry;
         relax.boundaryShift = params.relaxShift;

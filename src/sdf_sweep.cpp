@@ -33,7 +33,7 @@ sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs, c
         params.sdf = sdf;
         std::vector<std::uint64_t> edges;   // each edge node's lattice edge, before relaxation
         params.edgeNodeEdges = &edges;
-        const bool plain = sdf == 1.0 && params.warpAlpha == 0.0 && params.relaxPasses == 0;
+        const bool plain = sdf == 1.0 && params.warpAlpha == 0.0 && params.passes() == 0;
         const VolumeMesh mesh = plain ? reference : meshScan(scan, params);
         if (plain) {
             for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v) edges.push_back(latticeEdgeOf(scan.geometry, nodeAt(mesh, v)).key());

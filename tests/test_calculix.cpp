@@ -27,6 +27,7 @@ TEST(CalculiX, StaticStepRunsOnASphereInEveryMode)
     for (auto mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET, ElementMode::VOXEL}) {
         const std::string name = std::string("mesh_") + elementModeName(mode);
         MeshParams params;
+        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const auto w = meshAndReadBack(image, params, dir.file(name), InpDialect::CALCULIX);

@@ -43,6 +43,7 @@ TEST(CornerWarp, RandomVolumesStayValid)
         const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
         for (ElementMode mode : kWarpModes) {
             MeshParams params;
+            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
             params.iso = 0.0;
             params.sdf = n % 3 == 0 ? 0.7 : 1.0;
             params.mode = mode;
@@ -71,6 +72,7 @@ TEST(CornerWarp, AnalyticShapesStayValidAndKeepTheirVolume)
         const DenseImage image = makePhantom(p);
         for (ElementMode mode : kWarpModes) {
             MeshParams params;
+            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
             params.iso = s == PhantomShape::VERTEBRA ? 150 : 500;
             params.mode = mode;
             params.warpAlpha = 0.25;
@@ -96,6 +98,7 @@ TEST(CornerWarp, BoundaryNodesStayWhereSdfOnePutThem)
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 150;
     params.mode = ElementMode::TET;
     const VolumeMesh unwarped = meshScan(scan, params);
@@ -130,6 +133,7 @@ TEST(CornerWarp, FewerWarningsAtFullSmoothness)
     const Scan scan = denseToScan(makePhantom(p));
     for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
         MeshParams params;
+        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
         params.iso = 150;
         params.mode = mode;
         const std::uint64_t before = warningsOf(meshScan(scan, params));
@@ -151,6 +155,7 @@ TEST(CornerWarp, OutputIsByteIdenticalForAnyThreadCount)
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 150;
     params.mode = ElementMode::TET;
     params.warpAlpha = 0.25;

@@ -10,6 +10,7 @@
 
 #include "vdbmesh/bone_materials.h"
 #include "vdbmesh/fe_model.h"
+#include "vdbmesh/fe_sets.h"
 #include "vdbmesh/image_io.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/phantom.h"
@@ -47,6 +48,7 @@ TEST(FeModel, BoundaryFacesAreTheMarchingCubesSurface)
     const Scan scan = denseToScan(makePhantom(p));
     for (auto mode : {ElementMode::HEX_TET, ElementMode::TET, ElementMode::HEX_PYRAMID_TET, ElementMode::VOXEL}) {
         MeshParams params;
+        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const VolumeMesh mesh = meshScan(scan, params);
@@ -76,6 +78,7 @@ TEST(FeModel, BoneMaterialsFollowTheCalibration)
         for (int j = 0; j < 12; ++j)
             for (int i = 0; i < 12; ++i) image.values[image.index(i, j, k)] = (i >= 2 && i <= 9 && j >= 2 && j <= 9 && k >= 2 && k <= 9) ? float(100 * i) : -1000.0f;
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 150;
     const VolumeMesh mesh = meshScan(denseToScan(image), params);
     const auto hu = centroidValues(mesh, image);

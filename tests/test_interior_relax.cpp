@@ -211,6 +211,7 @@ TEST(InteriorRelax, FewerWarningsAtFullSmoothness)
         params.iso = 150;
         params.mode = mode;
         params.warpAlpha = 0.25;
+        params.relaxPasses = 0;
         const std::uint64_t warped = warningsOf(meshScan(scan, params));
         params.relaxPasses = 3;
         const std::uint64_t relaxed = warningsOf(meshScan(scan, params));

@@ -49,6 +49,7 @@ TEST(MeshScan, OneInsideVoxelGivesEightCornerTets)
     image.values[image.index(4, 4, 4)] = 10.0f;
     const Scan scan = denseToScan(image);
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 5.0;
     const VolumeMesh m = meshScan(scan, params);
     EXPECT_EQ(m.cornerNodes, 1u);
@@ -76,6 +77,7 @@ TEST(MeshScan, ActiveTilesAreMeshed)
     ASSERT_GT(scan.grid->tree().activeTileCount(), 0u);
     for (ElementMode mode : kModes) {
         MeshParams params;
+        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const VolumeMesh m = meshScan(scan, params);
@@ -101,6 +103,7 @@ TEST(MeshScan, AnalyticShapesInEveryModeAndSdf)
         for (ElementMode mode : kModes) {
             for (double sdf : kSdfs) {
                 MeshParams params;
+                params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
                 params.iso = bone ? 150 : 500;
                 params.sdf = sdf;
                 params.mode = mode;
@@ -130,6 +133,7 @@ TEST(MeshScan, RandomIntegerVolumesWithTies)
         for (auto& v : image.values) v = float(int(rng() % (2 * spread + 1)) - spread);
         for (ElementMode mode : kModes) {
             MeshParams params;
+            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
             params.iso = 0.0;
             params.sdf = kSdfs[n % 4];
             params.mode = mode;
@@ -169,6 +173,7 @@ TEST(MeshScan, ObliqueMirroredScanNodesAreItkPhysicalPoints)
 
     for (ElementMode mode : kModes) {
         MeshParams params;
+        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const auto w = meshAndReadBack(image, params, dir.file("oblique"));
@@ -200,6 +205,7 @@ sphereErrors(double spacing, int dims, double radius, const TempDir& dir)
     p.spacing = {{spacing, spacing, spacing}};
     p.radius = radius;
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 500;
     params.sdf = 1.0;
     const auto w = meshAndReadBack(makePhantom(p), params, dir.file("sphere"));
@@ -238,6 +244,7 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
         for (int threads : {1, 2, 8}) {
             std::atomic<std::uint64_t> seen{0};
             MeshParams params;
+            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
             params.iso = 150;
             params.mode = mode;
             params.threadSlotsSeen = &seen;
@@ -279,6 +286,7 @@ TEST(WriteMesh, LateTextGivesTheBytesOfTheTextGivenAtOnce)
 {
     TempDir dir;
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 150;
     const VolumeMesh m = meshScan(denseToScan(makePhantom(shape(PhantomShape::VERTEBRA, 32))), params);
     const std::string text(64, 'c');

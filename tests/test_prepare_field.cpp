@@ -49,6 +49,7 @@ std::size_t
 meshComponents(const DenseImage& image, double iso, std::size_t* shells = nullptr)
 {
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = iso;
     params.mode = ElementMode::TET;
     const VolumeMesh mesh = meshScan(denseToScan(image), params);
@@ -148,6 +149,7 @@ TEST(PrepareField, IslandsAndCavitiesAreFoundRemovedAndFilled)
 
     PrepareParams params;
     params.iso = 500;
+    params.minVolumeMm3 = 0;   // every component, however small
     const PrepareReport seen = prepareField(image, params);   // analysis only
     ASSERT_EQ(seen.components.size(), 3u);
     EXPECT_EQ(seen.components[0].voxels, 16u * 16 * 16 - 64);
@@ -175,6 +177,7 @@ TEST(PrepareField, SeedsKeepTheirComponents)
 {
     DenseImage image = blockWithCavityAndIslands();
     PrepareParams params;
+    params.minVolumeMm3 = 0;   // every component, however small
     params.iso = 500;
     params.seeds = {image.geometry.indexToWorld(25, 5, 5)};
     prepareField(image, params);
@@ -263,6 +266,7 @@ TEST(PrepareSteps, ResamplingKeepsTheObject)
     for (int x = 0; x < 3; ++x) EXPECT_NEAR(a[x], b[x], 1e-12);
     EXPECT_FLOAT_EQ(coarse.values[coarse.index(3, 4, 5)], fine.values[fine.index(6, 8, 10)]);
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 500;
     const double exact = 4.0 / 3.0 * M_PI * 343.0;
     for (const DenseImage* image : {&fine, &coarse}) {
@@ -296,6 +300,7 @@ TEST(PrepareSteps, HysteresisGrowsOnlyFromBrightBone)
     fillBox(image, {9, 2, 2}, {12, 17, 17}, 300);     // dimmer bone continuing it
     fillBox(image, {20, 2, 2}, {26, 17, 17}, 300);    // a dim blob on its own
     PrepareParams params;
+    params.minVolumeMm3 = 0;   // every component, however small
     params.iso = 500;
     params.hysteresisLow = 250;
     const PrepareReport r = prepareField(image, params);
@@ -328,6 +333,7 @@ TEST(PrepareSteps, ClosingJoinsAndOpeningCuts)
     EXPECT_EQ(count(closeOrOpenMask(image, mask, -1)), 2u);
     // Meshed through its signed distance, the closed mask is one valid solid.
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 0.0;
     params.mode = ElementMode::TET;
     const VolumeMesh m = meshScan(denseToScan(signedDistanceOfMask(image, closed)), params);

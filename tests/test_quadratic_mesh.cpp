@@ -5,6 +5,7 @@
 
 #include "vdbmesh/element_faces.h"
 #include "vdbmesh/fe_model.h"
+#include "vdbmesh/fe_sets.h"
 #include "vdbmesh/inp_deck.h"
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/phantom.h"
@@ -28,6 +29,7 @@ sphereMesh(ElementMode mode)
     p.spacing = {{1, 1, 1}};
     p.radius = 5.3;
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 500;
     params.mode = mode;
     return meshScan(denseToScan(makePhantom(p)), params);

@@ -39,6 +39,7 @@ TEST(SdfSweep, ShiftsShrinkToZeroAtSdfOne)
     p.noise = 40;
     p.spacing = {{1.0, 1.0, 1.5}};
     MeshParams params;
+    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
     params.iso = 150;
     const auto rows = sweepSdf(denseToScan(makePhantom(p)), params, {0.0, 0.5, 1.0});
     ASSERT_EQ(rows.size(), 3u);

@@ -143,6 +143,7 @@ expectStreamMatchesDense(const std::string& path, const PrepareParams& params, c
 
     for (ElementMode mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET}) {
         MeshParams mp;
+        mp.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
         mp.iso = params.iso;
         mp.mode = mode;
         const VolumeMesh a = meshScan(streamed.scan, mp), b = meshScan(dense, mp);
@@ -158,7 +159,7 @@ TEST(StreamScan, MatchesTheWholeImageReadOnRandomScansOfEveryVoxelType)
 {
     TempDir dir;
     std::vector<PrepareParams> variants(5);
-    for (auto& p : variants) p.iso = 250;
+    for (auto& p : variants) p.iso = 250, p.minVolumeMm3 = 0;   // variant 0: no clean-up
     variants[1].minVolumeMm3 = 20;
     variants[2].keepLargest = true;
     variants[3].fillCavities = true;
@@ -195,6 +196,7 @@ TEST(StreamScan, SeedsChooseTheSameComponents)
     writeRandomScan<short>(path, {40, 32, 30}, 7, 1, 0);
     DenseImage image = readImage(path);
     PrepareParams probe;
+    probe.minVolumeMm3 = 0;   // every component, however small
     probe.iso = 250;
     const PrepareReport parts = prepareField(image, probe);
     ASSERT_GE(parts.components.size(), 2u);

@@ -5,25 +5,11 @@
 
 #include "vdbmesh/dense_image.h"
 #include "vdbmesh/fe_model.h"
+#include "vdbmesh/vdbmesh.h"
 
 #include <map>
 
 namespace vdbmesh {
-
-/// @brief HU -> apparent density -> Young's modulus, binned. Defaults: a linear calibration of
-/// 0.001 g/cm^3 per HU (water 0, 1000 HU -> 1 g/cm^3; replace it by your phantom's), and
-/// Morgan, Bayraktar and Keaveny's vertebral relation E = 4730 rho^1.56 MPa (J Biomech 36(7),
-/// 2003, rho apparent density in g/cm^3).
-struct BoneMaterialParams
-{
-    double densityIntercept = 0.0;   ///< g/cm^3
-    double densitySlope = 0.001;     ///< g/cm^3 per HU
-    double modulusCoefficient = 4730.0;   ///< MPa
-    double modulusExponent = 1.56;
-    double minimumModulus = 1.0;     ///< MPa, where density <= 0 (soft tissue, noise)
-    double poissonRatio = 0.3;
-    int bins = 10;                   ///< materials, equal-width in E between min and max
-};
 
 /// @brief The scan value at each element's centroid (trilinear), elements in written order.
 std::vector<double> centroidValues(const VolumeMesh& mesh, const DenseImage& scan);

@@ -76,35 +76,4 @@ struct FeModel
     CcxSolver solver = CcxSolver::DIRECT;
 };
 
-struct FeSetsParams
-{
-    std::array<double, 3> axis{0, 0, 1};
-    /// Nodes within this distance (mm) of the lowest / highest extent along the axis.
-    double bandMm = 1.0;
-};
-
-/// @brief Fills axis, inferior/superior node sets and the boundary faces (faces of no other
-/// element, made of edge nodes only: transition faces are not boundary) of `model`.
-void computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model);
-
-struct LoadParams
-{
-    LoadCase loadCase = LoadCase::COMPRESSION;
-    double displacement = 0;   ///< compression, mm
-    double angle = 0;          ///< torsion, radians
-    bool plates = false;       ///< through rigid end plates (--plates)
-};
-
-/// @brief Sets the load case of the paper's tests on a model whose sets are computed.
-/// Compression: inferior nodes fixed along the axis, superior nodes displaced by
-/// `displacement` towards inferior, and three pins against rigid-body motion: the inferior
-/// node A nearest the inferior centroid fixed in both lateral dofs, the inferior node B
-/// farthest from it in the lateral dof perpendicular to AB (that stops rotation about the
-/// axis). Torsion: inferior nodes fixed in all dofs, superior nodes given the rigid rotation by
-/// `angle` about the axis through the superior centroid, linearised (u = angle * axis x r, as
-/// the small-strain analysis assumes), so their axial displacement is zero. With plates the end
-/// sets are tied to reference nodes and the superior one is moved instead.
-/// @throw UsageError if an end set is empty, the sets overlap, or the axis is not unit length.
-void setLoadCase(const VolumeMesh& mesh, const LoadParams& params, FeModel& model);
-
 }  // namespace vdbmesh

@@ -49,24 +49,9 @@ namespace vdbmesh {
 
 /// @brief Largest number of passes accepted.
 constexpr int kMaxRelaxPasses = 10;
-/// @brief The command line's default (`mesh`, `sweep`): later passes find little (the L3 CT:
-/// 3 passes move 14 836 nodes, the third only a few hundred). The library's MeshParams keeps 0,
-/// the mesher's own output.
-constexpr int kDefaultRelaxPasses = 3;
 
 /// @brief What the command line holds for --relax until it is given.
 constexpr int kRelaxNotGiven = std::numeric_limits<int>::min();
-/// @brief The command line's passes when --relax is not given: kDefaultRelaxPasses, none in
-/// voxel mode (its elements are the voxels).
-inline int
-defaultRelaxPasses(ElementMode mode)
-{
-    return mode == ElementMode::VOXEL ? 0 : kDefaultRelaxPasses;
-}
-/// @brief How far a boundary node may move by default, in voxels: inside the 0.1 voxel of the
-/// SDF-1 surface that issue 7 allows, and enough for < 1% warnings on the L3 CT at SDF 1
-/// (docs/quality.md).
-constexpr double kDefaultRelaxShift = 0.09;
 /// @brief Largest boundary shift accepted, in voxels.
 constexpr double kMaxRelaxShift = 0.25;
 

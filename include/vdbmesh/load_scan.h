@@ -5,6 +5,7 @@
 
 #include "vdbmesh/dense_image.h"
 #include "vdbmesh/scan.h"
+#include "vdbmesh/vdbmesh.h"
 
 #include <string>
 
@@ -14,8 +15,9 @@ struct LoadOptions
 {
     /// DICOM: the series to read; empty reads the largest.
     std::string seriesUid;
-    /// DICOM: interpolate uneven or gapped slices onto a uniform grid at the median spacing.
-    bool resampleSlices = false;
+    /// DICOM: interpolate uneven or gapped slices onto a uniform grid at the median spacing
+    /// (default: the pipeline's, vdbmesh.h).
+    bool resampleSlices = PipelineParams::Read{}.resampleSlices;
 };
 
 /// @brief True for the OpenVDB file extension.

@@ -12,33 +12,37 @@
 #include "vdbmesh/interior_relax.h"
 #include "vdbmesh/pipeline_stage.h"
 #include "vdbmesh/scan.h"
+#include "vdbmesh/vdbmesh.h"
 #include "vdbmesh/volume_mesh.h"
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace vdbmesh {
 
+/// The mesher's parameters. Their defaults are the pipeline's (vdbmesh.h), so that meshScan()
+/// with a default MeshParams meshes as `vdbmesh mesh` does at the same isovalue.
 struct MeshParams
 {
     /// Corners with value >= iso are inside.
-    double iso = 0.0;
+    double iso = PipelineParams::Prepare{}.iso;
     /// Smooth-distortion factor in [0,1]: 1 puts edge nodes at the linear interpolation point
     /// (smoothest surface), 0 at edge midpoints (least distortion).
-    double sdf = 1.0;
+    double sdf = PipelineParams::Mesh{}.sdf;
     /// Corner warp distance as a fraction of a lattice edge (corner_warp.h): lattice points
     /// with an edge node closer than this are merged onto it where that provably keeps the
     /// mesh valid. 0: off. Not in voxel mode.
-    double warpAlpha = 0.0;
-    /// Passes of interior-node relaxation after the warp (interior_relax.h); 0: off. Not in
-    /// voxel mode.
-    int relaxPasses = 0;
+    double warpAlpha = PipelineParams::Improve{}.warpAlpha;
+    /// Passes of interior-node relaxation after the warp (interior_relax.h); 0: off, none:
+    /// the pipeline's default for `mode`. Not in voxel mode.
+    std::optional<int> relaxPasses = PipelineParams::Improve{}.relaxPasses;
     /// How far boundary nodes may move in the relaxation, in voxels; 0: the boundary stays.
-    double relaxShift = kDefaultRelaxShift;
-    ElementMode mode = ElementMode::HEX_TET;
+    double relaxShift = PipelineParams::Improve{}.relaxShift;
+    ElementMode mode = PipelineParams::Mesh{}.mode;
     /// The stages as they start (for progress and timings), and a cancel flag checked between
     /// them and between the leaves of each pass.
     Progress progress;
@@ -54,8 +58,12 @@ struct MeshParams
     /// Optional: receives what the relaxation did (relaxPasses > 0).
     InteriorRelaxReport* relaxReport = nullptr;
     /// Refuse (MemoryLimitError) when the mesh's estimated memory exceeds this many bytes,
-    /// checked after classification, before the mesh is allocated; 0: no limit.
+    /// checked after classification, before the mesh is allocated; 0: no limit (the pipeline
+    /// gives the memory available, vdbmesh.h).
     std::uint64_t maxMemoryBytes = 0;
+
+    /// The relaxation passes this run makes: relaxPasses, or the pipeline's default for mode.
+    int passes() const { return relaxPasses ? *relaxPasses : defaultRelaxPasses(mode); }
 };
 
 /// @brief The mesher's range checks, the one place each is written (the warp's and the

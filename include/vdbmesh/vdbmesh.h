@@ -9,14 +9,13 @@
 ///     vdbmesh::writeResult("L3.inp", r, params);
 #pragma once
 
-#include "vdbmesh/bone_materials.h"
 #include "vdbmesh/corner_warp.h"
 #include "vdbmesh/dense_image.h"
 #include "vdbmesh/fe_model.h"
 #include "vdbmesh/interior_relax.h"
 #include "vdbmesh/mesh_quality.h"
 #include "vdbmesh/pipeline_stage.h"
-#include "vdbmesh/prepare_field.h"
+#include "vdbmesh/prepare_report.h"
 #include "vdbmesh/scan_geometry.h"
 #include "vdbmesh/volume_mesh.h"
 #include "vdbmesh/write_mesh.h"
@@ -35,6 +34,36 @@ namespace vdbmesh {
 // Declared in mesh_scan.h and sdf_sweep.h, which bring OpenVDB: this header does not.
 struct MeshParams;
 struct SweepRow;
+
+/// @brief HU -> apparent density -> Young's modulus, binned. Defaults: a linear calibration of
+/// 0.001 g/cm^3 per HU (water 0, 1000 HU -> 1 g/cm^3; replace it by your phantom's), and
+/// Morgan, Bayraktar and Keaveny's vertebral relation E = 4730 rho^1.56 MPa (J Biomech 36(7),
+/// 2003, rho apparent density in g/cm^3).
+struct BoneMaterialParams
+{
+    double densityIntercept = 0.0;   ///< g/cm^3
+    double densitySlope = 0.001;     ///< g/cm^3 per HU
+    double modulusCoefficient = 4730.0;   ///< MPa
+    double modulusExponent = 1.56;
+    double minimumModulus = 1.0;     ///< MPa, where density <= 0 (soft tissue, noise)
+    double poissonRatio = 0.3;
+    int bins = 10;                   ///< materials, equal-width in E between min and max
+};
+
+/// @brief Passes of node relaxation unless given: later passes find little (the L3 CT: 3
+/// passes move 14 836 nodes, the third only a few hundred).
+constexpr int kDefaultRelaxPasses = 3;
+/// @brief The passes unless given: kDefaultRelaxPasses, none in voxel mode (its elements are
+/// the voxels).
+inline int
+defaultRelaxPasses(ElementMode mode)
+{
+    return mode == ElementMode::VOXEL ? 0 : kDefaultRelaxPasses;
+}
+/// @brief How far a boundary node may move unless given, in voxels: inside the 0.1 voxel of
+/// the SDF-1 surface that issue 7 allows, and enough for < 1% warnings on the L3 CT at SDF 1
+/// (docs/quality.md).
+constexpr double kDefaultRelaxShift = 0.09;
 
 struct PipelineParams
 {
@@ -71,8 +100,10 @@ struct PipelineParams
         std::vector<std::string> labels;
         /// Table of label names, "NUMBER NAME" per line; empty: none.
         std::string labelNamesFile;
-        /// Hysteresis threshold: voxels >= this, connected to voxels >= iso, are inside too;
-        /// NaN: off.
+        /// Hysteresis threshold (Canny 1986): voxels >= this, 18-connected to voxels >= iso,
+        /// are inside too; NaN: off. The region-growing step of Kang, Engelke and Kalender's 3D
+        /// adaptive segmentation of bone in CT (IEEE TMI 22(5), 2003): it keeps thin cortex and
+        /// trabeculae that dip below the global threshold but continue bone that exceeds it.
         double hysteresisLow = std::numeric_limits<double>::quiet_NaN();
         /// Keep only the largest connected component (18-connected).
         bool keepLargest = false;

@@ -2,8 +2,11 @@
 // then the checks the model needs (one component under a load) and the quality summary.
 #include "pipeline_stages.h"
 
+#include "vdbmesh/bone_materials.h"
 #include "vdbmesh/errors.h"
+#include "vdbmesh/fe_sets.h"
 #include "vdbmesh/label_names.h"
+#include "vdbmesh/load_case.h"
 #include "vdbmesh/mesh_components.h"
 
 #include <cmath>

@@ -21,13 +21,8 @@ namespace {
 PrepareParams
 cleanUpParams(const PipelineParams::Prepare& prepare, double iso)
 {
-    PrepareParams out;
+    PrepareParams out = prepare;
     out.iso = iso;
-    out.hysteresisLow = prepare.hysteresisLow;
-    out.keepLargest = prepare.keepLargest;
-    out.seeds = prepare.seeds;
-    out.minVolumeMm3 = prepare.minVolumeMm3;
-    out.fillCavities = prepare.fillCavities;
     return out;
 }
 
