@@ -12,6 +12,7 @@
 #include "vdbmesh/mesh_scan.h"
 #include "vdbmesh/pipeline_report.h"
 #include "vdbmesh/vdbmesh.h"
+#include "vdbmesh/write_mesh.h"
 
 #include <CLI/CLI.hpp>
 

@@ -12,13 +12,13 @@
 #include "vdbmesh/corner_warp.h"
 #include "vdbmesh/dense_image.h"
 #include "vdbmesh/fe_model.h"
+#include "vdbmesh/inp_dialect.h"
 #include "vdbmesh/interior_relax.h"
 #include "vdbmesh/mesh_quality.h"
 #include "vdbmesh/pipeline_stage.h"
 #include "vdbmesh/prepare_report.h"
 #include "vdbmesh/scan_geometry.h"
 #include "vdbmesh/volume_mesh.h"
-#include "vdbmesh/write_mesh.h"
 
 #include <array>
 #include <cstdint>

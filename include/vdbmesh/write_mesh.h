@@ -4,6 +4,8 @@
 #pragma once
 
 #include "vdbmesh/fe_model.h"
+#include "vdbmesh/inp_dialect.h"
+#include "vdbmesh/vdbmesh.h"
 #include "vdbmesh/volume_mesh.h"
 
 #include <cstdint>
@@ -14,16 +16,12 @@
 
 namespace vdbmesh {
 
-enum class InpDialect : std::uint8_t {
-    ABAQUS,     ///< pyramids as C3D5
-    CALCULIX,   ///< pyramids as collapsed C3D8 (nodes 5-8 at the apex): CalculiX has no C3D5
-};
-
+/// The defaults of dialect and compress are the pipeline's (vdbmesh.h).
 struct MeshFileOptions
 {
-    InpDialect dialect = InpDialect::ABAQUS;
+    InpDialect dialect = PipelineParams::Output{}.dialect;
     /// .vtu only: zlib-compress the appended arrays (vtkZLibDataCompressor; smaller, slower).
-    bool compress = false;
+    bool compress = PipelineParams::Output{}.compress;
     /// Lines of the .inp *HEADING (tool, input and its hash, the options that change the
     /// mesh); also stored in the .vtu as a comment. Never the thread count.
     std::vector<std::string> heading;
@@ -60,9 +58,5 @@ void writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOp
 
 /// @brief True when writeMesh() knows the extension of `path`.
 bool isMeshFileExtension(const std::string& path);
-
-/// @brief "abaqus" / "calculix".
-InpDialect parseInpDialect(const std::string& name);
-const char* inpDialectName(InpDialect dialect);
 
 }  // namespace vdbmesh

@@ -4,6 +4,7 @@
 
 #include "vdbmesh/label_names.h"
 #include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/write_mesh.h"
 
 #include <sstream>
 

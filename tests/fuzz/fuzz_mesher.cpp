@@ -72,7 +72,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     if (flags & 32) image.geometry.origin = {-120.5, 33.25, -800.0};   // far from 0, as CT is
     if (params.mode != ElementMode::VOXEL && (flags & 192)) params.warpAlpha = (flags & 128) ? kMaxWarpAlpha : 0.25;
     // Relaxation (with its hex split) when the first voxel byte is odd.
-    if (params.mode != ElementMode::VOXEL && (data[6] & 1)) params.relaxPasses = 3;
+    params.relaxPasses = params.mode != ElementMode::VOXEL && (data[6] & 1) ? 3 : 0;
     const std::uint8_t* voxels = data + 6;
     const std::size_t voxelBytes = size - 6;
     image.values.resize(image.voxelCount());
