@@ -34,7 +34,6 @@ struct MeshOptions
     std::string input, output, report;
     std::string mode = elementModeName(PipelineParams{}.mesh.mode);
     std::string dialect = inpDialectName(PipelineParams{}.output.dialect);
-    int relax = kRelaxNotGiven;
     std::vector<std::vector<double>> seeds;
     std::vector<int> roi;
     std::vector<double> roiMm, voxelSize, material;
@@ -112,7 +111,6 @@ pipelineParams(const MeshOptions& opt)
     PipelineParams p = opt.params;
     p.mesh.mode = parseElementMode(opt.mode);
     p.output.dialect = parseInpDialect(opt.dialect);
-    if (opt.relax != kRelaxNotGiven) p.improve.relaxPasses = opt.relax;
     p.read.streaming = !opt.noStreaming;
     p.quality.measure = !opt.noQuality;
     for (const auto& s : opt.seeds) p.prepare.seeds.push_back({s[0], s[1], s[2]});
@@ -269,7 +267,7 @@ addMesherOptions(CLI::App* cmd, MeshOptions& opt)
     cmd->add_option("--sdf", p.mesh.sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")->capture_default_str();
     cmd->add_option("--warp", p.improve.warpAlpha, "Merge each lattice point with an edge node closer than this fraction of an edge onto that node, where that keeps every element valid (0: off; at most 0.5)")
         ->capture_default_str();
-    cmd->add_option("--relax", opt.relax, "Passes of node relaxation: nodes step away from warning elements wherever every tet stays valid, boundary nodes at most --relax-shift from where they were (0: off; at most 10; default " +
+    cmd->add_option("--relax", p.improve.relaxPasses, "Passes of node relaxation: nodes step away from warning elements wherever every tet stays valid, boundary nodes at most --relax-shift from where they were (0: off; at most 10; default " +
         std::to_string(kDefaultRelaxPasses) + ", 0 in voxel mode)");
     cmd->add_option("--relax-shift", p.improve.relaxShift, "How far --relax may move a boundary node, in voxels, where its new surface triangles meet no other part of the surface (0: the boundary stays; at most 0.25)")
         ->capture_default_str();

@@ -23,9 +23,8 @@ namespace {
 struct SweepOptions
 {
     PipelineParams params;
-    std::string input, csv, plot, sdf = "0:1:0.1", title;
+    std::string input, csv, plot, sdf = kDefaultSweepSdfs, title;
     std::string mode = elementModeName(PipelineParams{}.mesh.mode);
-    int relax = kRelaxNotGiven;
     bool paper = false, quiet = false;
 };
 
@@ -49,7 +48,6 @@ runSweep(const SweepOptions& opt)
     const std::vector<double> sdfs = parseSdfList(opt.sdf);
     PipelineParams params = opt.params;
     params.mesh.mode = parseElementMode(opt.mode);
-    if (opt.relax != kRelaxNotGiven) params.improve.relaxPasses = opt.relax;
     // The sweep reads no quality summary of its own and writes no mesh.
     params.quality.measure = false;
     checkParams(params);
@@ -96,7 +94,7 @@ addSweepCommand(CLI::App& app)
     cmd->add_option("--sdf", opt->sdf, "SDF values: a:b:step or a,b,c")->capture_default_str();
     cmd->add_option("--mode", opt->mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
     cmd->add_option("--warp", p.improve.warpAlpha, "Corner warp distance as a fraction of an edge (0: off), as mesh --warp")->capture_default_str();
-    cmd->add_option("--relax", opt->relax, "Passes of node relaxation (0: off; default " + std::to_string(kDefaultRelaxPasses) + ", 0 in voxel mode), as mesh --relax");
+    cmd->add_option("--relax", p.improve.relaxPasses, "Passes of node relaxation (0: off; default " + std::to_string(kDefaultRelaxPasses) + ", 0 in voxel mode), as mesh --relax");
     cmd->add_option("--relax-shift", p.improve.relaxShift, "Largest boundary-node move of --relax, in voxels, as mesh --relax-shift")->capture_default_str();
     cmd->add_option("-o,--csv", opt->csv, "Write the table as CSV");
     cmd->add_option("--plot", opt->plot, "Write an SVG plot of warnings and boundary shift against the SDF");

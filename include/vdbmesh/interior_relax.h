@@ -43,15 +43,12 @@
 #include "vdbmesh/volume_mesh.h"
 
 #include <cstdint>
-#include <limits>
 
 namespace vdbmesh {
 
 /// @brief Largest number of passes accepted.
 constexpr int kMaxRelaxPasses = 10;
 
-/// @brief What the command line holds for --relax until it is given.
-constexpr int kRelaxNotGiven = std::numeric_limits<int>::min();
 /// @brief Largest boundary shift accepted, in voxels.
 constexpr double kMaxRelaxShift = 0.25;
 

@@ -258,6 +258,10 @@ PipelineResult meshImage(DenseImage image, const std::string& name, const Pipeli
 /// @brief The mesher's parameters of a run that meshes at `iso` (PipelineResult::meshedIso).
 MeshParams mesherParams(const PipelineParams& params, double iso);
 
+/// @brief The SDFs of a sweep unless given (sdf_sweep.h's parseSdfList reads it): the paper's
+/// Table 3, 0 to 1 by 0.1.
+inline const char* const kDefaultSweepSdfs = "0:1:0.1";
+
 /// @brief The paper's Table 3 for a file: the field meshFile() would mesh, read and prepared
 /// the same way, meshed at each SDF in `sdfs` (and at 1, the reference) with the mesher's and
 /// improvement parameters of `params` (params.mesh.sdf is not used).
