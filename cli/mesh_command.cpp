@@ -26,6 +26,9 @@ namespace vdbmesh::cli {
 
 namespace {
 
+// The --solver names, in CcxSolver's order.
+constexpr const char* kSolverNames[] = {"direct", "iterative", "iterative-scaling"};
+
 // What the options hold: PipelineParams where an option maps onto a field as it is, the
 // option's own text where it is parsed first.
 struct MeshOptions
@@ -44,7 +47,7 @@ struct MeshOptions
     std::vector<double> density{PipelineParams{}.fe.bone.densityIntercept, PipelineParams{}.fe.bone.densitySlope};
     std::vector<double> modulus{PipelineParams{}.fe.bone.modulusCoefficient, PipelineParams{}.fe.bone.modulusExponent};
     std::vector<std::string> labelMaterials;
-    std::string deck, solver = "direct";
+    std::string deck, solver = kSolverNames[int(PipelineParams{}.fe.solver)];
     std::string maxMemory;   // empty: the memory available now
     bool quiet = false, profile = false, noQuality = false, noStreaming = false;
 };
@@ -98,9 +101,9 @@ parseDeck(const std::string& deck)
 CcxSolver
 parseSolver(const std::string& solver)
 {
-    if (solver == "direct") return CcxSolver::DIRECT;
-    if (solver == "iterative") return CcxSolver::ITERATIVE_CHOLESKY;
-    if (solver == "iterative-scaling") return CcxSolver::ITERATIVE_SCALING;
+    for (int s = 0; s < 3; ++s) {
+        if (solver == kSolverNames[s]) return CcxSolver(s);
+    }
     throw UsageError("--solver " + solver + ": expected direct, iterative or iterative-scaling");
 }
 
