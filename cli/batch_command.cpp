@@ -180,6 +180,32 @@ summaryCsv(const std::vector<JobResult>& results)
     return text;
 }
 
+// The command line of one job: the job's own options last, so that they win; its share of the
+// memory unless it says its own.
+std::vector<std::string>
+jobArguments(const BatchJob& job, int threads, const std::string& memoryShare, const ScratchDir& scratch)
+{
+    std::vector<std::string> args = {"mesh", job.input, "-o", job.output, "--threads", std::to_string(threads),
+        "--quiet", "--report", scratch.file(std::to_string(job.number) + ".json")};
+    bool ownMemory = false;
+    for (const auto& o : job.options) ownMemory = ownMemory || o.rfind("--max-memory", 0) == 0;
+    if (!ownMemory) args.insert(args.end(), {"--max-memory", memoryShare});
+    args.insert(args.end(), job.options.begin(), job.options.end());
+    return args;
+}
+
+// One line per job: its status, output, time and element count, or its error.
+void
+printResults(const std::vector<JobResult>& results)
+{
+    for (const auto& r : results) {
+        std::cout << "job " << r.job->number << "  " << r.status << "  " << r.job->output;
+        if (r.status == "ok") std::cout << "  " << r.seconds << " s, " << (r.counts.is_null() ? std::string("?") : r.counts["elements"].dump()) << " elements";
+        if (!r.error.empty()) std::cout << "  " << r.error;
+        std::cout << "\n";
+    }
+}
+
 void
 runBatch(const BatchOptions& opt)
 {
@@ -231,12 +257,7 @@ runBatch(const BatchOptions& opt)
             std::error_code ec;
             const fs::path folder = fs::path(job.output).parent_path();
             if (!folder.empty()) fs::create_directories(folder, ec);
-            std::vector<std::string> args = {"mesh", job.input, "-o", job.output, "--threads", std::to_string(perJob),
-                "--quiet", "--report", scratch.file(std::to_string(job.number) + ".json")};
-            bool ownMemory = false;
-            for (const auto& o : job.options) ownMemory = ownMemory || o.rfind("--max-memory", 0) == 0;
-            if (!ownMemory) args.insert(args.end(), {"--max-memory", memoryShare});
-            args.insert(args.end(), job.options.begin(), job.options.end());
+            const auto args = jobArguments(job, perJob, memoryShare, scratch);
             running[startSelf(args, scratch.file(std::to_string(job.number) + ".err"))] = k;
             started[k] = std::chrono::steady_clock::now();
         }
@@ -279,12 +300,7 @@ runBatch(const BatchOptions& opt)
             {"failed", failed}, {"seconds", seconds}, {"results", rows}});
     }
     if (!opt.quiet) {
-        for (const auto& r : results) {
-            std::cout << "job " << r.job->number << "  " << r.status << "  " << r.job->output;
-            if (r.status == "ok") std::cout << "  " << r.seconds << " s, " << (r.counts.is_null() ? std::string("?") : r.counts["elements"].dump()) << " elements";
-            if (!r.error.empty()) std::cout << "  " << r.error;
-            std::cout << "\n";
-        }
+        printResults(results);
         std::cout << "batch     " << results.size() << " jobs: " << ok << " ok, " << skipped << " skipped (complete), " << failed
                   << " failed in " << seconds << " s (" << opt.jobs << " at a time, " << perJob << " threads each); summary "
                   << summaryPath << "\n";
