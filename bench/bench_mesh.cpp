@@ -23,7 +23,8 @@ phantomImage(PhantomShape shape, int n)
     if (it == cache.end()) {
         PhantomParams p;
         p.shape = shape;
-        p.dims = shape == PhantomShape::SPINE ? std::array<int, 3>{n, n, 5 * n / 2} : std::array<int, 3>{n, n, n};
+        p.dims = shape == PhantomShape::SPINE ? std::array<int, 3>{n, n, 5 * n / 2}
+                                              : std::array<int, 3>{n, n, n};
         p.noise = 40;
         it = cache.emplace(key, makePhantom(p)).first;
     }
@@ -103,11 +104,27 @@ BM_VertebraPipelineDefaults(benchmark::State& state)
     state.counters["elements"] = double(elements);
 }
 
-BENCHMARK(BM_VertebraHexTet)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SpineHexTet)->Args({160, 1})->Args({160, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_VertebraHexTetRelaxed)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VertebraHexTet)
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SpineHexTet)
+    ->Args({160, 1})
+    ->Args({160, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_VertebraHexTetRelaxed)
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_VertebraTet)->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_VertebraPipelineDefaults)->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VertebraPipelineDefaults)
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -58,6 +58,7 @@ main(int argc, char** argv)
     const double write = secondsSince(writeStart);
     std::printf("cells=%lld points=%lld read_s=%.3f clip_s=%.3f write_s=%.3f total_s=%.3f\n",
         static_cast<long long>(clip->GetOutput()->GetNumberOfCells()),
-        static_cast<long long>(clip->GetOutput()->GetNumberOfPoints()), read, clipSeconds, write, secondsSince(start));
+        static_cast<long long>(clip->GetOutput()->GetNumberOfPoints()), read, clipSeconds, write,
+        secondsSince(start));
     return 0;
 }

@@ -41,10 +41,10 @@ struct BatchOptions
 struct JobResult
 {
     const BatchJob* job = nullptr;
-    std::string status = "pending";   // ok | skipped | failed
+    std::string status = "pending";  // ok | skipped | failed
     int exitCode = 0;
     double seconds = 0;
-    nlohmann::json counts;            // from the job's report (null if unknown)
+    nlohmann::json counts;  // from the job's report (null if unknown)
     std::string error;
 };
 
@@ -73,7 +73,8 @@ defaultSummaryPath(const std::string& manifest, const std::pair<int, int>& shard
 {
     fs::path p(manifest);
     std::string stem = (p.parent_path() / p.stem()).string();
-    if (shard.second > 1) stem += ".shard-" + std::to_string(shard.first) + "-of-" + std::to_string(shard.second);
+    if (shard.second > 1)
+        stem += ".shard-" + std::to_string(shard.first) + "-of-" + std::to_string(shard.second);
     return stem + ".summary.json";
 }
 
@@ -84,7 +85,8 @@ public:
     ScratchDir()
     {
         std::string pattern = (fs::temp_directory_path() / "vdbmesh-batch-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw OutputError(pattern + ": cannot create a temporary folder");
+        if (!::mkdtemp(pattern.data()))
+            throw OutputError(pattern + ": cannot create a temporary folder");
         mPath = pattern;
     }
     ~ScratchDir()
@@ -117,7 +119,9 @@ lastErrorLine(const std::string& path, int exitCode)
         if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
     }
     if (last.rfind("vdbmesh: ", 0) == 0) last = last.substr(9);
-    if (last.empty()) last = exitCode >= 128 ? "killed by signal " + std::to_string(exitCode - 128) : "failed without a message";
+    if (last.empty())
+        last = exitCode >= 128 ? "killed by signal " + std::to_string(exitCode - 128)
+                               : "failed without a message";
     return last + " (exit " + std::to_string(exitCode) + ")";
 }
 
@@ -142,7 +146,8 @@ previousCounts(const std::string& summaryPath)
     try {
         const auto summary = nlohmann::json::parse(readWhole(summaryPath));
         for (const auto& row : summary.at("results")) {
-            if (!row.at("counts").is_null()) out[row.at("output").get<std::string>()] = row.at("counts");
+            if (!row.at("counts").is_null())
+                out[row.at("output").get<std::string>()] = row.at("counts");
         }
     } catch (const nlohmann::json::exception&) {
         // none, or not ours: skipped jobs then have no counts
@@ -162,8 +167,9 @@ csvField(const std::string& s)
 nlohmann::json
 resultJson(const JobResult& r)
 {
-    return {{"job", r.job->number}, {"input", r.job->input}, {"output", r.job->output}, {"status", r.status},
-        {"exit_code", r.exitCode}, {"seconds", r.seconds}, {"counts", r.counts},
+    return {{"job", r.job->number}, {"input", r.job->input}, {"output", r.job->output},
+        {"status", r.status}, {"exit_code", r.exitCode}, {"seconds", r.seconds},
+        {"counts", r.counts},
         {"error", r.error.empty() ? nlohmann::json() : nlohmann::json(r.error)}};
 }
 
@@ -172,10 +178,13 @@ summaryCsv(const std::vector<JobResult>& results)
 {
     std::string text = "job,input,output,status,exit_code,seconds,nodes,elements,error\n";
     for (const auto& r : results) {
-        auto count = [&](const char* k) { return r.counts.is_null() ? std::string() : r.counts[k].dump(); };
-        text += std::to_string(r.job->number) + "," + csvField(r.job->input) + "," + csvField(r.job->output) + "," + r.status +
-                "," + std::to_string(r.exitCode) + "," + std::to_string(r.seconds) + "," + count("nodes") + "," +
-                count("elements") + "," + csvField(r.error) + "\n";
+        auto count = [&](const char* k) {
+            return r.counts.is_null() ? std::string() : r.counts[k].dump();
+        };
+        text += std::to_string(r.job->number) + "," + csvField(r.job->input) + "," +
+            csvField(r.job->output) + "," + r.status + "," + std::to_string(r.exitCode) + "," +
+            std::to_string(r.seconds) + "," + count("nodes") + "," + count("elements") + "," +
+            csvField(r.error) + "\n";
     }
     return text;
 }
@@ -183,10 +192,12 @@ summaryCsv(const std::vector<JobResult>& results)
 // The command line of one job: the job's own options last, so that they win; its share of the
 // memory unless it says its own.
 std::vector<std::string>
-jobArguments(const BatchJob& job, int threads, const std::string& memoryShare, const ScratchDir& scratch)
+jobArguments(
+    const BatchJob& job, int threads, const std::string& memoryShare, const ScratchDir& scratch)
 {
-    std::vector<std::string> args = {"mesh", job.input, "-o", job.output, "--threads", std::to_string(threads),
-        "--quiet", "--report", scratch.file(std::to_string(job.number) + ".json")};
+    std::vector<std::string> args = {"mesh", job.input, "-o", job.output, "--threads",
+        std::to_string(threads), "--quiet", "--report",
+        scratch.file(std::to_string(job.number) + ".json")};
     bool ownMemory = false;
     for (const auto& o : job.options) ownMemory = ownMemory || o.rfind("--max-memory", 0) == 0;
     if (!ownMemory) args.insert(args.end(), {"--max-memory", memoryShare});
@@ -200,7 +211,10 @@ printResults(const std::vector<JobResult>& results)
 {
     for (const auto& r : results) {
         std::cout << "job " << r.job->number << "  " << r.status << "  " << r.job->output;
-        if (r.status == "ok") std::cout << "  " << r.seconds << " s, " << (r.counts.is_null() ? std::string("?") : r.counts["elements"].dump()) << " elements";
+        if (r.status == "ok")
+            std::cout << "  " << r.seconds << " s, "
+                      << (r.counts.is_null() ? std::string("?") : r.counts["elements"].dump())
+                      << " elements";
         if (!r.error.empty()) std::cout << "  " << r.error;
         std::cout << "\n";
     }
@@ -213,7 +227,8 @@ runBatch(const BatchOptions& opt)
     if (opt.threads < 0) throw UsageError("--threads must be >= 1 (0: all cores)");
     const auto shard = opt.shard.empty() ? std::pair<int, int>{1, 1} : parseShard(opt.shard);
     const std::vector<BatchJob> all = readManifest(opt.manifest);
-    const std::string summaryPath = opt.summary.empty() ? defaultSummaryPath(opt.manifest, shard) : opt.summary;
+    const std::string summaryPath =
+        opt.summary.empty() ? defaultSummaryPath(opt.manifest, shard) : opt.summary;
     requireWritable(summaryPath);
     const auto carried = previousCounts(summaryPath);
 
@@ -238,7 +253,8 @@ runBatch(const BatchOptions& opt)
     const auto begin = std::chrono::steady_clock::now();
     auto showProgress = [&] {
         if (progress) {
-            std::fprintf(stderr, "\r\033[Kbatch: %zu of %zu done, %zu failed, %zu running", done, results.size(), failed, running.size());
+            std::fprintf(stderr, "\r\033[Kbatch: %zu of %zu done, %zu failed, %zu running", done,
+                results.size(), failed, running.size());
         }
     };
     while (next < results.size() || !running.empty()) {
@@ -270,7 +286,8 @@ runBatch(const BatchOptions& opt)
         const std::size_t k = it->second;
         running.erase(it);
         JobResult& r = results[k];
-        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started[k]).count();
+        r.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started[k]).count();
         r.exitCode = exitCode;
         r.status = exitCode == 0 ? "ok" : "failed";
         if (exitCode == 0) {
@@ -282,7 +299,8 @@ runBatch(const BatchOptions& opt)
         ++done;
     }
     if (progress) std::fprintf(stderr, "\r\033[K");
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 
     std::size_t ok = 0, skipped = 0;
     nlohmann::json rows = nlohmann::json::array();
@@ -294,15 +312,18 @@ runBatch(const BatchOptions& opt)
     if (summaryPath.size() >= 4 && summaryPath.compare(summaryPath.size() - 4, 4, ".csv") == 0) {
         writeTextFile(summaryPath, summaryCsv(results));
     } else {
-        writeJsonFile(summaryPath, {{"tool", "vdbmesh"}, {"version", VDBMESH_VERSION}, {"manifest", opt.manifest},
-            {"shard", std::to_string(shard.first) + "/" + std::to_string(shard.second)}, {"jobs_in_manifest", all.size()},
-            {"concurrent_jobs", opt.jobs}, {"threads_per_job", perJob}, {"ok", ok}, {"skipped", skipped},
-            {"failed", failed}, {"seconds", seconds}, {"results", rows}});
+        writeJsonFile(summaryPath,
+            {{"tool", "vdbmesh"}, {"version", VDBMESH_VERSION}, {"manifest", opt.manifest},
+                {"shard", std::to_string(shard.first) + "/" + std::to_string(shard.second)},
+                {"jobs_in_manifest", all.size()}, {"concurrent_jobs", opt.jobs},
+                {"threads_per_job", perJob}, {"ok", ok}, {"skipped", skipped}, {"failed", failed},
+                {"seconds", seconds}, {"results", rows}});
     }
     if (!opt.quiet) {
         printResults(results);
-        std::cout << "batch     " << results.size() << " jobs: " << ok << " ok, " << skipped << " skipped (complete), " << failed
-                  << " failed in " << seconds << " s (" << opt.jobs << " at a time, " << perJob << " threads each); summary "
+        std::cout << "batch     " << results.size() << " jobs: " << ok << " ok, " << skipped
+                  << " skipped (complete), " << failed << " failed in " << seconds << " s ("
+                  << opt.jobs << " at a time, " << perJob << " threads each); summary "
                   << summaryPath << "\n";
     }
     if (failed) {
@@ -310,8 +331,9 @@ runBatch(const BatchOptions& opt)
         for (const auto& r : results) {
             if (!first && r.status == "failed") first = &r;
         }
-        throw JobsFailedError(std::to_string(failed) + " of " + std::to_string(results.size()) + " jobs failed, the first (job " +
-                              std::to_string(first->job->number) + "): " + first->error + "; summary " + summaryPath);
+        throw JobsFailedError(std::to_string(failed) + " of " + std::to_string(results.size()) +
+            " jobs failed, the first (job " + std::to_string(first->job->number) +
+            "): " + first->error + "; summary " + summaryPath);
     }
 }
 
@@ -321,14 +343,20 @@ void
 addBatchCommand(CLI::App& app)
 {
     auto opt = std::make_shared<BatchOptions>();
-    CLI::App* cmd = app.add_subcommand("batch", "Run the mesh jobs of a manifest (CSV or JSON), several at a time");
-    cmd->add_option("manifest", opt->manifest, "CSV with a header row input,output[,options], or JSON [{input, output, options}]")
+    CLI::App* cmd = app.add_subcommand(
+        "batch", "Run the mesh jobs of a manifest (CSV or JSON), several at a time");
+    cmd->add_option("manifest", opt->manifest,
+           "CSV with a header row input,output[,options], or JSON [{input, output, options}]")
         ->required();
-    cmd->add_option("--jobs", opt->jobs, "Jobs at a time, each in its own process")->capture_default_str();
-    cmd->add_option("--threads", opt->threads, "Threads for all jobs together (0: all cores); each job gets threads / jobs")
+    cmd->add_option("--jobs", opt->jobs, "Jobs at a time, each in its own process")
         ->capture_default_str();
-    cmd->add_option("--shard", opt->shard, "Run only the jobs I, I+N, I+2N, ... (1-based), e.g. a cluster array task's I/N");
-    cmd->add_option("--summary", opt->summary, "Summary file, .json or .csv (default: MANIFEST's name with .summary.json)");
+    cmd->add_option("--threads", opt->threads,
+           "Threads for all jobs together (0: all cores); each job gets threads / jobs")
+        ->capture_default_str();
+    cmd->add_option("--shard", opt->shard,
+        "Run only the jobs I, I+N, I+2N, ... (1-based), e.g. a cluster array task's I/N");
+    cmd->add_option("--summary", opt->summary,
+        "Summary file, .json or .csv (default: MANIFEST's name with .summary.json)");
     cmd->add_flag("--force", opt->force, "Redo jobs whose output already exists");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
     cmd->callback([opt]() { runBatch(*opt); });

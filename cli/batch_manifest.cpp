@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kBatchOwnedOptions = {"-o", "--output", "--threads", "--report", "-q", "--quiet", "-h", "--help"};
+const std::vector<std::string> kBatchOwnedOptions = {
+    "-o", "--output", "--threads", "--report", "-q", "--quiet", "-h", "--help"};
 
 std::string
 trim(const std::string& s)
@@ -60,7 +61,8 @@ std::string
 resolve(const fs::path& folder, const std::string& path)
 {
     const fs::path p(path);
-    return p.is_absolute() || folder.empty() ? p.string() : (folder / p).lexically_normal().string();
+    return p.is_absolute() || folder.empty() ? p.string()
+                                             : (folder / p).lexically_normal().string();
 }
 
 void
@@ -70,8 +72,10 @@ checkJob(const std::string& where, const BatchJob& job)
     if (job.output.empty()) throw InputError(where + ": no output");
     for (const auto& o : job.options) {
         const std::string name = o.substr(0, o.find('='));
-        if (std::find(kBatchOwnedOptions.begin(), kBatchOwnedOptions.end(), name) != kBatchOwnedOptions.end()) {
-            throw InputError(where + ": option " + name + " is set by the batch itself (output column, --threads, the summary)");
+        if (std::find(kBatchOwnedOptions.begin(), kBatchOwnedOptions.end(), name) !=
+            kBatchOwnedOptions.end()) {
+            throw InputError(where + ": option " + name +
+                " is set by the batch itself (output column, --threads, the summary)");
         }
     }
 }
@@ -92,9 +96,11 @@ readCsv(const std::string& path, const std::string& text, const fs::path& folder
         if (column.empty()) {
             for (std::size_t i = 0; i < fields.size(); ++i) {
                 std::string name = fields[i];
-                std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+                std::transform(name.begin(), name.end(), name.begin(),
+                    [](unsigned char c) { return char(std::tolower(c)); });
                 if (name != "input" && name != "output" && name != "options") {
-                    throw InputError(where + ": unknown column '" + fields[i] + "' (expected input, output, options)");
+                    throw InputError(where + ": unknown column '" + fields[i] +
+                        "' (expected input, output, options)");
                 }
                 column[name] = i;
             }
@@ -103,10 +109,13 @@ readCsv(const std::string& path, const std::string& text, const fs::path& folder
             }
             continue;
         }
-        if (fields.size() > column.size()) throw InputError(where + ": more fields than the header's " + std::to_string(column.size()));
+        if (fields.size() > column.size())
+            throw InputError(
+                where + ": more fields than the header's " + std::to_string(column.size()));
         auto field = [&](const char* name) {
             const auto c = column.find(name);
-            return c == column.end() || c->second >= fields.size() ? std::string() : fields[c->second];
+            return c == column.end() || c->second >= fields.size() ? std::string()
+                                                                   : fields[c->second];
         };
         BatchJob job;
         job.number = jobs.size() + 1;
@@ -122,7 +131,8 @@ readCsv(const std::string& path, const std::string& text, const fs::path& folder
         job.output = resolve(folder, job.output);
         jobs.push_back(job);
     }
-    if (column.empty()) throw InputError(path + ": empty manifest (expected a header row: input,output,options)");
+    if (column.empty())
+        throw InputError(path + ": empty manifest (expected a header row: input,output,options)");
     return jobs;
 }
 
@@ -136,13 +146,15 @@ readJson(const std::string& path, const std::string& text, const fs::path& folde
         throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
     }
     const nlohmann::json& list = doc.is_object() && doc.contains("jobs") ? doc["jobs"] : doc;
-    if (!list.is_array()) throw InputError(path + ": expected an array of jobs, or {\"jobs\": [...]}");
+    if (!list.is_array())
+        throw InputError(path + ": expected an array of jobs, or {\"jobs\": [...]}");
     std::vector<BatchJob> jobs;
     for (const auto& item : list) {
         BatchJob job;
         job.number = jobs.size() + 1;
         const std::string where = path + ": job " + std::to_string(job.number);
-        if (!item.is_object()) throw InputError(where + ": expected an object with input, output, options");
+        if (!item.is_object())
+            throw InputError(where + ": expected an object with input, output, options");
         for (const auto& [key, value] : item.items()) {
             if (key == "input" && value.is_string()) {
                 job.input = value.get<std::string>();
@@ -156,12 +168,16 @@ readJson(const std::string& path, const std::string& text, const fs::path& folde
                 }
             } else if (key == "options" && value.is_array()) {
                 for (const auto& o : value) {
-                    if (o.is_string()) job.options.push_back(o.get<std::string>());
-                    else if (o.is_number()) job.options.push_back(o.dump());
-                    else throw InputError(where + ": options must be strings");
+                    if (o.is_string())
+                        job.options.push_back(o.get<std::string>());
+                    else if (o.is_number())
+                        job.options.push_back(o.dump());
+                    else
+                        throw InputError(where + ": options must be strings");
                 }
             } else {
-                throw InputError(where + ": unexpected '" + key + "' (expected input, output: strings; options: a string or an array)");
+                throw InputError(where + ": unexpected '" + key +
+                    "' (expected input, output: strings; options: a string or an array)");
             }
         }
         checkJob(where, job);
@@ -184,9 +200,12 @@ splitWords(const std::string& text)
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (quote) {
-            if (c == quote) quote = 0;
-            else if (c == '\\' && quote == '"' && i + 1 < text.size()) word += text[++i];
-            else word += c;
+            if (c == quote)
+                quote = 0;
+            else if (c == '\\' && quote == '"' && i + 1 < text.size())
+                word += text[++i];
+            else
+                word += c;
         } else if (c == '\'' || c == '"') {
             quote = c;
             inWord = true;
@@ -218,10 +237,11 @@ readManifest(const std::string& path)
     std::vector<BatchJob> jobs = json ? readJson(path, text, folder) : readCsv(path, text, folder);
     std::map<std::string, std::size_t> byOutput;
     for (const auto& job : jobs) {
-        const auto [it, fresh] = byOutput.emplace(fs::absolute(job.output).lexically_normal().string(), job.number);
+        const auto [it, fresh] =
+            byOutput.emplace(fs::absolute(job.output).lexically_normal().string(), job.number);
         if (!fresh) {
-            throw InputError(path + ": jobs " + std::to_string(it->second) + " and " + std::to_string(job.number) +
-                             " both write " + job.output);
+            throw InputError(path + ": jobs " + std::to_string(it->second) + " and " +
+                std::to_string(job.number) + " both write " + job.output);
         }
     }
     return jobs;

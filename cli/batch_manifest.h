@@ -14,7 +14,7 @@ namespace vdbmesh::cli {
 
 struct BatchJob
 {
-    std::size_t number = 0;   ///< 1-based, in manifest order: what --shard and the summary count
+    std::size_t number = 0;  ///< 1-based, in manifest order: what --shard and the summary count
     std::string input, output;
     std::vector<std::string> options;
 };

@@ -23,10 +23,12 @@ startSelf(const std::vector<std::string>& args, const std::string& stderrPath)
     argv.push_back(nullptr);
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error(std::string("cannot start a job: fork failed: ") + std::strerror(errno));
+    if (pid < 0)
+        throw std::runtime_error(
+            std::string("cannot start a job: fork failed: ") + std::strerror(errno));
     if (pid > 0) return pid;
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent) ::_exit(143);   // the batch died before prctl took effect
+    if (::getppid() != parent) ::_exit(143);  // the batch died before prctl took effect
     const int null = ::open("/dev/null", O_RDWR);
     const int err = ::open(stderrPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (null < 0 || err < 0) ::_exit(127);
@@ -46,7 +48,9 @@ waitForChild(int& exitCode)
         pid = ::waitpid(-1, &status, 0);
     } while (pid < 0 && errno == EINTR);
     if (pid < 0) return -1;
-    exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
+    exitCode = WIFEXITED(status) ? WEXITSTATUS(status)
+        : WIFSIGNALED(status)    ? 128 + WTERMSIG(status)
+                                 : 1;
     return pid;
 }
 

@@ -41,14 +41,16 @@ struct MeshOptions
     std::vector<int> roi;
     std::vector<double> roiMm, voxelSize, material;
     std::vector<double> axis = [] {
-        const auto a = PipelineParams{}.fe.axis;   // one object: begin and end of the same array
+        const auto a = PipelineParams{}.fe.axis;  // one object: begin and end of the same array
         return std::vector<double>(a.begin(), a.end());
     }();
-    std::vector<double> density{PipelineParams{}.fe.bone.densityIntercept, PipelineParams{}.fe.bone.densitySlope};
-    std::vector<double> modulus{PipelineParams{}.fe.bone.modulusCoefficient, PipelineParams{}.fe.bone.modulusExponent};
+    std::vector<double> density{
+        PipelineParams{}.fe.bone.densityIntercept, PipelineParams{}.fe.bone.densitySlope};
+    std::vector<double> modulus{
+        PipelineParams{}.fe.bone.modulusCoefficient, PipelineParams{}.fe.bone.modulusExponent};
     std::vector<std::string> labelMaterials;
     std::string deck, solver = kSolverNames[int(PipelineParams{}.fe.solver)];
-    std::string maxMemory;   // empty: the memory available now
+    std::string maxMemory;  // empty: the memory available now
     bool quiet = false, profile = false, noQuality = false, noStreaming = false;
 };
 
@@ -64,9 +66,15 @@ parseByteSize(const std::string& text)
         used = 0;
     }
     const std::string unit = text.substr(used);
-    const double scale = unit.empty() || unit == "B" ? 1.0 : unit == "k" || unit == "K" ? 1024.0 : unit == "M" ? 1048576.0
-                       : unit == "G" ? 1073741824.0 : unit == "T" ? 1099511627776.0 : -1.0;
-    if (used == 0 || scale < 0 || !(v >= 0)) throw UsageError("--max-memory " + text + ": expected bytes, or a number with K, M, G or T");
+    const double scale = unit.empty() || unit == "B" ? 1.0
+        : unit == "k" || unit == "K"                 ? 1024.0
+        : unit == "M"                                ? 1048576.0
+        : unit == "G"                                ? 1073741824.0
+        : unit == "T"                                ? 1099511627776.0
+                                                     : -1.0;
+    if (used == 0 || scale < 0 || !(v >= 0))
+        throw UsageError(
+            "--max-memory " + text + ": expected bytes, or a number with K, M, G or T");
     return std::uint64_t(v * scale);
 }
 
@@ -81,7 +89,9 @@ parseLabelMaterials(const std::vector<std::string>& items)
             throw UsageError("--label-material " + item + ": expected N=E,nu");
         }
         try {
-            out.push_back({item.substr(0, eq), {std::stod(item.substr(eq + 1, comma - eq - 1)), std::stod(item.substr(comma + 1))}});
+            out.push_back({item.substr(0, eq),
+                {std::stod(item.substr(eq + 1, comma - eq - 1)),
+                    std::stod(item.substr(comma + 1))}});
         } catch (const std::logic_error&) {
             throw UsageError("--label-material " + item + ": expected N=E,nu");
         }
@@ -117,15 +127,22 @@ pipelineParams(const MeshOptions& opt)
     p.read.streaming = !opt.noStreaming;
     p.quality.measure = !opt.noQuality;
     for (const auto& s : opt.seeds) p.prepare.seeds.push_back({s[0], s[1], s[2]});
-    if (!opt.roi.empty()) p.prepare.roiIndex = std::array<int, 6>{opt.roi[0], opt.roi[1], opt.roi[2], opt.roi[3], opt.roi[4], opt.roi[5]};
+    if (!opt.roi.empty())
+        p.prepare.roiIndex = std::array<int, 6>{
+            opt.roi[0], opt.roi[1], opt.roi[2], opt.roi[3], opt.roi[4], opt.roi[5]};
     if (!opt.roiMm.empty()) {
         const auto& b = opt.roiMm;
         p.prepare.roiMm = std::array<double, 6>{b[0], b[1], b[2], b[3], b[4], b[5]};
     }
-    if (opt.voxelSize.size() == 1) p.prepare.voxelSizeMm = std::array<double, 3>{opt.voxelSize[0], opt.voxelSize[0], opt.voxelSize[0]};
-    if (opt.voxelSize.size() == 3) p.prepare.voxelSizeMm = std::array<double, 3>{opt.voxelSize[0], opt.voxelSize[1], opt.voxelSize[2]};
+    if (opt.voxelSize.size() == 1)
+        p.prepare.voxelSizeMm =
+            std::array<double, 3>{opt.voxelSize[0], opt.voxelSize[0], opt.voxelSize[0]};
+    if (opt.voxelSize.size() == 3)
+        p.prepare.voxelSizeMm =
+            std::array<double, 3>{opt.voxelSize[0], opt.voxelSize[1], opt.voxelSize[2]};
     p.fe.axis = {opt.axis[0], opt.axis[1], opt.axis[2]};
-    if (!opt.material.empty()) p.fe.material = std::array<double, 2>{opt.material.at(0), opt.material.at(1)};
+    if (!opt.material.empty())
+        p.fe.material = std::array<double, 2>{opt.material.at(0), opt.material.at(1)};
     p.fe.bone.densityIntercept = opt.density.at(0);
     p.fe.bone.densitySlope = opt.density.at(1);
     p.fe.bone.modulusCoefficient = opt.modulus.at(0);
@@ -142,9 +159,11 @@ void
 checkOutputs(const MeshOptions& opt)
 {
     if (!isMeshFileExtension(opt.output)) {
-        throw UsageError(opt.output + ": unknown mesh format (" + std::string(kMeshFormatsHint) + ")");
+        throw UsageError(
+            opt.output + ": unknown mesh format (" + std::string(kMeshFormatsHint) + ")");
     }
-    if (opt.params.output.compress && (opt.output.size() < 4 || opt.output.compare(opt.output.size() - 4, 4, ".vtu") != 0)) {
+    if (opt.params.output.compress &&
+        (opt.output.size() < 4 || opt.output.compare(opt.output.size() - 4, 4, ".vtu") != 0)) {
         throw UsageError("--compress applies to .vtu output only");
     }
     requireWritable(opt.output);
@@ -161,14 +180,17 @@ summaryText(const PipelineResult& r, const std::string& output)
 {
     const VolumeMesh& mesh = r.mesh;
     std::ostringstream s;
-    s << "read      " << r.inputPath << " (" << r.inputDescription << "): " << r.dims[0] << "x" << r.dims[1] << "x" << r.dims[2]
-      << " voxels, spacing " << r.geometry.spacing[0] << " x " << r.geometry.spacing[1] << " x " << r.geometry.spacing[2] << " mm\n";
+    s << "read      " << r.inputPath << " (" << r.inputDescription << "): " << r.dims[0] << "x"
+      << r.dims[1] << "x" << r.dims[2] << " voxels, spacing " << r.geometry.spacing[0] << " x "
+      << r.geometry.spacing[1] << " x " << r.geometry.spacing[2] << " mm\n";
     if (r.prepared) {
-        s << "prepared  " << r.preparation.components.size() << " component(s), " << r.preparation.removedComponents << " removed, "
-          << r.preparation.cavities.size() << " cavit(ies), " << r.preparation.filledCavities << " filled\n";
+        s << "prepared  " << r.preparation.components.size() << " component(s), "
+          << r.preparation.removedComponents << " removed, " << r.preparation.cavities.size()
+          << " cavit(ies), " << r.preparation.filledCavities << " filled\n";
     }
-    s << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, " << mesh.tetCount() << " tets, "
-      << mesh.pyramidCount() << " pyramids, " << mesh.transitionFaces << " transition faces, " << r.components.size() << " component(s)\n";
+    s << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, "
+      << mesh.tetCount() << " tets, " << mesh.pyramidCount() << " pyramids, "
+      << mesh.transitionFaces << " transition faces, " << r.components.size() << " component(s)\n";
     if (r.quality) s << "quality\n" << qualityTable(*r.quality);
     s << "wrote     " << output << "\n";
     return s.str();
@@ -179,11 +201,13 @@ void
 countStageItems(StageTimer& timer, const PipelineResult& r)
 {
     const std::uint64_t voxels = std::uint64_t(r.dims[0]) * r.dims[1] * r.dims[2];
-    for (const char* name : {"read", "roi", "resample", "smooth", "labels", "prepare", "morphology", "grid", "inside mask", "cell mask", "classify"}) {
+    for (const char* name : {"read", "roi", "resample", "smooth", "labels", "prepare", "morphology",
+             "grid", "inside mask", "cell mask", "classify"}) {
         timer.setItems(name, voxels, "voxels");
     }
     timer.setItems("number", r.mesh.nodeCount(), "nodes");
-    for (const char* name : {"emit", "order 2", "fe model", "components", "quality", "write"}) timer.setItems(name, r.mesh.elementCount(), "elements");
+    for (const char* name : {"emit", "order 2", "fe model", "components", "quality", "write"})
+        timer.setItems(name, r.mesh.elementCount(), "elements");
 }
 
 void
@@ -229,7 +253,8 @@ runMesh(const MeshOptions& opt)
 
     if (!opt.quiet) {
         std::cout << summary << "time      ";
-        for (const auto& stage : timer.stages()) std::cout << stage.name << " " << stage.wallSeconds << " s, ";
+        for (const auto& stage : timer.stages())
+            std::cout << stage.name << " " << stage.wallSeconds << " s, ";
         std::cout << "total " << timer.total() << " s (" << result.threads << " threads)\n";
     }
     if (opt.profile) std::cout << profileTable(timer);
@@ -239,54 +264,109 @@ void
 addInputOptions(CLI::App* cmd, MeshOptions& opt)
 {
     PipelineParams& p = opt.params;
-    cmd->add_option("input", opt.input, "Scan: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb, or a DICOM directory")->required();
-    cmd->add_option("--series", p.read.series, "DICOM: the series to read, UID or number in `info`'s list (default: the largest)");
-    cmd->add_flag("--resample", p.read.resampleSlices, "DICOM: interpolate uneven or missing slices onto a uniform grid at the median spacing");
-    cmd->add_option("--iso", p.prepare.iso, "Isovalue; corners with value >= iso are inside (HU)")->capture_default_str();
-    cmd->add_flag("--largest", p.prepare.keepLargest, "Keep only the largest connected component (18-connected)");
-    cmd->add_option("--seed", opt.seeds, "Keep the components containing this world point X,Y,Z (mm, LPS); repeatable")
-        ->delimiter(',')->expected(3)->allow_extra_args(false);
-    cmd->add_option("--min-volume", p.prepare.minVolumeMm3, "Drop components smaller than this (mm^3); 0 keeps all")->capture_default_str();
-    cmd->add_flag("--fill-cavities", p.prepare.fillCavities, "Fill enclosed cavities (marrow spaces)");
-    cmd->add_option("--roi", opt.roi, "Crop to the inclusive index box I0,J0,K0,I1,J1,K1")->delimiter(',')->expected(6);
-    cmd->add_option("--roi-mm", opt.roiMm, "Crop to the world box X0,Y0,Z0,X1,Y1,Z1 (mm, LPS)")->delimiter(',')->expected(6);
-    cmd->add_option("--voxel-size", opt.voxelSize, "Resample (trilinear) to S or SX,SY,SZ mm")->delimiter(',')->expected(1, 3);
+    cmd->add_option("input", opt.input,
+           "Scan: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb, or a DICOM directory")
+        ->required();
+    cmd->add_option("--series", p.read.series,
+        "DICOM: the series to read, UID or number in `info`'s list (default: the largest)");
+    cmd->add_flag("--resample", p.read.resampleSlices,
+        "DICOM: interpolate uneven or missing slices onto a uniform grid at the median spacing");
+    cmd->add_option("--iso", p.prepare.iso, "Isovalue; corners with value >= iso are inside (HU)")
+        ->capture_default_str();
+    cmd->add_flag("--largest", p.prepare.keepLargest,
+        "Keep only the largest connected component (18-connected)");
+    cmd->add_option("--seed", opt.seeds,
+           "Keep the components containing this world point X,Y,Z (mm, LPS); repeatable")
+        ->delimiter(',')
+        ->expected(3)
+        ->allow_extra_args(false);
+    cmd->add_option("--min-volume", p.prepare.minVolumeMm3,
+           "Drop components smaller than this (mm^3); 0 keeps all")
+        ->capture_default_str();
+    cmd->add_flag(
+        "--fill-cavities", p.prepare.fillCavities, "Fill enclosed cavities (marrow spaces)");
+    cmd->add_option("--roi", opt.roi, "Crop to the inclusive index box I0,J0,K0,I1,J1,K1")
+        ->delimiter(',')
+        ->expected(6);
+    cmd->add_option("--roi-mm", opt.roiMm, "Crop to the world box X0,Y0,Z0,X1,Y1,Z1 (mm, LPS)")
+        ->delimiter(',')
+        ->expected(6);
+    cmd->add_option("--voxel-size", opt.voxelSize, "Resample (trilinear) to S or SX,SY,SZ mm")
+        ->delimiter(',')
+        ->expected(1, 3);
     cmd->add_option("--smooth", p.prepare.smoothSigmaMm, "Gaussian smoothing, sigma in mm");
-    cmd->add_option("--hysteresis", p.prepare.hysteresisLow, "Also take voxels >= LOW connected to voxels >= iso (hysteresis threshold)");
-    cmd->add_option("--close", p.prepare.closeVoxels, "Morphological closing, ball radius in voxels (mesh the mask's signed distance)");
-    cmd->add_option("--open", p.prepare.openVoxels, "Morphological opening, ball radius in voxels (mesh the mask's signed distance)");
-    cmd->add_option("--labels", p.prepare.labelsFile, "Label map (any image format; resampled onto the scan by physical point)");
-    cmd->add_option("--label", p.prepare.labels, "Labels to mesh as one body, numbers or names, e.g. 41,42 (default: all nonzero)")->delimiter(',');
-    cmd->add_option("--label-names", p.prepare.labelNamesFile, "Table of label names, \"NUMBER NAME\" per line");
+    cmd->add_option("--hysteresis", p.prepare.hysteresisLow,
+        "Also take voxels >= LOW connected to voxels >= iso (hysteresis threshold)");
+    cmd->add_option("--close", p.prepare.closeVoxels,
+        "Morphological closing, ball radius in voxels (mesh the mask's signed distance)");
+    cmd->add_option("--open", p.prepare.openVoxels,
+        "Morphological opening, ball radius in voxels (mesh the mask's signed distance)");
+    cmd->add_option("--labels", p.prepare.labelsFile,
+        "Label map (any image format; resampled onto the scan by physical point)");
+    cmd->add_option("--label", p.prepare.labels,
+           "Labels to mesh as one body, numbers or names, e.g. 41,42 (default: all nonzero)")
+        ->delimiter(',');
+    cmd->add_option("--label-names", p.prepare.labelNamesFile,
+        "Table of label names, \"NUMBER NAME\" per line");
     cmd->add_flag("--no-streaming", opt.noStreaming,
-        "Read a NIfTI file whole before meshing, as other formats are, instead of slice by slice (same mesh, more memory)");
+        "Read a NIfTI file whole before meshing, as other formats are, instead of slice by slice "
+        "(same mesh, more memory)");
 }
 
 void
 addMesherOptions(CLI::App* cmd, MeshOptions& opt)
 {
     PipelineParams& p = opt.params;
-    cmd->add_option("-o,--output", opt.output, "Mesh file: .inp (ABAQUS/CalculiX), .vtu (VTK), .msh (Gmsh 4.1), or the boundary surface as .stl / .ply")->required();
-    cmd->add_option("--sdf", p.mesh.sdf, "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")->capture_default_str();
-    cmd->add_option("--warp", p.improve.warpAlpha, "Merge each lattice point with an edge node closer than this fraction of an edge onto that node, where that keeps every element valid (0: off; at most 0.5)")
+    cmd->add_option("-o,--output", opt.output,
+           "Mesh file: .inp (ABAQUS/CalculiX), .vtu (VTK), .msh (Gmsh 4.1), or the boundary "
+           "surface as .stl / .ply")
+        ->required();
+    cmd->add_option("--sdf", p.mesh.sdf,
+           "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
         ->capture_default_str();
-    cmd->add_option("--relax", p.improve.relaxPasses, "Passes of node relaxation: nodes step away from warning elements wherever every tet stays valid, boundary nodes at most --relax-shift from where they were (0: off; at most 10; default " +
-        std::to_string(kDefaultRelaxPasses) + ", 0 in voxel mode)");
-    cmd->add_option("--relax-shift", p.improve.relaxShift, "How far --relax may move a boundary node, in voxels, where its new surface triangles meet no other part of the surface (0: the boundary stays; at most 0.25)")
+    cmd->add_option("--warp", p.improve.warpAlpha,
+           "Merge each lattice point with an edge node closer than this fraction of an edge onto "
+           "that node, where that keeps every element valid (0: off; at most 0.5)")
         ->capture_default_str();
-    cmd->add_option("--mode", opt.mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")->capture_default_str();
-    cmd->add_option("--order", p.mesh.order, "Element order: 1 (C3D8, C3D4, C3D5) or 2 (C3D20R, C3D10, pyramids as collapsed C3D20R)")->capture_default_str();
-    cmd->add_option("--dialect", opt.dialect, "For .inp: abaqus | calculix (pyramids as collapsed C3D8)")->capture_default_str();
-    cmd->add_option("--threads", p.threads, "Worker threads (0: all cores); never changes the output")->capture_default_str();
+    cmd->add_option("--relax", p.improve.relaxPasses,
+        "Passes of node relaxation: nodes step away from warning elements wherever every tet stays "
+        "valid, boundary nodes at most --relax-shift from where they were (0: off; at most 10; "
+        "default " +
+            std::to_string(kDefaultRelaxPasses) + ", 0 in voxel mode)");
+    cmd->add_option("--relax-shift", p.improve.relaxShift,
+           "How far --relax may move a boundary node, in voxels, where its new surface triangles "
+           "meet no other part of the surface (0: the boundary stays; at most 0.25)")
+        ->capture_default_str();
+    cmd->add_option("--mode", opt.mode, "Elements: hex-tet | hex-pyramid-tet | tet | voxel")
+        ->capture_default_str();
+    cmd->add_option("--order", p.mesh.order,
+           "Element order: 1 (C3D8, C3D4, C3D5) or 2 (C3D20R, C3D10, pyramids as collapsed C3D20R)")
+        ->capture_default_str();
+    cmd->add_option(
+           "--dialect", opt.dialect, "For .inp: abaqus | calculix (pyramids as collapsed C3D8)")
+        ->capture_default_str();
+    cmd->add_option(
+           "--threads", p.threads, "Worker threads (0: all cores); never changes the output")
+        ->capture_default_str();
     cmd->add_option("--report", opt.report, "Write inputs, options, counts and timings as JSON");
-    cmd->add_option("--max-memory", opt.maxMemory, "Refuse a mesh whose estimated memory exceeds this (e.g. 8G; 0: no limit; default: the memory available)");
+    cmd->add_option("--max-memory", opt.maxMemory,
+        "Refuse a mesh whose estimated memory exceeds this (e.g. 8G; 0: no limit; default: the "
+        "memory available)");
     cmd->add_flag("--ras", p.output.ras, "Write coordinates in RAS instead of ITK's LPS");
-    cmd->add_flag("--allow-empty", p.mesh.allowEmpty, "Exit 0 and write an empty mesh when nothing is inside");
-    cmd->add_flag("--compress", p.output.compress, "For .vtu: zlib-compress the appended arrays (about 5x smaller on CT meshes, slower to write)");
+    cmd->add_flag("--allow-empty", p.mesh.allowEmpty,
+        "Exit 0 and write an empty mesh when nothing is inside");
+    cmd->add_flag("--compress", p.output.compress,
+        "For .vtu: zlib-compress the appended arrays (about 5x smaller on CT meshes, slower to "
+        "write)");
     cmd->add_option("--grids", p.output.gridsPath,
-        "Also write the grids behind the mesh to this .vdb: scan, inside corners, each cell's case (for Houdini, vdb_view)");
-    cmd->add_flag("--no-quality", opt.noQuality, "Skip the quality summary (terminal table and the report's \"quality\"), for batch runs that do not read it");
-    cmd->add_flag("--profile", opt.profile, "Print a table of the stages: wall and CPU seconds, items per second, peak memory (also in --report)");
+        "Also write the grids behind the mesh to this .vdb: scan, inside corners, each cell's case "
+        "(for Houdini, vdb_view)");
+    cmd->add_flag("--no-quality", opt.noQuality,
+        "Skip the quality summary (terminal table and the report's \"quality\"), for batch runs "
+        "that do not read it");
+    cmd->add_flag("--profile", opt.profile,
+        "Print a table of the stages: wall and CPU seconds, items per second, peak memory (also in "
+        "--report)");
     cmd->add_flag("-q,--quiet", opt.quiet, "Print nothing on success (but the --profile table)");
 }
 
@@ -294,21 +374,43 @@ void
 addFeOptions(CLI::App* cmd, MeshOptions& opt)
 {
     PipelineParams& p = opt.params;
-    cmd->add_option("--axis", opt.axis, "Inferior-to-superior world axis X,Y,Z (default 0,0,1: LPS superior)")
-        ->delimiter(',')->expected(3)->capture_default_str();
-    cmd->add_option("--band", p.fe.bandMm, "INFERIOR/SUPERIOR node sets: nodes within this distance (mm) of the ends")->capture_default_str();
-    cmd->add_option("--material", opt.material, "One material E,nu (MPa)")->delimiter(',')->expected(2);
-    cmd->add_flag("--bone-materials", p.fe.boneMaterials, "Materials from HU: density a + b HU, E = c rho^p, binned");
-    cmd->add_option("--density", opt.density, "HU -> apparent density (g/cm^3): a,b in rho = a + b HU")->delimiter(',')->expected(2)->capture_default_str();
-    cmd->add_option("--modulus", opt.modulus, "Density -> E (MPa): c,p in E = c rho^p (Morgan et al. 2003, vertebra)")
-        ->delimiter(',')->expected(2)->capture_default_str();
+    cmd->add_option("--axis", opt.axis,
+           "Inferior-to-superior world axis X,Y,Z (default 0,0,1: LPS superior)")
+        ->delimiter(',')
+        ->expected(3)
+        ->capture_default_str();
+    cmd->add_option("--band", p.fe.bandMm,
+           "INFERIOR/SUPERIOR node sets: nodes within this distance (mm) of the ends")
+        ->capture_default_str();
+    cmd->add_option("--material", opt.material, "One material E,nu (MPa)")
+        ->delimiter(',')
+        ->expected(2);
+    cmd->add_flag("--bone-materials", p.fe.boneMaterials,
+        "Materials from HU: density a + b HU, E = c rho^p, binned");
+    cmd->add_option(
+           "--density", opt.density, "HU -> apparent density (g/cm^3): a,b in rho = a + b HU")
+        ->delimiter(',')
+        ->expected(2)
+        ->capture_default_str();
+    cmd->add_option("--modulus", opt.modulus,
+           "Density -> E (MPa): c,p in E = c rho^p (Morgan et al. 2003, vertebra)")
+        ->delimiter(',')
+        ->expected(2)
+        ->capture_default_str();
     cmd->add_option("--bins", p.fe.bone.bins, "Number of bone materials")->capture_default_str();
-    cmd->add_option("--label-material", opt.labelMaterials, "Material of one label, N=E,nu (repeatable)");
+    cmd->add_option(
+        "--label-material", opt.labelMaterials, "Material of one label, N=E,nu (repeatable)");
     cmd->add_option("--deck", opt.deck, "Write a runnable load case: compression | torsion");
-    cmd->add_flag("--plates", p.fe.plates, "Load through rigid end plates (*RIGID BODY) instead of the end nodes themselves");
-    cmd->add_option("--displacement", p.fe.displacementMm, "Compression: superior end moved this far (mm) towards inferior");
-    cmd->add_option("--solver", opt.solver, "Deck's *STATIC solver: direct (ccx's default) | iterative (CalculiX: ITERATIVE CHOLESKY) | iterative-scaling (CalculiX: ITERATIVE SCALING)")->capture_default_str();
-    cmd->add_option("--angle", p.fe.angleDeg, "Torsion: superior end rotated this far (degrees) about the axis, right hand");
+    cmd->add_flag("--plates", p.fe.plates,
+        "Load through rigid end plates (*RIGID BODY) instead of the end nodes themselves");
+    cmd->add_option("--displacement", p.fe.displacementMm,
+        "Compression: superior end moved this far (mm) towards inferior");
+    cmd->add_option("--solver", opt.solver,
+           "Deck's *STATIC solver: direct (ccx's default) | iterative (CalculiX: ITERATIVE "
+           "CHOLESKY) | iterative-scaling (CalculiX: ITERATIVE SCALING)")
+        ->capture_default_str();
+    cmd->add_option("--angle", p.fe.angleDeg,
+        "Torsion: superior end rotated this far (degrees) about the axis, right hand");
 }
 
 }  // namespace

@@ -53,8 +53,9 @@ runPhantom(const PhantomOptions& opt)
     }
     if (!opt.quiet) {
         std::cout << "wrote " << opt.output << ": " << opt.shape << ", " << image.dims[0] << "x"
-                  << image.dims[1] << "x" << image.dims[2] << " voxels of " << image.geometry.spacing[0]
-                  << " x " << image.geometry.spacing[1] << " x " << image.geometry.spacing[2] << " mm\n";
+                  << image.dims[1] << "x" << image.dims[2] << " voxels of "
+                  << image.geometry.spacing[0] << " x " << image.geometry.spacing[1] << " x "
+                  << image.geometry.spacing[2] << " mm\n";
     }
 }
 
@@ -64,20 +65,32 @@ void
 addPhantomCommand(CLI::App& app)
 {
     auto opt = std::make_shared<PhantomOptions>();
-    CLI::App* cmd = app.add_subcommand("phantom", "Write a synthetic CT volume in HU (NIfTI, NRRD, MetaImage, OpenVDB)");
-    cmd->add_option("shape", opt->shape, "sphere | cylinder | torus | vertebra | spine")->required();
-    cmd->add_option("-o,--output", opt->output, "Image file: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb")->required();
-    cmd->add_option("--dims", opt->dims, "Voxels X,Y,Z (default 96,96,64)")->delimiter(',')->expected(3);
-    cmd->add_option("--spacing", opt->spacing, "Voxel size X,Y,Z in mm (default: field of view / dims)")
-        ->delimiter(',')->expected(3);
+    CLI::App* cmd = app.add_subcommand(
+        "phantom", "Write a synthetic CT volume in HU (NIfTI, NRRD, MetaImage, OpenVDB)");
+    cmd->add_option("shape", opt->shape, "sphere | cylinder | torus | vertebra | spine")
+        ->required();
+    cmd->add_option(
+           "-o,--output", opt->output, "Image file: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb")
+        ->required();
+    cmd->add_option("--dims", opt->dims, "Voxels X,Y,Z (default 96,96,64)")
+        ->delimiter(',')
+        ->expected(3);
+    cmd->add_option(
+           "--spacing", opt->spacing, "Voxel size X,Y,Z in mm (default: field of view / dims)")
+        ->delimiter(',')
+        ->expected(3);
     cmd->add_option("--radius", opt->radius, "Sphere/cylinder/torus-tube radius, mm");
     cmd->add_option("--length", opt->length, "Cylinder length, mm");
-    cmd->add_option("--noise", opt->noise, "Noise SD in HU on trabecular bone (stays above 150 HU)");
+    cmd->add_option(
+        "--noise", opt->noise, "Noise SD in HU on trabecular bone (stays above 150 HU)");
     cmd->add_option("--seed", opt->seed, "Noise seed");
-    cmd->add_option("--origin", opt->origin, "World position of voxel 0,0,0 in mm (default: centred)")
-        ->delimiter(',')->expected(3);
+    cmd->add_option(
+           "--origin", opt->origin, "World position of voxel 0,0,0 in mm (default: centred)")
+        ->delimiter(',')
+        ->expected(3);
     cmd->add_option("--direction", opt->direction, "Direction matrix, 9 values row-major (ITK)")
-        ->delimiter(',')->expected(9);
+        ->delimiter(',')
+        ->expected(9);
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
     cmd->callback([opt]() { runPhantom(*opt); });
 }

@@ -28,7 +28,8 @@ struct QualityOptions
 bool
 endsWith(const std::string& s, const std::string& suffix)
 {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+        s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 void
@@ -47,13 +48,16 @@ runQuality(const QualityOptions& opt)
     if (mesh.shapes.empty()) throw InputError(opt.mesh + ": no solid elements");
     const MeshQuality q = measureMeshQuality(mesh);
     if (!opt.report.empty()) {
-        writeJsonFile(opt.report, {{"mesh", opt.mesh}, {"quality", qualityJson(q)}, {"skipped_cells", skipped}});
+        writeJsonFile(opt.report,
+            {{"mesh", opt.mesh}, {"quality", qualityJson(q)}, {"skipped_cells", skipped}});
     }
     if (!opt.quiet) {
         std::cout << opt.mesh << "\n" << qualityTable(q);
         if (skipped) std::cout << skipped << " cells of other types skipped\n";
     }
-    if (q.errors) throw BadElementsError(opt.mesh + ": " + std::to_string(q.errors) + " error elements (volume or Jacobian <= 0)");
+    if (q.errors)
+        throw BadElementsError(opt.mesh + ": " + std::to_string(q.errors) +
+            " error elements (volume or Jacobian <= 0)");
 }
 
 }  // namespace
@@ -62,7 +66,8 @@ void
 addQualityCommand(CLI::App& app)
 {
     auto opt = std::make_shared<QualityOptions>();
-    CLI::App* cmd = app.add_subcommand("quality", "Element quality of a mesh (.inp or .vtu): measures, errors, warnings");
+    CLI::App* cmd = app.add_subcommand(
+        "quality", "Element quality of a mesh (.inp or .vtu): measures, errors, warnings");
     cmd->add_option("mesh", opt->mesh, "The mesh")->required()->check(CLI::ExistingFile);
     cmd->add_option("--report", opt->report, "Write the summary, histograms and criteria as JSON");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing (the exit status still tells)");

@@ -44,7 +44,8 @@ StageTimer::stop()
     if (mCurrent.empty()) return;
     StageRecord r;
     r.name = mCurrent;
-    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - mBegin).count();
+    r.wallSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - mBegin).count();
     r.cpuSeconds = processCpuSeconds() - mCpuAtBegin;
     r.peakRssMb = peakRssMb();
     mStages.push_back(r);
@@ -79,7 +80,8 @@ StageTimer::showLoop()
     while (!mQuit) {
         mWake.wait_for(lock, std::chrono::milliseconds(250));
         if (mQuit || mCurrent.empty()) continue;
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - mBegin).count();
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - mBegin).count();
         if (s < 1.0) continue;
         std::fprintf(stderr, "\r\033[K%s... %.0f s", mCurrent.c_str(), s);
         mShown = true;
@@ -89,7 +91,8 @@ StageTimer::showLoop()
 std::string
 profileTable(const StageTimer& timer)
 {
-    std::string text = "profile   stage          wall s     CPU s  CPU/wall         items     items/s  peak RSS MB\n";
+    std::string text = "profile   stage          wall s     CPU s  CPU/wall         items     "
+                       "items/s  peak RSS MB\n";
     char line[200];
     double cpu = 0, rss = 0;
     for (const auto& s : timer.stages()) {
@@ -97,15 +100,19 @@ profileTable(const StageTimer& timer)
         rss = std::max(rss, s.peakRssMb);
         char items[64] = "", rate[64] = "";
         if (s.items) {
-            std::snprintf(items, sizeof items, "%llu %s", (unsigned long long)s.items, s.itemName.c_str());
-            if (s.wallSeconds > 0) std::snprintf(rate, sizeof rate, "%.3g", double(s.items) / s.wallSeconds);
+            std::snprintf(
+                items, sizeof items, "%llu %s", (unsigned long long)s.items, s.itemName.c_str());
+            if (s.wallSeconds > 0)
+                std::snprintf(rate, sizeof rate, "%.3g", double(s.items) / s.wallSeconds);
         }
-        std::snprintf(line, sizeof line, "          %-12s %8.3f  %8.3f  %8.2f  %18s  %10s  %11.0f\n", s.name.c_str(), s.wallSeconds,
-            s.cpuSeconds, s.wallSeconds > 0 ? s.cpuSeconds / s.wallSeconds : 0.0, items, rate, s.peakRssMb);
+        std::snprintf(line, sizeof line,
+            "          %-12s %8.3f  %8.3f  %8.2f  %18s  %10s  %11.0f\n", s.name.c_str(),
+            s.wallSeconds, s.cpuSeconds, s.wallSeconds > 0 ? s.cpuSeconds / s.wallSeconds : 0.0,
+            items, rate, s.peakRssMb);
         text += line;
     }
-    std::snprintf(line, sizeof line, "          %-12s %8.3f  %8.3f  %8.2f  %18s  %10s  %11.0f\n", "total", timer.total(), cpu,
-        timer.total() > 0 ? cpu / timer.total() : 0.0, "", "", rss);
+    std::snprintf(line, sizeof line, "          %-12s %8.3f  %8.3f  %8.2f  %18s  %10s  %11.0f\n",
+        "total", timer.total(), cpu, timer.total() > 0 ? cpu / timer.total() : 0.0, "", "", rss);
     return text + line;
 }
 
@@ -118,11 +125,15 @@ profileJson(const StageTimer& timer)
         cpu += s.cpuSeconds;
         rss = std::max(rss, s.peakRssMb);
         stages.push_back({{"stage", s.name}, {"wall_s", s.wallSeconds}, {"cpu_s", s.cpuSeconds},
-            {"items", s.items ? nlohmann::json(s.items) : nlohmann::json()}, {"item", s.items ? nlohmann::json(s.itemName) : nlohmann::json()},
-            {"items_per_s", s.items && s.wallSeconds > 0 ? nlohmann::json(double(s.items) / s.wallSeconds) : nlohmann::json()},
+            {"items", s.items ? nlohmann::json(s.items) : nlohmann::json()},
+            {"item", s.items ? nlohmann::json(s.itemName) : nlohmann::json()},
+            {"items_per_s",
+                s.items && s.wallSeconds > 0 ? nlohmann::json(double(s.items) / s.wallSeconds)
+                                             : nlohmann::json()},
             {"peak_rss_mb", s.peakRssMb}});
     }
-    return {{"stages", stages}, {"total_wall_s", timer.total()}, {"total_cpu_s", cpu}, {"peak_rss_mb", rss}};
+    return {{"stages", stages}, {"total_wall_s", timer.total()}, {"total_cpu_s", cpu},
+        {"peak_rss_mb", rss}};
 }
 
 bool
@@ -142,32 +153,32 @@ secondsSinceProcessStart()
     if (close == std::string::npos) return 0;
     std::istringstream fields(text.substr(close + 2));
     std::string field;
-    for (int i = 3; i <= 22 && fields >> field; ++i) {
-    }
-    timespec now {};
+    for (int i = 3; i <= 22 && fields >> field; ++i) {}
+    timespec now{};
     ::clock_gettime(CLOCK_BOOTTIME, &now);
     try {
         const double started = std::stod(field) / double(::sysconf(_SC_CLK_TCK));
         return std::max(0.0, double(now.tv_sec) + 1e-9 * double(now.tv_nsec) - started);
     } catch (const std::logic_error&) {
-        return 0;   // no /proc: the startup goes unmeasured
+        return 0;  // no /proc: the startup goes unmeasured
     }
 }
 
 double
 processCpuSeconds()
 {
-    rusage u {};
+    rusage u{};
     ::getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+        1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double
 peakRssMb()
 {
-    rusage u {};
+    rusage u{};
     ::getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / 1024.0;   // KiB on Linux
+    return double(u.ru_maxrss) / 1024.0;  // KiB on Linux
 }
 
 }  // namespace vdbmesh::cli

@@ -20,9 +20,9 @@ struct StageRecord
 {
     std::string name;
     double wallSeconds = 0;
-    double cpuSeconds = 0;      ///< user + system, all threads of the process
-    double peakRssMb = 0;       ///< the process's peak resident memory when the stage ended
-    std::uint64_t items = 0;    ///< what the stage handled (see setItems); 0: not counted
+    double cpuSeconds = 0;    ///< user + system, all threads of the process
+    double peakRssMb = 0;     ///< the process's peak resident memory when the stage ended
+    std::uint64_t items = 0;  ///< what the stage handled (see setItems); 0: not counted
     std::string itemName;
 };
 
@@ -56,7 +56,7 @@ private:
     std::chrono::steady_clock::time_point mBegin;
     double mCpuAtBegin = 0;
     std::vector<StageRecord> mStages;
-    std::mutex mMutex;   // guards mCurrent, mBegin and mQuit against the progress thread
+    std::mutex mMutex;  // guards mCurrent, mBegin and mQuit against the progress thread
     std::condition_variable mWake;
     bool mQuit = false;
     bool mShown = false;

@@ -66,8 +66,7 @@ runTables(const TablesOptions& opt)
     if (!opt.checkPath.empty()) {
         if (readWholeFile(opt.checkPath) != source) {
             std::cerr << "vdbmesh tables: " << opt.checkPath
-                      << " differs from the generated tables; run `" << kCellTablesCommand
-                      << "`\n";
+                      << " differs from the generated tables; run `" << kCellTablesCommand << "`\n";
             return 1;
         }
         std::cout << opt.checkPath << " matches the generated tables\n";
@@ -81,8 +80,8 @@ void
 addTablesCommand(CLI::App& app)
 {
     auto opt = std::make_shared<TablesOptions>();
-    CLI::App* cmd = app.add_subcommand("tables",
-        "Generate the cut-cell element tables from the rules and print their statistics");
+    CLI::App* cmd = app.add_subcommand(
+        "tables", "Generate the cut-cell element tables from the rules and print their statistics");
     cmd->add_option("--write", opt->writePath, "Write the tables as C++ source to FILE")
         ->type_name("FILE");
     cmd->add_option("--check", opt->checkPath,

@@ -15,12 +15,13 @@ main(int argc, char** argv)
         std::cerr << "usage: mesh_file INPUT OUTPUT [ISO]\n";
         return vdbmesh::EXIT_USAGE;
     }
-    vdbmesh::PipelineParams params;   // every field at its default
+    vdbmesh::PipelineParams params;  // every field at its default
     if (argc == 4) params.prepare.iso = std::strtod(argv[3], nullptr);
     try {
         vdbmesh::PipelineResult result = vdbmesh::meshFile(argv[1], params);
         vdbmesh::writeResult(argv[2], result, params);
-        std::cout << argv[2] << ": " << result.mesh.nodeCount() << " nodes, " << result.mesh.elementCount() << " elements\n";
+        std::cout << argv[2] << ": " << result.mesh.nodeCount() << " nodes, "
+                  << result.mesh.elementCount() << " elements\n";
     } catch (const std::exception& e) {
         std::cerr << "mesh_file: " << e.what() << "\n";
         return vdbmesh::EXIT_INTERNAL;

@@ -1,11 +1,11 @@
 #include "vdbmesh/atomic_file.h"
 
+#include "vdbmesh/errors.h"
+#include "vdbmesh/interruption.h"
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include "vdbmesh/errors.h"
-#include "vdbmesh/interruption.h"
 
 #include <stdexcept>
 #include <unistd.h>
@@ -15,8 +15,8 @@ namespace vdbmesh {
 AtomicFile::AtomicFile(std::string path) : mPath(std::move(path))
 {
     const std::filesystem::path p(mPath);
-    const std::string name = ".vdbmesh-partial-" + std::to_string(::getpid()) + "-" +
-                             p.filename().string();
+    const std::string name =
+        ".vdbmesh-partial-" + std::to_string(::getpid()) + "-" + p.filename().string();
     mTemporary = (p.parent_path() / name).string();
     mSlot = detail::registerTemporary(mTemporary.c_str());
 }
@@ -30,7 +30,7 @@ AtomicFile::~AtomicFile()
 void
 AtomicFile::commit()
 {
-    detail::unregisterTemporary(mSlot);   // from here the file is finished: an interruption keeps it
+    detail::unregisterTemporary(mSlot);  // from here the file is finished: an interruption keeps it
     mSlot = -1;
     if (std::rename(mTemporary.c_str(), mPath.c_str()) != 0) {
         const std::string reason = std::strerror(errno);

@@ -64,14 +64,19 @@ centroidValues(const VolumeMesh& mesh, const DenseImage& scan)
 }
 
 void
-assignBoneMaterials(const VolumeMesh& mesh, const DenseImage& scan, const BoneMaterialParams& p, FeModel& model)
+assignBoneMaterials(
+    const VolumeMesh& mesh, const DenseImage& scan, const BoneMaterialParams& p, FeModel& model)
 {
-    if (p.bins < 1 || p.bins > 999) throw ParameterError("fe.bone.bins", std::to_string(p.bins), "{fe.bone.bins} must be 1..999");
+    if (p.bins < 1 || p.bins > 999)
+        throw ParameterError(
+            "fe.bone.bins", std::to_string(p.bins), "{fe.bone.bins} must be 1..999");
     const std::vector<double> hu = centroidValues(mesh, scan);
     std::vector<double> modulus(hu.size());
     for (std::size_t e = 0; e < hu.size(); ++e) {
         const double rho = p.densityIntercept + p.densitySlope * hu[e];
-        modulus[e] = rho > 0 ? std::max(p.minimumModulus, p.modulusCoefficient * std::pow(rho, p.modulusExponent)) : p.minimumModulus;
+        modulus[e] = rho > 0
+            ? std::max(p.minimumModulus, p.modulusCoefficient * std::pow(rho, p.modulusExponent))
+            : p.minimumModulus;
     }
     const auto [lo, hi] = std::minmax_element(modulus.begin(), modulus.end());
     const double width = (*hi - *lo) / p.bins;
@@ -88,29 +93,37 @@ assignBoneMaterials(const VolumeMesh& mesh, const DenseImage& scan, const BoneMa
     for (int b = 0; b < p.bins; ++b) {
         char name[16];
         std::snprintf(name, sizeof name, "BONE_%02d", b + 1);
-        const double mean = count[std::size_t(b)] ? sum[std::size_t(b)] / double(count[std::size_t(b)]) : *lo + (b + 0.5) * width;
+        const double mean = count[std::size_t(b)]
+            ? sum[std::size_t(b)] / double(count[std::size_t(b)])
+            : *lo + (b + 0.5) * width;
         model.materials.push_back({name, mean, p.poissonRatio});
     }
 }
 
 void
-assignHomogeneousMaterial(const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model)
+assignHomogeneousMaterial(
+    const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model)
 {
     if (!(youngsModulus > 0) || !(poissonRatio > -1 && poissonRatio < 0.5)) {
-        throw ParameterError("fe.material", "", "{fe.material} needs E > 0 (MPa) and -1 < nu < 0.5");
+        throw ParameterError(
+            "fe.material", "", "{fe.material} needs E > 0 (MPa) and -1 < nu < 0.5");
     }
     model.materials = {{"MATERIAL", youngsModulus, poissonRatio}};
     model.elementMaterial.assign(mesh.elementCount(), 0);
 }
 
 void
-overrideLabelMaterials(const VolumeMesh& mesh, const std::map<std::int32_t, std::pair<double, double>>& perLabel, FeModel& model)
+overrideLabelMaterials(const VolumeMesh& mesh,
+    const std::map<std::int32_t, std::pair<double, double>>& perLabel, FeModel& model)
 {
     if (perLabel.empty()) return;
-    if (mesh.elementLabel.size() != mesh.elementCount()) throw ParameterError("fe.labelMaterials", "", "{fe.labelMaterials} needs {prepare.labelsFile}");
+    if (mesh.elementLabel.size() != mesh.elementCount())
+        throw ParameterError(
+            "fe.labelMaterials", "", "{fe.labelMaterials} needs {prepare.labelsFile}");
     for (const auto& [label, en] : perLabel) {
         const std::uint16_t index = std::uint16_t(model.materials.size());
-        model.materials.push_back({"LABEL_" + std::to_string(label) + "_MATERIAL", en.first, en.second});
+        model.materials.push_back(
+            {"LABEL_" + std::to_string(label) + "_MATERIAL", en.first, en.second});
         for (std::size_t e = 0; e < mesh.elementLabel.size(); ++e) {
             if (mesh.elementLabel[e] == label) model.elementMaterial[e] = index;
         }

@@ -43,7 +43,8 @@ boundaryFaces(const VolumeMesh& mesh)
     const std::uint64_t blocks = (elements + kBlock - 1) / kBlock;
     std::vector<std::uint64_t> blockStart(blocks + 1, 0);
     auto forEachCandidate = [&](std::uint64_t block, auto&& fn) {
-        for (std::uint64_t element = block * kBlock; element < std::min(elements, (block + 1) * kBlock); ++element) {
+        for (std::uint64_t element = block * kBlock;
+             element < std::min(elements, (block + 1) * kBlock); ++element) {
             const int faces = element < hexes ? 6 : 4;
             for (int f = 1; f <= faces; ++f) {
                 std::array<std::uint32_t, 4> corners;
@@ -54,22 +55,28 @@ boundaryFaces(const VolumeMesh& mesh)
     };
     tbb::parallel_for(std::uint64_t(0), blocks, [&](std::uint64_t b) {
         std::uint64_t n = 0;
-        forEachCandidate(b, [&](std::uint64_t, int, const std::array<std::uint32_t, 4>&, int) { ++n; });
+        forEachCandidate(
+            b, [&](std::uint64_t, int, const std::array<std::uint32_t, 4>&, int) { ++n; });
         blockStart[b + 1] = n;
     });
     for (std::uint64_t b = 0; b < blocks; ++b) blockStart[b + 1] += blockStart[b];
     std::vector<FaceRecord> records(blockStart[blocks]);
     tbb::parallel_for(std::uint64_t(0), blocks, [&](std::uint64_t b) {
         FaceRecord* r = &records[blockStart[b]];
-        forEachCandidate(b, [&](std::uint64_t element, int f, const std::array<std::uint32_t, 4>& corners, int count) {
-            *r++ = FaceRecord{detail::FaceKey::of(corners, count), {std::uint32_t(element), std::uint8_t(f)}};
-        });
+        forEachCandidate(b,
+            [&](std::uint64_t element, int f, const std::array<std::uint32_t, 4>& corners,
+                int count) {
+                *r++ = FaceRecord{
+                    detail::FaceKey::of(corners, count), {std::uint32_t(element), std::uint8_t(f)}};
+            });
     });
     // A total order (key, element, face), so the parallel sort's result never depends on threads.
-    tbb::parallel_sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
-        if (a.key != b.key) return a.key < b.key;
-        return a.face.element != b.face.element ? a.face.element < b.face.element : a.face.face < b.face.face;
-    });
+    tbb::parallel_sort(
+        records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
+            if (a.key != b.key) return a.key < b.key;
+            return a.face.element != b.face.element ? a.face.element < b.face.element
+                                                    : a.face.face < b.face.face;
+        });
     std::vector<ElementFace> faces;
     for (std::size_t i = 0; i < records.size();) {
         std::size_t j = i + 1;
@@ -77,18 +84,21 @@ boundaryFaces(const VolumeMesh& mesh)
         if (j - i == 1) faces.push_back(records[i].face);
         i = j;
     }
-    std::sort(faces.begin(), faces.end(),
-        [](const ElementFace& a, const ElementFace& b) { return a.element != b.element ? a.element < b.element : a.face < b.face; });
+    std::sort(faces.begin(), faces.end(), [](const ElementFace& a, const ElementFace& b) {
+        return a.element != b.element ? a.element < b.element : a.face < b.face;
+    });
     return faces;
 }
 
 int
-outwardFaceCorners(const VolumeMesh& mesh, const ElementFace& face, std::array<std::uint32_t, 4>& out)
+outwardFaceCorners(
+    const VolumeMesh& mesh, const ElementFace& face, std::array<std::uint32_t, 4>& out)
 {
     const int n = faceCorners(mesh, face.element, face.face, out);
     const bool hex = face.element < mesh.hexCount();
-    const std::uint32_t* element = hex ? &mesh.hexes[8 * std::size_t(face.element)]
-                                       : &mesh.tets[4 * std::size_t(face.element - mesh.hexCount())];
+    const std::uint32_t* element = hex
+        ? &mesh.hexes[8 * std::size_t(face.element)]
+        : &mesh.tets[4 * std::size_t(face.element - mesh.hexCount())];
     const int corners = hex ? 8 : 4;
     auto p = [&](std::uint32_t v, int a) { return mesh.nodes[3 * std::size_t(v) + a]; };
     double elementCentre[3] = {0, 0, 0}, faceCentre[3] = {0, 0, 0};

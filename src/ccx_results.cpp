@@ -54,10 +54,11 @@ readCcxDat(const std::string& path)
         if (line.find(" forces (fx,fy,fz) for set ") != std::string::npos) {
             block = Block::FORCES;
             forces = &dat.forces[setNameOf(line)];
-            *forces = CcxNodeVectors{};   // a later step replaces an earlier one
+            *forces = CcxNodeVectors{};  // a later step replaces an earlier one
             continue;
         }
-        if (line.find(" stresses (elem, integ.pnt.,sxx,syy,szz,sxy,sxz,syz) for set ") != std::string::npos) {
+        if (line.find(" stresses (elem, integ.pnt.,sxx,syy,szz,sxy,sxz,syz) for set ") !=
+            std::string::npos) {
             block = Block::STRESSES;
             stresses = &dat.stresses[setNameOf(line)];
             *stresses = CcxPointStresses{};
@@ -72,7 +73,8 @@ readCcxDat(const std::string& path)
         if (block == Block::FORCES) {
             std::uint64_t node = 0;
             double f[3];
-            if (!(s >> node >> f[0] >> f[1] >> f[2])) throw InputError(path + ":" + std::to_string(lineNo) + ": malformed force line");
+            if (!(s >> node >> f[0] >> f[1] >> f[2]))
+                throw InputError(path + ":" + std::to_string(lineNo) + ": malformed force line");
             forces->nodes.push_back(node);
             forces->values.insert(forces->values.end(), f, f + 3);
         } else if (block == Block::STRESSES) {
@@ -100,7 +102,9 @@ readFrdNodalResults(const std::string& path)
     bool inResults = false;
     std::string line;
     std::size_t lineNo = 0;
-    auto fail = [&](const std::string& what) { throw InputError(path + ":" + std::to_string(lineNo) + ": " + what); };
+    auto fail = [&](const std::string& what) {
+        throw InputError(path + ":" + std::to_string(lineNo) + ": " + what);
+    };
     // Fixed columns: " -1", the node id in 10 characters, then values of 12 characters each.
     auto values = [&](const std::string& text, std::size_t from) {
         for (std::size_t at = from; at + 1 < text.size(); at += 12) {
@@ -114,7 +118,8 @@ readFrdNodalResults(const std::string& path)
     };
     while (std::getline(in, line)) {
         ++lineNo;
-        if (lineNo == 1 && line.rfind("    1C", 0) != 0) fail("not an ASCII .frd file (binary output is not read)");
+        if (lineNo == 1 && line.rfind("    1C", 0) != 0)
+            fail("not an ASCII .frd file (binary output is not read)");
         if (line.rfind("  100C", 0) == 0) {
             inResults = true;
             current = FrdField{};
@@ -139,7 +144,8 @@ readFrdNodalResults(const std::string& path)
         } else if (key == " -3") {
             inResults = false;
             if (current.nodes.empty()) continue;
-            if (current.values.size() % current.nodes.size() != 0) fail(current.name + ": nodes have different numbers of values");
+            if (current.values.size() % current.nodes.size() != 0)
+                fail(current.name + ": nodes have different numbers of values");
             current.components = int(current.values.size() / current.nodes.size());
             fields[current.name] = std::move(current);
             current = FrdField{};

@@ -38,8 +38,10 @@ classificationGrids(const Scan& scan, double iso)
                     const auto o = cornerOffset(k);
                     if (isInside(acc.getValue(c.offsetBy(o[0], o[1], o[2])), iso)) cs |= 1u << k;
                 }
-                if (cs) leaf->setValueOn(n, float(cs));
-                else leaf->setValueOff(n, 0.0f);
+                if (cs)
+                    leaf->setValueOn(n, float(cs));
+                else
+                    leaf->setValueOff(n, 0.0f);
             }
         }
     });

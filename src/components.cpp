@@ -29,26 +29,31 @@ struct RunForest
     {
         a = find(a);
         b = find(b);
-        if (a < b) parent[b] = a;
-        else if (b < a) parent[a] = b;
+        if (a < b)
+            parent[b] = a;
+        else if (b < a)
+            parent[a] = b;
     }
 };
 
 // Joins every run of row `row` with the runs of row `other` that it touches: overlapping in x,
 // or, with `reach` 1, also diagonally adjacent in x.
 void
-joinRows(const std::vector<Run>& runs, const std::vector<std::uint64_t>& rowStart, std::uint64_t row, std::uint64_t other,
-    int reach, RunForest& forest)
+joinRows(const std::vector<Run>& runs, const std::vector<std::uint64_t>& rowStart,
+    std::uint64_t row, std::uint64_t other, int reach, RunForest& forest)
 {
     std::uint64_t i = rowStart[row], j = rowStart[other];
     const std::uint64_t iEnd = rowStart[row + 1], jEnd = rowStart[other + 1];
     while (i < iEnd && j < jEnd) {
         const Run& a = runs[i];
         const Run& b = runs[j];
-        if (a.begin < b.end + reach && b.begin < a.end + reach) forest.join(std::uint32_t(i), std::uint32_t(j));
+        if (a.begin < b.end + reach && b.begin < a.end + reach)
+            forest.join(std::uint32_t(i), std::uint32_t(j));
         // Advance the run that ends first; the other may still touch the next one.
-        if (a.end < b.end) ++i;
-        else ++j;
+        if (a.end < b.end)
+            ++i;
+        else
+            ++j;
     }
 }
 
@@ -82,7 +87,8 @@ MaskRuns::runAt(std::uint64_t row, std::int32_t x) const
 {
     const Run* first = runs.data() + rowStart[row];
     const Run* last = runs.data() + rowStart[row + 1];
-    const Run* r = std::upper_bound(first, last, x, [](std::int32_t v, const Run& run) { return v < run.end; });
+    const Run* r = std::upper_bound(
+        first, last, x, [](std::int32_t v, const Run& run) { return v < run.end; });
     return r != last && r->begin <= x ? std::int64_t(r - runs.data()) : -1;
 }
 
@@ -121,10 +127,12 @@ RunComponents
 labelRuns(const MaskRuns& mask, Connectivity connectivity)
 {
     const std::int64_t nx = mask.dims[0], ny = mask.dims[1], nz = mask.dims[2];
-    if (mask.rowCount() != std::uint64_t(ny * nz)) throw std::invalid_argument("labelRuns: the mask's rows are incomplete");
+    if (mask.rowCount() != std::uint64_t(ny * nz))
+        throw std::invalid_argument("labelRuns: the mask's rows are incomplete");
     const auto& runs = mask.runs;
     const auto& rowStart = mask.rowStart;
-    if (runs.size() >= std::uint64_t(UINT32_MAX)) throw std::length_error("labelRuns: too many runs");
+    if (runs.size() >= std::uint64_t(UINT32_MAX))
+        throw std::length_error("labelRuns: too many runs");
 
     RunForest forest;
     forest.parent.resize(runs.size());
@@ -136,9 +144,10 @@ labelRuns(const MaskRuns& mask, Connectivity connectivity)
             const std::uint64_t row = std::uint64_t(y + ny * z);
             if (y > 0) joinRows(runs, rowStart, row, row - 1, reach, forest);
             if (z > 0) joinRows(runs, rowStart, row, row - std::uint64_t(ny), reach, forest);
-            if (edges && z > 0) {   // the y-z diagonals: edge neighbours (0, -1, -1) and (0, +1, -1)
+            if (edges && z > 0) {  // the y-z diagonals: edge neighbours (0, -1, -1) and (0, +1, -1)
                 if (y > 0) joinRows(runs, rowStart, row, row - std::uint64_t(ny) - 1, 0, forest);
-                if (y + 1 < ny) joinRows(runs, rowStart, row, row - std::uint64_t(ny) + 1, 0, forest);
+                if (y + 1 < ny)
+                    joinRows(runs, rowStart, row, row - std::uint64_t(ny) + 1, 0, forest);
             }
         }
     }
@@ -155,13 +164,15 @@ labelRuns(const MaskRuns& mask, Connectivity connectivity)
                 if (out.runId[root] < 0) {
                     out.runId[root] = std::int32_t(out.sizes.size());
                     out.sizes.push_back(0);
-                    out.firstVoxel.push_back(row * std::uint64_t(nx) + std::uint64_t(runs[i].begin));
+                    out.firstVoxel.push_back(
+                        row * std::uint64_t(nx) + std::uint64_t(runs[i].begin));
                     out.touchesBorder.push_back(false);
                 }
                 const std::size_t id = std::size_t(out.runId[root]);
                 out.runId[i] = out.runId[root];
                 out.sizes[id] += std::uint64_t(runs[i].end - runs[i].begin);
-                if (borderRow || runs[i].begin == 0 || runs[i].end == nx) out.touchesBorder[id] = true;
+                if (borderRow || runs[i].begin == 0 || runs[i].end == nx)
+                    out.touchesBorder[id] = true;
             }
         }
     }
@@ -169,8 +180,8 @@ labelRuns(const MaskRuns& mask, Connectivity connectivity)
 }
 
 ComponentLabels
-labelComponents(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims, std::uint8_t value,
-    Connectivity connectivity, bool voxelIds)
+labelComponents(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
+    std::uint8_t value, Connectivity connectivity, bool voxelIds)
 {
     const MaskRuns runs = maskRuns(mask, dims, value);
     RunComponents components = labelRuns(runs, connectivity);
@@ -184,7 +195,8 @@ labelComponents(const std::vector<std::uint8_t>& mask, const std::array<int, 3>&
     for (std::uint64_t row = 0; row < runs.rowCount(); ++row) {
         std::int32_t* ids = &out.id[row * nx];
         for (std::uint64_t i = runs.rowStart[row]; i < runs.rowStart[row + 1]; ++i) {
-            for (std::int32_t x = runs.runs[i].begin; x < runs.runs[i].end; ++x) ids[x] = components.runId[i];
+            for (std::int32_t x = runs.runs[i].begin; x < runs.runs[i].end; ++x)
+                ids[x] = components.runId[i];
         }
     }
     return out;

@@ -53,7 +53,8 @@ std::vector<std::pair<std::uint64_t, std::uint32_t>>
 cornerPoints(const detail::MeshElements& elements, const ScanGeometry& geometry)
 {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> points(elements.mesh().cornerNodes);
-    for (std::uint32_t v = 0; v < points.size(); ++v) points[v] = {latticePointKeyOf(geometry, elements.position(v)), v};
+    for (std::uint32_t v = 0; v < points.size(); ++v)
+        points[v] = {latticePointKeyOf(geometry, elements.position(v)), v};
     std::sort(points.begin(), points.end());
     return points;
 }
@@ -65,7 +66,10 @@ struct Candidate
     std::uint64_t point;
     std::size_t begin, end;
 
-    bool operator<(const Candidate& o) const { return fraction != o.fraction ? fraction < o.fraction : point < o.point; }
+    bool operator<(const Candidate& o) const
+    {
+        return fraction != o.fraction ? fraction < o.fraction : point < o.point;
+    }
 };
 
 // Drops the emptied tets and the merged nodes, keeping the order of the rest.
@@ -75,7 +79,8 @@ compact(VolumeMesh& mesh, const std::vector<bool>& removedNode)
     const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
     const bool labelled = !mesh.elementLabel.empty();
     std::vector<std::int32_t> labels;
-    if (labelled) labels.assign(mesh.elementLabel.begin(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes));
+    if (labelled)
+        labels.assign(mesh.elementLabel.begin(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes));
     std::size_t kept = 0;
     for (std::uint64_t t = 0; t < tets; ++t) {
         if (mesh.tets[4 * t] == kRemovedElement) continue;
@@ -87,7 +92,8 @@ compact(VolumeMesh& mesh, const std::vector<bool>& removedNode)
     mesh.tets.resize(4 * kept);
     mesh.tetCase.resize(kept);
     if (labelled) {
-        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets), mesh.elementLabel.end());
+        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets),
+            mesh.elementLabel.end());
         mesh.elementLabel = std::move(labels);
     }
 
@@ -130,7 +136,8 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
     for (std::size_t i = 0; i < ends.size();) {
         std::size_t j = i + 1;
         while (j < ends.size() && ends[j].point == ends[i].point) ++j;
-        if (ends[i].fraction < params.alpha) candidates.push_back({ends[i].fraction, ends[i].point, i, j});
+        if (ends[i].fraction < params.alpha)
+            candidates.push_back({ends[i].fraction, ends[i].point, i, j});
         i = j;
     }
     std::sort(candidates.begin(), candidates.end());
@@ -140,12 +147,14 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
     std::vector<std::uint32_t> merged;
     std::uint64_t moves = 0;
     for (const Candidate& cand : candidates) {
-        const auto corner = std::lower_bound(corners.begin(), corners.end(), std::make_pair(cand.point, std::uint32_t(0)));
+        const auto corner = std::lower_bound(
+            corners.begin(), corners.end(), std::make_pair(cand.point, std::uint32_t(0)));
         const bool inside = corner != corners.end() && corner->first == cand.point;
         bool done = false;
         for (const double absorb : kAbsorbLevels) {
             // Any edge node of the point closer than alpha may be the one the others join.
-            for (std::size_t t = cand.begin; t < cand.end && ends[t].fraction < params.alpha && !done; ++t) {
+            for (std::size_t t = cand.begin;
+                 t < cand.end && ends[t].fraction < params.alpha && !done; ++t) {
                 const std::uint32_t target = ends[t].node;
                 merged.clear();
                 if (inside) merged.push_back(corner->second);
@@ -153,8 +162,11 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
                     if (k != t && ends[k].fraction < absorb) merged.push_back(ends[k].node);
                 }
                 const auto isTouched = [&](std::uint32_t v) { return bool(touched[v]); };
-                if (isTouched(target) || std::any_of(merged.begin(), merged.end(), isTouched)) break;   // try taking fewer
-                if (merged.empty() || !detail::tryMerge(elements, stars, surface, removed, merged, target)) continue;
+                if (isTouched(target) || std::any_of(merged.begin(), merged.end(), isTouched))
+                    break;  // try taking fewer
+                if (merged.empty() ||
+                    !detail::tryMerge(elements, stars, surface, removed, merged, target))
+                    continue;
                 touched[target] = true;
                 for (std::uint32_t m : merged) touched[m] = removed[m] = true;
                 ++moves;
@@ -177,7 +189,8 @@ void
 checkWarpAlpha(double alpha)
 {
     if (!(alpha >= 0.0 && alpha <= kMaxWarpAlpha)) {
-        throw ParameterError("improve.warpAlpha", parameterValue(alpha), "{improve.warpAlpha} must be in [0, 0.5]");
+        throw ParameterError(
+            "improve.warpAlpha", parameterValue(alpha), "{improve.warpAlpha} must be in [0, 0.5]");
     }
 }
 

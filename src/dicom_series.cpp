@@ -84,30 +84,34 @@ checkSliceSpacing(const std::string& dir, const std::vector<std::string>& files,
     headers.clear();
     z.clear();
     for (const auto& f : files) headers.push_back(readSliceHeader(f));
-    if (headers.size() < 2) return 1.0;   // a single slice: thickness unknown, 1 mm
+    if (headers.size() < 2) return 1.0;  // a single slice: thickness unknown, 1 mm
     const auto& r = headers[0].rowDir;
     const auto& c = headers[0].colDir;
-    const std::array<double, 3> n{r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2], r[0] * c[1] - r[1] * c[0]};
-    for (const auto& h : headers) z.push_back(n[0] * h.position[0] + n[1] * h.position[1] + n[2] * h.position[2]);
+    const std::array<double, 3> n{
+        r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2], r[0] * c[1] - r[1] * c[0]};
+    for (const auto& h : headers)
+        z.push_back(n[0] * h.position[0] + n[1] * h.position[1] + n[2] * h.position[2]);
     std::vector<double> gaps;
     for (std::size_t i = 1; i < z.size(); ++i) gaps.push_back(std::abs(z[i] - z[i - 1]));
     std::vector<double> sorted = gaps;
     std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
     const double median = sorted[sorted.size() / 2];
-    if (median < 1e-6) throw InputError(dir + ": slices share the same position; not one 3D series");
+    if (median < 1e-6)
+        throw InputError(dir + ": slices share the same position; not one 3D series");
     for (std::size_t i = 0; i < gaps.size() && !allowUneven; ++i) {
         if (std::abs(gaps[i] - median) <= 0.01 * median + 1e-3) continue;
         std::ostringstream s;
         const double missing = gaps[i] / median - 1.0;
         if (std::abs(missing - std::round(missing)) < 0.05 && std::round(missing) >= 1) {
             s << dir << ": " << std::round(missing) << " slice(s) missing between "
-              << std::filesystem::path(files[i]).filename().string() << " (at " << z[i] << " mm) and "
-              << std::filesystem::path(files[i + 1]).filename().string() << " (at " << z[i + 1]
-              << " mm): gap " << gaps[i] << " mm, slice spacing " << median << " mm";
+              << std::filesystem::path(files[i]).filename().string() << " (at " << z[i]
+              << " mm) and " << std::filesystem::path(files[i + 1]).filename().string() << " (at "
+              << z[i + 1] << " mm): gap " << gaps[i] << " mm, slice spacing " << median << " mm";
         } else {
             s << dir << ": uneven slice spacing: " << gaps[i] << " mm between "
               << std::filesystem::path(files[i]).filename().string() << " and "
-              << std::filesystem::path(files[i + 1]).filename().string() << ", elsewhere " << median << " mm";
+              << std::filesystem::path(files[i + 1]).filename().string() << ", elsewhere " << median
+              << " mm";
         }
         throw InputError(s.str());
     }
@@ -149,15 +153,17 @@ listDicomSeries(const std::string& dir)
         out.push_back(std::move(s));
     }
     if (out.empty()) throw InputError(dir + ": no DICOM series found");
-    std::stable_sort(out.begin(), out.end(),
-        [](const DicomSeriesInfo& a, const DicomSeriesInfo& b) { return a.files.size() > b.files.size(); });
+    std::stable_sort(
+        out.begin(), out.end(), [](const DicomSeriesInfo& a, const DicomSeriesInfo& b) {
+            return a.files.size() > b.files.size();
+        });
     for (auto& s : out) {
         std::vector<SliceHeader> headers;
         std::vector<double> z;
         try {
             s.sliceSpacing = checkSliceSpacing(dir, s.files, headers, z);
         } catch (const InputError&) {
-            s.sliceSpacing = 0;   // reported as uneven; reading it says why
+            s.sliceSpacing = 0;  // reported as uneven; reading it says why
         }
     }
     return out;
@@ -181,7 +187,7 @@ resampleSlices(const DenseImage& stack, const std::vector<double>& z, double spa
     out.values.assign(plane * std::size_t(count), 0.0f);
     std::size_t below = 0;
     for (int m = 0; m < count; ++m) {
-        const double at = m * spacing;   // distance from the first slice
+        const double at = m * spacing;  // distance from the first slice
         while (below + 2 < z.size() && sign * (z[below + 1] - z.front()) < at) ++below;
         const double z0 = sign * (z[below] - z.front()), z1 = sign * (z[below + 1] - z.front());
         const double w = std::clamp((at - z0) / (z1 - z0), 0.0, 1.0);
@@ -196,7 +202,8 @@ resampleSlices(const DenseImage& stack, const std::vector<double>& z, double spa
 }  // namespace
 
 DenseImage
-readDicomSeries(const std::string& dir, const std::string& uid, bool resample, std::string* chosenUid)
+readDicomSeries(
+    const std::string& dir, const std::string& uid, bool resample, std::string* chosenUid)
 {
     const auto all = listDicomSeries(dir);
     const DicomSeriesInfo* series = &all.front();
@@ -211,9 +218,11 @@ readDicomSeries(const std::string& dir, const std::string& uid, bool resample, s
                 number = i + 1;
             }
         }
-        if (!series) throw InputError(dir + ": no series " + uid + " (see `vdbmesh info " + dir + "`)");
+        if (!series)
+            throw InputError(dir + ": no series " + uid + " (see `vdbmesh info " + dir + "`)");
     }
-    if (chosenUid) *chosenUid = series->uid.empty() ? "#" + std::to_string(number) + " (no UID)" : series->uid;
+    if (chosenUid)
+        *chosenUid = series->uid.empty() ? "#" + std::to_string(number) + " (no UID)" : series->uid;
     std::vector<SliceHeader> headers;
     std::vector<double> z;
     const double sliceSpacing = checkSliceSpacing(dir, series->files, headers, z, resample);
@@ -222,7 +231,8 @@ readDicomSeries(const std::string& dir, const std::string& uid, bool resample, s
             throw InputError(dir + ": slices of series " + series->uid + " differ in size");
         }
     }
-    const std::size_t voxels = std::size_t(series->columns) * std::size_t(series->rows) * series->files.size();
+    const std::size_t voxels =
+        std::size_t(series->columns) * std::size_t(series->rows) * series->files.size();
     requireMemoryFor(dir, voxels);
 
     auto reader = itk::ImageSeriesReader<FloatImage>::New();

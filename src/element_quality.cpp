@@ -98,7 +98,8 @@ template<std::size_t N>
 void
 faceAngles(AngleCosines& a, const std::array<Point3, N>& polygon)
 {
-    for (std::size_t i = 0; i < N; ++i) a.face(cosineAt(polygon[i], polygon[(i + 1) % N], polygon[(i + N - 1) % N]));
+    for (std::size_t i = 0; i < N; ++i)
+        a.face(cosineAt(polygon[i], polygon[(i + 1) % N], polygon[(i + N - 1) % N]));
 }
 
 template<std::size_t N, std::size_t E>
@@ -161,7 +162,9 @@ tetQuality(const std::array<Point3, 4>& p, TetMeasures measures)
     q.scaledJacobian = 1e300;
     for (const auto& k : corner) {
         const double l = edge.l[k[0]][k[1]] * edge.l[k[0]][k[2]] * edge.l[k[0]][k[3]];
-        const double jacobian = l > 0 ? det(sub(p[k[1]], p[k[0]]), sub(p[k[2]], p[k[0]]), sub(p[k[3]], p[k[0]])) / l : 0.0;
+        const double jacobian = l > 0
+            ? det(sub(p[k[1]], p[k[0]]), sub(p[k[2]], p[k[0]]), sub(p[k[3]], p[k[0]])) / l
+            : 0.0;
         q.scaledJacobian = std::min(q.scaledJacobian, std::sqrt(2.0) * jacobian);
     }
     // The faces, all wound the same way, so the angle between two faces along their common edge
@@ -223,7 +226,9 @@ pyramidQuality(const std::array<Point3, 5>& p)
     q.scaledJacobian = 1e300;
     for (int i = 0; i < 4; ++i) {
         const Point3& b = p[i];
-        q.scaledJacobian = std::min(q.scaledJacobian, std::sqrt(2.0) * cornerJacobian(sub(p[(i + 1) % 4], b), sub(p[(i + 3) % 4], b), sub(apex, b)));
+        q.scaledJacobian = std::min(q.scaledJacobian,
+            std::sqrt(2.0) *
+                cornerJacobian(sub(p[(i + 1) % 4], b), sub(p[(i + 3) % 4], b), sub(apex, b)));
     }
     Point3 u, v, w;
     for (int k = 0; k < 3; ++k) {
@@ -235,8 +240,9 @@ pyramidQuality(const std::array<Point3, 5>& p)
     faceAngles(angles, std::array{p[0], p[1], p[2], p[3]});
     for (int i = 0; i < 4; ++i) {
         faceAngles(angles, std::array{p[i], p[(i + 1) % 4], apex});
-        angles.dihedral(dihedralCosine(p[i], p[(i + 1) % 4], p[(i + 2) % 4], apex));       // base edge
-        angles.dihedral(dihedralCosine(p[i], apex, p[(i + 3) % 4], p[(i + 1) % 4]));       // lateral edge
+        angles.dihedral(dihedralCosine(p[i], p[(i + 1) % 4], p[(i + 2) % 4], apex));  // base edge
+        angles.dihedral(
+            dihedralCosine(p[i], apex, p[(i + 3) % 4], p[(i + 1) % 4]));  // lateral edge
     }
     const int edges[8][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 4}, {2, 4}, {3, 4}};
     q.edgeRatio = edgeRatio(p, edges);
@@ -249,7 +255,8 @@ hexQuality(const std::array<Point3, 8>& p)
 {
     ElementQuality q;
     AngleCosines angles;
-    const int tets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+    const int tets[6][4] = {
+        {0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
     for (const auto& t : tets) q.volume += tetVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
     // Each corner's three neighbours, right-handed for a positive hex.
     int corner[8][4];
@@ -261,16 +268,19 @@ hexQuality(const std::array<Point3, 8>& p)
     }
     q.scaledJacobian = 1e300;
     for (const auto& k : corner) {
-        const Point3 e1 = sub(p[k[1]], p[k[0]]), e2 = sub(p[k[2]], p[k[0]]), e3 = sub(p[k[3]], p[k[0]]);
+        const Point3 e1 = sub(p[k[1]], p[k[0]]), e2 = sub(p[k[2]], p[k[0]]),
+                     e3 = sub(p[k[3]], p[k[0]]);
         q.scaledJacobian = std::min(q.scaledJacobian, cornerJacobian(e1, e2, e3));
         // Dihedrals along the corner's three edges, between the faces through the other two.
         angles.dihedral(dihedralCosine(p[k[0]], p[k[1]], p[k[2]], p[k[3]]));
         angles.dihedral(dihedralCosine(p[k[0]], p[k[2]], p[k[1]], p[k[3]]));
         angles.dihedral(dihedralCosine(p[k[0]], p[k[3]], p[k[1]], p[k[2]]));
     }
-    const int faces[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+    const int faces[6][4] = {
+        {0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
     for (const auto& f : faces) faceAngles(angles, std::array{p[f[0]], p[f[1]], p[f[2]], p[f[3]]});
-    const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4},
+        {0, 4}, {1, 5}, {2, 6}, {3, 7}};
     q.edgeRatio = edgeRatio(p, edges);
     angles.store(q);
     return q;
@@ -286,7 +296,8 @@ bool
 isWarningElement(ElementShape shape, const ElementQuality& q, const QualityCriteria& c)
 {
     if (q.edgeRatio > c.edgeRatioMax) return true;
-    if (shape == ElementShape::HEX) return q.minFaceAngle < c.hexFaceAngleMin || q.maxFaceAngle > c.hexFaceAngleMax;
+    if (shape == ElementShape::HEX)
+        return q.minFaceAngle < c.hexFaceAngleMin || q.maxFaceAngle > c.hexFaceAngleMax;
     if (shape == ElementShape::TET && q.shapeFactor < c.tetShapeFactorMin) return true;
     return q.minFaceAngle < c.tetFaceAngleMin || q.maxFaceAngle > c.tetFaceAngleMax;
 }
@@ -295,8 +306,10 @@ double
 warningMargin(ElementShape shape, const ElementQuality& q, const QualityCriteria& c)
 {
     const bool hex = shape == ElementShape::HEX;
-    const double angleMin = hex ? c.hexFaceAngleMin : c.tetFaceAngleMin, angleMax = hex ? c.hexFaceAngleMax : c.tetFaceAngleMax;
-    double margin = std::min({c.edgeRatioMax / q.edgeRatio, q.minFaceAngle / angleMin, (180.0 - q.maxFaceAngle) / (180.0 - angleMax)});
+    const double angleMin = hex ? c.hexFaceAngleMin : c.tetFaceAngleMin,
+                 angleMax = hex ? c.hexFaceAngleMax : c.tetFaceAngleMax;
+    double margin = std::min({c.edgeRatioMax / q.edgeRatio, q.minFaceAngle / angleMin,
+        (180.0 - q.maxFaceAngle) / (180.0 - angleMax)});
     if (shape == ElementShape::TET) margin = std::min(margin, q.shapeFactor / c.tetShapeFactorMin);
     return margin;
 }

@@ -12,16 +12,42 @@ namespace {
 
 const std::vector<std::string_view> kParameterPaths{
     "threads",
-    "read.series", "read.resampleSlices", "read.streaming",
-    "prepare.iso", "prepare.roiIndex", "prepare.roiMm", "prepare.voxelSizeMm", "prepare.smoothSigmaMm",
-    "prepare.labelsFile", "prepare.labels", "prepare.labelNamesFile", "prepare.hysteresisLow",
-    "prepare.keepLargest", "prepare.seeds", "prepare.minVolumeMm3", "prepare.fillCavities",
-    "prepare.closeVoxels", "prepare.openVoxels",
-    "mesh.sdf", "mesh.mode", "mesh.order", "mesh.maxMemoryBytes", "mesh.allowEmpty",
-    "improve.warpAlpha", "improve.relaxPasses", "improve.relaxShift",
-    "fe.axis", "fe.bandMm", "fe.material", "fe.boneMaterials", "fe.bone.bins", "fe.labelMaterials",
-    "fe.loadCase", "fe.solver",
-    "output.dialect", "output.gridsPath",
+    "read.series",
+    "read.resampleSlices",
+    "read.streaming",
+    "prepare.iso",
+    "prepare.roiIndex",
+    "prepare.roiMm",
+    "prepare.voxelSizeMm",
+    "prepare.smoothSigmaMm",
+    "prepare.labelsFile",
+    "prepare.labels",
+    "prepare.labelNamesFile",
+    "prepare.hysteresisLow",
+    "prepare.keepLargest",
+    "prepare.seeds",
+    "prepare.minVolumeMm3",
+    "prepare.fillCavities",
+    "prepare.closeVoxels",
+    "prepare.openVoxels",
+    "mesh.sdf",
+    "mesh.mode",
+    "mesh.order",
+    "mesh.maxMemoryBytes",
+    "mesh.allowEmpty",
+    "improve.warpAlpha",
+    "improve.relaxPasses",
+    "improve.relaxShift",
+    "fe.axis",
+    "fe.bandMm",
+    "fe.material",
+    "fe.boneMaterials",
+    "fe.bone.bins",
+    "fe.labelMaterials",
+    "fe.loadCase",
+    "fe.solver",
+    "output.dialect",
+    "output.gridsPath",
     "sweep.sdfs",
 };
 
@@ -34,7 +60,8 @@ isNameChar(char c)
 }  // namespace
 
 std::string
-spellParameters(std::string_view text, const std::function<std::optional<std::string>(std::string_view)>& spell)
+spellParameters(
+    std::string_view text, const std::function<std::optional<std::string>(std::string_view)>& spell)
 {
     std::string out;
     out.reserve(text.size());
@@ -46,7 +73,7 @@ spellParameters(std::string_view text, const std::function<std::optional<std::st
         while (end < text.size() && isNameChar(text[end])) ++end;
         const std::string_view name = text.substr(open + 1, end - open - 1);
         const bool token = end < text.size() && text[end] == '}' && !name.empty() &&
-                           std::islower(static_cast<unsigned char>(name[0]));
+            std::islower(static_cast<unsigned char>(name[0]));
         const std::optional<std::string> spelled = token ? spell(name) : std::nullopt;
         out.append(text.substr(i, open - i));
         if (spelled) {
@@ -70,7 +97,8 @@ parameterPaths()
 std::optional<std::string>
 libraryParameterName(std::string_view path)
 {
-    if (std::find(kParameterPaths.begin(), kParameterPaths.end(), path) == kParameterPaths.end()) return std::nullopt;
+    if (std::find(kParameterPaths.begin(), kParameterPaths.end(), path) == kParameterPaths.end())
+        return std::nullopt;
     return std::string(path);
 }
 

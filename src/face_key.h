@@ -11,7 +11,7 @@ namespace vdbmesh::detail {
 
 struct FaceKey
 {
-    std::uint64_t high = ~0ull, low = ~0ull;   // corners 0-1 and 2-3; a triangle's fourth is ~0u
+    std::uint64_t high = ~0ull, low = ~0ull;  // corners 0-1 and 2-3; a triangle's fourth is ~0u
 
     /// @brief The key of the face with `count` (3 or 4) corners `c`, in any order.
     static FaceKey of(std::array<std::uint32_t, 4> c, int count)
@@ -20,9 +20,15 @@ struct FaceKey
         std::sort(c.begin(), c.end());
         return {(std::uint64_t(c[0]) << 32) | c[1], (std::uint64_t(c[2]) << 32) | c[3]};
     }
-    friend bool operator==(const FaceKey& a, const FaceKey& b) { return a.high == b.high && a.low == b.low; }
+    friend bool operator==(const FaceKey& a, const FaceKey& b)
+    {
+        return a.high == b.high && a.low == b.low;
+    }
     friend bool operator!=(const FaceKey& a, const FaceKey& b) { return !(a == b); }
-    friend bool operator<(const FaceKey& a, const FaceKey& b) { return a.high != b.high ? a.high < b.high : a.low < b.low; }
+    friend bool operator<(const FaceKey& a, const FaceKey& b)
+    {
+        return a.high != b.high ? a.high < b.high : a.low < b.low;
+    }
 };
 
 }  // namespace vdbmesh::detail

@@ -12,7 +12,8 @@ namespace vdbmesh {
 void
 computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model)
 {
-    const double len = std::sqrt(params.axis[0] * params.axis[0] + params.axis[1] * params.axis[1] + params.axis[2] * params.axis[2]);
+    const double len = std::sqrt(params.axis[0] * params.axis[0] + params.axis[1] * params.axis[1] +
+        params.axis[2] * params.axis[2]);
     if (!(len > 0)) throw ParameterError("fe.axis", "", "{fe.axis} must be a nonzero vector");
     for (int a = 0; a < 3; ++a) model.axis[a] = params.axis[a] / len;
 
@@ -21,7 +22,8 @@ computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model
     std::vector<double> h(n);
     double lo = 1e300, hi = -1e300;
     for (std::uint64_t i = 0; i < n; ++i) {
-        h[i] = mesh.nodes[3 * i] * model.axis[0] + mesh.nodes[3 * i + 1] * model.axis[1] + mesh.nodes[3 * i + 2] * model.axis[2];
+        h[i] = mesh.nodes[3 * i] * model.axis[0] + mesh.nodes[3 * i + 1] * model.axis[1] +
+            mesh.nodes[3 * i + 2] * model.axis[2];
         lo = std::min(lo, h[i]);
         hi = std::max(hi, h[i]);
     }

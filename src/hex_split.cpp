@@ -20,7 +20,8 @@ namespace {
 std::array<double, 3>
 nodeAt(const VolumeMesh& mesh, std::uint32_t v)
 {
-    return {mesh.nodes[3 * std::size_t(v)], mesh.nodes[3 * std::size_t(v) + 1], mesh.nodes[3 * std::size_t(v) + 2]};
+    return {mesh.nodes[3 * std::size_t(v)], mesh.nodes[3 * std::size_t(v) + 1],
+        mesh.nodes[3 * std::size_t(v) + 2]};
 }
 
 // The hex's nodes in cell corner order (cube.h), from their lattice positions: the mesher's
@@ -34,7 +35,9 @@ cellCorners(const VolumeMesh& mesh, const std::uint32_t* hex, const ScanGeometry
         const auto q = geometry.worldToIndex(nodeAt(mesh, hex[i]));
         for (int a = 0; a < 3; ++a) {
             index[std::size_t(i)][std::size_t(a)] = std::llround(q[std::size_t(a)]);
-            lowest[std::size_t(a)] = i == 0 ? index[0][std::size_t(a)] : std::min(lowest[std::size_t(a)], index[std::size_t(i)][std::size_t(a)]);
+            lowest[std::size_t(a)] = i == 0
+                ? index[0][std::size_t(a)]
+                : std::min(lowest[std::size_t(a)], index[std::size_t(i)][std::size_t(a)]);
         }
     }
     std::array<std::uint32_t, 8> cell{};
@@ -49,7 +52,8 @@ cellCorners(const VolumeMesh& mesh, const std::uint32_t* hex, const ScanGeometry
 }  // namespace
 
 void
-splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry)
+splitHexesIntoKuhnTets(
+    VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry)
 {
     const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
     std::int64_t transitions = std::int64_t(mesh.transitionFaces);
@@ -68,11 +72,15 @@ splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const S
                     const std::uint64_t e = stars.elements[j];
                     if (e >= hexes || e == h) continue;
                     const std::uint32_t* m = &mesh.hexes[8 * e];
-                    const auto holds = [m](std::uint32_t v) { return std::find(m, m + 8, v) != m + 8; };
+                    const auto holds = [m](std::uint32_t v) {
+                        return std::find(m, m + 8, v) != m + 8;
+                    };
                     if (holds(b) && holds(c) && holds(d)) other = e;
                 }
-                if (other == hexes) --transitions;          // toward a cut cell: no longer a transition
-                else if (!split[other]) ++transitions;      // toward a hex that stays
+                if (other == hexes)
+                    --transitions;  // toward a cut cell: no longer a transition
+                else if (!split[other])
+                    ++transitions;  // toward a hex that stays
             }
         }
     }
@@ -92,8 +100,11 @@ splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const S
         }
         const auto cell = cellCorners(mesh, n, geometry);
         for (const auto& k : kKuhnTets) {
-            std::array<std::uint32_t, 4> t{cell[std::size_t(k[0])], cell[std::size_t(k[1])], cell[std::size_t(k[2])], cell[std::size_t(k[3])]};
-            if (detail::sixTetVolume(nodeAt(mesh, t[0]), nodeAt(mesh, t[1]), nodeAt(mesh, t[2]), nodeAt(mesh, t[3])) < 0) std::swap(t[2], t[3]);   // mirrored axes
+            std::array<std::uint32_t, 4> t{cell[std::size_t(k[0])], cell[std::size_t(k[1])],
+                cell[std::size_t(k[2])], cell[std::size_t(k[3])]};
+            if (detail::sixTetVolume(nodeAt(mesh, t[0]), nodeAt(mesh, t[1]), nodeAt(mesh, t[2]),
+                    nodeAt(mesh, t[3])) < 0)
+                std::swap(t[2], t[3]);  // mirrored axes
             mesh.tets.insert(mesh.tets.end(), t.begin(), t.end());
             mesh.tetCase.push_back(255);
             if (labelled) newTetLabels.push_back(mesh.elementLabel[h]);
@@ -101,9 +112,11 @@ splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const S
     }
     if (labelled) {
         std::vector<std::int32_t> labels = std::move(keptHexLabels);
-        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes), mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets));
+        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes),
+            mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets));
         labels.insert(labels.end(), newTetLabels.begin(), newTetLabels.end());
-        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets), mesh.elementLabel.end());
+        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets),
+            mesh.elementLabel.end());
         mesh.elementLabel = std::move(labels);
     }
     mesh.hexes = std::move(keptHexes);
@@ -121,18 +134,23 @@ splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry)
         const NodeElements stars(elements);
         const std::uint64_t hexes = mesh.hexCount();
         std::vector<std::uint8_t> warningTet(mesh.tetCount());
-        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()), [&](const tbb::blocked_range<std::uint64_t>& r) {
-            for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
-                warningTet[t] = isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(hexes + t)));
-            }
-        });
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()),
+            [&](const tbb::blocked_range<std::uint64_t>& r) {
+                for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
+                    warningTet[t] = isWarningElement(
+                        ElementShape::TET, elements.tetQualityOf(elements.nodes(hexes + t)));
+                }
+            });
         for (std::uint32_t v = 0; v < mesh.cornerNodes; ++v) {
             bool warning = false, hex = false, pyramid = false;
             for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
                 const std::uint64_t e = stars.elements[j];
-                if (elements.isTet(e)) warning = warning || warningTet[e - hexes];
-                else if (e < hexes) hex = true;
-                else pyramid = true;
+                if (elements.isTet(e))
+                    warning = warning || warningTet[e - hexes];
+                else if (e < hexes)
+                    hex = true;
+                else
+                    pyramid = true;
             }
             if (!warning || !hex || pyramid) continue;
             for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {

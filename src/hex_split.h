@@ -16,7 +16,8 @@ namespace vdbmesh::detail {
 /// use, so the new tets match the cut cells around them; a face toward a hex that stays
 /// becomes a transition face, one toward a cut cell stops being one (transitionFaces is
 /// updated). Only for hex-tet meshes: there every hex face toward a cut cell is a transition.
-void splitHexesIntoKuhnTets(VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry);
+void splitHexesIntoKuhnTets(
+    VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry);
 
 /// @brief Splits (as above) the hexes at every corner node with a warning tet among its
 /// elements and no pyramid; returns how many.

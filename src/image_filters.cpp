@@ -15,7 +15,6 @@
 
 namespace vdbmesh {
 
-
 DenseImage
 cropImage(const DenseImage& image, std::array<int, 3> lo, std::array<int, 3> hi)
 {
@@ -23,7 +22,9 @@ cropImage(const DenseImage& image, std::array<int, 3> lo, std::array<int, 3> hi)
         if (lo[a] > hi[a]) std::swap(lo[a], hi[a]);
         lo[a] = std::max(lo[a], 0);
         hi[a] = std::min(hi[a], image.dims[a] - 1);
-        if (lo[a] > hi[a]) throw ParameterError("prepare.roiIndex", "", "{prepare.roiIndex} does not overlap the scan");
+        if (lo[a] > hi[a])
+            throw ParameterError(
+                "prepare.roiIndex", "", "{prepare.roiIndex} does not overlap the scan");
     }
     DenseImage out;
     out.dims = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
@@ -32,18 +33,21 @@ cropImage(const DenseImage& image, std::array<int, 3> lo, std::array<int, 3> hi)
     out.values.resize(out.voxelCount());
     for (int k = 0; k < out.dims[2]; ++k)
         for (int j = 0; j < out.dims[1]; ++j)
-            for (int i = 0; i < out.dims[0]; ++i) out.values[out.index(i, j, k)] = image.values[image.index(i + lo[0], j + lo[1], k + lo[2])];
+            for (int i = 0; i < out.dims[0]; ++i)
+                out.values[out.index(i, j, k)] =
+                    image.values[image.index(i + lo[0], j + lo[1], k + lo[2])];
     return out;
 }
 
 void
-worldBoxToIndexBox(const DenseImage& image, const std::array<double, 3>& a, const std::array<double, 3>& b,
-    std::array<int, 3>& lo, std::array<int, 3>& hi)
+worldBoxToIndexBox(const DenseImage& image, const std::array<double, 3>& a,
+    const std::array<double, 3>& b, std::array<int, 3>& lo, std::array<int, 3>& hi)
 {
     lo = {1 << 30, 1 << 30, 1 << 30};
     hi = {-(1 << 30), -(1 << 30), -(1 << 30)};
     for (int corner = 0; corner < 8; ++corner) {
-        const std::array<double, 3> p{corner & 1 ? b[0] : a[0], corner & 2 ? b[1] : a[1], corner & 4 ? b[2] : a[2]};
+        const std::array<double, 3> p{
+            corner & 1 ? b[0] : a[0], corner & 2 ? b[1] : a[1], corner & 4 ? b[2] : a[2]};
         const auto idx = image.geometry.worldToIndex(p);
         for (int c = 0; c < 3; ++c) {
             lo[c] = std::min(lo[c], int(std::ceil(idx[c] - 1e-9)));
@@ -59,7 +63,9 @@ resampleImage(const DenseImage& image, const std::array<double, 3>& spacing)
     out.geometry = image.geometry;
     out.geometry.spacing = spacing;
     for (int a = 0; a < 3; ++a) {
-        if (!(spacing[a] > 0)) throw ParameterError("prepare.voxelSizeMm", parameterValue(spacing[a]), "{prepare.voxelSizeMm} must be positive");
+        if (!(spacing[a] > 0))
+            throw ParameterError("prepare.voxelSizeMm", parameterValue(spacing[a]),
+                "{prepare.voxelSizeMm} must be positive");
         const double extent = (image.dims[a] - 1) * image.geometry.spacing[a];
         out.dims[a] = std::max(1, int(std::floor(extent / spacing[a] + 1e-9)) + 1);
     }
@@ -68,7 +74,8 @@ resampleImage(const DenseImage& image, const std::array<double, 3>& spacing)
     for (int k = 0; k < out.dims[2]; ++k) {
         for (int j = 0; j < out.dims[1]; ++j) {
             for (int i = 0; i < out.dims[0]; ++i) {
-                const double x[3] = {i * spacing[0] / image.geometry.spacing[0], j * spacing[1] / image.geometry.spacing[1],
+                const double x[3] = {i * spacing[0] / image.geometry.spacing[0],
+                    j * spacing[1] / image.geometry.spacing[1],
                     k * spacing[2] / image.geometry.spacing[2]};
                 int i0[3];
                 double w[3];
@@ -79,10 +86,13 @@ resampleImage(const DenseImage& image, const std::array<double, 3>& spacing)
                 double v = 0;
                 for (int c = 0; c < 8; ++c) {
                     const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
-                    const double weight = (dx ? w[0] : 1 - w[0]) * (dy ? w[1] : 1 - w[1]) * (dz ? w[2] : 1 - w[2]);
+                    const double weight =
+                        (dx ? w[0] : 1 - w[0]) * (dy ? w[1] : 1 - w[1]) * (dz ? w[2] : 1 - w[2]);
                     if (weight == 0) continue;
-                    v += weight * image.values[image.index(std::min(i0[0] + dx, image.dims[0] - 1),
-                                      std::min(i0[1] + dy, image.dims[1] - 1), std::min(i0[2] + dz, image.dims[2] - 1))];
+                    v += weight *
+                        image.values[image.index(std::min(i0[0] + dx, image.dims[0] - 1),
+                            std::min(i0[1] + dy, image.dims[1] - 1),
+                            std::min(i0[2] + dz, image.dims[2] - 1))];
                 }
                 out.values[out.index(i, j, k)] = float(v);
             }
@@ -94,7 +104,9 @@ resampleImage(const DenseImage& image, const std::array<double, 3>& spacing)
 DenseImage
 smoothImage(const DenseImage& image, double sigmaMm)
 {
-    if (!(sigmaMm > 0)) throw ParameterError("prepare.smoothSigmaMm", parameterValue(sigmaMm), "{prepare.smoothSigmaMm} must be positive (mm)");
+    if (!(sigmaMm > 0))
+        throw ParameterError("prepare.smoothSigmaMm", parameterValue(sigmaMm),
+            "{prepare.smoothSigmaMm} must be positive (mm)");
     using Image = itk::Image<float, 3>;
     auto filter = itk::SmoothingRecursiveGaussianImageFilter<Image, Image>::New();
     filter->SetInput(detail::toItkImage<float>(image, image.values.data()));

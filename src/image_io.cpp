@@ -51,7 +51,8 @@ dimsText(const std::vector<std::size_t>& dims)
 itk::ImageIOBase::Pointer
 checkHeader(const std::string& path, std::size_t heldSlices = 0)
 {
-    auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+    auto io = itk::ImageIOFactory::CreateImageIO(
+        path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
     if (!io) throw InputError(path + ": unknown or unreadable image format");
     io->SetFileName(path);
     try {
@@ -66,24 +67,25 @@ checkHeader(const std::string& path, std::size_t heldSlices = 0)
         voxels *= io->GetDimensions(d);
     }
     if (dims.size() < 3) {
-        throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" + dimsText(dims) +
-                         "); vdbmesh needs a 3D volume");
+        throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" +
+            dimsText(dims) + "); vdbmesh needs a 3D volume");
     }
     for (std::size_t d = 3; d < dims.size(); ++d) {
         if (dims[d] != 1) {
-            throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" + dimsText(dims) +
-                             "); vdbmesh needs one 3D volume: extract it first");
+            throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" +
+                dimsText(dims) + "); vdbmesh needs one 3D volume: extract it first");
         }
     }
     if (io->GetNumberOfComponents() != 1) {
         throw InputError(path + ": has " + std::to_string(io->GetNumberOfComponents()) +
-                         " components per voxel; vdbmesh needs a scalar image");
+            " components per voxel; vdbmesh needs a scalar image");
     }
     for (int a = 0; a < 3; ++a) {
         const double s = io->GetSpacing(unsigned(a));
         if (!(s > 0) || !std::isfinite(s)) {
             std::ostringstream m;
-            m << path << ": voxel spacing along axis " << a << " is " << s << "; it must be positive";
+            m << path << ": voxel spacing along axis " << a << " is " << s
+              << "; it must be positive";
             throw InputError(m.str());
         }
     }
@@ -97,14 +99,16 @@ checkFileHeader(const std::string& path)
 {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
-    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image file");
+    if (fs::is_directory(path, ec))
+        throw InputError(path + ": is a directory, expected an image file");
     // niftilib (inside ITK) looks for x.nii before x.nii.gz whatever it is given, so x.nii.gz
     // beside an x.nii would silently be read from the other file.
     if (path.size() > 7 && path.compare(path.size() - 7, 7, ".nii.gz") == 0) {
         const std::string twin = path.substr(0, path.size() - 3);
         if (fs::exists(twin, ec)) {
             throw InputError(path + ": " + fs::path(twin).filename().string() +
-                             " lies beside it and ITK's NIfTI reader would read that file instead; move or rename one of them");
+                " lies beside it and ITK's NIfTI reader would read that file instead; move or "
+                "rename one of them");
         }
     }
     if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
@@ -201,23 +205,28 @@ writeImage(const std::string& path, const DenseImage& image)
     // moved out when complete.
     const fs::path target(path);
     const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    const fs::path staging = folder / (".vdbmesh-partial-" + std::to_string(::getpid()) + "-" + target.filename().string());
+    const fs::path staging = folder /
+        (".vdbmesh-partial-" + std::to_string(::getpid()) + "-" + target.filename().string());
     std::error_code ec;
     fs::remove_all(staging, ec);
-    if (!fs::create_directory(staging, ec)) throw OutputError(path + ": cannot write in " + folder.string() + " (" + ec.message() + ")");
+    if (!fs::create_directory(staging, ec))
+        throw OutputError(
+            path + ": cannot write in " + folder.string() + " (" + ec.message() + ")");
     auto writer = itk::ImageFileWriter<FloatImage>::New();
     writer->SetFileName((staging / target.filename()).string());
     writer->SetInput(importer->GetOutput());
     writer->SetUseCompression(true);
     try {
         writer->Update();
-        for (const auto& f : fs::directory_iterator(staging)) fs::rename(f.path(), folder / f.path().filename());
+        for (const auto& f : fs::directory_iterator(staging))
+            fs::rename(f.path(), folder / f.path().filename());
     } catch (const itk::ExceptionObject& e) {
         fs::remove_all(staging, ec);
         throw OutputError(path + ": cannot write image (" + itkReason(e) + ")");
     } catch (const fs::filesystem_error& e) {
         fs::remove_all(staging, ec);
-        throw OutputError(path + ": cannot move the written image into place (" + e.code().message() + ")");
+        throw OutputError(
+            path + ": cannot move the written image into place (" + e.code().message() + ")");
     }
     fs::remove_all(staging, ec);
 }

@@ -8,7 +8,7 @@ namespace vdbmesh {
 std::string
 axisCodes(const ScanGeometry& g)
 {
-    static const char* positive = "LPS";   // LPS world: +x left, +y posterior, +z superior
+    static const char* positive = "LPS";  // LPS world: +x left, +y posterior, +z superior
     static const char* negative = "RAI";
     std::string codes;
     for (int c = 0; c < 3; ++c) {

@@ -17,8 +17,14 @@ namespace {
 
 // VTK cell types: tetra 10, hexahedron 12, pyramid 14, quadratic tetra 24, quadratic hexahedron 25.
 const InpElementType kTypes[] = {
-    {"C3D4", 4, 10}, {"C3D5", 5, 14}, {"C3D8", 8, 12}, {"C3D8R", 8, 12}, {"C3D8I", 8, 12},
-    {"C3D10", 10, 24}, {"C3D20", 20, 25}, {"C3D20R", 20, 25},
+    {"C3D4", 4, 10},
+    {"C3D5", 5, 14},
+    {"C3D8", 8, 12},
+    {"C3D8R", 8, 12},
+    {"C3D8I", 8, 12},
+    {"C3D10", 10, 24},
+    {"C3D20", 20, 25},
+    {"C3D20R", 20, 25},
 };
 
 using detail::upper;
@@ -84,7 +90,8 @@ public:
     {
         std::uint64_t v = 0;
         const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (r.ec != std::errc() || r.ptr != s.data() + s.size()) fail("expected a positive integer, found '" + s + "'");
+        if (r.ec != std::errc() || r.ptr != s.data() + s.size())
+            fail("expected a positive integer, found '" + s + "'");
         return v;
     }
 
@@ -94,7 +101,8 @@ public:
         const char* b = s.data();
         if (!s.empty() && s[0] == '+') ++b;
         const auto r = std::from_chars(b, s.data() + s.size(), v);
-        if (r.ec != std::errc() || r.ptr != s.data() + s.size()) fail("expected a number, found '" + s + "'");
+        if (r.ec != std::errc() || r.ptr != s.data() + s.size())
+            fail("expected a number, found '" + s + "'");
         return v;
     }
 
@@ -134,7 +142,9 @@ private:
             const auto type = mKeyword.params.find("TYPE");
             if (type == mKeyword.params.end()) fail("*ELEMENT without TYPE");
             const InpElementType* t = findInpElementType(upper(type->second));
-            if (!t) fail("element type " + type->second + " is not a solid type vdbmesh reads (C3D4, C3D5, C3D8, C3D10, C3D20)");
+            if (!t)
+                fail("element type " + type->second +
+                    " is not a solid type vdbmesh reads (C3D4, C3D5, C3D8, C3D10, C3D20)");
             mDeck.elements.push_back(InpElementBlock{t, {}, {}});
             mCurrentSet = upper(mKeyword.params.count("ELSET") ? mKeyword.params["ELSET"] : "");
         } else if (k == "NODE") {
@@ -159,7 +169,8 @@ private:
             const auto items = splitCommas(line);
             if (items.size() < 4) fail("a node needs an id and three coordinates");
             const std::uint64_t id = integer(items[0]);
-            if (!mDeck.nodeIndex.emplace(id, std::uint32_t(mDeck.nodeIds.size())).second) fail("node " + items[0] + " is defined twice");
+            if (!mDeck.nodeIndex.emplace(id, std::uint32_t(mDeck.nodeIds.size())).second)
+                fail("node " + items[0] + " is defined twice");
             mDeck.nodeIds.push_back(id);
             for (int a = 1; a <= 3; ++a) mDeck.nodes.push_back(number(items[a]));
             if (!mCurrentSet.empty()) mDeck.nodeSets[mCurrentSet].push_back(id);
@@ -167,7 +178,8 @@ private:
             for (const auto& item : splitCommas(line)) {
                 if (!item.empty()) mPending.push_back(integer(item));
             }
-            if (mPending.size() >= std::size_t(mDeck.elements.back().type->nodes) + 1) finishElementLine();
+            if (mPending.size() >= std::size_t(mDeck.elements.back().type->nodes) + 1)
+                finishElementLine();
         } else if (k == "NSET" || k == "ELSET") {
             setLine(line, k == "NSET" ? mDeck.nodeSets : mDeck.elementSets);
         }
@@ -180,9 +192,10 @@ private:
         if (mKeyword.params.count("GENERATE")) {
             if (items.size() < 2) fail("GENERATE needs first, last[, step]");
             const std::uint64_t first = integer(items[0]), last = integer(items[1]);
-            const std::uint64_t step = items.size() > 2 && !items[2].empty() ? integer(items[2]) : 1;
+            const std::uint64_t step =
+                items.size() > 2 && !items[2].empty() ? integer(items[2]) : 1;
             if (step == 0 || last < first) fail("GENERATE needs first <= last and a positive step");
-            const std::uint64_t count = (last - first) / step + 1;   // counted: v += step may wrap
+            const std::uint64_t count = (last - first) / step + 1;  // counted: v += step may wrap
             reserveMembers(count);
             for (std::uint64_t i = 0; i < count; ++i) members.push_back(first + i * step);
             return;
@@ -208,10 +221,11 @@ private:
     // element in a handful of sets.
     void reserveMembers(std::uint64_t count)
     {
-        const std::uint64_t limit = kMemberSlack + kMembersPerDefinedId * (mDeck.nodeIds.size() + mElementsDefined);
+        const std::uint64_t limit =
+            kMemberSlack + kMembersPerDefinedId * (mDeck.nodeIds.size() + mElementsDefined);
         if (count > limit || mSetMembers > limit - count) {
-            fail("the sets list more than " + std::to_string(limit) + " ids in all, " + std::to_string(kMembersPerDefinedId) +
-                 " per node and element defined before them");
+            fail("the sets list more than " + std::to_string(limit) + " ids in all, " +
+                std::to_string(kMembersPerDefinedId) + " per node and element defined before them");
         }
         mSetMembers += count;
     }
@@ -221,14 +235,16 @@ private:
         if (mPending.empty()) return;
         InpElementBlock& block = mDeck.elements.back();
         if (mPending.size() != std::size_t(block.type->nodes) + 1) {
-            fail("element " + std::to_string(mPending[0]) + " of type " + block.type->name + " needs " +
-                 std::to_string(block.type->nodes) + " nodes");
+            fail("element " + std::to_string(mPending[0]) + " of type " + block.type->name +
+                " needs " + std::to_string(block.type->nodes) + " nodes");
         }
         block.ids.push_back(mPending[0]);
         ++mElementsDefined;
         for (std::size_t i = 1; i < mPending.size(); ++i) {
             const auto at = mDeck.nodeIndex.find(mPending[i]);
-            if (at == mDeck.nodeIndex.end()) fail("element " + std::to_string(mPending[0]) + " names undefined node " + std::to_string(mPending[i]));
+            if (at == mDeck.nodeIndex.end())
+                fail("element " + std::to_string(mPending[0]) + " names undefined node " +
+                    std::to_string(mPending[i]));
             block.connectivity.push_back(at->second);
         }
         if (!mCurrentSet.empty()) mDeck.elementSets[mCurrentSet].push_back(mPending[0]);
@@ -249,15 +265,22 @@ private:
             const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
             auto vector = [&](std::array<double, 3>& v) {
                 const auto parts = splitCommas(value);
-                if (parts.size() != 3) fail("vdbmesh load comment: " + key + " needs three numbers");
+                if (parts.size() != 3)
+                    fail("vdbmesh load comment: " + key + " needs three numbers");
                 for (int a = 0; a < 3; ++a) v[a] = number(parts[a]);
             };
-            if (key == "case") load.loadCase = value;
-            else if (key == "set") load.reactionSet = upper(value);
-            else if (key == "moment-set") load.momentSet = upper(value);
-            else if (key == "axis") vector(load.axis);
-            else if (key == "centre") vector(load.centre);
-            else if (key == "angle" || key == "displacement") load.value = number(value);
+            if (key == "case")
+                load.loadCase = value;
+            else if (key == "set")
+                load.reactionSet = upper(value);
+            else if (key == "moment-set")
+                load.momentSet = upper(value);
+            else if (key == "axis")
+                vector(load.axis);
+            else if (key == "centre")
+                vector(load.centre);
+            else if (key == "angle" || key == "displacement")
+                load.value = number(value);
         }
     }
 
@@ -265,9 +288,9 @@ private:
     std::size_t mLine = 0;
     KeywordLine mKeyword;
     std::string mCurrentSet;
-    std::vector<std::uint64_t> mPending;   // the element being read (id, nodes...)
+    std::vector<std::uint64_t> mPending;  // the element being read (id, nodes...)
     std::uint64_t mElementsDefined = 0;
-    std::uint64_t mSetMembers = 0;         // in all *NSET and *ELSET data lines so far
+    std::uint64_t mSetMembers = 0;  // in all *NSET and *ELSET data lines so far
     InpDeck mDeck;
 };
 

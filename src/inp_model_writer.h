@@ -27,6 +27,7 @@ putIdList(TextOutput& out, const Ids& ids, Id toZeroBased)
     if (onLine) out.put('\n');
 }
 
-void writeFeModel(TextOutput& out, const VolumeMesh& mesh, const FeModel& model, InpDialect dialect);
+void writeFeModel(
+    TextOutput& out, const VolumeMesh& mesh, const FeModel& model, InpDialect dialect);
 
 }  // namespace vdbmesh::detail

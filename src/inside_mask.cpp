@@ -57,7 +57,8 @@ openvdb::MaskTree::Ptr
 buildCellMask(const openvdb::MaskTree& inside)
 {
     auto cells = std::make_shared<openvdb::MaskTree>(inside);
-    openvdb::tools::dilateActiveValues(*cells, 1, openvdb::tools::NN_FACE_EDGE_VERTEX, openvdb::tools::IGNORE_TILES);
+    openvdb::tools::dilateActiveValues(
+        *cells, 1, openvdb::tools::NN_FACE_EDGE_VERTEX, openvdb::tools::IGNORE_TILES);
     return cells;
 }
 

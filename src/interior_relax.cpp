@@ -53,8 +53,10 @@ struct Star
     // Tet k first, the others in their order.
     void toFront(std::size_t k)
     {
-        std::rotate(tets.begin(), tets.begin() + std::ptrdiff_t(k), tets.begin() + std::ptrdiff_t(k) + 1);
-        std::rotate(slot.begin(), slot.begin() + std::ptrdiff_t(k), slot.begin() + std::ptrdiff_t(k) + 1);
+        std::rotate(
+            tets.begin(), tets.begin() + std::ptrdiff_t(k), tets.begin() + std::ptrdiff_t(k) + 1);
+        std::rotate(
+            slot.begin(), slot.begin() + std::ptrdiff_t(k), slot.begin() + std::ptrdiff_t(k) + 1);
     }
     // The tets by rising margin[k] (ties in their order): the worst first.
     void sortBy(const std::vector<double>& margin)
@@ -104,7 +106,7 @@ movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32
         star.tets.push_back(e);
         star.slot.push_back(at);
         for (int skip = 0; skip < 4; ++skip) {
-            if (skip == at) continue;   // the face opposite v is not at v
+            if (skip == at) continue;  // the face opposite v is not at v
             detail::SurfaceTriangle t{};
             for (int i = 0, k = 0; i < 4; ++i) {
                 if (i != skip) t[std::size_t(k++)] = n[i];
@@ -113,14 +115,17 @@ movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32
         }
     }
     if (star.tets.empty()) return false;
-    std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(
+        faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (std::size_t i = 0; i < faces.size();) {
         std::size_t j = i + 1;
         while (j < faces.size() && faces[j].first == faces[i].first) ++j;
-        if (j - i > 2) return false;   // a face of three tets
+        if (j - i > 2) return false;  // a face of three tets
         if (j - i == 1) {
             const auto& t = faces[i].second;
-            if (!fan || !elements.surfaceNode(t[0]) || !elements.surfaceNode(t[1]) || !elements.surfaceNode(t[2])) return false;
+            if (!fan || !elements.surfaceNode(t[0]) || !elements.surfaceNode(t[1]) ||
+                !elements.surfaceNode(t[2]))
+                return false;
             fan->push_back(t);
         }
         i = j;
@@ -132,7 +137,8 @@ movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32
 // kMinWarpedJacobian everywhere. With `toBeat`, scoring stops (invalid) as soon as the star
 // cannot be better than it: warnings only add up and the margin only falls.
 StarScore
-scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict, const StarScore* toBeat, ScoreTrace& trace)
+scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict,
+    const StarScore* toBeat, ScoreTrace& trace)
 {
     StarScore s;
     trace.margins.clear();
@@ -144,15 +150,21 @@ scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool st
     for (std::size_t k = 0; k < star.tets.size(); ++k) {
         const std::uint32_t* n = elements.nodes(star.tets[k]);
         std::array<Point3, 4> corners;
-        for (int i = 0; i < 4; ++i) corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
-        if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0)) return endAt(k);   // the cheap test first
+        for (int i = 0; i < 4; ++i)
+            corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
+        if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0))
+            return endAt(k);  // the cheap test first
         const ElementQuality q = tetQuality(corners, TetMeasures::WARNING_CRITERIA);
-        if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian))) return endAt(k);
+        if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian)))
+            return endAt(k);
         const double margin = warningMargin(ElementShape::TET, q);
         trace.margins.push_back(margin);
         s.warnings += isWarningElement(ElementShape::TET, q);
         s.margin = std::min(s.margin, margin);
-        if (toBeat && (s.warnings > toBeat->warnings || (s.warnings == toBeat->warnings && s.margin <= toBeat->margin))) return endAt(k);
+        if (toBeat &&
+            (s.warnings > toBeat->warnings ||
+                (s.warnings == toBeat->warnings && s.margin <= toBeat->margin)))
+            return endAt(k);
     }
     return s;
 }
@@ -160,7 +172,8 @@ scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool st
 Point3
 along(const Point3& from, const Point3& to, double t)
 {
-    return {from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]), from[2] + t * (to[2] - from[2])};
+    return {from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]),
+        from[2] + t * (to[2] - from[2])};
 }
 
 // Where a node may go: anywhere (interior nodes), or within `radius` of `anchor` (boundary
@@ -236,11 +249,13 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
             at = p;
         }
     }
-    double step = std::isfinite(leash.radius) ? kFirstLeashStep * leash.radius : kFirstCompassStep * meanEdge;
+    double step =
+        std::isfinite(leash.radius) ? kFirstLeashStep * leash.radius : kFirstCompassStep * meanEdge;
     // Where the last compass move came from: scored, and worse than every later best, so
     // stepping back there cannot be better.
     std::optional<Point3> cameFrom;
-    for (int halvings = 0, moves = 0; halvings <= kCompassHalvings && moves < kCompassMoves && best.warnings > 0;) {
+    for (int halvings = 0, moves = 0;
+         halvings <= kCompassHalvings && moves < kCompassMoves && best.warnings > 0;) {
         Point3 bestHere = at;
         bool found = false;
         for (int axis = 0; axis < 3; ++axis) {
@@ -275,7 +290,8 @@ void
 checkRelaxPasses(int passes)
 {
     if (passes < 0 || passes > kMaxRelaxPasses) {
-        throw ParameterError("improve.relaxPasses", std::to_string(passes), "{improve.relaxPasses} must be in [0, 10]");
+        throw ParameterError("improve.relaxPasses", std::to_string(passes),
+            "{improve.relaxPasses} must be in [0, 10]");
     }
 }
 
@@ -283,7 +299,8 @@ void
 checkRelaxShift(double shiftVoxels)
 {
     if (!(shiftVoxels >= 0.0 && shiftVoxels <= kMaxRelaxShift)) {
-        throw ParameterError("improve.relaxShift", parameterValue(shiftVoxels), "{improve.relaxShift} must be in [0, 0.25]");
+        throw ParameterError("improve.relaxShift", parameterValue(shiftVoxels),
+            "{improve.relaxShift} must be in [0, 0.25]");
     }
 }
 
@@ -295,7 +312,8 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
     if (mesh.quadratic()) throw std::invalid_argument("cannot relax a quadratic mesh");
     InteriorRelaxReport report;
     if (params.passes == 0) return report;
-    if (params.splitHexes) report.splitHexes = detail::splitHexesAtWarningCorners(mesh, params.geometry);
+    if (params.splitHexes)
+        report.splitHexes = detail::splitHexesAtWarningCorners(mesh, params.geometry);
     const MeshElements elements(mesh);
     const NodeElements stars(elements);
     // Which tets are warning elements, kept up to date as nodes move: most nodes have none
@@ -303,7 +321,8 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
     std::vector<std::uint8_t> warning(mesh.tetCount());
     const std::uint64_t hexes = mesh.hexCount();
     auto flag = [&](std::uint64_t e) {
-        warning[e - hexes] = isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(e)));
+        warning[e - hexes] =
+            isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(e)));
     };
     tbb::parallel_for(tbb::blocked_range<std::uint64_t>(hexes, hexes + mesh.tetCount()),
         [&](const tbb::blocked_range<std::uint64_t>& r) {
@@ -318,7 +337,8 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
     double radius = 0.0;
     if (boundary) {
         surface.emplace(mesh, params.geometry);
-        for (std::uint64_t v = firstEdge; v < lastEdge; ++v) anchors.push_back(elements.position(std::uint32_t(v)));
+        for (std::uint64_t v = firstEdge; v < lastEdge; ++v)
+            anchors.push_back(elements.position(std::uint32_t(v)));
         const auto& h = params.geometry.spacing;
         radius = params.boundaryShift * std::cbrt(std::abs(h[0] * h[1] * h[2]));
     }
@@ -336,7 +356,8 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
                 near = elements.isTet(stars.elements[j]) && warning[stars.elements[j] - hexes];
             }
             const bool onBoundary = node >= firstEdge;
-            if (!near || !movableStar(elements, stars, v, star, onBoundary ? &fan : nullptr)) continue;
+            if (!near || !movableStar(elements, stars, v, star, onBoundary ? &fan : nullptr))
+                continue;
             ++report.candidates;
             const Leash leash = onBoundary ? Leash{anchors[node - firstEdge], radius} : Leash{};
             const std::optional<Point3> to = betterPosition(elements, star, v, leash);
@@ -344,12 +365,14 @@ relaxInteriorNodes(VolumeMesh& mesh, const InteriorRelaxParams& params)
             if (onBoundary) {
                 const Point3 from = elements.position(v);
                 elements.setPosition(v, *to);
-                const auto holdsV = [v](const detail::SurfaceTriangle& t) { return t[0] == v || t[1] == v || t[2] == v; };
+                const auto holdsV = [v](const detail::SurfaceTriangle& t) {
+                    return t[0] == v || t[1] == v || t[2] == v;
+                };
                 if (surface->crosses(fan, holdsV)) {
                     elements.setPosition(v, from);
                     continue;
                 }
-                for (const auto& t : fan) surface->add(t);   // indexed where they are now
+                for (const auto& t : fan) surface->add(t);  // indexed where they are now
                 ++report.boundaryMoves;
             } else {
                 elements.setPosition(v, *to);

@@ -36,9 +36,9 @@ onInterrupt(int sig)
     for (int i = 0; i < kSlots; ++i) {
         if (gState[i].load() == 2) ::unlink(gPaths[i]);
     }
-    writeAll(sig == SIGINT ? "vdbmesh: interrupted (SIGINT); unfinished output removed\n"
-             : sig == SIGTERM ? "vdbmesh: terminated (SIGTERM); unfinished output removed\n"
-                              : "vdbmesh: hung up (SIGHUP); unfinished output removed\n");
+    writeAll(sig == SIGINT   ? "vdbmesh: interrupted (SIGINT); unfinished output removed\n"
+            : sig == SIGTERM ? "vdbmesh: terminated (SIGTERM); unfinished output removed\n"
+                             : "vdbmesh: hung up (SIGHUP); unfinished output removed\n");
     ::_exit(128 + sig);
 }
 

@@ -48,7 +48,9 @@ labelsOnGrid(const DenseImage& labels, const DenseImage& grid)
                     l[a] = std::lround(idx[a]);
                     in = in && l[a] >= 0 && l[a] < labels.dims[a];
                 }
-                if (in) out[grid.index(i, j, k)] = std::int32_t(std::lround(labels.values[labels.index(int(l[0]), int(l[1]), int(l[2]))]));
+                if (in)
+                    out[grid.index(i, j, k)] = std::int32_t(
+                        std::lround(labels.values[labels.index(int(l[0]), int(l[1]), int(l[2]))]));
             }
         }
     }
@@ -73,12 +75,14 @@ signedDistanceOfMask(const DenseImage& grid, const std::vector<std::uint8_t>& ma
 }
 
 void
-assignElementLabels(VolumeMesh& mesh, const DenseImage& grid, const std::vector<std::int32_t>& labels,
-    const std::vector<std::int32_t>& chosen)
+assignElementLabels(VolumeMesh& mesh, const DenseImage& grid,
+    const std::vector<std::int32_t>& labels, const std::vector<std::int32_t>& chosen)
 {
     mesh.elementLabel.clear();
     mesh.elementLabel.reserve(mesh.elementCount());
-    auto isChosen = [&](std::int32_t l) { return std::find(chosen.begin(), chosen.end(), l) != chosen.end(); };
+    auto isChosen = [&](std::int32_t l) {
+        return std::find(chosen.begin(), chosen.end(), l) != chosen.end();
+    };
     auto labelAt = [&](const std::uint32_t* nodes, int n) {
         std::array<double, 3> c{0, 0, 0};
         for (int i = 0; i < n; ++i)
@@ -90,11 +94,15 @@ assignElementLabels(VolumeMesh& mesh, const DenseImage& grid, const std::vector<
             for (int dz = -r; dz <= r; ++dz)
                 for (int dy = -r; dy <= r; ++dy)
                     for (int dx = -r; dx <= r; ++dx) {
-                        const long x = std::lround(idx[0]) + dx, y = std::lround(idx[1]) + dy, z = std::lround(idx[2]) + dz;
-                        if (x < 0 || y < 0 || z < 0 || x >= grid.dims[0] || y >= grid.dims[1] || z >= grid.dims[2]) continue;
+                        const long x = std::lround(idx[0]) + dx, y = std::lround(idx[1]) + dy,
+                                   z = std::lround(idx[2]) + dz;
+                        if (x < 0 || y < 0 || z < 0 || x >= grid.dims[0] || y >= grid.dims[1] ||
+                            z >= grid.dims[2])
+                            continue;
                         const std::int32_t l = labels[grid.index(int(x), int(y), int(z))];
                         if (!isChosen(l)) continue;
-                        const double d = (x - idx[0]) * (x - idx[0]) + (y - idx[1]) * (y - idx[1]) + (z - idx[2]) * (z - idx[2]);
+                        const double d = (x - idx[0]) * (x - idx[0]) + (y - idx[1]) * (y - idx[1]) +
+                            (z - idx[2]) * (z - idx[2]);
                         if (d < bestDistance) {
                             bestDistance = d;
                             best = l;
@@ -103,9 +111,12 @@ assignElementLabels(VolumeMesh& mesh, const DenseImage& grid, const std::vector<
         }
         return best;
     };
-    for (std::size_t e = 0; e < mesh.hexCount(); ++e) mesh.elementLabel.push_back(labelAt(&mesh.hexes[8 * e], 8));
-    for (std::size_t e = 0; e < mesh.tetCount(); ++e) mesh.elementLabel.push_back(labelAt(&mesh.tets[4 * e], 4));
-    for (std::size_t e = 0; e < mesh.pyramidCount(); ++e) mesh.elementLabel.push_back(labelAt(&mesh.pyramids[5 * e], 5));
+    for (std::size_t e = 0; e < mesh.hexCount(); ++e)
+        mesh.elementLabel.push_back(labelAt(&mesh.hexes[8 * e], 8));
+    for (std::size_t e = 0; e < mesh.tetCount(); ++e)
+        mesh.elementLabel.push_back(labelAt(&mesh.tets[4 * e], 4));
+    for (std::size_t e = 0; e < mesh.pyramidCount(); ++e)
+        mesh.elementLabel.push_back(labelAt(&mesh.pyramids[5 * e], 5));
 }
 
 }  // namespace vdbmesh

@@ -26,7 +26,9 @@ readLabelNames(const std::string& path)
             if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
             throw InputError(path + ":" + std::to_string(number) + ": expected \"NUMBER NAME\"");
         }
-        if (!(s >> name)) throw InputError(path + ":" + std::to_string(number) + ": label " + std::to_string(label) + " has no name");
+        if (!(s >> name))
+            throw InputError(path + ":" + std::to_string(number) + ": label " +
+                std::to_string(label) + " has no name");
         names[std::int32_t(label)] = name;
     }
     return names;
@@ -47,13 +49,16 @@ parseLabel(const std::string& text, const std::map<std::int32_t, std::string>& n
     if (!text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-')) {
         std::int32_t v = 0;
         const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (r.ec == std::errc::result_out_of_range) throw ParameterError("prepare.labels", text, "{prepare.labels} " + text + ": out of the range of label values");
+        if (r.ec == std::errc::result_out_of_range)
+            throw ParameterError("prepare.labels", text,
+                "{prepare.labels} " + text + ": out of the range of label values");
         if (r.ec == std::errc() && r.ptr == text.data() + text.size()) return v;
     }
     for (const auto& [label, name] : names) {
         if (name == text) return label;
     }
-    throw ParameterError("prepare.labels", text, "{prepare.labels} " + text + ": neither a number nor a name in {prepare.labelNamesFile}");
+    throw ParameterError("prepare.labels", text,
+        "{prepare.labels} " + text + ": neither a number nor a name in {prepare.labelNamesFile}");
 }
 
 }  // namespace vdbmesh

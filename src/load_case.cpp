@@ -63,7 +63,9 @@ choosePinsAndFrame(const VolumeMesh& mesh, FeModel& model)
     LoadFrame& f = model.frame;
     if (f.transformed) {
         const double len = std::sqrt(dot(ab, ab));
-        if (!(len > 0)) throw ParameterError("fe.loadCase", "", "{fe.loadCase}: the inferior node set is a single point across the axis");
+        if (!(len > 0))
+            throw ParameterError("fe.loadCase", "",
+                "{fe.loadCase}: the inferior node set is a single point across the axis");
         for (int a = 0; a < 3; ++a) f.e1[a] = ab[a] / len;
         f.e2 = cross(model.axis, f.e1);
         model.rigidBodyPins = {{nodeA, 1}, {nodeA, 2}, {nodeB, 2}};
@@ -79,13 +81,17 @@ choosePinsAndFrame(const VolumeMesh& mesh, FeModel& model)
 void
 setLoadCase(const VolumeMesh& mesh, const LoadParams& params, FeModel& model)
 {
-    if (std::abs(dot(model.axis, model.axis) - 1.0) > 1e-9) throw ParameterError("fe.axis", "", "{fe.axis}: the model's axis is not a unit vector");
-    if (model.inferiorNodes.empty() || model.superiorNodes.empty()) throw ParameterError("fe.loadCase", "", "{fe.loadCase}: an end node set is empty");
+    if (std::abs(dot(model.axis, model.axis) - 1.0) > 1e-9)
+        throw ParameterError("fe.axis", "", "{fe.axis}: the model's axis is not a unit vector");
+    if (model.inferiorNodes.empty() || model.superiorNodes.empty())
+        throw ParameterError("fe.loadCase", "", "{fe.loadCase}: an end node set is empty");
     std::vector<std::uint32_t> both;
-    std::set_intersection(model.inferiorNodes.begin(), model.inferiorNodes.end(), model.superiorNodes.begin(),
-        model.superiorNodes.end(), std::back_inserter(both));
+    std::set_intersection(model.inferiorNodes.begin(), model.inferiorNodes.end(),
+        model.superiorNodes.begin(), model.superiorNodes.end(), std::back_inserter(both));
     if (!both.empty()) {
-        throw ParameterError("fe.bandMm", "", "{fe.loadCase}: " + std::to_string(both.size()) + " nodes are in both end sets (the body is shorter than two {fe.bandMm} widths)");
+        throw ParameterError("fe.bandMm", "",
+            "{fe.loadCase}: " + std::to_string(both.size()) +
+                " nodes are in both end sets (the body is shorter than two {fe.bandMm} widths)");
     }
     model.loadCase = params.loadCase;
     model.displacement = params.displacement;

@@ -23,7 +23,8 @@ constexpr const char* kIndexMaxKey = "vdbmesh_index_max";
 ScanGeometry
 geometryOfTransform(const std::string& path, const openvdb::math::Transform& xform)
 {
-    if (!xform.isLinear()) throw InputError(path + ": the grid's transform is not linear (frustum?)");
+    if (!xform.isLinear())
+        throw InputError(path + ": the grid's transform is not linear (frustum?)");
     const openvdb::math::Mat4d m = xform.baseMap()->getAffineMap()->getMat4();
     ScanGeometry g;
     for (int c = 0; c < 3; ++c) {
@@ -36,7 +37,8 @@ geometryOfTransform(const std::string& path, const openvdb::math::Transform& xfo
         for (int b = a + 1; b < 3; ++b) {
             double dot = 0;
             for (int r = 0; r < 3; ++r) dot += g.direction[3 * r + a] * g.direction[3 * r + b];
-            if (std::abs(dot) > 1e-6) throw InputError(path + ": the grid's transform has shear; not supported");
+            if (std::abs(dot) > 1e-6)
+                throw InputError(path + ": the grid's transform has shear; not supported");
         }
     }
     return g;
@@ -77,9 +79,13 @@ readVdb(const std::string& path)
         // A grid vdbmesh wrote remembers the image's index box.
         const auto lo = grid->getMetadata<openvdb::Vec3IMetadata>(kIndexMinKey);
         const auto hi = grid->getMetadata<openvdb::Vec3IMetadata>(kIndexMaxKey);
-        if (lo && hi) scan.indexBox = openvdb::CoordBBox(openvdb::Coord(lo->value()), openvdb::Coord(hi->value()));
+        if (lo && hi)
+            scan.indexBox =
+                openvdb::CoordBBox(openvdb::Coord(lo->value()), openvdb::Coord(hi->value()));
         for (auto it = grid->tree().cbeginValueAll(); it; ++it) {
-            if (!std::isfinite(*it)) throw InputError(path + ": grid '" + grid->getName() + "' has NaN or infinite values");
+            if (!std::isfinite(*it))
+                throw InputError(
+                    path + ": grid '" + grid->getName() + "' has NaN or infinite values");
         }
         return scan;
     }
@@ -102,11 +108,13 @@ loadImage(const std::string& path, const LoadOptions& options, std::string* desc
         std::string uid;
         DenseImage image = readDicomSeries(path, options.seriesUid, options.resampleSlices, &uid);
         checkFiniteValues(path, image);
-        if (description) *description = "DICOM series " + uid + (options.resampleSlices ? ", resampled" : "");
+        if (description)
+            *description = "DICOM series " + uid + (options.resampleSlices ? ", resampled" : "");
         return image;
     }
     if (!options.seriesUid.empty() || options.resampleSlices) {
-        throw ParameterError("read.series", "", "{read.series} and {read.resampleSlices} need a DICOM directory, not " + path);
+        throw ParameterError("read.series", "",
+            "{read.series} and {read.resampleSlices} need a DICOM directory, not " + path);
     }
     if (description) *description = "image file";
     return readImage(path);

@@ -22,7 +22,8 @@ availableMemoryBytes()
             break;
         }
     }
-    struct rlimit limit {};
+    struct rlimit limit
+    {};
     if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
         available = std::min<std::size_t>(available, std::size_t(limit.rlim_cur));
     }
@@ -38,7 +39,8 @@ requireMemoryFor(const std::string& what, std::size_t voxels)
         std::ostringstream s;
         s << what << ": " << voxels << " voxels need about "
           << double(voxels) * kBytesPerScanVoxel / double(1 << 30) << " GiB, more than the "
-          << double(available) / double(1 << 30) << " GiB available (is the header broken, or crop the scan)";
+          << double(available) / double(1 << 30)
+          << " GiB available (is the header broken, or crop the scan)";
         throw InputError(s.str());
     }
 }

@@ -24,7 +24,10 @@ public:
     explicit MeshElements(VolumeMesh& mesh) : mMesh(mesh) {}
 
     std::uint64_t count() const { return mMesh.elementCount(); }
-    bool isTet(std::uint64_t e) const { return e >= mMesh.hexCount() && e < mMesh.hexCount() + mMesh.tetCount(); }
+    bool isTet(std::uint64_t e) const
+    {
+        return e >= mMesh.hexCount() && e < mMesh.hexCount() + mMesh.tetCount();
+    }
     int size(std::uint64_t e) const { return e < mMesh.hexCount() ? 8 : isTet(e) ? 4 : 5; }
     std::uint32_t* nodes(std::uint64_t e) const
     {
@@ -33,9 +36,18 @@ public:
         if (e < h + t) return &mMesh.tets[4 * (e - h)];
         return &mMesh.pyramids[5 * (e - h - t)];
     }
-    Point3 position(std::uint32_t v) const { return {mMesh.nodes[3 * v], mMesh.nodes[3 * v + 1], mMesh.nodes[3 * v + 2]}; }
-    void setPosition(std::uint32_t v, const Point3& p) const { std::copy(p.begin(), p.end(), &mMesh.nodes[3 * std::size_t(v)]); }
-    bool surfaceNode(std::uint32_t v) const { return v >= mMesh.cornerNodes && v < mMesh.cornerNodes + mMesh.edgeNodes; }
+    Point3 position(std::uint32_t v) const
+    {
+        return {mMesh.nodes[3 * v], mMesh.nodes[3 * v + 1], mMesh.nodes[3 * v + 2]};
+    }
+    void setPosition(std::uint32_t v, const Point3& p) const
+    {
+        std::copy(p.begin(), p.end(), &mMesh.nodes[3 * std::size_t(v)]);
+    }
+    bool surfaceNode(std::uint32_t v) const
+    {
+        return v >= mMesh.cornerNodes && v < mMesh.cornerNodes + mMesh.edgeNodes;
+    }
     /// Six times the signed volume of tet n.
     double tetVolumeOf(const std::uint32_t* n) const
     {
@@ -44,7 +56,8 @@ public:
     /// Tet n's measures for the warning and error criteria (TetMeasures::WARNING_CRITERIA).
     ElementQuality tetQualityOf(const std::uint32_t* n) const
     {
-        return tetQuality({position(n[0]), position(n[1]), position(n[2]), position(n[3])}, TetMeasures::WARNING_CRITERIA);
+        return tetQuality({position(n[0]), position(n[1]), position(n[2]), position(n[3])},
+            TetMeasures::WARNING_CRITERIA);
     }
     const VolumeMesh& mesh() const { return mMesh; }
 

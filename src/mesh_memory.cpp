@@ -5,7 +5,8 @@
 namespace vdbmesh {
 
 std::uint64_t
-estimateMeshBytes(std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets, std::uint64_t pyramids)
+estimateMeshBytes(
+    std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets, std::uint64_t pyramids)
 {
     // Per node: coordinates, and their copy in the quality pass.
     const std::uint64_t perNode = 24 + 24;
@@ -18,15 +19,18 @@ estimateMeshBytes(std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets, 
 }
 
 void
-requireMeshMemory(std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets, std::uint64_t pyramids, std::uint64_t limit)
+requireMeshMemory(std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets,
+    std::uint64_t pyramids, std::uint64_t limit)
 {
     if (limit == 0) return;
     const std::uint64_t need = estimateMeshBytes(nodes, hexes, tets, pyramids);
     if (need <= limit) return;
     auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
-    throw MemoryLimitError("the mesh (" + std::to_string(nodes) + " nodes, " + std::to_string(hexes + tets + pyramids) +
-                           " elements) needs about " + mib(need) + ", more than the limit of " + mib(limit) +
-                           " ({mesh.maxMemoryBytes}; raise it, raise {prepare.iso} or crop the scan with {prepare.roiIndex})",
+    throw MemoryLimitError("the mesh (" + std::to_string(nodes) + " nodes, " +
+            std::to_string(hexes + tets + pyramids) + " elements) needs about " + mib(need) +
+            ", more than the limit of " + mib(limit) +
+            " ({mesh.maxMemoryBytes}; raise it, raise {prepare.iso} or crop the scan with "
+            "{prepare.roiIndex})",
         need, limit);
 }
 

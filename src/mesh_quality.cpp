@@ -26,7 +26,8 @@ struct Histogram
 };
 
 // The ranges the histograms cover (values outside land in the end bins).
-constexpr Histogram kJacobian{-1, 1, 20}, kAngle{0, 180, 18}, kEdgeRatio{1, 11, 10}, kRadiusRatio{1, 6, 10}, kShape{0, 1, 10};
+constexpr Histogram kJacobian{-1, 1, 20}, kAngle{0, 180, 18}, kEdgeRatio{1, 11, 10},
+    kRadiusRatio{1, 6, 10}, kShape{0, 1, 10};
 
 MeasureRange
 startRange(const Histogram& h)
@@ -49,16 +50,19 @@ add(MeasureRange& r, double v)
     const int bins = int(r.histogram.size());
     const double t = (v - r.lo) / (r.hi - r.lo) * bins;
     // Clamped as a double: a huge finite t does not fit an int (fuzz finding).
-    const int b = std::isfinite(t) ? int(std::clamp(std::floor(t), 0.0, double(bins - 1))) : (t > 0 ? bins - 1 : 0);
+    const int b = std::isfinite(t) ? int(std::clamp(std::floor(t), 0.0, double(bins - 1)))
+                                   : (t > 0 ? bins - 1 : 0);
     ++r.histogram[std::size_t(b)];
 }
 
 nlohmann::json
 rangeJson(const MeasureRange& r)
 {
-    auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    return {{"min", finite(r.min)}, {"max", finite(r.max)}, {"mean", finite(r.mean)}, {"histogram", r.histogram},
-        {"histogram_range", {r.lo, r.hi}}};
+    auto finite = [](double v) {
+        return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    };
+    return {{"min", finite(r.min)}, {"max", finite(r.max)}, {"mean", finite(r.mean)},
+        {"histogram", r.histogram}, {"histogram_range", {r.lo, r.hi}}};
 }
 
 // Faces of each shape as corner positions (ABAQUS order).
@@ -66,8 +70,10 @@ const std::vector<std::vector<int>>&
 facesOf(ElementShape s)
 {
     static const std::vector<std::vector<int>> tet = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
-    static const std::vector<std::vector<int>> pyramid = {{0, 1, 2, 3}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
-    static const std::vector<std::vector<int>> hex = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+    static const std::vector<std::vector<int>> pyramid = {
+        {0, 1, 2, 3}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+    static const std::vector<std::vector<int>> hex = {
+        {0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
     return s == ElementShape::TET ? tet : s == ElementShape::PYRAMID ? pyramid : hex;
 }
 
@@ -108,7 +114,8 @@ sortedFaceKeys(const CornerMesh& mesh)
         [&](const tbb::blocked_range<std::size_t>& r, Extent x) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
                 x.faces += facesOf(mesh.shapes[e]).size();
-                for (std::size_t i = 0; i < cornerCount(mesh.shapes[e]); ++i) x.largestCorner = std::max(x.largestCorner, mesh.corners[e][i]);
+                for (std::size_t i = 0; i < cornerCount(mesh.shapes[e]); ++i)
+                    x.largestCorner = std::max(x.largestCorner, mesh.corners[e][i]);
             }
             return x;
         },
@@ -119,16 +126,19 @@ sortedFaceKeys(const CornerMesh& mesh)
         });
     auto smallestCorner = [&](std::size_t e, const std::vector<int>& f) {
         std::uint32_t m = mesh.corners[e][std::size_t(f[0])];
-        for (std::size_t i = 1; i < f.size(); ++i) m = std::min(m, mesh.corners[e][std::size_t(f[i])]);
+        for (std::size_t i = 1; i < f.size(); ++i)
+            m = std::min(m, mesh.corners[e][std::size_t(f[i])]);
         return m;
     };
     // next[b]: where bucket b's next key goes (first its count, then its start).
     std::vector<std::atomic<std::uint64_t>> next(std::size_t(extent.largestCorner) + 2);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t e = r.begin(); e < r.end(); ++e) {
-            for (const auto& f : facesOf(mesh.shapes[e])) next[smallestCorner(e, f) + 1].fetch_add(1, std::memory_order_relaxed);
-        }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                for (const auto& f : facesOf(mesh.shapes[e]))
+                    next[smallestCorner(e, f) + 1].fetch_add(1, std::memory_order_relaxed);
+            }
+        });
     std::vector<std::uint64_t> start(next.size());
     for (std::size_t b = 1; b < next.size(); ++b) {
         start[b] = start[b - 1] + next[b].load(std::memory_order_relaxed);
@@ -136,16 +146,21 @@ sortedFaceKeys(const CornerMesh& mesh)
     }
     next[0].store(0, std::memory_order_relaxed);
     std::vector<Key> keys(extent.faces);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t e = r.begin(); e < r.end(); ++e) {
-            for (const auto& f : facesOf(mesh.shapes[e])) {
-                keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] = Key::of(faceCorners(mesh, e, f), int(f.size()));
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                for (const auto& f : facesOf(mesh.shapes[e])) {
+                    keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] =
+                        Key::of(faceCorners(mesh, e, f), int(f.size()));
+                }
             }
-        }
-    });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, start.size() - 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t b = r.begin(); b < r.end(); ++b) std::sort(keys.begin() + std::ptrdiff_t(start[b]), keys.begin() + std::ptrdiff_t(start[b + 1]));
-    });
+        });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, start.size() - 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t b = r.begin(); b < r.end(); ++b)
+                std::sort(keys.begin() + std::ptrdiff_t(start[b]),
+                    keys.begin() + std::ptrdiff_t(start[b + 1]));
+        });
     return keys;
 }
 
@@ -193,8 +208,12 @@ countFaces(const CornerMesh& mesh, MeshQuality& q)
         single.insert(single.end(), part.single.begin(), part.single.end());
     }
     // A quad met by the two triangles of a diagonal split is a transition face, not boundary.
-    auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) { return Key::of({a, b, c, 0}, 3); };
-    auto unmatched = [&](const Key& k) { return std::binary_search(single.begin(), single.end(), k); };
+    auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        return Key::of({a, b, c, 0}, 3);
+    };
+    auto unmatched = [&](const Key& k) {
+        return std::binary_search(single.begin(), single.end(), k);
+    };
     const std::uint64_t transitions = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, mesh.shapes.size()), std::uint64_t(0),
         [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t n) {
@@ -203,8 +222,10 @@ countFaces(const CornerMesh& mesh, MeshQuality& q)
                     if (f.size() != 4) continue;
                     const Corners c = faceCorners(mesh, e, f);
                     if (!unmatched(Key::of(c, 4))) continue;
-                    const bool split02 = unmatched(tri(c[0], c[1], c[2])) && unmatched(tri(c[0], c[2], c[3]));
-                    const bool split13 = unmatched(tri(c[1], c[2], c[3])) && unmatched(tri(c[1], c[3], c[0]));
+                    const bool split02 =
+                        unmatched(tri(c[0], c[1], c[2])) && unmatched(tri(c[0], c[2], c[3]));
+                    const bool split13 =
+                        unmatched(tri(c[1], c[2], c[3])) && unmatched(tri(c[1], c[3], c[0]));
                     n += split02 || split13;
                 }
             }
@@ -212,18 +233,20 @@ countFaces(const CornerMesh& mesh, MeshQuality& q)
         },
         std::plus<>());
     q.transitionFaces += transitions;
-    q.boundaryFaces -= 3 * transitions;   // each quad and its two triangles were counted as boundary
+    q.boundaryFaces -= 3 * transitions;  // each quad and its two triangles were counted as boundary
 }
 
 }  // namespace
 
 void
-CornerMesh::add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners, const std::string& typeName)
+CornerMesh::add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners,
+    const std::string& typeName)
 {
     // Elements come in runs of one type: the last type is the usual answer.
     std::size_t t = typeOf.empty() ? 0 : typeOf.back();
     if (t >= typeNames.size() || typeNames[t] != typeName) {
-        t = std::size_t(std::find(typeNames.begin(), typeNames.end(), typeName) - typeNames.begin());
+        t = std::size_t(
+            std::find(typeNames.begin(), typeNames.end(), typeName) - typeNames.begin());
         if (t == typeNames.size()) {
             if (t == 256) throw std::invalid_argument("more than 256 element types");
             typeNames.push_back(typeName);
@@ -263,13 +286,15 @@ cornerMeshOf(const VolumeMesh& mesh)
         if (elements == 0) continue;
         const auto type = std::uint8_t(c.typeNames.size());
         c.typeNames.push_back(b.type);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, elements), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                c.shapes[first + e] = b.shape;
-                std::copy_n(&b.connectivity[e * b.count], b.count, c.corners[first + e].begin());
-                c.typeOf[first + e] = type;
-            }
-        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, elements),
+            [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                    c.shapes[first + e] = b.shape;
+                    std::copy_n(
+                        &b.connectivity[e * b.count], b.count, c.corners[first + e].begin());
+                    c.typeOf[first + e] = type;
+                }
+            });
         first += elements;
     }
     return c;
@@ -294,7 +319,7 @@ cornerMeshOf(const InpDeck& deck)
                 shape = ElementShape::PYRAMID;
                 std::copy(k, k + 5, corners.begin());
             } else if (k[4] == k[5] && k[4] == k[6] && k[4] == k[7]) {
-                shape = ElementShape::PYRAMID;   // collapsed brick: judged by the pyramid's own map
+                shape = ElementShape::PYRAMID;  // collapsed brick: judged by the pyramid's own map
                 std::copy(k, k + 5, corners.begin());
                 name += " (pyramid)";
             } else {
@@ -330,7 +355,7 @@ merge(MeasureRange& into, const MeasureRange& part)
 {
     into.min = std::min(into.min, part.min);
     into.max = std::max(into.max, part.max);
-    into.mean += part.mean;   // a sum until measureMeshQuality divides
+    into.mean += part.mean;  // a sum until measureMeshQuality divides
     for (std::size_t b = 0; b < into.histogram.size(); ++b) into.histogram[b] += part.histogram[b];
 }
 
@@ -342,9 +367,11 @@ merge(TypeQuality& into, const TypeQuality& part)
     into.warnings += part.warnings;
     into.strictWarnings += part.strictWarnings;
     into.volume += part.volume;
-    for (auto [a, b] : {std::pair{&into.scaledJacobian, &part.scaledJacobian}, {&into.minDihedral, &part.minDihedral},
-             {&into.maxDihedral, &part.maxDihedral}, {&into.minFaceAngle, &part.minFaceAngle}, {&into.maxFaceAngle, &part.maxFaceAngle},
-             {&into.edgeRatio, &part.edgeRatio}, {&into.radiusRatio, &part.radiusRatio}, {&into.shapeFactor, &part.shapeFactor}}) {
+    for (auto [a, b] : {std::pair{&into.scaledJacobian, &part.scaledJacobian},
+             {&into.minDihedral, &part.minDihedral}, {&into.maxDihedral, &part.maxDihedral},
+             {&into.minFaceAngle, &part.minFaceAngle}, {&into.maxFaceAngle, &part.maxFaceAngle},
+             {&into.edgeRatio, &part.edgeRatio}, {&into.radiusRatio, &part.radiusRatio},
+             {&into.shapeFactor, &part.shapeFactor}}) {
         merge(*a, *b);
     }
 }
@@ -368,9 +395,15 @@ measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
             };
             ElementQuality m;
             switch (mesh.shapes[e]) {
-            case ElementShape::TET: m = tetQuality({at(0), at(1), at(2), at(3)}); break;
-            case ElementShape::PYRAMID: m = pyramidQuality({at(0), at(1), at(2), at(3), at(4)}); break;
-            case ElementShape::HEX: m = hexQuality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)}); break;
+                case ElementShape::TET:
+                    m = tetQuality({at(0), at(1), at(2), at(3)});
+                    break;
+                case ElementShape::PYRAMID:
+                    m = pyramidQuality({at(0), at(1), at(2), at(3), at(4)});
+                    break;
+                case ElementShape::HEX:
+                    m = hexQuality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)});
+                    break;
             }
             TypeQuality& t = types[mesh.typeOf[e]];
             ++t.elements;
@@ -398,12 +431,15 @@ measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
     for (const auto& types : partial) {
         for (std::size_t i = 0; i < types.size(); ++i) merge(byType[i], types[i]);
     }
-    std::sort(byType.begin(), byType.end(), [](const TypeQuality& a, const TypeQuality& b) { return a.type < b.type; });
+    std::sort(byType.begin(), byType.end(),
+        [](const TypeQuality& a, const TypeQuality& b) { return a.type < b.type; });
     for (auto& t : byType) {
-        for (MeasureRange* r : {&t.scaledJacobian, &t.minDihedral, &t.maxDihedral, &t.minFaceAngle, &t.maxFaceAngle, &t.edgeRatio}) {
+        for (MeasureRange* r : {&t.scaledJacobian, &t.minDihedral, &t.maxDihedral, &t.minFaceAngle,
+                 &t.maxFaceAngle, &t.edgeRatio}) {
             r->mean /= double(t.elements);
         }
-        const std::uint64_t tets = std::accumulate(t.radiusRatio.histogram.begin(), t.radiusRatio.histogram.end(), std::uint64_t(0));
+        const std::uint64_t tets = std::accumulate(
+            t.radiusRatio.histogram.begin(), t.radiusRatio.histogram.end(), std::uint64_t(0));
         if (tets) {
             t.radiusRatio.mean /= double(tets);
             t.shapeFactor.mean /= double(tets);
@@ -422,14 +458,19 @@ measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
 nlohmann::json
 qualityJson(const MeshQuality& q)
 {
-    auto percent = [](std::uint64_t part, std::uint64_t whole) { return whole ? 100.0 * double(part) / double(whole) : 0.0; };
+    auto percent = [](std::uint64_t part, std::uint64_t whole) {
+        return whole ? 100.0 * double(part) / double(whole) : 0.0;
+    };
     nlohmann::json types = nlohmann::json::array();
     for (const auto& t : q.types) {
-        nlohmann::json row = {{"type", t.type}, {"elements", t.elements}, {"volume_mm3", t.volume}, {"errors", t.errors},
-            {"warnings", t.warnings}, {"warnings_percent", percent(t.warnings, t.elements)},
+        nlohmann::json row = {{"type", t.type}, {"elements", t.elements}, {"volume_mm3", t.volume},
+            {"errors", t.errors}, {"warnings", t.warnings},
+            {"warnings_percent", percent(t.warnings, t.elements)},
             {"strict_warnings", t.strictWarnings}, {"scaled_jacobian", rangeJson(t.scaledJacobian)},
-            {"min_dihedral_deg", rangeJson(t.minDihedral)}, {"max_dihedral_deg", rangeJson(t.maxDihedral)},
-            {"min_face_angle_deg", rangeJson(t.minFaceAngle)}, {"max_face_angle_deg", rangeJson(t.maxFaceAngle)},
+            {"min_dihedral_deg", rangeJson(t.minDihedral)},
+            {"max_dihedral_deg", rangeJson(t.maxDihedral)},
+            {"min_face_angle_deg", rangeJson(t.minFaceAngle)},
+            {"max_face_angle_deg", rangeJson(t.maxFaceAngle)},
             {"edge_ratio", rangeJson(t.edgeRatio)}};
         if (t.type.rfind("C3D4", 0) == 0 || t.type.rfind("C3D10", 0) == 0) {
             row["radius_ratio"] = rangeJson(t.radiusRatio);
@@ -438,19 +479,29 @@ qualityJson(const MeshQuality& q)
         types.push_back(row);
     }
     const QualityCriteria& c = q.criteria;
-    return {{"elements", q.elements}, {"volume_mm3", q.volume}, {"errors", q.errors}, {"warnings", q.warnings},
-        {"warnings_percent", percent(q.warnings, q.elements)}, {"strict_warnings", q.strictWarnings},
+    return {{"elements", q.elements}, {"volume_mm3", q.volume}, {"errors", q.errors},
+        {"warnings", q.warnings}, {"warnings_percent", percent(q.warnings, q.elements)},
+        {"strict_warnings", q.strictWarnings},
         {"strict_warnings_percent", percent(q.strictWarnings, q.elements)}, {"types", types},
-        {"faces", {{"boundary", q.boundaryFaces}, {"interior", q.interiorFaces}, {"overshared", q.oversharedFaces},
-                      {"transition", q.transitionFaces}}},
+        {"faces",
+            {{"boundary", q.boundaryFaces}, {"interior", q.interiorFaces},
+                {"overshared", q.oversharedFaces}, {"transition", q.transitionFaces}}},
         {"criteria",
             {{"error", "volume <= 0 or scaled Jacobian <= 0"},
-                {"warning_tet", {{"shape_factor_below", c.tetShapeFactorMin}, {"face_angle_outside_deg", {c.tetFaceAngleMin, c.tetFaceAngleMax}},
-                                    {"edge_ratio_above", c.edgeRatioMax}}},
-                {"warning_hex", {{"face_angle_outside_deg", {c.hexFaceAngleMin, c.hexFaceAngleMax}}, {"edge_ratio_above", c.edgeRatioMax}}},
-                {"warning_pyramid", {{"face_angle_outside_deg", {c.tetFaceAngleMin, c.tetFaceAngleMax}}, {"edge_ratio_above", c.edgeRatioMax}}},
-                {"strict", {{"dihedral_outside_deg", {c.strictDihedralMin, c.strictDihedralMax}},
-                               {"radius_ratio_above", c.strictRadiusRatioMax}, {"scaled_jacobian_below", c.strictScaledJacobianMin}}}}}};
+                {"warning_tet",
+                    {{"shape_factor_below", c.tetShapeFactorMin},
+                        {"face_angle_outside_deg", {c.tetFaceAngleMin, c.tetFaceAngleMax}},
+                        {"edge_ratio_above", c.edgeRatioMax}}},
+                {"warning_hex",
+                    {{"face_angle_outside_deg", {c.hexFaceAngleMin, c.hexFaceAngleMax}},
+                        {"edge_ratio_above", c.edgeRatioMax}}},
+                {"warning_pyramid",
+                    {{"face_angle_outside_deg", {c.tetFaceAngleMin, c.tetFaceAngleMax}},
+                        {"edge_ratio_above", c.edgeRatioMax}}},
+                {"strict",
+                    {{"dihedral_outside_deg", {c.strictDihedralMin, c.strictDihedralMax}},
+                        {"radius_ratio_above", c.strictRadiusRatioMax},
+                        {"scaled_jacobian_below", c.strictScaledJacobianMin}}}}}};
 }
 
 std::string
@@ -458,27 +509,34 @@ qualityTable(const MeshQuality& q)
 {
     std::string out;
     char line[256];
-    std::snprintf(line, sizeof line, "%-18s %10s %12s %8s %8s %8s %8s %9s %9s\n", "type", "elements", "volume mm3", "min SJ",
-        "min dih", "max dih", "errors", "warn %", "strict %");
+    std::snprintf(line, sizeof line, "%-18s %10s %12s %8s %8s %8s %8s %9s %9s\n", "type",
+        "elements", "volume mm3", "min SJ", "min dih", "max dih", "errors", "warn %", "strict %");
     out += line;
-    auto row = [&](const std::string& name, std::uint64_t n, double volume, double sj, double lo, double hi, std::uint64_t errors,
-                   std::uint64_t warnings, std::uint64_t strict) {
-        const double w = n ? 100.0 * double(warnings) / double(n) : 0, s = n ? 100.0 * double(strict) / double(n) : 0;
-        std::snprintf(line, sizeof line, "%-18s %10llu %12.6g %8.3f %8.2f %8.2f %8llu %9.3f %9.3f\n", name.c_str(),
-            static_cast<unsigned long long>(n), volume, sj, lo, hi, static_cast<unsigned long long>(errors), w, s);
+    auto row = [&](const std::string& name, std::uint64_t n, double volume, double sj, double lo,
+                   double hi, std::uint64_t errors, std::uint64_t warnings, std::uint64_t strict) {
+        const double w = n ? 100.0 * double(warnings) / double(n) : 0,
+                     s = n ? 100.0 * double(strict) / double(n) : 0;
+        std::snprintf(line, sizeof line,
+            "%-18s %10llu %12.6g %8.3f %8.2f %8.2f %8llu %9.3f %9.3f\n", name.c_str(),
+            static_cast<unsigned long long>(n), volume, sj, lo, hi,
+            static_cast<unsigned long long>(errors), w, s);
         out += line;
     };
     double sj = INFINITY, lo = INFINITY, hi = -INFINITY;
     for (const auto& t : q.types) {
-        row(t.type, t.elements, t.volume, t.scaledJacobian.min, t.minDihedral.min, t.maxDihedral.max, t.errors, t.warnings, t.strictWarnings);
+        row(t.type, t.elements, t.volume, t.scaledJacobian.min, t.minDihedral.min,
+            t.maxDihedral.max, t.errors, t.warnings, t.strictWarnings);
         sj = std::min(sj, t.scaledJacobian.min);
         lo = std::min(lo, t.minDihedral.min);
         hi = std::max(hi, t.maxDihedral.max);
     }
     row("all", q.elements, q.volume, sj, lo, hi, q.errors, q.warnings, q.strictWarnings);
-    std::snprintf(line, sizeof line, "faces: %llu boundary, %llu interior, %llu transition, %llu shared by more than two\n",
-        static_cast<unsigned long long>(q.boundaryFaces), static_cast<unsigned long long>(q.interiorFaces),
-        static_cast<unsigned long long>(q.transitionFaces), static_cast<unsigned long long>(q.oversharedFaces));
+    std::snprintf(line, sizeof line,
+        "faces: %llu boundary, %llu interior, %llu transition, %llu shared by more than two\n",
+        static_cast<unsigned long long>(q.boundaryFaces),
+        static_cast<unsigned long long>(q.interiorFaces),
+        static_cast<unsigned long long>(q.transitionFaces),
+        static_cast<unsigned long long>(q.oversharedFaces));
     out += line;
     return out;
 }

@@ -47,14 +47,12 @@ using IdAccessor = openvdb::tree::ValueAccessor<const UInt32Tree>;
 
 constexpr std::uint64_t kMaxId = std::uint64_t(std::numeric_limits<std::int32_t>::max());
 
-
 // ---- inside mask and cell mask -------------------------------------------------------------
-
 
 // ---- per-leaf halo -------------------------------------------------------------------------
 
-constexpr int H = 10;   // halo width: leaf voxels 0..7 plus 8, 9 from the upper neighbours
-constexpr int C = 9;    // cells whose case a leaf needs: its own 0..7 and the next one
+constexpr int H = 10;  // halo width: leaf voxels 0..7 plus 8, 9 from the upper neighbours
+constexpr int C = 9;   // cells whose case a leaf needs: its own 0..7 and the next one
 
 struct LeafHalo
 {
@@ -80,7 +78,8 @@ struct LeafHalo
                         for (int x = x0; x < x1; ++x)
                             for (int y = y0; y < y1; ++y)
                                 for (int z = z0; z < z1; ++z)
-                                    value[v(x, y, z)] = d[((x - x0) << 6) + ((y - y0) << 3) + (z - z0)];
+                                    value[v(x, y, z)] =
+                                        d[((x - x0) << 6) + ((y - y0) << 3) + (z - z0)];
                     } else {
                         // No leaf: a tile or the background, constant over this 8^3 block.
                         const float tileValue = acc.getValue(o);
@@ -96,7 +95,8 @@ struct LeafHalo
                 for (int z = 0; z < C; ++z) {
                     unsigned cs = 0;
                     for (int k = 0; k < 8; ++k) {
-                        if (isInside(value[v(x + (k & 1), y + ((k >> 1) & 1), z + ((k >> 2) & 1))], iso)) {
+                        if (isInside(value[v(x + (k & 1), y + ((k >> 1) & 1), z + ((k >> 2) & 1))],
+                                iso)) {
                             cs |= 1u << k;
                         }
                     }
@@ -214,8 +214,7 @@ class GridMesher
 public:
     GridMesher(const Scan& scan, const MeshParams& params)
         : mScan(scan), mParams(params), mInfo(caseInfos(params.mode))
-    {
-    }
+    {}
 
     VolumeMesh run()
     {
@@ -254,8 +253,9 @@ public:
         }
         const std::uint64_t nodes = total.corners + total.edges + total.centres;
         if (nodes > kMaxId || total.hexes + total.tets + total.pyramids > kMaxId) {
-            throw UsageError("the mesh would need more than 2^31 - 1 node or element ids "
-                                        "(ABAQUS and VTK readers use 32-bit ids); raise {prepare.iso} or crop the scan");
+            throw UsageError(
+                "the mesh would need more than 2^31 - 1 node or element ids "
+                "(ABAQUS and VTK readers use 32-bit ids); raise {prepare.iso} or crop the scan");
         }
         requireMeshMemory(nodes, total.hexes, total.tets, total.pyramids, mParams.maxMemoryBytes);
         VolumeMesh mesh;
@@ -266,8 +266,8 @@ public:
         // Hundreds of MB zero-filled, and first touched, on the threads rather than on one: this
         // was the mesher's largest serial part (0.05 s of the vertebra 256^3's "classify" stage,
         // 0.3 s on memory the machine had not touched yet).
-        tbb::parallel_invoke([&] { mesh.nodes.resize(3 * nodes); }, [&] { mesh.hexes.resize(8 * total.hexes); },
-            [&] { mesh.tets.resize(4 * total.tets); },
+        tbb::parallel_invoke([&] { mesh.nodes.resize(3 * nodes); },
+            [&] { mesh.hexes.resize(8 * total.hexes); }, [&] { mesh.tets.resize(4 * total.tets); },
             [&] {
                 mesh.hexCase.resize(total.hexes);
                 mesh.tetCase.resize(total.tets);
@@ -283,7 +283,8 @@ public:
         cornerIds.voxelizeActiveTiles();
         firstEdgeIds.voxelizeActiveTiles();
         openvdb::tree::LeafManager<UInt32Tree> cornerLeaves(cornerIds), edgeLeaves(firstEdgeIds);
-        if (cornerLeaves.leafCount() != cells.leafCount() || edgeLeaves.leafCount() != cells.leafCount()) {
+        if (cornerLeaves.leafCount() != cells.leafCount() ||
+            edgeLeaves.leafCount() != cells.leafCount()) {
             throw std::logic_error("id trees do not match the cell mask");
         }
         tbb::parallel_for(cells.leafRange(), [&](const auto& range) {
@@ -308,7 +309,7 @@ public:
                 emitLeaf(*halo, base[it.pos()], total, cornerAcc, edgeAcc, mesh);
             }
         });
-        mParams.progress.checkCancel();   // a cancel skips the leaves left, so the mesh is not whole
+        mParams.progress.checkCancel();  // a cancel skips the leaves left, so the mesh is not whole
         return mesh;
     }
 
@@ -353,7 +354,7 @@ private:
                 writeNode(mesh, corner++, gi, gj, gk);
             }
             edgeLeaf.setValueOnly(n, std::uint32_t(edge));
-            const int edgesOfVoxel[3] = {0, 4, 8};   // +x, +y, +z from corner 0
+            const int edgesOfVoxel[3] = {0, 4, 8};  // +x, +y, +z from corner 0
             for (int a = 0; a < 3; ++a) {
                 if (!edgeCrosses(cs, edgesOfVoxel[a])) continue;
                 const float f0 = h.at(x, y, z);
@@ -361,10 +362,11 @@ private:
                 const bool lowInside = isInside(f0, mParams.iso);
                 const double t = lowInside ? edgeParameter(f0, f1, mParams.iso, mParams.sdf)
                                            : edgeParameter(f1, f0, mParams.iso, mParams.sdf);
-                const double s = lowInside ? t : 1.0 - t;   // from the lower corner
+                const double s = lowInside ? t : 1.0 - t;  // from the lower corner
                 writeNode(mesh, edge++, gi + (a == 0) * s, gj + (a == 1) * s, gk + (a == 2) * s);
             }
-            if (cs != 255 && mInfo[cs].centre) writeNode(mesh, centre++, gi + 0.5, gj + 0.5, gk + 0.5);
+            if (cs != 255 && mInfo[cs].centre)
+                writeNode(mesh, centre++, gi + 0.5, gj + 0.5, gk + 0.5);
         }
     }
 
@@ -394,9 +396,11 @@ private:
                 const bool ownerInside = isInside(h.at(ox, oy, oz), mParams.iso);
                 std::uint32_t rank = 0;
                 for (int a = 0; a < edgeAxis(e); ++a) {
-                    rank += isInside(h.at(ox + (a == 0), oy + (a == 1), oz + (a == 2)), mParams.iso) != ownerInside;
+                    rank += isInside(h.at(ox + (a == 0), oy + (a == 1), oz + (a == 2)),
+                                mParams.iso) != ownerInside;
                 }
-                vid[kEdgeVertexBase + e] = edgeAcc.getValue(cell.offsetBy(off[0], off[1], off[2])) + rank;
+                vid[kEdgeVertexBase + e] =
+                    edgeAcc.getValue(cell.offsetBy(off[0], off[1], off[2])) + rank;
             }
             if (cs == 255) {
                 if (mParams.mode == ElementMode::TET) {
@@ -404,7 +408,7 @@ private:
                 } else {
                     std::uint32_t* out = &mesh.hexes[8 * hex];
                     for (int i = 0; i < 8; ++i) out[i] = vid[kHexNodeOrder[i]];
-                    if (mMirrored) {   // swap bottom and top faces: positive again
+                    if (mMirrored) {  // swap bottom and top faces: positive again
                         for (int i = 0; i < 4; ++i) std::swap(out[i], out[i + 4]);
                     }
                     mesh.hexCase[hex++] = 255;
@@ -413,11 +417,12 @@ private:
             }
             const auto& info = mInfo[cs];
             if (info.centre) vid[kCentreVertex] = std::uint32_t(centre++);
-            for (const auto& t : info.entry.tets) putTet(mesh, tet++, vid, {t[0], t[1], t[2], t[3]}, cs);
+            for (const auto& t : info.entry.tets)
+                putTet(mesh, tet++, vid, {t[0], t[1], t[2], t[3]}, cs);
             for (const auto& p : info.entry.pyramids) {
                 std::uint32_t* out = &mesh.pyramids[5 * pyr];
                 for (int i = 0; i < 5; ++i) out[i] = vid[p[i]];
-                if (mMirrored) std::swap(out[1], out[3]);   // reverse the base
+                if (mMirrored) std::swap(out[1], out[3]);  // reverse the base
                 mesh.pyramidCase[pyr++] = std::uint8_t(cs);
             }
         }
@@ -441,16 +446,20 @@ private:
 
 }  // namespace
 
-VolumeMesh meshVoxels(const Scan& scan, const MeshParams& params);   // mesh_voxels.cpp
+VolumeMesh meshVoxels(const Scan& scan, const MeshParams& params);  // mesh_voxels.cpp
 
 const char*
 elementModeName(ElementMode mode)
 {
     switch (mode) {
-    case ElementMode::HEX_TET: return "hex-tet";
-    case ElementMode::HEX_PYRAMID_TET: return "hex-pyramid-tet";
-    case ElementMode::TET: return "tet";
-    case ElementMode::VOXEL: return "voxel";
+        case ElementMode::HEX_TET:
+            return "hex-tet";
+        case ElementMode::HEX_PYRAMID_TET:
+            return "hex-pyramid-tet";
+        case ElementMode::TET:
+            return "tet";
+        case ElementMode::VOXEL:
+            return "voxel";
     }
     return "?";
 }
@@ -458,28 +467,33 @@ elementModeName(ElementMode mode)
 ElementMode
 parseElementMode(const std::string& name)
 {
-    for (auto m : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET, ElementMode::VOXEL}) {
+    for (auto m : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET,
+             ElementMode::VOXEL}) {
         if (name == elementModeName(m)) return m;
     }
-    throw UsageError("unknown mode '" + name + "' (expected hex-tet, hex-pyramid-tet, tet or voxel)");
+    throw UsageError(
+        "unknown mode '" + name + "' (expected hex-tet, hex-pyramid-tet, tet or voxel)");
 }
 
 void
 checkMeshParams(const MeshParams& params)
 {
     if (!(params.sdf >= 0.0 && params.sdf <= 1.0)) {
-        throw ParameterError("mesh.sdf", parameterValue(params.sdf), "{mesh.sdf} must be in [0, 1]");
+        throw ParameterError(
+            "mesh.sdf", parameterValue(params.sdf), "{mesh.sdf} must be in [0, 1]");
     }
     checkWarpAlpha(params.warpAlpha);
     if (params.warpAlpha > 0.0 && params.mode == ElementMode::VOXEL) {
         throw ParameterError("improve.warpAlpha", parameterValue(params.warpAlpha),
-            "{improve.warpAlpha} does not apply to voxel mode (its nodes are voxel corners, not a surface)");
+            "{improve.warpAlpha} does not apply to voxel mode (its nodes are voxel corners, not a "
+            "surface)");
     }
     checkRelaxPasses(params.passes());
     checkRelaxShift(params.relaxShift);
     if (params.passes() > 0 && params.mode == ElementMode::VOXEL) {
         throw ParameterError("improve.relaxPasses", std::to_string(params.passes()),
-            "{improve.relaxPasses} does not apply to voxel mode (its elements are the voxels themselves)");
+            "{improve.relaxPasses} does not apply to voxel mode (its elements are the voxels "
+            "themselves)");
     }
 }
 
@@ -490,8 +504,8 @@ meshScan(const Scan& scan, const MeshParams& params)
     checkMeshParams(params);
     if (isInside(scan.grid->background(), params.iso)) {
         std::ostringstream s;
-        s << "isovalue " << params.iso << " is at or below the scan's minimum " << scan.grid->background()
-          << ": the whole scan and everything around it would be inside";
+        s << "isovalue " << params.iso << " is at or below the scan's minimum "
+          << scan.grid->background() << ": the whole scan and everything around it would be inside";
         throw EmptyMeshError(s.str());
     }
     if (params.mode == ElementMode::VOXEL) return meshVoxels(scan, params);
@@ -514,7 +528,8 @@ meshScan(const Scan& scan, const MeshParams& params)
     if (params.edgeNodeEdges) {
         params.edgeNodeEdges->clear();
         for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v) {
-            const std::array<double, 3> p{mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
+            const std::array<double, 3> p{
+                mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
             params.edgeNodeEdges->push_back(latticeEdgeOf(scan.geometry, p).key());
         }
     }
@@ -522,7 +537,8 @@ meshScan(const Scan& scan, const MeshParams& params)
         params.progress.start(Stage::RELAX);
         InteriorRelaxParams relax;
         relax.passes = params.passes();
-        relax.splitHexes = params.mode == ElementMode::HEX_TET && params.warpAlpha > 0.0;   // the warp's new warnings
+        relax.splitHexes = params.mode == ElementMode::HEX_TET &&
+            params.warpAlpha > 0.0;  // the warp's new warnings
         relax.geometry = scan.geometry;
         relax.boundaryShift = params.relaxShift;
         relax.progress.cancel = params.progress.cancel;

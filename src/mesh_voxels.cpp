@@ -30,8 +30,8 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     // Dual nodes of inside voxels lie at v + {0,1}^3: dilating covers them (a superset).
     params.progress.start(Stage::NODE_MASK);
     MaskTree nodeMask(*inside);
-    openvdb::tools::dilateActiveValues(nodeMask, 1, openvdb::tools::NN_FACE_EDGE_VERTEX,
-        openvdb::tools::IGNORE_TILES);
+    openvdb::tools::dilateActiveValues(
+        nodeMask, 1, openvdb::tools::NN_FACE_EDGE_VERTEX, openvdb::tools::IGNORE_TILES);
 
     params.progress.start(Stage::NUMBER);
     openvdb::tree::LeafManager<const MaskTree> nodeLeaves(nodeMask);
@@ -48,7 +48,8 @@ meshVoxels(const Scan& scan, const MeshParams& params)
         openvdb::tree::ValueAccessor<const MaskTree> acc(*inside);
         for (auto it = range.begin(); it && !params.progress.cancelled(); ++it) {
             std::uint64_t n = 0;
-            for (openvdb::Index i = 0; i < MaskTree::LeafNodeType::SIZE; ++i) n += used(acc, it->offsetToGlobalCoord(i));
+            for (openvdb::Index i = 0; i < MaskTree::LeafNodeType::SIZE; ++i)
+                n += used(acc, it->offsetToGlobalCoord(i));
             nodeBase[it.pos() + 1] = n;
         }
     });
@@ -75,7 +76,8 @@ meshVoxels(const Scan& scan, const MeshParams& params)
         openvdb::tree::ValueAccessor<const MaskTree> acc(*inside);
         for (auto it = range.begin(); it && !params.progress.cancelled(); ++it) {
             auto& idLeaf = idLeaves.leaf(it.pos());
-            if (idLeaf.origin() != it->origin()) throw std::logic_error("id tree leaf order differs");
+            if (idLeaf.origin() != it->origin())
+                throw std::logic_error("id tree leaf order differs");
             std::uint64_t id = nodeBase[it.pos()];
             for (openvdb::Index i = 0; i < MaskTree::LeafNodeType::SIZE; ++i) {
                 const Coord d = it->offsetToGlobalCoord(i);
@@ -107,7 +109,7 @@ meshVoxels(const Scan& scan, const MeshParams& params)
             }
         }
     });
-    params.progress.checkCancel();   // a cancel skips the leaves left, so the mesh is not whole
+    params.progress.checkCancel();  // a cancel skips the leaves left, so the mesh is not whole
     return mesh;
 }
 

@@ -33,14 +33,31 @@ unsigned
 niftiVoxelBytes(int datatype)
 {
     switch (datatype) {
-    case 2: case 256: return 1;                     // uint8, int8
-    case 4: case 512: return 2;                     // int16, uint16
-    case 8: case 16: case 768: case 2304: return 4;   // int32, float32, uint32, RGBA32
-    case 128: return 3;                             // RGB24
-    case 32: case 64: case 1024: case 1280: return 8;   // complex64, float64, int64, uint64
-    case 1536: case 1792: return 16;                // float128, complex128
-    case 2048: return 32;                           // complex256
-    default: return 0;
+        case 2:
+        case 256:
+            return 1;  // uint8, int8
+        case 4:
+        case 512:
+            return 2;  // int16, uint16
+        case 8:
+        case 16:
+        case 768:
+        case 2304:
+            return 4;  // int32, float32, uint32, RGBA32
+        case 128:
+            return 3;  // RGB24
+        case 32:
+        case 64:
+        case 1024:
+        case 1280:
+            return 8;  // complex64, float64, int64, uint64
+        case 1536:
+        case 1792:
+            return 16;  // float128, complex128
+        case 2048:
+            return 32;  // complex256
+        default:
+            return 0;
     }
 }
 
@@ -86,7 +103,8 @@ readNiftiLayout(const std::string& path, gzFile f)
     // niftilib reads a dimension <= 0 as 1, so this does too (a fuzz finding: counted as 0,
     // the data check passed and ITK allocated 20483 x 1 x 11375 floats for a 369-byte file).
     std::uint64_t voxels = 1;
-    for (int d = 1; d <= std::min(ndim, 7); ++d) voxels *= std::uint64_t(std::max<std::int16_t>(get16(40 + 2 * d), 1));
+    for (int d = 1; d <= std::min(ndim, 7); ++d)
+        voxels *= std::uint64_t(std::max<std::int16_t>(get16(40 + 2 * d), 1));
     const int datatype = get16(70);
     const int bitpix = get16(72);
     // Spacing and orientation within physical bounds: ITK's reader aborts the whole process
@@ -96,39 +114,46 @@ readNiftiLayout(const std::string& path, gzFile f)
         const float s = getFloat(76 + 4 * a);
         if (!(s >= kMinSpacingMm && s <= kMaxSpacingMm)) {
             std::ostringstream m;
-            m << path << ": voxel spacing (pixdim[" << a << "]) is " << s << "; it must be positive, "
-              << kMinSpacingMm << " to " << kMaxSpacingMm << " mm";
+            m << path << ": voxel spacing (pixdim[" << a << "]) is " << s
+              << "; it must be positive, " << kMinSpacingMm << " to " << kMaxSpacingMm << " mm";
             throw InputError(m.str());
         }
     }
-    auto bounded = [](float v) { return std::abs(v) <= kMaxCoordinateMm; };   // false for NaN
+    auto bounded = [](float v) { return std::abs(v) <= kMaxCoordinateMm; };  // false for NaN
     for (std::size_t at : {76u, 256u, 260u, 264u, 268u, 272u, 276u}) {
-        if (!bounded(getFloat(at))) throw InputError(path + ": the orientation (qform) has NaN, infinite or absurd values");
+        if (!bounded(getFloat(at)))
+            throw InputError(path + ": the orientation (qform) has NaN, infinite or absurd values");
     }
     for (std::size_t at = 280; at < 328; at += 4) {
-        if (!bounded(getFloat(at))) throw InputError(path + ": the orientation (sform) has NaN, infinite or absurd values");
+        if (!bounded(getFloat(at)))
+            throw InputError(path + ": the orientation (sform) has NaN, infinite or absurd values");
     }
-    if (get16(254) > 0) {   // sform_code: the sform is used; its columns are the voxel axes
+    if (get16(254) > 0) {  // sform_code: the sform is used; its columns are the voxel axes
         for (int c = 0; c < 3; ++c) {
             double norm2 = 0;
-            for (int r = 0; r < 3; ++r) norm2 += std::pow(double(getFloat(280 + 16 * r + 4 * c)), 2);
-            if (!(std::sqrt(norm2) >= kMinSpacingMm)) throw InputError(path + ": the sform maps a voxel axis to (almost) nothing");
+            for (int r = 0; r < 3; ++r)
+                norm2 += std::pow(double(getFloat(280 + 16 * r + 4 * c)), 2);
+            if (!(std::sqrt(norm2) >= kMinSpacingMm))
+                throw InputError(path + ": the sform maps a voxel axis to (almost) nothing");
         }
     }
     const float voxOffset = getFloat(108);
-    if (ndim < 1 || ndim > 7) return std::nullopt;   // ITK refuses the header
+    if (ndim < 1 || ndim > 7) return std::nullopt;  // ITK refuses the header
     if (voxels > std::numeric_limits<std::uint64_t>::max() / 16 || !(voxOffset < 0x1p62f)) {
         throw InputError(path + ": the header's dimensions or data offset are impossibly large");
     }
     // ITK sizes its buffer by the datatype (bitpix only when the datatype is unknown to us):
     // the data must be in the file before that buffer is allocated.
-    const unsigned voxelBytes = niftiVoxelBytes(datatype) ? niftiVoxelBytes(datatype) : unsigned(std::max(bitpix, 0) / 8);
+    const unsigned voxelBytes =
+        niftiVoxelBytes(datatype) ? niftiVoxelBytes(datatype) : unsigned(std::max(bitpix, 0) / 8);
     if (voxelBytes == 0) {
-        throw InputError(path + ": NIfTI datatype " + std::to_string(datatype) + " (bitpix " + std::to_string(bitpix) + ") has no voxel size");
+        throw InputError(path + ": NIfTI datatype " + std::to_string(datatype) + " (bitpix " +
+            std::to_string(bitpix) + ") has no voxel size");
     }
     NiftiLayout layout;
     layout.swapped = swapped;
-    for (int a = 0; a < 3; ++a) layout.dims[a] = a < ndim ? std::max<std::int16_t>(get16(42 + 2 * a), 1) : 1;
+    for (int a = 0; a < 3; ++a)
+        layout.dims[a] = a < ndim ? std::max<std::int16_t>(get16(42 + 2 * a), 1) : 1;
     layout.voxels = voxels;
     layout.datatype = datatype;
     layout.voxelBytes = voxelBytes;
@@ -171,9 +196,11 @@ checkNifti(const std::string& path, bool withData)
         if (n <= 0) break;
         const auto* bytes = reinterpret_cast<const unsigned char*>(buffer.data());
         if (isFloat32) {
-            for (int i = 0; i + 4 <= n; i += 4) nonFinite += !std::isfinite(field<float>(bytes, std::size_t(i), swapped));
+            for (int i = 0; i + 4 <= n; i += 4)
+                nonFinite += !std::isfinite(field<float>(bytes, std::size_t(i), swapped));
         } else if (isFloat64) {
-            for (int i = 0; i + 8 <= n; i += 8) nonFinite += !std::isfinite(field<double>(bytes, std::size_t(i), swapped));
+            for (int i = 0; i + 8 <= n; i += 8)
+                nonFinite += !std::isfinite(field<double>(bytes, std::size_t(i), swapped));
         }
         got += std::size_t(n);
     }

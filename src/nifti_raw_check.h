@@ -16,13 +16,13 @@ namespace vdbmesh::detail {
 /// @brief Where a NIfTI-1 file's voxels are and how they are stored.
 struct NiftiLayout
 {
-    bool swapped = false;                 ///< written on a machine of the other byte order
-    std::array<int, 3> dims{1, 1, 1};     ///< dim[1..3], a dimension <= 0 read as 1 (niftilib)
-    std::uint64_t voxels = 0;             ///< all dimensions, as niftilib counts them
+    bool swapped = false;              ///< written on a machine of the other byte order
+    std::array<int, 3> dims{1, 1, 1};  ///< dim[1..3], a dimension <= 0 read as 1 (niftilib)
+    std::uint64_t voxels = 0;          ///< all dimensions, as niftilib counts them
     int datatype = 0;
     unsigned voxelBytes = 0;
-    std::uint64_t dataOffset = 352;       ///< of the first voxel, from the start of the file
-    float sclSlope = 0, sclInter = 0;     ///< value = slope * stored + inter, unless slope is 0
+    std::uint64_t dataOffset = 352;    ///< of the first voxel, from the start of the file
+    float sclSlope = 0, sclInter = 0;  ///< value = slope * stored + inter, unless slope is 0
 };
 
 /// @brief Reads and checks the 348-byte header from `f` (positioned at the start) as

@@ -72,32 +72,35 @@ sdEllipticCylinder(const Vec3& p, const Vec3& c, double rx, double ry, double hz
 double
 sdVertebra(const Vec3& p)
 {
-    double d = sdEllipticCylinder(p, {0, -8, 0}, 22, 17, 13);          // body
+    double d = sdEllipticCylinder(p, {0, -8, 0}, 22, 17, 13);  // body
     // The neural arch: a ring around the canal, as a box minus the canal cylinder.
-    const double arch = std::max(sdBox(p, {0, 19, 0}, {14, 9, 7}),
-                                -sdEllipticCylinder(p, {0, 17, 0}, 10, 8, 20));
+    const double arch =
+        std::max(sdBox(p, {0, 19, 0}, {14, 9, 7}), -sdEllipticCylinder(p, {0, 17, 0}, 10, 8, 20));
     d = std::min(d, arch);
-    d = std::min(d, sdBox(p, {0, 36, -2}, {3.5, 10, 6}));                 // spinous process
-    d = std::min(d, sdBox(p, {-25, 16, 0}, {12, 3.5, 4}));               // transverse processes
+    d = std::min(d, sdBox(p, {0, 36, -2}, {3.5, 10, 6}));   // spinous process
+    d = std::min(d, sdBox(p, {-25, 16, 0}, {12, 3.5, 4}));  // transverse processes
     d = std::min(d, sdBox(p, {25, 16, 0}, {12, 3.5, 4}));
     return d;
 }
 
-constexpr double kVertebraPitch = 40.0;   // mm between vertebra centres in the spine
+constexpr double kVertebraPitch = 40.0;  // mm between vertebra centres in the spine
 constexpr int kSpineVertebrae = 5;
 
 struct Extent
 {
-    Vec3 size;   // field of view in mm
+    Vec3 size;  // field of view in mm
 };
 
 Extent
 defaultExtent(const PhantomParams& p)
 {
     switch (p.shape) {
-    case PhantomShape::VERTEBRA: return {{80, 80, 40}};
-    case PhantomShape::SPINE: return {{80, 80, kVertebraPitch * kSpineVertebrae}};
-    default: return {{50, 50, 50}};
+        case PhantomShape::VERTEBRA:
+            return {{80, 80, 40}};
+        case PhantomShape::SPINE:
+            return {{80, 80, kVertebraPitch * kSpineVertebrae}};
+        default:
+            return {{50, 50, 50}};
     }
 }
 
@@ -117,8 +120,8 @@ parsePhantomShape(const std::string& name)
     if (name == "torus") return PhantomShape::TORUS;
     if (name == "vertebra") return PhantomShape::VERTEBRA;
     if (name == "spine") return PhantomShape::SPINE;
-    throw std::invalid_argument("unknown phantom '" + name +
-                                "' (expected sphere, cylinder, torus, vertebra or spine)");
+    throw std::invalid_argument(
+        "unknown phantom '" + name + "' (expected sphere, cylinder, torus, vertebra or spine)");
 }
 
 double
@@ -128,13 +131,15 @@ phantomSignedDistance(const PhantomParams& params, const std::array<double, 3>& 
     const Vec3 size = defaultExtent(params).size;
     const double smallest = std::min({size[0], size[1], size[2]});
     switch (params.shape) {
-    case PhantomShape::SPHERE: return sdSphere(p, params.radius.value_or(0.35 * smallest));
-    case PhantomShape::CYLINDER:
-        return sdCylinder(p, params.radius.value_or(0.35 * smallest),
-            0.5 * params.length.value_or(0.7 * size[2]));
-    case PhantomShape::TORUS:
-        return sdTorus(p, 0.3 * smallest, params.radius.value_or(0.12 * smallest));
-    default: throw std::invalid_argument("no analytic distance for this phantom");
+        case PhantomShape::SPHERE:
+            return sdSphere(p, params.radius.value_or(0.35 * smallest));
+        case PhantomShape::CYLINDER:
+            return sdCylinder(p, params.radius.value_or(0.35 * smallest),
+                0.5 * params.length.value_or(0.7 * size[2]));
+        case PhantomShape::TORUS:
+            return sdTorus(p, 0.3 * smallest, params.radius.value_or(0.12 * smallest));
+        default:
+            throw std::invalid_argument("no analytic distance for this phantom");
     }
 }
 
@@ -156,8 +161,8 @@ makePhantom(const PhantomParams& params)
     image.geometry.direction = params.direction;
     // Default origin: the volume centre at world (0,0,0).
     for (int a = 0; a < 3; ++a) image.geometry.origin[a] = 0;
-    Vec3 centreOffset = image.geometry.indexToWorld(0.5 * (params.dims[0] - 1),
-        0.5 * (params.dims[1] - 1), 0.5 * (params.dims[2] - 1));
+    Vec3 centreOffset = image.geometry.indexToWorld(
+        0.5 * (params.dims[0] - 1), 0.5 * (params.dims[1] - 1), 0.5 * (params.dims[2] - 1));
     for (int a = 0; a < 3; ++a) {
         image.geometry.origin[a] = params.origin ? (*params.origin)[a] : -centreOffset[a];
     }
@@ -184,13 +189,16 @@ makePhantom(const PhantomParams& params)
                         const double zc = (v - 0.5 * (count - 1)) * kVertebraPitch;
                         d = std::min(d, sdVertebra({p[0], p[1], p[2] - zc}));
                         if (v + 1 < count) {
-                            disc = std::min(disc, sdEllipticCylinder(p, {0, -8, zc + 0.5 * kVertebraPitch}, 21, 16, 7.5));
+                            disc = std::min(disc,
+                                sdEllipticCylinder(
+                                    p, {0, -8, zc + 0.5 * kVertebraPitch}, 21, 16, 7.5));
                         }
                     }
-                    constexpr double shell = 1.5;   // cortical thickness, mm
+                    constexpr double shell = 1.5;  // cortical thickness, mm
                     double bone = -d < shell ? 1000.0 : 250.0;
                     if (noisy && bone < 1000.0) bone = std::max(bone + noise(rng), 160.0);
-                    value = std::max(bone * linearRamp(d, rampWidth), 80.0 * linearRamp(disc, rampWidth));
+                    value = std::max(
+                        bone * linearRamp(d, rampWidth), 80.0 * linearRamp(disc, rampWidth));
                 } else {
                     value = 1000.0 * linearRamp(phantomSignedDistance(params, p), rampWidth);
                 }

@@ -14,14 +14,16 @@ namespace vdbmesh {
 namespace {
 
 PrepareReport::Part
-part(const std::array<int, 3>& dims, const ScanGeometry& geometry, const RunComponents& labels, std::size_t id, double voxelVolume)
+part(const std::array<int, 3>& dims, const ScanGeometry& geometry, const RunComponents& labels,
+    std::size_t id, double voxelVolume)
 {
     PrepareReport::Part p;
     p.voxels = labels.sizes[id];
     p.volumeMm3 = double(p.voxels) * voxelVolume;
     const std::uint64_t first = labels.firstVoxel[id];
     const std::uint64_t nx = std::uint64_t(dims[0]), ny = std::uint64_t(dims[1]);
-    p.worldPoint = geometry.indexToWorld(double(first % nx), double((first / nx) % ny), double(first / (nx * ny)));
+    p.worldPoint = geometry.indexToWorld(
+        double(first % nx), double((first / nx) % ny), double(first / (nx * ny)));
     return p;
 }
 
@@ -51,7 +53,8 @@ forEachVoxel(const MaskRuns& runs, Apply apply)
     const std::uint64_t nx = std::uint64_t(runs.dims[0]);
     for (std::uint64_t r = 0; r < runs.rowCount(); ++r) {
         for (std::uint64_t i = runs.rowStart[r]; i < runs.rowStart[r + 1]; ++i) {
-            for (std::int32_t x = runs.runs[i].begin; x < runs.runs[i].end; ++x) apply(r * nx + std::uint64_t(x));
+            for (std::int32_t x = runs.runs[i].begin; x < runs.runs[i].end; ++x)
+                apply(r * nx + std::uint64_t(x));
         }
     }
 }
@@ -68,7 +71,8 @@ planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const Prep
     const RunComponents solid = labelRuns(inside, Connectivity::FACE_EDGE_18);
     std::vector<std::size_t> order(solid.sizes.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return solid.sizes[a] > solid.sizes[b]; });
+    std::stable_sort(order.begin(), order.end(),
+        [&](auto a, auto b) { return solid.sizes[a] > solid.sizes[b]; });
     for (auto id : order) report.components.push_back(part(dims, geometry, solid, id, voxelVolume));
 
     // Which inside components stay.
@@ -87,10 +91,15 @@ planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const Prep
             long ijk[3];
             for (int c = 0; c < 3; ++c) {
                 ijk[c] = std::lround(idx[c]);
-                if (ijk[c] < 0 || ijk[c] >= dims[c]) throw ParameterError("prepare.seeds", where.str(), "{prepare.seeds} " + where.str() + " mm lies outside the scan");
+                if (ijk[c] < 0 || ijk[c] >= dims[c])
+                    throw ParameterError("prepare.seeds", where.str(),
+                        "{prepare.seeds} " + where.str() + " mm lies outside the scan");
             }
-            const std::int64_t run = inside.runAt(std::uint64_t(ijk[1] + long(dims[1]) * ijk[2]), std::int32_t(ijk[0]));
-            if (run < 0) throw ParameterError("prepare.seeds", where.str(), "{prepare.seeds} " + where.str() + " mm is not inside (value < iso)");
+            const std::int64_t run =
+                inside.runAt(std::uint64_t(ijk[1] + long(dims[1]) * ijk[2]), std::int32_t(ijk[0]));
+            if (run < 0)
+                throw ParameterError("prepare.seeds", where.str(),
+                    "{prepare.seeds} " + where.str() + " mm is not inside (value < iso)");
             seeded[std::size_t(solid.runId[std::size_t(run)])] = true;
         }
         for (std::size_t c = 0; c < keep.size(); ++c) keep[c] = keep[c] && seeded[c];
@@ -105,7 +114,8 @@ planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const Prep
 
     // Cavities: outside components (6-connected, the mesh's outside connectivity) that do not
     // reach the border, after removal.
-    const MaskRuns outside = complementRuns(selectRuns(inside, solid, [&](std::size_t c) { return bool(keep[c]); }));
+    const MaskRuns outside =
+        complementRuns(selectRuns(inside, solid, [&](std::size_t c) { return bool(keep[c]); }));
     const RunComponents empty = labelRuns(outside, Connectivity::FACE_6);
     for (std::size_t c = 0; c < empty.sizes.size(); ++c) {
         if (empty.touchesBorder[c]) continue;
@@ -114,7 +124,8 @@ planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const Prep
         ++report.filledCavities;
         report.filledVoxels += empty.sizes[c];
     }
-    plan.filled = selectRuns(outside, empty, [&](std::size_t c) { return params.fillCavities && !empty.touchesBorder[c]; });
+    plan.filled = selectRuns(outside, empty,
+        [&](std::size_t c) { return params.fillCavities && !empty.touchesBorder[c]; });
     return plan;
 }
 
@@ -123,31 +134,40 @@ prepareField(DenseImage& image, const PrepareParams& params)
 {
     std::uint64_t grownVoxels = 0;
     if (!std::isnan(params.hysteresisLow)) {
-        if (!(params.hysteresisLow < params.iso)) throw ParameterError("prepare.hysteresisLow", parameterValue(params.hysteresisLow), "{prepare.hysteresisLow} must be below {prepare.iso}");
+        if (!(params.hysteresisLow < params.iso))
+            throw ParameterError("prepare.hysteresisLow", parameterValue(params.hysteresisLow),
+                "{prepare.hysteresisLow} must be below {prepare.iso}");
         std::vector<std::uint8_t> candidate(image.values.size());
-        for (std::size_t i = 0; i < candidate.size(); ++i) candidate[i] = isInside(image.values[i], params.hysteresisLow);
-        const ComponentLabels grown = labelComponents(candidate, image.dims, 1, Connectivity::FACE_EDGE_18);
+        for (std::size_t i = 0; i < candidate.size(); ++i)
+            candidate[i] = isInside(image.values[i], params.hysteresisLow);
+        const ComponentLabels grown =
+            labelComponents(candidate, image.dims, 1, Connectivity::FACE_EDGE_18);
         std::vector<bool> seeded(grown.sizes.size(), false);
         for (std::size_t i = 0; i < candidate.size(); ++i) {
-            if (grown.id[i] >= 0 && isInside(image.values[i], params.iso)) seeded[std::size_t(grown.id[i])] = true;
+            if (grown.id[i] >= 0 && isInside(image.values[i], params.iso))
+                seeded[std::size_t(grown.id[i])] = true;
         }
         const float iso = float(params.iso);
         for (std::size_t i = 0; i < candidate.size(); ++i) {
-            if (grown.id[i] >= 0 && seeded[std::size_t(grown.id[i])] && !isInside(image.values[i], params.iso)) {
+            if (grown.id[i] >= 0 && seeded[std::size_t(grown.id[i])] &&
+                !isInside(image.values[i], params.iso)) {
                 image.values[i] = std::max(image.values[i], iso);
                 ++grownVoxels;
             }
         }
     }
     std::vector<std::uint8_t> inside(image.values.size());
-    for (std::size_t i = 0; i < inside.size(); ++i) inside[i] = isInside(image.values[i], params.iso);
-    const PreparePlan plan = planPreparation(maskRuns(inside, image.dims, 1), image.geometry, params);
+    for (std::size_t i = 0; i < inside.size(); ++i)
+        inside[i] = isInside(image.values[i], params.iso);
+    const PreparePlan plan =
+        planPreparation(maskRuns(inside, image.dims, 1), image.geometry, params);
     inside = {};
 
     const float background = *std::min_element(image.values.begin(), image.values.end());
     forEachVoxel(plan.removed, [&](std::uint64_t i) { image.values[i] = background; });
     const float filled = float(params.iso);
-    forEachVoxel(plan.filled, [&](std::uint64_t i) { image.values[i] = std::max(image.values[i], filled); });
+    forEachVoxel(
+        plan.filled, [&](std::uint64_t i) { image.values[i] = std::max(image.values[i], filled); });
     PrepareReport report = plan.report;
     report.grownVoxels = grownVoxels;
     return report;

@@ -16,13 +16,13 @@ denseToScan(const DenseImage& image)
     openvdb::initialize();
     const float background = *std::min_element(image.values.begin(), image.values.end());
     Scan scan;
-    scan.indexBox = openvdb::CoordBBox(openvdb::Coord(0),
-        openvdb::Coord(image.dims[0] - 1, image.dims[1] - 1, image.dims[2] - 1));
+    scan.indexBox = openvdb::CoordBBox(
+        openvdb::Coord(0), openvdb::Coord(image.dims[0] - 1, image.dims[1] - 1, image.dims[2] - 1));
     scan.geometry = image.geometry;
     scan.grid = openvdb::FloatGrid::create(background);
 
-    const openvdb::CoordBBox box(openvdb::Coord(0),
-        openvdb::Coord(image.dims[0] - 1, image.dims[1] - 1, image.dims[2] - 1));
+    const openvdb::CoordBBox box(
+        openvdb::Coord(0), openvdb::Coord(image.dims[0] - 1, image.dims[1] - 1, image.dims[2] - 1));
     openvdb::tools::Dense<const float, openvdb::tools::LayoutXYZ> dense(box, image.values.data());
     // Tolerance 0: every value other than the background is stored exactly.
     openvdb::tools::copyFromDense(dense, *scan.grid, /*tolerance=*/0.0f);

@@ -34,12 +34,16 @@ constexpr int kSlab = int(Leaf::DIM);
 float
 insideThreshold(double iso)
 {
-    if (std::isnan(iso)) return std::numeric_limits<float>::infinity();   // nothing is >= NaN (values are finite)
-    if (!(iso > -double(std::numeric_limits<float>::max()))) return -std::numeric_limits<float>::infinity();
-    if (!(iso <= double(std::numeric_limits<float>::max()))) return std::numeric_limits<float>::infinity();
+    if (std::isnan(iso))
+        return std::numeric_limits<float>::infinity();  // nothing is >= NaN (values are finite)
+    if (!(iso > -double(std::numeric_limits<float>::max())))
+        return -std::numeric_limits<float>::infinity();
+    if (!(iso <= double(std::numeric_limits<float>::max())))
+        return std::numeric_limits<float>::infinity();
     float f = float(iso);
     if (double(f) < iso) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    while (f > -std::numeric_limits<float>::max() && double(std::nextafter(f, -std::numeric_limits<float>::infinity())) >= iso) {
+    while (f > -std::numeric_limits<float>::max() &&
+        double(std::nextafter(f, -std::numeric_limits<float>::infinity())) >= iso) {
         f = std::nextafter(f, -std::numeric_limits<float>::infinity());
     }
     return f;
@@ -56,12 +60,13 @@ struct SliceSummary
 };
 
 SliceSummary
-summariseSlice(const float* __restrict values, std::size_t n, float threshold, std::uint8_t* __restrict inside)
+summariseSlice(
+    const float* __restrict values, std::size_t n, float threshold, std::uint8_t* __restrict inside)
 {
     constexpr std::size_t kLanes = 16;
     float lane[kLanes];
     std::fill(lane, lane + kLanes, std::numeric_limits<float>::infinity());
-    std::uint32_t nonFinite = 0;   // an exponent of all ones: NaN or infinity
+    std::uint32_t nonFinite = 0;  // an exponent of all ones: NaN or infinity
     auto visit = [&](std::size_t i, float& least) {
         const float v = values[i];
         least = v < least ? v : least;
@@ -106,14 +111,16 @@ canStreamScan(const std::string& path)
 StreamedScan
 streamScan(const std::string& path, const PrepareParams& params, const Progress& progress)
 {
-    if (!std::isnan(params.hysteresisLow)) throw std::invalid_argument("streamScan: hysteresis needs the whole image");
+    if (!std::isnan(params.hysteresisLow))
+        throw std::invalid_argument("streamScan: hysteresis needs the whole image");
     // Memory for the ring of 18 float slices, 8 near-inside byte slices and a byte slice per
     // thread: about 84 bytes a slice voxel, 7 slices at the 12 bytes a voxel of memory_budget.h.
     // The grid grows with the bone actually read, which the file's size bounds.
     const ImageHeader header = readImageHeader(path, 7);
     detail::NiftiSliceReader reader(path);
     if (!reader.convertible() || reader.dims() != header.dims) {
-        throw InputError(path + ": cannot be read slice by slice (its NIfTI header and ITK disagree on the size)");
+        throw InputError(path +
+            ": cannot be read slice by slice (its NIfTI header and ITK disagree on the size)");
     }
     openvdb::initialize();
     const float threshold = insideThreshold(params.iso);
@@ -132,10 +139,11 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
     std::vector<float> sliceMinimum(ringCount);
     std::vector<char> sliceFinite(ringCount);
     auto throwNonFinite = [&](const float* v, int z) {
-        const std::size_t i = std::size_t(std::find_if(v, v + plane, [](float x) { return !std::isfinite(x); }) - v);
+        const std::size_t i =
+            std::size_t(std::find_if(v, v + plane, [](float x) { return !std::isfinite(x); }) - v);
         std::ostringstream m;
-        m << path << ": voxel value(s) are NaN or infinite (the first at index " << i % std::size_t(nx) << "," << i / std::size_t(nx)
-          << "," << z << ")";
+        m << path << ": voxel value(s) are NaN or infinite (the first at index "
+          << i % std::size_t(nx) << "," << i / std::size_t(nx) << "," << z << ")";
         throw InputError(m.str());
     };
     std::vector<std::vector<MaskRuns::Run>> sliceRuns(ringCount);
@@ -164,9 +172,11 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
             for (int y = 0; y < ny; ++y) {
                 const std::uint8_t* row = in + std::size_t(y) * std::size_t(nx);
                 for (std::int32_t x = 0; x < nx;) {
-                    const void* next = std::memchr(row + x, 1, std::size_t(nx - x));   // most of a row is outside
+                    const void* next =
+                        std::memchr(row + x, 1, std::size_t(nx - x));  // most of a row is outside
                     if (!next) break;
-                    const std::int32_t begin = std::int32_t(static_cast<const std::uint8_t*>(next) - row);
+                    const std::int32_t begin =
+                        std::int32_t(static_cast<const std::uint8_t*>(next) - row);
                     x = begin;
                     while (x < nx && row[x]) ++x;
                     runs.push_back({begin, x});
@@ -176,7 +186,8 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
         });
         for (int z = first; z < upTo; ++z) {
             const std::size_t r = std::size_t(z % ringSlices);
-            if (!sliceFinite[r]) throwNonFinite(&values[slot(z)], z);   // the first such slice, whatever the threads
+            if (!sliceFinite[r])
+                throwNonFinite(&values[slot(z)], z);  // the first such slice, whatever the threads
             minimum = std::min(minimum, sliceMinimum[r]);
             std::uint32_t begin = 0;
             for (const std::uint32_t end : sliceRowEnds[r]) {
@@ -196,14 +207,15 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
         const int z1 = std::min(z0 + kSlab, nz);
         const int needed = std::min(z1 + 1, nz);
         if (nextSlices.valid()) nextSlices.get();
-        if (slicesRead < needed) {   // the first slab
+        if (slicesRead < needed) {  // the first slab
             readSlices(slicesRead, needed);
             slicesRead = needed;
         }
         analyseSlices(needed);
         // The next slab's slices, read while this one is built.
         const int readFrom = slicesRead, readTo = std::min(slicesRead + kSlab, nz);
-        if (readFrom < readTo) nextSlices = std::async(std::launch::async, readSlices, readFrom, readTo);
+        if (readFrom < readTo)
+            nextSlices = std::async(std::launch::async, readSlices, readFrom, readTo);
         slicesRead = readTo;
         // Near an inside voxel: the runs of the 9 rows around, each widened by one along x.
         tbb::parallel_for(z0, z1, [&](int z) {
@@ -216,9 +228,11 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
                 for (int y = 0; y < ny; ++y) {
                     const std::uint32_t end = sliceRowEnds[r][std::size_t(y)];
                     for (std::uint32_t i = begin; i < end; ++i) {
-                        const int x0 = std::max(runs[i].begin - 1, 0), x1 = std::min(runs[i].end + 1, nx);
+                        const int x0 = std::max(runs[i].begin - 1, 0),
+                                  x1 = std::min(runs[i].end + 1, nx);
                         for (int yy = std::max(y - 1, 0); yy <= std::min(y + 1, ny - 1); ++yy) {
-                            std::memset(out + std::size_t(yy) * std::size_t(nx) + std::size_t(x0), 1, std::size_t(x1 - x0));
+                            std::memset(out + std::size_t(yy) * std::size_t(nx) + std::size_t(x0),
+                                1, std::size_t(x1 - x0));
                         }
                     }
                     begin = end;
@@ -226,14 +240,16 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
             }
         });
         tbb::parallel_for(std::size_t(0), leaves.size(), [&](std::size_t column) {
-            const int x0 = int(column % std::size_t(columnsX)) * kSlab, y0 = int(column / std::size_t(columnsX)) * kSlab;
+            const int x0 = int(column % std::size_t(columnsX)) * kSlab,
+                      y0 = int(column / std::size_t(columnsX)) * kSlab;
             Leaf* leaf = nullptr;
             const int xEnd = std::min(x0 + kSlab, nx);
             for (int z = z0; z < z1; ++z) {
                 const std::uint8_t* n = &near[std::size_t(z - z0) * plane];
                 const float* v = &values[slot(z)];
                 for (int y = y0; y < std::min(y0 + kSlab, ny); ++y) {
-                    if (!anyNear(n + std::size_t(x0) + std::size_t(y) * std::size_t(nx), xEnd - x0)) continue;
+                    if (!anyNear(n + std::size_t(x0) + std::size_t(y) * std::size_t(nx), xEnd - x0))
+                        continue;
                     for (int x = x0; x < xEnd; ++x) {
                         const std::size_t i = std::size_t(x) + std::size_t(y) * std::size_t(nx);
                         if (!n[i]) continue;
@@ -260,16 +276,19 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
         for (std::uint64_t r = 0; r < runs.rowCount(); ++r) {
             const int y = int(r % std::uint64_t(ny)), z = int(r / std::uint64_t(ny));
             for (std::uint64_t i = runs.rowStart[r]; i < runs.rowStart[r + 1]; ++i) {
-                for (int x = runs.runs[i].begin; x < runs.runs[i].end; ++x) apply(openvdb::Coord(x, y, z));
+                for (int x = runs.runs[i].begin; x < runs.runs[i].end; ++x)
+                    apply(openvdb::Coord(x, y, z));
             }
         }
     };
     forEachVoxel(plan.removed, [&](const openvdb::Coord& c) { acc.setValueOff(c, minimum); });
     const float filled = float(params.iso);
-    forEachVoxel(plan.filled, [&](const openvdb::Coord& c) { acc.setValue(c, std::max(acc.getValue(c), filled)); });
+    forEachVoxel(plan.filled,
+        [&](const openvdb::Coord& c) { acc.setValue(c, std::max(acc.getValue(c), filled)); });
     out.report = std::move(plan.report);
 
-    out.scan.indexBox = openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(nx - 1, ny - 1, nz - 1));
+    out.scan.indexBox =
+        openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(nx - 1, ny - 1, nz - 1));
     out.scan.geometry = header.geometry;
     setScanTransform(*grid, header.geometry);
     out.scan.grid = grid;

@@ -13,11 +13,31 @@ namespace {
 
 using P = std::array<double, 3>;
 
-P sub(const P& a, const P& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-P cross(const P& a, const P& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-double dot(const P& a, const P& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const P& a) { return std::sqrt(dot(a, a)); }
-double orient(const P& a, const P& b, const P& c, const P& d) { return dot(cross(sub(b, a), sub(c, a)), sub(d, a)); }
+P
+sub(const P& a, const P& b)
+{
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+P
+cross(const P& a, const P& b)
+{
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double
+dot(const P& a, const P& b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double
+norm(const P& a)
+{
+    return std::sqrt(dot(a, a));
+}
+double
+orient(const P& a, const P& b, const P& c, const P& d)
+{
+    return dot(cross(sub(b, a), sub(c, a)), sub(d, a));
+}
 
 // Relative tolerance of the orientation tests: far above rounding (1e-16), far below any
 // element this mesher makes (kMinWarpedJacobian).
@@ -38,13 +58,18 @@ struct Flat
 bool
 flatSegmentsMeet(const Flat& f, const P& p, const P& q, const P& a, const P& b, double tol)
 {
-    const double d1 = f.side(a, b, p), d2 = f.side(a, b, q), d3 = f.side(p, q, a), d4 = f.side(p, q, b);
-    if ((d1 > tol && d2 > tol) || (d1 < -tol && d2 < -tol) || (d3 > tol && d4 > tol) || (d3 < -tol && d4 < -tol)) return false;
+    const double d1 = f.side(a, b, p), d2 = f.side(a, b, q), d3 = f.side(p, q, a),
+                 d4 = f.side(p, q, b);
+    if ((d1 > tol && d2 > tol) || (d1 < -tol && d2 < -tol) || (d3 > tol && d4 > tol) ||
+        (d3 < -tol && d4 < -tol))
+        return false;
     if (std::abs(d1) <= tol && std::abs(d2) <= tol && std::abs(d3) <= tol && std::abs(d4) <= tol) {
         // Collinear: they meet only where their extents along the line overlap.
-        const bool alongX = std::abs(f.x(b) - f.x(a)) + std::abs(f.x(q) - f.x(p)) >= std::abs(f.y(b) - f.y(a)) + std::abs(f.y(q) - f.y(p));
+        const bool alongX = std::abs(f.x(b) - f.x(a)) + std::abs(f.x(q) - f.x(p)) >=
+            std::abs(f.y(b) - f.y(a)) + std::abs(f.y(q) - f.y(p));
         auto c = [&](const P& v) { return alongX ? f.x(v) : f.y(v); };
-        return std::max(std::min(c(p), c(q)), std::min(c(a), c(b))) <= std::min(std::max(c(p), c(q)), std::max(c(a), c(b)));
+        return std::max(std::min(c(p), c(q)), std::min(c(a), c(b))) <=
+            std::min(std::max(c(p), c(q)), std::max(c(a), c(b)));
     }
     return true;
 }
@@ -53,7 +78,8 @@ bool
 flatInside(const Flat& f, const P& p, const P& a, const P& b, const P& c, double tol)
 {
     const double s = f.side(a, b, c) >= 0 ? 1.0 : -1.0;
-    return s * f.side(a, b, p) >= -tol && s * f.side(b, c, p) >= -tol && s * f.side(c, a, p) >= -tol;
+    return s * f.side(a, b, p) >= -tol && s * f.side(b, c, p) >= -tol &&
+        s * f.side(c, a, p) >= -tol;
 }
 
 // Whether segment pq meets triangle abc (touching counts).
@@ -66,19 +92,21 @@ segmentMeetsTriangle(const P& p, const P& q, const P& a, const P& b, const P& c)
     const double dp = dot(n, sub(p, a)), dq = dot(n, sub(q, a));
     if ((dp > tol && dq > tol) || (dp < -tol && dq < -tol)) return false;
     if (std::abs(dp) <= tol && std::abs(dq) <= tol) {
-        const int drop = std::abs(n[0]) >= std::abs(n[1]) && std::abs(n[0]) >= std::abs(n[2]) ? 0 : std::abs(n[1]) >= std::abs(n[2]) ? 1 : 2;
+        const int drop = std::abs(n[0]) >= std::abs(n[1]) && std::abs(n[0]) >= std::abs(n[2]) ? 0
+            : std::abs(n[1]) >= std::abs(n[2])                                                ? 1
+                                                                                              : 2;
         const Flat f{drop};
         const double t2 = kTolerance * norm(n);
-        return flatInside(f, p, a, b, c, t2) || flatInside(f, q, a, b, c, t2) || flatSegmentsMeet(f, p, q, a, b, t2) ||
-               flatSegmentsMeet(f, p, q, b, c, t2) || flatSegmentsMeet(f, p, q, c, a, t2);
+        return flatInside(f, p, a, b, c, t2) || flatInside(f, q, a, b, c, t2) ||
+            flatSegmentsMeet(f, p, q, a, b, t2) || flatSegmentsMeet(f, p, q, b, c, t2) ||
+            flatSegmentsMeet(f, p, q, c, a, t2);
     }
     const double t = dp / (dp - dq);
     const P x{p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2])};
     const double t3 = kTolerance * dot(n, n);
-    return dot(n, cross(sub(b, a), sub(x, a))) >= -t3 && dot(n, cross(sub(c, b), sub(x, b))) >= -t3 &&
-           dot(n, cross(sub(a, c), sub(x, c))) >= -t3;
+    return dot(n, cross(sub(b, a), sub(x, a))) >= -t3 &&
+        dot(n, cross(sub(c, b), sub(x, b))) >= -t3 && dot(n, cross(sub(a, c), sub(x, c))) >= -t3;
 }
-
 
 }  // namespace
 
@@ -105,7 +133,10 @@ meet(const SurfaceTriangle& a, const SurfaceTriangle& b, const At& at)
         std::uint32_t u = 0, v = 0, p = 0, q = 0;
         int k = 0;
         for (std::uint32_t w : a) {
-            if (std::count(b.begin(), b.end(), w)) (k++ == 0 ? u : v) = w; else p = w;
+            if (std::count(b.begin(), b.end(), w))
+                (k++ == 0 ? u : v) = w;
+            else
+                p = w;
         }
         for (std::uint32_t w : b) {
             if (w != u && w != v) q = w;
@@ -114,7 +145,7 @@ meet(const SurfaceTriangle& a, const SurfaceTriangle& b, const At& at)
         const P e = sub(V, U);
         const double scale = dot(e, e) * std::max(norm(sub(A, U)), norm(sub(B, U)));
         if (std::abs(orient(U, V, A, B)) > kTolerance * scale) return false;
-        return dot(cross(e, sub(A, U)), cross(e, sub(B, U))) > 0;   // same side of the shared edge
+        return dot(cross(e, sub(A, U)), cross(e, sub(B, U))) > 0;  // same side of the shared edge
     }
     return edgesMeet(a, b) || edgesMeet(b, a);
 }
@@ -122,12 +153,14 @@ meet(const SurfaceTriangle& a, const SurfaceTriangle& b, const At& at)
 }  // namespace
 
 bool
-trianglesMeet(const SurfaceTriangle& a, const SurfaceTriangle& b, const std::function<P(std::uint32_t)>& at)
+trianglesMeet(
+    const SurfaceTriangle& a, const SurfaceTriangle& b, const std::function<P(std::uint32_t)>& at)
 {
     return meet(a, b, at);
 }
 
-SurfaceIndex::SurfaceIndex(const VolumeMesh& mesh, const ScanGeometry& geometry) : mMesh(mesh), mGeometry(geometry)
+SurfaceIndex::SurfaceIndex(const VolumeMesh& mesh, const ScanGeometry& geometry)
+    : mMesh(mesh), mGeometry(geometry)
 {
     for (const ElementFace& f : boundaryFaces(mesh)) {
         std::array<std::uint32_t, 4> c;
@@ -150,14 +183,16 @@ SurfaceIndex::forEachCell(const SurfaceTriangle& t, Fn&& fn) const
         const auto q = mGeometry.worldToIndex(position(t[std::size_t(i)]));
         for (int a = 0; a < 3; ++a) {
             // A point on a cell face belongs to both cells: widen by a little.
-            const std::int64_t l = std::int64_t(std::floor(q[a] - 1e-6)), h = std::int64_t(std::floor(q[a] + 1e-6));
+            const std::int64_t l = std::int64_t(std::floor(q[a] - 1e-6)),
+                               h = std::int64_t(std::floor(q[a] + 1e-6));
             lo[a] = i == 0 ? l : std::min(lo[a], l);
             hi[a] = i == 0 ? h : std::max(hi[a], h);
         }
     }
     for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
         for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-            for (std::int64_t x = lo[0]; x <= hi[0]; ++x) fn(latticePointKey(x, y, z));   // a cell by its lowest corner
+            for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+                fn(latticePointKey(x, y, z));  // a cell by its lowest corner
 }
 
 void
@@ -169,7 +204,8 @@ SurfaceIndex::add(const SurfaceTriangle& t)
 }
 
 bool
-SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan, const std::function<bool(const SurfaceTriangle&)>& stale) const
+SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
+    const std::function<bool(const SurfaceTriangle&)>& stale) const
 {
     const auto at = [this](std::uint32_t v) { return position(v); };
     for (std::size_t i = 0; i < fan.size(); ++i) {

@@ -29,17 +29,20 @@ public:
     /// Whether some triangle of `fan` meets a registered triangle, or another triangle of
     /// `fan`, anywhere but at the vertices and edges they share. Registered triangles for which
     /// `stale` is true (they hold a node that a warp removed or moved) are skipped.
-    bool crosses(const std::vector<SurfaceTriangle>& fan, const std::function<bool(const SurfaceTriangle&)>& stale) const;
+    bool crosses(const std::vector<SurfaceTriangle>& fan,
+        const std::function<bool(const SurfaceTriangle&)>& stale) const;
 
 private:
     std::array<double, 3> position(std::uint32_t v) const;
-    template<typename Fn> void forEachCell(const SurfaceTriangle& t, Fn&& fn) const;
+    template<typename Fn>
+    void forEachCell(const SurfaceTriangle& t, Fn&& fn) const;
 
     const VolumeMesh& mMesh;
     ScanGeometry mGeometry;
     std::vector<SurfaceTriangle> mTriangles;
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> mCells;   // lattice cell -> triangles
-    mutable std::vector<std::uint32_t> mSeen;   // per triangle: the last query that tested it
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>>
+        mCells;                                // lattice cell -> triangles
+    mutable std::vector<std::uint32_t> mSeen;  // per triangle: the last query that tested it
     mutable std::uint32_t mVisit = 0;
 };
 

@@ -44,10 +44,11 @@ setContentUuid(const std::string& path)
     }
     putUuid(path, "00000000-0000-0000-0000-000000000000");
     const std::string h = sha256File(path);
-    std::string uuid = h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) + "-" + h.substr(20, 12);
+    std::string uuid = h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" +
+        h.substr(16, 4) + "-" + h.substr(20, 12);
     static const char* hex = "0123456789abcdef";
-    uuid[14] = '8';                                                             // version 8
-    uuid[19] = hex[(std::string_view(hex).find(uuid[19]) & 3) | 8];   // variant 10xx
+    uuid[14] = '8';                                                  // version 8
+    uuid[19] = hex[(std::string_view(hex).find(uuid[19]) & 3) | 8];  // variant 10xx
     putUuid(path, uuid);
 }
 

@@ -40,12 +40,14 @@ zlibBlocks(const char* data, std::uint64_t bytes)
         const std::uint64_t begin = b * kBlockBytes, size = std::min(kBlockBytes, bytes - begin);
         uLongf out = compressBound(uLong(size));
         packed[b].resize(out);
-        if (compress2(reinterpret_cast<Bytef*>(packed[b].data()), &out, reinterpret_cast<const Bytef*>(data + begin), uLong(size), kLevel) != Z_OK) {
+        if (compress2(reinterpret_cast<Bytef*>(packed[b].data()), &out,
+                reinterpret_cast<const Bytef*>(data + begin), uLong(size), kLevel) != Z_OK) {
             throw std::runtime_error("zlib compression failed");
         }
         packed[b].resize(out);
     });
-    std::vector<std::uint64_t> header = {blocks, kBlockBytes, blocks ? bytes - (blocks - 1) * kBlockBytes : 0};
+    std::vector<std::uint64_t> header = {
+        blocks, kBlockBytes, blocks ? bytes - (blocks - 1) * kBlockBytes : 0};
     for (const auto& p : packed) header.push_back(p.size());
     std::string out(reinterpret_cast<const char*>(header.data()), header.size() * 8);
     for (const auto& p : packed) out += p;
@@ -53,35 +55,45 @@ zlibBlocks(const char* data, std::uint64_t bytes)
 }
 
 std::string
-inflateZlibBlocks(const char* data, std::uint64_t available, int headerBytes, std::uint64_t maxBytes, const std::string& path)
+inflateZlibBlocks(const char* data, std::uint64_t available, int headerBytes,
+    std::uint64_t maxBytes, const std::string& path)
 {
-    const auto bad = [&](const std::string& why) { return InputError(path + ": compressed appended data " + why); };
+    const auto bad = [&](const std::string& why) {
+        return InputError(path + ": compressed appended data " + why);
+    };
     if (available < 3 * std::uint64_t(headerBytes)) throw bad("is truncated");
-    const std::uint64_t blocks = headerValue(data, headerBytes), blockSize = headerValue(data + headerBytes, headerBytes);
+    const std::uint64_t blocks = headerValue(data, headerBytes),
+                        blockSize = headerValue(data + headerBytes, headerBytes);
     const std::uint64_t last = headerValue(data + 2 * headerBytes, headerBytes);
-    if (blocks > (available - 3 * std::uint64_t(headerBytes)) / std::uint64_t(headerBytes)) throw bad("has more blocks than the file holds");
+    if (blocks > (available - 3 * std::uint64_t(headerBytes)) / std::uint64_t(headerBytes))
+        throw bad("has more blocks than the file holds");
     if (blocks == 0) return std::string();
     const std::uint64_t lastSize = last ? last : blockSize;
-    if (blockSize == 0 || lastSize > blockSize || blocks - 1 > (maxBytes - lastSize) / blockSize || lastSize > maxBytes) {
+    if (blockSize == 0 || lastSize > blockSize || blocks - 1 > (maxBytes - lastSize) / blockSize ||
+        lastSize > maxBytes) {
         throw bad("states a size beyond what the file can hold");
     }
     const std::uint64_t total = (blocks - 1) * blockSize + lastSize;
     const char* sizes = data + 3 * headerBytes;
-    const std::uint64_t first = 3 * std::uint64_t(headerBytes) + blocks * std::uint64_t(headerBytes);
+    const std::uint64_t first =
+        3 * std::uint64_t(headerBytes) + blocks * std::uint64_t(headerBytes);
     // Deflate expands at most 1032:1, so the blocks present bound the size before any allocation.
     std::uint64_t packedTotal = 0;
     for (std::uint64_t b = 0; b < blocks; ++b) {
         packedTotal += headerValue(sizes + b * std::uint64_t(headerBytes), headerBytes);
         if (packedTotal > available - first) throw bad("is truncated");
     }
-    if (total / 1032 > packedTotal + blocks) throw bad("states more bytes than its blocks can inflate to");
+    if (total / 1032 > packedTotal + blocks)
+        throw bad("states more bytes than its blocks can inflate to");
     std::uint64_t at = first;
     std::string out(total, '\0');
     for (std::uint64_t b = 0; b < blocks; ++b) {
-        const std::uint64_t packed = headerValue(sizes + b * std::uint64_t(headerBytes), headerBytes);
+        const std::uint64_t packed =
+            headerValue(sizes + b * std::uint64_t(headerBytes), headerBytes);
         uLongf size = uLongf(b + 1 == blocks ? lastSize : blockSize);
         const uLongf expected = size;
-        if (uncompress(reinterpret_cast<Bytef*>(&out[b * blockSize]), &size, reinterpret_cast<const Bytef*>(data + at), uLong(packed)) != Z_OK ||
+        if (uncompress(reinterpret_cast<Bytef*>(&out[b * blockSize]), &size,
+                reinterpret_cast<const Bytef*>(data + at), uLong(packed)) != Z_OK ||
             size != expected) {
             throw bad("block " + std::to_string(b) + " does not inflate to its stated size");
         }

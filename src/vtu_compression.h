@@ -18,7 +18,7 @@ std::string zlibBlocks(const char* data, std::uint64_t bytes);
 /// expands at most 1032:1) and by `maxBytes`. @throw InputError naming `path` when the header
 /// does not fit the file, a block does not inflate to its stated size, or a size is beyond
 /// those bounds.
-std::string inflateZlibBlocks(const char* data, std::uint64_t available, int headerBytes, std::uint64_t maxBytes,
-    const std::string& path);
+std::string inflateZlibBlocks(const char* data, std::uint64_t available, int headerBytes,
+    std::uint64_t maxBytes, const std::string& path);
 
 }  // namespace vdbmesh::detail

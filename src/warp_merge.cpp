@@ -54,7 +54,8 @@ onePathOrCycle(std::vector<std::pair<std::uint32_t, std::uint32_t>> edges, bool*
     }
     if (closed) *closed = cycle;
     auto next = [&](std::uint32_t u) {
-        const auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(u, std::uint32_t(0)));
+        const auto it =
+            std::lower_bound(edges.begin(), edges.end(), std::make_pair(u, std::uint32_t(0)));
         return it != edges.end() && it->first == u ? it->second : kNone;
     };
     std::size_t walked = 0;
@@ -70,7 +71,8 @@ onePathOrCycle(std::vector<std::pair<std::uint32_t, std::uint32_t>> edges, bool*
 int
 findRoot(std::vector<int>& parent, int v)
 {
-    while (parent[std::size_t(v)] != v) v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
+    while (parent[std::size_t(v)] != v)
+        v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
     return v;
 }
 
@@ -87,7 +89,8 @@ linkIsDisc(const std::vector<std::array<std::uint32_t, 3>>& link, std::size_t ri
     for (const auto& t : link) {
         for (int i = 0; i < 3; ++i) {
             vertices.push_back(t[std::size_t(i)]);
-            edges.emplace_back(std::min(t[std::size_t(i)], t[std::size_t((i + 1) % 3)]), std::max(t[std::size_t(i)], t[std::size_t((i + 1) % 3)]));
+            edges.emplace_back(std::min(t[std::size_t(i)], t[std::size_t((i + 1) % 3)]),
+                std::max(t[std::size_t(i)], t[std::size_t((i + 1) % 3)]));
         }
     }
     std::sort(vertices.begin(), vertices.end());
@@ -103,10 +106,13 @@ linkIsDisc(const std::vector<std::array<std::uint32_t, 3>>& link, std::size_t ri
         i = j;
     }
     if (single != rimEdges) return false;
-    if (std::int64_t(vertices.size()) - std::int64_t(uniqueEdges) + std::int64_t(link.size()) != 1) return false;
+    if (std::int64_t(vertices.size()) - std::int64_t(uniqueEdges) + std::int64_t(link.size()) != 1)
+        return false;
     std::vector<int> parent(vertices.size());
     std::iota(parent.begin(), parent.end(), 0);
-    auto index = [&](std::uint32_t v) { return int(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin()); };
+    auto index = [&](std::uint32_t v) {
+        return int(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
+    };
     for (const auto& t : link) {
         parent[std::size_t(findRoot(parent, index(t[1])))] = findRoot(parent, index(t[0]));
         parent[std::size_t(findRoot(parent, index(t[2])))] = findRoot(parent, index(t[0]));
@@ -122,7 +128,8 @@ linkIsDisc(const std::vector<std::array<std::uint32_t, 3>>& link, std::size_t ri
         around.clear();
         for (const auto& t : link) {
             for (int i = 0; i < 3; ++i) {
-                if (t[std::size_t(i)] == w) around.emplace_back(t[std::size_t((i + 1) % 3)], t[std::size_t((i + 2) % 3)]);
+                if (t[std::size_t(i)] == w)
+                    around.emplace_back(t[std::size_t((i + 1) % 3)], t[std::size_t((i + 2) % 3)]);
             }
         }
         if (!onePathOrCycle(around)) return false;
@@ -133,8 +140,9 @@ linkIsDisc(const std::vector<std::array<std::uint32_t, 3>>& link, std::size_t ri
 }  // namespace
 
 bool
-tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surface, const std::vector<bool>& removedNode,
-    const std::vector<std::uint32_t>& merged, std::uint32_t target)
+tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surface,
+    const std::vector<bool>& removedNode, const std::vector<std::uint32_t>& merged,
+    std::uint32_t target)
 {
     std::vector<std::uint64_t> region;
     auto addStar = [&](std::uint32_t v) {
@@ -145,39 +153,42 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
     for (std::uint32_t m : merged) addStar(m);
     std::sort(region.begin(), region.end());
     region.erase(std::unique(region.begin(), region.end()), region.end());
-    auto isMerged = [&](std::uint32_t v) { return std::find(merged.begin(), merged.end(), v) != merged.end(); };
+    auto isMerged = [&](std::uint32_t v) {
+        return std::find(merged.begin(), merged.end(), v) != merged.end();
+    };
 
     StarScore before, after;
     std::vector<std::array<std::uint32_t, 4>> changed(region.size());
-    std::vector<FaceKey> faces;                  // every face at the target, after the merge
-    std::vector<FaceKey> boundaryKeys;           // those whose nodes are all surface nodes
+    std::vector<FaceKey> faces;         // every face at the target, after the merge
+    std::vector<FaceKey> boundaryKeys;  // those whose nodes are all surface nodes
     std::vector<SurfaceTriangle> boundaryTriangles;
     std::vector<std::array<std::uint32_t, 3>> link;
-    std::vector<std::size_t> moved;   // region slots of the tets that change but stay
+    std::vector<std::size_t> moved;  // region slots of the tets that change but stay
     for (std::size_t k = 0; k < region.size(); ++k) {
         const std::uint64_t el = region[k];
         const std::uint32_t* n = mesh.nodes(el);
         auto& c = changed[k];
         c[0] = kRemovedElement;
-        if (!mesh.isTet(el)) return false;   // a hex or pyramid at a moving node or the target
-        if (n[0] == kRemovedElement) continue;   // emptied by an earlier merge
+        if (!mesh.isTet(el)) return false;      // a hex or pyramid at a moving node or the target
+        if (n[0] == kRemovedElement) continue;  // emptied by an earlier merge
         int atTarget = 0;
         for (int i = 0; i < 4; ++i) {
             c[std::size_t(i)] = isMerged(n[i]) ? target : n[i];
             atTarget += c[std::size_t(i)] == target;
         }
         if (atTarget > 1) {
-            c[0] = kRemovedElement;   // no volume left
+            c[0] = kRemovedElement;  // no volume left
             continue;
         }
         if (!std::equal(c.begin(), c.end(), n)) {
-            if (!(mesh.tetVolumeOf(c.data()) > 0.0)) return false;   // the cheap test first
+            if (!(mesh.tetVolumeOf(c.data()) > 0.0)) return false;  // the cheap test first
             moved.push_back(k);
         }
         for (const auto& f : kTetFaces) {
-            const SurfaceTriangle t{c[std::size_t(f[0])], c[std::size_t(f[1])], c[std::size_t(f[2])]};
+            const SurfaceTriangle t{
+                c[std::size_t(f[0])], c[std::size_t(f[1])], c[std::size_t(f[2])]};
             if (t[0] != target && t[1] != target && t[2] != target) {
-                link.push_back(t);   // the face opposite the target
+                link.push_back(t);  // the face opposite the target
                 continue;
             }
             faces.push_back(FaceKey::of({t[0], t[1], t[2], 0}, 3));
@@ -191,7 +202,8 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
     // No node may be left without an element (a piece of the surface would vanish with it).
     std::vector<std::uint64_t> emptied;
     for (std::size_t k = 0; k < region.size(); ++k) {
-        if (changed[k][0] == kRemovedElement && mesh.nodes(region[k])[0] != kRemovedElement) emptied.push_back(region[k]);
+        if (changed[k][0] == kRemovedElement && mesh.nodes(region[k])[0] != kRemovedElement)
+            emptied.push_back(region[k]);
     }
     for (std::uint64_t el : emptied) {
         for (int i = 0; i < 4; ++i) {
@@ -200,7 +212,8 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
             bool kept = false;
             for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1] && !kept; ++j) {
                 const std::uint64_t other = stars.elements[j];
-                kept = mesh.nodes(other)[0] != kRemovedElement && !std::binary_search(emptied.begin(), emptied.end(), other);
+                kept = mesh.nodes(other)[0] != kRemovedElement &&
+                    !std::binary_search(emptied.begin(), emptied.end(), other);
             }
             if (!kept) return false;
         }
@@ -216,7 +229,7 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
         if (j - i > 2) return false;
         if (j - i == 1) {
             const auto it = std::find(boundaryKeys.begin(), boundaryKeys.end(), faces[i]);
-            if (it == boundaryKeys.end()) return false;   // an inner face left open: a crack
+            if (it == boundaryKeys.end()) return false;  // an inner face left open: a crack
             const SurfaceTriangle& t = boundaryTriangles[std::size_t(it - boundaryKeys.begin())];
             const int at = t[0] == target ? 0 : t[1] == target ? 1 : 2;
             rim.emplace_back(t[std::size_t((at + 1) % 3)], t[std::size_t((at + 2) % 3)]);
@@ -224,14 +237,19 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
         }
         i = j;
     }
-    // The boundary around the target: one cycle of rim edges (u, v) of its triangles (target, u, v).
+    // The boundary around the target: one cycle of rim edges (u, v) of its triangles
+    // (target, u, v).
     bool closedRim = false;
-    if (rim.size() < 3 || !onePathOrCycle(rim, &closedRim) || !closedRim || !linkIsDisc(link, rim.size())) return false;
+    if (rim.size() < 3 || !onePathOrCycle(rim, &closedRim) || !closedRim ||
+        !linkIsDisc(link, rim.size()))
+        return false;
 
     // The changed tets, before and after (the others are the same on both sides).
     for (std::size_t k = 0; k < region.size(); ++k) {
         const std::uint32_t* n = mesh.nodes(region[k]);
-        if (n[0] != kRemovedElement && (changed[k][0] == kRemovedElement || !std::equal(changed[k].begin(), changed[k].end(), n))) {
+        if (n[0] != kRemovedElement &&
+            (changed[k][0] == kRemovedElement ||
+                !std::equal(changed[k].begin(), changed[k].end(), n))) {
             before.add(mesh.tetQualityOf(n));
         }
     }
@@ -241,7 +259,7 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
         after.add(q);
     }
     const bool better = after.warnings < before.warnings ||
-                        (after.warnings == before.warnings && after.minJacobian >= before.minJacobian);
+        (after.warnings == before.warnings && after.minJacobian >= before.minJacobian);
     if (!better) return false;
     const auto stale = [&](const SurfaceTriangle& t) {
         for (std::uint32_t v : t) {

@@ -67,10 +67,12 @@ putTransform(TextOutput& out, const std::string& set, const LoadFrame& frame)
 
 // What fe-run reads back: the load, the set whose reactions carry it, the axis and centre.
 void
-putLoadComment(TextOutput& out, const FeModel& model, const std::string& set, const std::string& momentSet)
+putLoadComment(
+    TextOutput& out, const FeModel& model, const std::string& set, const std::string& momentSet)
 {
     const bool torsion = model.loadCase == LoadCase::TORSION;
-    out.put(std::string("** vdbmesh load: case=") + (torsion ? "torsion" : "compression") + " set=" + set);
+    out.put(std::string("** vdbmesh load: case=") + (torsion ? "torsion" : "compression") +
+        " set=" + set);
     if (!momentSet.empty()) out.put(" moment-set=" + momentSet);
     out.put(" axis=");
     putVector(out, model.axis);
@@ -85,15 +87,19 @@ std::string
 staticLine(const FeModel& model)
 {
     switch (model.solver) {
-    case CcxSolver::ITERATIVE_CHOLESKY: return "*STATIC, SOLVER=ITERATIVE CHOLESKY\n";
-    case CcxSolver::ITERATIVE_SCALING: return "*STATIC, SOLVER=ITERATIVE SCALING\n";
-    case CcxSolver::DIRECT: break;
+        case CcxSolver::ITERATIVE_CHOLESKY:
+            return "*STATIC, SOLVER=ITERATIVE CHOLESKY\n";
+        case CcxSolver::ITERATIVE_SCALING:
+            return "*STATIC, SOLVER=ITERATIVE SCALING\n";
+        case CcxSolver::DIRECT:
+            break;
     }
     return "*STATIC\n";
 }
 
 void
-putOutputRequests(TextOutput& out, const FeModel& model, const std::string& set, const std::string& momentSet = "")
+putOutputRequests(TextOutput& out, const FeModel& model, const std::string& set,
+    const std::string& momentSet = "")
 {
     const std::string global = model.frame.transformed ? ", GLOBAL=YES" : "";
     out.put("*NODE PRINT, NSET=" + set + ", TOTALS=YES" + global + "\nRF\n");
@@ -109,9 +115,12 @@ void
 writePlates(TextOutput& out, const FeModel& model, std::uint64_t nodeCount, InpDialect dialect)
 {
     const bool ccx = dialect == InpDialect::CALCULIX;
-    const std::string refInf = std::to_string(nodeCount + 1), refSup = std::to_string(nodeCount + 2);
-    const std::string rotInf = std::to_string(nodeCount + 3), rotSup = std::to_string(nodeCount + 4);
-    out.put("** Rigid end plates: reference nodes at the end sets' centroids.\n*NODE, NSET=REF_INFERIOR\n");
+    const std::string refInf = std::to_string(nodeCount + 1),
+                      refSup = std::to_string(nodeCount + 2);
+    const std::string rotInf = std::to_string(nodeCount + 3),
+                      rotSup = std::to_string(nodeCount + 4);
+    out.put("** Rigid end plates: reference nodes at the end sets' centroids.\n*NODE, "
+            "NSET=REF_INFERIOR\n");
     putNode(out, nodeCount + 1, model.inferiorCentroid);
     out.put("*NODE, NSET=REF_SUPERIOR\n");
     putNode(out, nodeCount + 2, model.superiorCentroid);
@@ -122,10 +131,14 @@ writePlates(TextOutput& out, const FeModel& model, std::uint64_t nodeCount, InpD
         putNode(out, nodeCount + 4, model.superiorCentroid);
     }
     const std::string tie = ccx ? "NSET=" : "TIE NSET=";
-    out.put("*RIGID BODY, " + tie + "INFERIOR, REF NODE=" + refInf + (ccx ? ", ROT NODE=" + rotInf : std::string()) + "\n");
-    out.put("*RIGID BODY, " + tie + "SUPERIOR, REF NODE=" + refSup + (ccx ? ", ROT NODE=" + rotSup : std::string()) + "\n");
+    out.put("*RIGID BODY, " + tie + "INFERIOR, REF NODE=" + refInf +
+        (ccx ? ", ROT NODE=" + rotInf : std::string()) + "\n");
+    out.put("*RIGID BODY, " + tie + "SUPERIOR, REF NODE=" + refSup +
+        (ccx ? ", ROT NODE=" + rotSup : std::string()) + "\n");
     // Rotational dof d of a reference node, in the dialect's numbering.
-    auto rotation = [&](const std::string& ref, const std::string& rot, int d) { return ccx ? std::pair{rot, d} : std::pair{ref, d + 3}; };
+    auto rotation = [&](const std::string& ref, const std::string& rot, int d) {
+        return ccx ? std::pair{rot, d} : std::pair{ref, d + 3};
+    };
     const bool torsion = model.loadCase == LoadCase::TORSION;
     // Global dofs only: the plate's motion is the vector -displacement * axis (or the rotation
     // vector angle * axis), so no *TRANSFORM is needed, and CalculiX reports no reaction on a
@@ -167,7 +180,8 @@ writeNodeCompression(TextOutput& out, const FeModel& model)
     const int axial = model.frame.axialDof;
     out.put("*BOUNDARY\n");
     putFixed(out, "INFERIOR", axial, 0.0);
-    for (const auto& [node, pinned] : model.rigidBodyPins) putFixed(out, std::to_string(node + 1), pinned, 0.0);
+    for (const auto& [node, pinned] : model.rigidBodyPins)
+        putFixed(out, std::to_string(node + 1), pinned, 0.0);
     out.put("*STEP\n" + staticLine(model) + "*BOUNDARY\n");
     putFixed(out, "SUPERIOR", axial, -model.frame.axialSign * model.displacement);
     putOutputRequests(out, model, "SUPERIOR");
@@ -178,13 +192,15 @@ void
 writeNodeTorsion(TextOutput& out, const VolumeMesh& mesh, const FeModel& model)
 {
     out.put("** Torsion: INFERIOR clamped, SUPERIOR rotated rigidly about the axis (linearised).\n"
-            "*BOUNDARY\nINFERIOR, 1, 3, 0.\n*STEP\n" + staticLine(model) + "*BOUNDARY\n");
+            "*BOUNDARY\nINFERIOR, 1, 3, 0.\n*STEP\n" +
+        staticLine(model) + "*BOUNDARY\n");
     const Vec3& a = model.axis;
     for (auto v : model.superiorNodes) {
-        const Vec3 r{mesh.nodes[3 * v] - model.rotationCentre[0], mesh.nodes[3 * v + 1] - model.rotationCentre[1],
+        const Vec3 r{mesh.nodes[3 * v] - model.rotationCentre[0],
+            mesh.nodes[3 * v + 1] - model.rotationCentre[1],
             mesh.nodes[3 * v + 2] - model.rotationCentre[2]};
-        const Vec3 u{model.angle * (a[1] * r[2] - a[2] * r[1]), model.angle * (a[2] * r[0] - a[0] * r[2]),
-            model.angle * (a[0] * r[1] - a[1] * r[0])};
+        const Vec3 u{model.angle * (a[1] * r[2] - a[2] * r[1]),
+            model.angle * (a[2] * r[0] - a[0] * r[2]), model.angle * (a[0] * r[1] - a[1] * r[0])};
         for (int d = 0; d < 3; ++d) putFixed(out, std::to_string(v + 1), d + 1, u[d]);
     }
     putOutputRequests(out, model, "SUPERIOR");
@@ -210,7 +226,8 @@ writeFeModel(TextOutput& out, const VolumeMesh& mesh, const FeModel& model, InpD
         // Elements with a face on the boundary: where surface stresses are read.
         std::vector<std::uint32_t> surface;
         for (const auto& f : model.boundaryFaces) surface.push_back(f.element);
-        surface.erase(std::unique(surface.begin(), surface.end()), surface.end());   // faces are sorted by element
+        surface.erase(std::unique(surface.begin(), surface.end()),
+            surface.end());  // faces are sorted by element
         out.put("*ELSET, ELSET=SURFACE_ELEMENTS\n");
         putIdList(out, surface, [](std::uint32_t v) { return v; });
     }

@@ -26,7 +26,7 @@ struct ElementKind
     int mids;
     const std::vector<std::uint32_t>* midIds;
     const int* midOrder;
-    std::uint64_t first;   // index of its first element in written order
+    std::uint64_t first;  // index of its first element in written order
     std::uint64_t count;
 };
 
@@ -37,8 +37,10 @@ writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& option
 {
     const bool q = mesh.quadratic();
     const std::vector<ElementKind> kinds = {
-        {q ? 17 : 5, 8, &mesh.hexes, q ? 12 : 0, &mesh.hexMidEdges, kGmshHexMidEdges, 0, mesh.hexCount()},
-        {q ? 11 : 4, 4, &mesh.tets, q ? 6 : 0, &mesh.tetMidEdges, kGmshTetMidEdges, mesh.hexCount(), mesh.tetCount()},
+        {q ? 17 : 5, 8, &mesh.hexes, q ? 12 : 0, &mesh.hexMidEdges, kGmshHexMidEdges, 0,
+            mesh.hexCount()},
+        {q ? 11 : 4, 4, &mesh.tets, q ? 6 : 0, &mesh.tetMidEdges, kGmshTetMidEdges, mesh.hexCount(),
+            mesh.tetCount()},
         {q ? 19 : 7, 5, &mesh.pyramids, q ? 8 : 0, &mesh.pyramidMidEdges, kGmshPyramidMidEdges,
             mesh.hexCount() + mesh.tetCount(), mesh.pyramidCount()},
     };
@@ -50,17 +52,21 @@ writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& option
     if (!labelled) labels.push_back(1);
     auto entityOf = [&](std::uint64_t element) {
         if (!labelled) return 1;
-        return int(std::lower_bound(labels.begin(), labels.end(), mesh.elementLabel[element]) - labels.begin()) + 1;
+        return int(std::lower_bound(labels.begin(), labels.end(), mesh.elementLabel[element]) -
+                   labels.begin()) +
+            1;
     };
 
     out.put("$MeshFormat\n4.1 1 8\n");
-    putRaw(out, std::int32_t(1));   // tells the reader the byte order
+    putRaw(out, std::int32_t(1));  // tells the reader the byte order
     out.put("\n$EndMeshFormat\n");
 
     out.put("$PhysicalNames\n" + std::to_string(labels.size()) + "\n");
     for (const auto l : labels) {
         const auto named = options.labelSetNames.find(l);
-        const std::string name = !labelled ? "ALL" : named != options.labelSetNames.end() ? named->second : "LABEL_" + std::to_string(l);
+        const std::string name = !labelled         ? "ALL"
+            : named != options.labelSetNames.end() ? named->second
+                                                   : "LABEL_" + std::to_string(l);
         out.put("3 " + std::to_string(l) + " \"" + name + "\"\n");
     }
     out.put("$EndPhysicalNames\n");
@@ -74,28 +80,33 @@ writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& option
         }
     }
     out.put("$Entities\n");
-    for (const std::uint64_t count : {std::uint64_t(0), std::uint64_t(0), std::uint64_t(0), std::uint64_t(labels.size())}) putRaw(out, count);
+    for (const std::uint64_t count :
+        {std::uint64_t(0), std::uint64_t(0), std::uint64_t(0), std::uint64_t(labels.size())})
+        putRaw(out, count);
     for (std::size_t i = 0; i < labels.size(); ++i) {
         putRaw(out, std::int32_t(i + 1));
         for (int a = 0; a < 3; ++a) putRaw(out, lo[a]);
         for (int a = 0; a < 3; ++a) putRaw(out, hi[a]);
-        putRaw(out, std::uint64_t(1));   // one physical tag
+        putRaw(out, std::uint64_t(1));  // one physical tag
         putRaw(out, std::int32_t(labels[i]));
-        putRaw(out, std::uint64_t(0));   // no bounding surfaces
+        putRaw(out, std::uint64_t(0));  // no bounding surfaces
     }
     out.put("\n$EndEntities\n");
 
     // All nodes in one block of the first entity (a node may be used by any entity's elements).
     const std::uint64_t nodes = mesh.nodeCount();
     out.put("$Nodes\n");
-    for (const std::uint64_t v : {std::uint64_t(nodes ? 1 : 0), nodes, std::uint64_t(nodes ? 1 : 0), nodes}) putRaw(out, v);
+    for (const std::uint64_t v :
+        {std::uint64_t(nodes ? 1 : 0), nodes, std::uint64_t(nodes ? 1 : 0), nodes})
+        putRaw(out, v);
     if (nodes) {
         putRaw(out, std::int32_t(3));
         putRaw(out, std::int32_t(1));
-        putRaw(out, std::int32_t(0));   // not parametric
+        putRaw(out, std::int32_t(0));  // not parametric
         putRaw(out, nodes);
         for (std::uint64_t n = 1; n <= nodes; ++n) putRaw(out, n);
-        out.put(reinterpret_cast<const char*>(mesh.nodes.data()), mesh.nodes.size() * sizeof(double));
+        out.put(
+            reinterpret_cast<const char*>(mesh.nodes.data()), mesh.nodes.size() * sizeof(double));
     }
     out.put("\n$EndNodes\n");
 
@@ -104,7 +115,7 @@ writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& option
     {
         int entity;
         const ElementKind* kind;
-        std::vector<std::uint64_t> elements;   // in written order
+        std::vector<std::uint64_t> elements;  // in written order
     };
     std::map<std::pair<int, int>, Block> blocks;
     for (std::size_t k = 0; k < kinds.size(); ++k) {
@@ -118,7 +129,9 @@ writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& option
     }
     const std::uint64_t elements = mesh.elementCount();
     out.put("$Elements\n");
-    for (const std::uint64_t v : {std::uint64_t(blocks.size()), elements, std::uint64_t(elements ? 1 : 0), elements}) putRaw(out, v);
+    for (const std::uint64_t v :
+        {std::uint64_t(blocks.size()), elements, std::uint64_t(elements ? 1 : 0), elements})
+        putRaw(out, v);
     for (const auto& [key, b] : blocks) {
         const ElementKind& k = *b.kind;
         putRaw(out, std::int32_t(3));
@@ -127,8 +140,10 @@ writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& option
         putRaw(out, std::uint64_t(b.elements.size()));
         for (const std::uint64_t e : b.elements) {
             putRaw(out, k.first + e + 1);
-            for (int i = 0; i < k.corners; ++i) putRaw(out, std::uint64_t((*k.cornerIds)[k.corners * e + i]) + 1);
-            for (int i = 0; i < k.mids; ++i) putRaw(out, std::uint64_t((*k.midIds)[k.mids * e + k.midOrder[i]]) + 1);
+            for (int i = 0; i < k.corners; ++i)
+                putRaw(out, std::uint64_t((*k.cornerIds)[k.corners * e + i]) + 1);
+            for (int i = 0; i < k.mids; ++i)
+                putRaw(out, std::uint64_t((*k.midIds)[k.mids * e + k.midOrder[i]]) + 1);
         }
     }
     out.put("\n$EndElements\n");

@@ -35,11 +35,13 @@ double
 vonMises(const double* s)
 {
     const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
-    return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+    return std::sqrt(
+        0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
 }
 
 void
-writeResultsVtu(const std::string& path, const InpDeck& deck, const std::map<std::string, FrdField>& fields)
+writeResultsVtu(
+    const std::string& path, const InpDeck& deck, const std::map<std::string, FrdField>& fields)
 {
     std::vector<std::int64_t> connectivity, offsets;
     std::vector<std::uint8_t> types;
@@ -69,17 +71,21 @@ writeResultsVtu(const std::string& path, const InpDeck& deck, const std::map<std
     };
     std::vector<Array> arrays;
     auto spread = [&](const FrdField& f, const std::string& name) {
-        Array a{name, f.components, std::vector<double>(deck.nodeCount() * std::size_t(f.components), 0.0)};
+        Array a{name, f.components,
+            std::vector<double>(deck.nodeCount() * std::size_t(f.components), 0.0)};
         for (std::size_t i = 0; i < f.nodes.size(); ++i) {
             const auto at = deck.nodeIndex.find(f.nodes[i]);
             if (at == deck.nodeIndex.end()) continue;
-            for (int k = 0; k < f.components; ++k) a.values[at->second * std::size_t(f.components) + k] = f.values[i * std::size_t(f.components) + k];
+            for (int k = 0; k < f.components; ++k)
+                a.values[at->second * std::size_t(f.components) + k] =
+                    f.values[i * std::size_t(f.components) + k];
         }
         arrays.push_back(std::move(a));
     };
     if (fields.count("DISP")) spread(fields.at("DISP"), "U");
     if (fields.count("STRESS") && fields.at("STRESS").components == 6) {
-        spread(fields.at("STRESS"), "S");   // frd's xx yy zz xy yz zx is VTK's symmetric tensor order
+        spread(
+            fields.at("STRESS"), "S");  // frd's xx yy zz xy yz zx is VTK's symmetric tensor order
         const auto& s = arrays.back().values;
         Array mises{"von_mises", 1, std::vector<double>(deck.nodeCount())};
         for (std::size_t i = 0; i < deck.nodeCount(); ++i) mises.values[i] = vonMises(&s[6 * i]);
@@ -100,21 +106,34 @@ writeResultsVtu(const std::string& path, const InpDeck& deck, const std::map<std
     const std::string offsetsAt = next(offsets.size() * 8);
     const std::string typesAt = next(types.size());
     std::string xml = "<?xml version=\"1.0\"?>\n"
-                      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-                      "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" + std::to_string(deck.nodeCount()) +
-                      "\" NumberOfCells=\"" + std::to_string(types.size()) + "\">\n      <PointData" +
-                      (arrays.empty() ? std::string() : " Scalars=\"" + arrays.back().name + "\"") + ">\n";
+                      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                      "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+                      "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" +
+        std::to_string(deck.nodeCount()) + "\" NumberOfCells=\"" + std::to_string(types.size()) +
+        "\">\n      <PointData" +
+        (arrays.empty() ? std::string() : " Scalars=\"" + arrays.back().name + "\"") + ">\n";
     for (const auto& a : arrays) {
-        xml += "        <DataArray type=\"Float64\" Name=\"" + a.name + "\" NumberOfComponents=\"" + std::to_string(a.components) +
-               "\" format=\"appended\" offset=\"" + next(a.values.size() * 8) + "\"/>\n";
+        xml += "        <DataArray type=\"Float64\" Name=\"" + a.name + "\" NumberOfComponents=\"" +
+            std::to_string(a.components) + "\" format=\"appended\" offset=\"" +
+            next(a.values.size() * 8) + "\"/>\n";
     }
     xml += "      </PointData>\n      <Points>\n"
-           "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"" + pointsAt + "\"/>\n"
-           "      </Points>\n      <Cells>\n"
-           "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"" + connectivityAt + "\"/>\n"
-           "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"" + offsetsAt + "\"/>\n"
-           "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" + typesAt + "\"/>\n"
-           "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
+           "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" "
+           "offset=\"" +
+        pointsAt +
+        "\"/>\n"
+        "      </Points>\n      <Cells>\n"
+        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"" +
+        connectivityAt +
+        "\"/>\n"
+        "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"" +
+        offsetsAt +
+        "\"/>\n"
+        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" +
+        typesAt +
+        "\"/>\n"
+        "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n  "
+        " _";
     out.put(xml);
     putBlock(out, deck.nodes);
     putBlock(out, connectivity);

@@ -36,9 +36,12 @@ writeInputsAndManifest(const TempDir& dir, const std::string& manifest, const st
         }
         const std::string in = "s" + std::to_string(j) + ".nii.gz";
         if (!fs::exists(dir.file(in))) {
-            make += (make.empty() ? "" : " && ") + cli + " phantom sphere --dims 28,28,28 -q --radius " + std::to_string(4 + j % 8) + " -o " + in;
+            make += (make.empty() ? "" : " && ") + cli +
+                " phantom sphere --dims 28,28,28 -q --radius " + std::to_string(4 + j % 8) +
+                " -o " + in;
         }
-        m << in << "," << outputs << "/s" << j << (j % 2 ? ".inp" : ".vtu") << ",\"--iso 150 --sdf " << (j % 3) * 0.5 << "\"\n";
+        m << in << "," << outputs << "/s" << j << (j % 2 ? ".inp" : ".vtu") << ",\"--iso 150 --sdf "
+          << (j % 3) * 0.5 << "\"\n";
     }
     std::ofstream(dir.file("bad.nii.gz")) << std::string(348, '\x5c') << "not a scan";
     return make;
@@ -51,7 +54,8 @@ filesUnder(const fs::path& folder)
     if (!fs::exists(folder)) return out;
     for (const auto& e : fs::directory_iterator(folder)) {
         const std::string name = e.path().filename().string();
-        if (name[0] != '.') out[name] = readBytes(e.path().string());   // not a job's unfinished temporary
+        if (name[0] != '.')
+            out[name] = readBytes(e.path().string());  // not a job's unfinished temporary
     }
     return out;
 }
@@ -72,7 +76,8 @@ protected:
         const std::string make = writeInputsAndManifest(*dir, "all.csv", "reference");
         const auto made = runCommand(make, dir->path().string());
         ASSERT_EQ(made.exitCode, 0) << made.err;
-        full = new CommandResult(runCommand(cliPath() + " batch all.csv --jobs 2 --threads 2", dir->path().string()));
+        full = new CommandResult(
+            runCommand(cliPath() + " batch all.csv --jobs 2 --threads 2", dir->path().string()));
         reference = new std::map<std::string, std::string>(filesUnder(dir->path() / "reference"));
     }
     static void TearDownTestSuite()
@@ -105,13 +110,16 @@ TEST_F(Batch, OneCorruptScanFailsItsJobOnly)
         EXPECT_EQ(row["status"].get<std::string>(), bad ? "failed" : "ok") << row.dump();
         if (bad) {
             EXPECT_EQ(row["exit_code"].get<int>(), 3) << "an input error";
-            EXPECT_NE(row["error"].get<std::string>().find("bad.nii.gz"), std::string::npos) << row.dump();
+            EXPECT_NE(row["error"].get<std::string>().find("bad.nii.gz"), std::string::npos)
+                << row.dump();
         } else {
             EXPECT_GT(row["counts"]["elements"].get<int>(), 0) << row.dump();
         }
     }
     // The outputs are the meshes `mesh` writes for the same input and options.
-    const auto one = runCommand(cliPath() + " mesh s4.nii.gz -o one.vtu --iso 150 --sdf 0.5 -q --threads 1", dir->path().string());
+    const auto one =
+        runCommand(cliPath() + " mesh s4.nii.gz -o one.vtu --iso 150 --sdf 0.5 -q --threads 1",
+            dir->path().string());
     ASSERT_EQ(one.exitCode, 0) << one.err;
     EXPECT_EQ(readBytes(dir->file("one.vtu")), reference->at("s4.vtu"));
 }
@@ -120,9 +128,11 @@ TEST_F(Batch, AKilledBatchRerunDoesOnlyTheRestAndMatchesAnUninterruptedRun)
 {
     writeInputsAndManifest(*dir, "killed.csv", "killed");
     // One job at a time; SIGKILL (no handler runs) once some outputs exist.
-    const auto killed = runCommand(cliPath() + " batch killed.csv --jobs 1 --threads 1 -q & pid=$!; "
-                                   "n=0; while [ \"$(ls killed 2>/dev/null | grep -c '^s')\" -lt 5 ] && [ $n -lt 3000 ]; do sleep 0.02; n=$((n+1)); done; "
-                                   "kill -KILL $pid; wait $pid; echo $?; sleep 0.5",
+    const auto killed = runCommand(cliPath() +
+            " batch killed.csv --jobs 1 --threads 1 -q & pid=$!; "
+            "n=0; while [ \"$(ls killed 2>/dev/null | grep -c '^s')\" -lt 5 ] && [ $n -lt 3000 ]; "
+            "do sleep 0.02; n=$((n+1)); done; "
+            "kill -KILL $pid; wait $pid; echo $?; sleep 0.5",
         dir->path().string());
     EXPECT_EQ(killed.out, "137\n") << killed.err;
     // The job it ran when killed gets SIGTERM from the kernel and removes its partial file
@@ -132,7 +142,8 @@ TEST_F(Batch, AKilledBatchRerunDoesOnlyTheRestAndMatchesAnUninterruptedRun)
     ASSERT_LT(before.size(), std::size_t(kJobs - 1)) << "the batch finished before it was killed";
     for (const auto& [name, bytes] : before) EXPECT_EQ(bytes, reference->at(name)) << name;
 
-    const auto rerun = runCommand(cliPath() + " batch killed.csv --jobs 2 --threads 2 -q", dir->path().string());
+    const auto rerun =
+        runCommand(cliPath() + " batch killed.csv --jobs 2 --threads 2 -q", dir->path().string());
     EXPECT_EQ(rerun.exitCode, 8) << rerun.err;
     const auto summary = readJson(dir->file("killed.summary.json"));
     std::size_t skipped = 0, ran = 0;
@@ -156,11 +167,15 @@ TEST_F(Batch, ShardsTogetherMakeTheUnshardedOutputs)
     writeInputsAndManifest(*dir, "sharded.csv", "sharded");
     std::size_t jobs = 0;
     for (const char* shard : {"1/3", "2/3", "3/3"}) {
-        const auto r = runCommand(cliPath() + " batch sharded.csv -q --shard " + shard, dir->path().string());
-        EXPECT_EQ(r.exitCode, std::string(shard) == "2/3" ? 8 : 0) << shard << ": job 11 is in shard 2\n" << r.err;
+        const auto r =
+            runCommand(cliPath() + " batch sharded.csv -q --shard " + shard, dir->path().string());
+        EXPECT_EQ(r.exitCode, std::string(shard) == "2/3" ? 8 : 0)
+            << shard << ": job 11 is in shard 2\n"
+            << r.err;
         const std::string i(1, shard[0]);
         const auto summary = readJson(dir->file("sharded.shard-" + i + "-of-3.summary.json"));
-        for (const auto& row : summary["results"]) EXPECT_EQ((row["job"].get<int>() - 1) % 3 + 1, shard[0] - '0') << row.dump();
+        for (const auto& row : summary["results"])
+            EXPECT_EQ((row["job"].get<int>() - 1) % 3 + 1, shard[0] - '0') << row.dump();
         jobs += summary["results"].size();
     }
     EXPECT_EQ(jobs, std::size_t(kJobs));

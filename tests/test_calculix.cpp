@@ -24,10 +24,11 @@ TEST(CalculiX, StaticStepRunsOnASphereInEveryMode)
     p.spacing = {{1.0, 1.0, 1.0}};
     p.radius = 7.0;
     const DenseImage image = makePhantom(p);
-    for (auto mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET, ElementMode::VOXEL}) {
+    for (auto mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET,
+             ElementMode::VOXEL}) {
         const std::string name = std::string("mesh_") + elementModeName(mode);
         MeshParams params;
-        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const auto w = meshAndReadBack(image, params, dir.file(name), InpDialect::CALCULIX);
@@ -52,9 +53,11 @@ TEST(CalculiX, StaticStepRunsOnASphereInEveryMode)
         }
         const auto r = runCommand("ccx -i " + deck, dir.path().string());
         EXPECT_EQ(r.exitCode, 0) << elementModeName(mode) << "\n" << r.out << r.err;
-        EXPECT_EQ(r.out.find("*ERROR"), std::string::npos) << elementModeName(mode) << "\n" << r.out;
+        EXPECT_EQ(r.out.find("*ERROR"), std::string::npos) << elementModeName(mode) << "\n"
+                                                           << r.out;
         const std::string dat = readBytes(dir.file(deck + ".dat"));
-        EXPECT_NE(dat.find("forces"), std::string::npos) << elementModeName(mode) << ": no reaction forces in .dat";
+        EXPECT_NE(dat.find("forces"), std::string::npos)
+            << elementModeName(mode) << ": no reaction forces in .dat";
     }
 }
 

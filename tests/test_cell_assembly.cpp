@@ -21,7 +21,9 @@ constexpr double kIso = 2.0;
 const char*
 modeName(BlockMode m)
 {
-    return m == BlockMode::HEX_TET ? "hex-tet" : m == BlockMode::HEX_PYRAMID_TET ? "hex-pyramid-tet" : "tet";
+    return m == BlockMode::HEX_TET        ? "hex-tet"
+        : m == BlockMode::HEX_PYRAMID_TET ? "hex-pyramid-tet"
+                                          : "tet";
 }
 
 // Inside corners get values in {2, 3, 4} (2 ties with the isovalue), outside ones {0, 1}.

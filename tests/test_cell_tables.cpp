@@ -21,15 +21,23 @@ namespace vdbmesh {
 namespace {
 
 constexpr CellTableMode kModes[2] = {CellTableMode::HEX_TET, CellTableMode::HEX_PYRAMID_TET};
-const char* modeName(CellTableMode m) { return m == CellTableMode::HEX_TET ? "hex-tet" : "hex-pyramid-tet"; }
+const char*
+modeName(CellTableMode m)
+{
+    return m == CellTableMode::HEX_TET ? "hex-tet" : "hex-pyramid-tet";
+}
 
-using Poly = std::vector<int>;   // an oriented face: 3 or 4 cell vertex ids
+using Poly = std::vector<int>;  // an oriented face: 3 or 4 cell vertex ids
 
-bool isEdge(int v) { return v >= kEdgeVertexBase && v < kEdgeVertexBase + kCubeEdges; }
+bool
+isEdge(int v)
+{
+    return v >= kEdgeVertexBase && v < kEdgeVertexBase + kCubeEdges;
+}
 
 // ---- exact geometry, written again here so the proof does not trust the generator's -------
 
-constexpr long kScale = 1000;   // tau = 1/1000 = kEdgeTau
+constexpr long kScale = 1000;  // tau = 1/1000 = kEdgeTau
 static_assert(kEdgeTau == 1.0 / kScale, "the proof's box must be the runtime clamp's");
 
 using IP = std::array<long, 3>;
@@ -59,7 +67,7 @@ orientExact(const IP& a, const IP& b, const IP& c, const IP& d)
     const long v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const long w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
     return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-           u[2] * (v[0] * w[1] - v[1] * w[0]);
+        u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
 // Positive at every corner of the box of the tet's edge parameters, hence on the whole box
@@ -205,7 +213,7 @@ std::vector<Poly>
 expectedFaceElements(unsigned c, int f, bool keepFullFace)
 {
     const int axis = f / 2;
-    const int u = (axis + 1) % 3, w = (axis + 2) % 3;   // right-handed in-face axes
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;  // right-handed in-face axes
     std::vector<int> verts;
     for (int v = 0; v < kEdgeVertexBase + kCubeEdges; ++v) {
         if (commonFace({v}) < 0) continue;
@@ -218,22 +226,25 @@ expectedFaceElements(unsigned c, int f, bool keepFullFace)
     bool anyCorner = false;
     for (int v : verts) anyCorner = anyCorner || v < kEdgeVertexBase;
     if (!anyCorner) return {};
-    const double sign = f % 2 ? 1.0 : -1.0;   // outward normal along axis
+    const double sign = f % 2 ? 1.0 : -1.0;  // outward normal along axis
     std::sort(verts.begin(), verts.end(), [&](int a, int b) {
         const auto pa = doubledPosition(a), pb = doubledPosition(b);
-        return std::atan2(sign * (pa[w] - 1), pa[u] - 1) < std::atan2(sign * (pb[w] - 1), pb[u] - 1);
+        return std::atan2(sign * (pa[w] - 1), pa[u] - 1) <
+            std::atan2(sign * (pb[w] - 1), pb[u] - 1);
     });
-    const bool full = std::count_if(verts.begin(), verts.end(), [](int v) { return v < kEdgeVertexBase; }) == 4;
+    const bool full =
+        std::count_if(verts.begin(), verts.end(), [](int v) { return v < kEdgeVertexBase; }) == 4;
     if (keepFullFace && full) return {normalised(verts)};
     auto key = [](int v) {
         const auto p = doubledPosition(v);
         return std::make_tuple(v < kEdgeVertexBase ? 0 : 1, p[2], p[1], p[0]);
     };
-    const auto first = std::min_element(verts.begin(), verts.end(),
-        [&](int a, int b) { return key(a) < key(b); });
+    const auto first =
+        std::min_element(verts.begin(), verts.end(), [&](int a, int b) { return key(a) < key(b); });
     std::rotate(verts.begin(), first, verts.end());
     std::vector<Poly> fan;
-    for (std::size_t i = 1; i + 1 < verts.size(); ++i) fan.push_back(normalised({verts[0], verts[i], verts[i + 1]}));
+    for (std::size_t i = 1; i + 1 < verts.size(); ++i)
+        fan.push_back(normalised({verts[0], verts[i], verts[i + 1]}));
     return fan;
 }
 
@@ -266,8 +277,10 @@ TEST(CellTables, CheckedInSourceIsTheGeneratorOutput)
             ASSERT_EQ(entry.pyramids.size(), gen.pyramids.size()) << caseName(table->mode, c);
             ASSERT_EQ(entry.surface.size(), gen.surface.size()) << caseName(table->mode, c);
             for (std::size_t i = 0; i < gen.tets.size(); ++i) EXPECT_EQ(entry.tets[i], gen.tets[i]);
-            for (std::size_t i = 0; i < gen.pyramids.size(); ++i) EXPECT_EQ(entry.pyramids[i], gen.pyramids[i]);
-            for (std::size_t i = 0; i < gen.surface.size(); ++i) EXPECT_EQ(entry.surface[i], gen.surface[i]);
+            for (std::size_t i = 0; i < gen.pyramids.size(); ++i)
+                EXPECT_EQ(entry.pyramids[i], gen.pyramids[i]);
+            for (std::size_t i = 0; i < gen.surface.size(); ++i)
+                EXPECT_EQ(entry.surface[i], gen.surface[i]);
         }
     }
 }
@@ -297,18 +310,18 @@ TEST(CellTables, EveryElementIsPositiveOverTheWholeParameterBox)
                 EXPECT_TRUE(positiveEverywhere(c, t)) << caseName(mode, c) << " tet " << t[0] << ","
                                                       << t[1] << "," << t[2] << "," << t[3];
                 EXPECT_TRUE(mode == CellTableMode::HEX_PYRAMID_TET ||
-                            std::find(t.begin(), t.end(), kCentreVertex) == t.end())
+                    std::find(t.begin(), t.end(), kCentreVertex) == t.end())
                     << caseName(mode, c) << ": hex-tet must be Steiner-free";
             }
             for (const auto& p : e.pyramids) {
                 // Apex strictly above the (planar, convex) base: both diagonal splits positive.
                 EXPECT_TRUE(positiveEverywhere(c, {p[0], p[1], p[2], p[4]}) &&
-                            positiveEverywhere(c, {p[0], p[2], p[3], p[4]}) &&
-                            positiveEverywhere(c, {p[0], p[1], p[3], p[4]}) &&
-                            positiveEverywhere(c, {p[1], p[2], p[3], p[4]}))
+                    positiveEverywhere(c, {p[0], p[2], p[3], p[4]}) &&
+                    positiveEverywhere(c, {p[0], p[1], p[3], p[4]}) &&
+                    positiveEverywhere(c, {p[1], p[2], p[3], p[4]}))
                     << caseName(mode, c) << " pyramid with apex " << p[4];
                 EXPECT_TRUE(commonFace({p[0], p[1], p[2], p[3]}) >= 0 && p[0] < 8 && p[1] < 8 &&
-                            p[2] < 8 && p[3] < 8)
+                    p[2] < 8 && p[3] < 8)
                     << caseName(mode, c) << ": a pyramid base must be a full cube face";
                 EXPECT_LT(commonFace({p[0], p[1], p[2], p[3], p[4]}), 0)
                     << caseName(mode, c) << ": apex on its base's face";
@@ -360,7 +373,8 @@ TEST(CellTables, FacesMatchAndTheBoundaryIsFacePolygonsPlusSurface)
             // The boundary is closed: every directed edge once, and its reverse once.
             std::map<std::pair<int, int>, int> directed;
             for (const auto& f : residual) {
-                for (std::size_t i = 0; i < f.size(); ++i) directed[{f[i], f[(i + 1) % f.size()]}]++;
+                for (std::size_t i = 0; i < f.size(); ++i)
+                    directed[{f[i], f[(i + 1) % f.size()]}]++;
             }
             for (const auto& [d, n] : directed) {
                 EXPECT_EQ(n, 1) << name;
@@ -381,7 +395,7 @@ solidAngle(const P3& p, const P3& a, const P3& b, const P3& c)
     auto dot = [](const P3& u, const P3& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
     auto len = [&](const P3& u) { return std::sqrt(dot(u, u)); };
     const double det = x[0] * (y[1] * z[2] - y[2] * z[1]) - x[1] * (y[0] * z[2] - y[2] * z[0]) +
-                       x[2] * (y[0] * z[1] - y[1] * z[0]);
+        x[2] * (y[0] * z[1] - y[1] * z[0]);
     const double lx = len(x), ly = len(y), lz = len(z);
     const double den = lx * ly * lz + dot(x, y) * lz + dot(y, z) * lx + dot(z, x) * ly;
     return 2.0 * std::atan2(det, den);
@@ -394,14 +408,15 @@ orient(const P3& a, const P3& b, const P3& c, const P3& d)
     const P3 v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const P3 w{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
     return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-           u[2] * (v[0] * w[1] - v[1] * w[0]);
+        u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
 // 1 inside, 0 outside, -1 too close to a face to tell.
 int
 inTet(const P3& p, const P3& a, const P3& b, const P3& c, const P3& d)
 {
-    const double o[4] = {orient(p, b, c, d), orient(a, p, c, d), orient(a, b, p, d), orient(a, b, c, p)};
+    const double o[4] = {
+        orient(p, b, c, d), orient(a, p, c, d), orient(a, b, p, d), orient(a, b, c, p)};
     bool in = true;
     for (double x : o) {
         if (std::abs(x) < 1e-12) return -1;
@@ -441,8 +456,10 @@ TEST(CellTables, ElementsTileTheInsideWithoutOverlap)
                 // Next to every corner, closer than any edge node: inside iff the corner is.
                 for (int corner = 0; corner < 8; ++corner) {
                     const auto o = cornerOffset(corner);
-                    const P3 p{o[0] ? 1 - 2.1e-4 : 2.1e-4, o[1] ? 1 - 3.7e-4 : 3.7e-4, o[2] ? 1 - 1.3e-4 : 1.3e-4};
-                    EXPECT_EQ(count(p), cornerInside(c, corner) ? 1 : 0) << name << " corner " << corner;
+                    const P3 p{o[0] ? 1 - 2.1e-4 : 2.1e-4, o[1] ? 1 - 3.7e-4 : 3.7e-4,
+                        o[2] ? 1 - 1.3e-4 : 1.3e-4};
+                    EXPECT_EQ(count(p), cornerInside(c, corner) ? 1 : 0)
+                        << name << " corner " << corner;
                 }
                 for (int q = 0; q < 60; ++q) {
                     const P3 p{unit(rng), unit(rng), unit(rng)};
@@ -493,20 +510,22 @@ TEST(CellTables, FaceSplitDependsOnlyOnTheFace)
     for (auto mode : kModes) {
         for (int axis = 0; axis < 3; ++axis) {
             std::array<int, 3> shift{0, 0, 0};
-            shift[axis] = 2;   // the upper cell, one cell along the axis, in doubled units
+            shift[axis] = 2;  // the upper cell, one cell along the axis, in doubled units
             for (unsigned lower = 1; lower < 256; ++lower) {
                 for (unsigned upper = 1; upper < 256; ++upper) {
                     // Only pairs that agree on the shared face's four corners can be neighbours.
                     bool agree = true;
                     for (int c = 0; c < 8; ++c) {
                         if (cornerOffset(c)[axis] == 1) {
-                            agree = agree && cornerInside(lower, c) == cornerInside(upper, c ^ (1 << axis));
+                            agree = agree &&
+                                cornerInside(lower, c) == cornerInside(upper, c ^ (1 << axis));
                         }
                     }
                     if (!agree || lower == 255 || upper == 255) continue;
                     EXPECT_EQ(faceSplit(mode, lower, 2 * axis + 1, {0, 0, 0}),
                         faceSplit(mode, upper, 2 * axis, shift))
-                        << modeName(mode) << " axis " << axis << " cases " << lower << " | " << upper;
+                        << modeName(mode) << " axis " << axis << " cases " << lower << " | "
+                        << upper;
                 }
             }
         }
@@ -518,19 +537,24 @@ TEST(CellTables, FullFacesOfHexTetCellsUseTheKuhnDiagonal)
     for (unsigned c = 1; c < 255; ++c) {
         for (int f = 0; f < kCubeFaces; ++f) {
             const auto& fc = kFaceCorners[f];
-            if (!(cornerInside(c, fc[0]) && cornerInside(c, fc[1]) && cornerInside(c, fc[2]) && cornerInside(c, fc[3]))) continue;
+            if (!(cornerInside(c, fc[0]) && cornerInside(c, fc[1]) && cornerInside(c, fc[2]) &&
+                    cornerInside(c, fc[3])))
+                continue;
             const int lowest = *std::min_element(fc.begin(), fc.end());
             const int highest = *std::max_element(fc.begin(), fc.end());
             for (const auto& tri : expectedFaceElements(c, f, false)) {
-                EXPECT_TRUE(std::count(tri.begin(), tri.end(), lowest) && std::count(tri.begin(), tri.end(), highest))
+                EXPECT_TRUE(std::count(tri.begin(), tri.end(), lowest) &&
+                    std::count(tri.begin(), tri.end(), highest))
                     << "case " << c << " face " << f;
             }
             // Kuhn tets of a full cell cut this face on the same diagonal.
             for (const auto& k : kKuhnTets) {
                 Poly onFace;
-                for (int v : k) if (std::count(fc.begin(), fc.end(), v)) onFace.push_back(v);
+                for (int v : k)
+                    if (std::count(fc.begin(), fc.end(), v)) onFace.push_back(v);
                 if (onFace.size() == 3) {
-                    EXPECT_TRUE(std::count(onFace.begin(), onFace.end(), lowest) && std::count(onFace.begin(), onFace.end(), highest));
+                    EXPECT_TRUE(std::count(onFace.begin(), onFace.end(), lowest) &&
+                        std::count(onFace.begin(), onFace.end(), highest));
                 }
             }
         }

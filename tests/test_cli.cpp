@@ -22,7 +22,9 @@ filesIn(const TempDir& dir)
 {
     std::size_t n = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
-        if (e.path().filename().string()[0] != '.' || e.path().filename().string().find("partial") != std::string::npos) ++n;
+        if (e.path().filename().string()[0] != '.' ||
+            e.path().filename().string().find("partial") != std::string::npos)
+            ++n;
     }
     return n;
 }
@@ -32,7 +34,7 @@ TEST(Cli, PhantomThenMeshWritesAValidMeshAndReport)
     TempDir dir;
     const std::string cli = cliPath();
     auto r = runCommand(cli + " phantom vertebra -o v.nii.gz && " + cli +
-                            " mesh v.nii.gz --iso 150 -o v.inp --report r.json",
+            " mesh v.nii.gz --iso 150 -o v.inp --report r.json",
         dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("hexes"), std::string::npos) << r.out;
@@ -45,7 +47,8 @@ TEST(Cli, PhantomThenMeshWritesAValidMeshAndReport)
     EXPECT_EQ(report["counts"]["hexes"].get<std::size_t>(), m.hexes);
     EXPECT_EQ(report["counts"]["tets"].get<std::size_t>(), m.tets);
     EXPECT_EQ(report["counts"]["transition_faces"].get<std::size_t>(), check.transitionFaces);
-    EXPECT_EQ(report["counts"]["components"].get<int>(), 1) << "the vertebra phantom is one solid at iso 150";
+    EXPECT_EQ(report["counts"]["components"].get<int>(), 1)
+        << "the vertebra phantom is one solid at iso 150";
     EXPECT_TRUE(report["timings_s"].contains("emit"));
     // Every number fits CalculiX's 20 characters per field.
     std::istringstream lines(readBytes(dir.file("v.inp")));
@@ -53,10 +56,11 @@ TEST(Cli, PhantomThenMeshWritesAValidMeshAndReport)
     bool heading = false;
     while (std::getline(lines, line)) {
         if (!line.empty() && line[0] == '*') heading = line.rfind("*HEADING", 0) == 0;
-        if (heading || line.empty() || line[0] == '*') continue;   // heading lines are a title
+        if (heading || line.empty() || line[0] == '*') continue;  // heading lines are a title
         std::istringstream fields(line);
         std::string field;
-        while (std::getline(fields, field, ',')) ASSERT_LE(field.size(), 21u) << line;   // 20 + the space after a comma
+        while (std::getline(fields, field, ','))
+            ASSERT_LE(field.size(), 21u) << line;  // 20 + the space after a comma
     }
     // The heading names the tool, the input and its hash, and the options; not the threads.
     ASSERT_GE(m.heading.size(), 3u);
@@ -71,18 +75,25 @@ TEST(Cli, HeadingAndReportHoldTheInputsSha256)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 48,48,40 -q -o v.nii", dir.path().string()).exitCode, 0);
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 48,48,40 -q -o v.nii", dir.path().string())
+                  .exitCode,
+        0);
     const std::string digest = sha256File(dir.file("v.nii"));
     ASSERT_EQ(digest.size(), 64u);
     for (const char* output : {"v.inp", "v.vtu"}) {
-        const auto r = runCommand(cli + " mesh v.nii --iso 150 -q -o " + output + " --report r.json", dir.path().string());
+        const auto r =
+            runCommand(cli + " mesh v.nii --iso 150 -q -o " + output + " --report r.json",
+                dir.path().string());
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const std::string bytes = readBytes(dir.file(output));
         const std::string head = bytes.substr(0, 1024);
-        EXPECT_NE(head.find("(image file) sha256 " + digest), std::string::npos) << output << ":\n" << head;
-        EXPECT_EQ(head.find('\0'), std::string::npos) << output << ": the placeholder is still in the heading";
+        EXPECT_NE(head.find("(image file) sha256 " + digest), std::string::npos) << output << ":\n"
+                                                                                 << head;
+        EXPECT_EQ(head.find('\0'), std::string::npos)
+            << output << ": the placeholder is still in the heading";
         std::ifstream in(dir.file("r.json"));
-        EXPECT_EQ(nlohmann::json::parse(in)["input"]["sha256"].get<std::string>(), digest) << output;
+        EXPECT_EQ(nlohmann::json::parse(in)["input"]["sha256"].get<std::string>(), digest)
+            << output;
     }
 }
 
@@ -115,8 +126,12 @@ TEST(Cli, BadOptionsFailClearly)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom sphere -o s.nii.gz --dims 16,16,16 -q", dir.path().string()).exitCode, 0);
-    for (const char* args : {"--sdf 2", "--mode quads", "--iso -5000", "--iso 5000", "--solver cholesky"}) {
+    ASSERT_EQ(
+        runCommand(cli + " phantom sphere -o s.nii.gz --dims 16,16,16 -q", dir.path().string())
+            .exitCode,
+        0);
+    for (const char* args :
+        {"--sdf 2", "--mode quads", "--iso -5000", "--iso 5000", "--solver cholesky"}) {
         auto r = runCommand(cli + " mesh s.nii.gz -o s.inp " + args, dir.path().string());
         EXPECT_NE(r.exitCode, 0) << args;
         EXPECT_FALSE(r.err.empty()) << args;

@@ -28,7 +28,8 @@
 namespace vdbmesh::test {
 namespace {
 
-constexpr ElementMode kWarpModes[3] = {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
+constexpr ElementMode kWarpModes[3] = {
+    ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
 
 TEST(CornerWarp, RandomVolumesStayValid)
 {
@@ -43,13 +44,14 @@ TEST(CornerWarp, RandomVolumesStayValid)
         const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
         for (ElementMode mode : kWarpModes) {
             MeshParams params;
-            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = 0.0;
             params.sdf = n % 3 == 0 ? 0.7 : 1.0;
             params.mode = mode;
             params.warpAlpha = n % 4 == 0 ? kMaxWarpAlpha : 0.25;
             const auto w = meshAndReadBack(image, params, dir.file("warped"));
-            expectMeshValid(w, mode, "random volume " + std::to_string(n) + " " + elementModeName(mode));
+            expectMeshValid(
+                w, mode, "random volume " + std::to_string(n) + " " + elementModeName(mode));
             if (HasFailure()) return;
             MeshParams plain = params;
             plain.warpAlpha = 0.0;
@@ -72,18 +74,21 @@ TEST(CornerWarp, AnalyticShapesStayValidAndKeepTheirVolume)
         const DenseImage image = makePhantom(p);
         for (ElementMode mode : kWarpModes) {
             MeshParams params;
-            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = s == PhantomShape::VERTEBRA ? 150 : 500;
             params.mode = mode;
             params.warpAlpha = 0.25;
             const auto w = meshAndReadBack(image, params, dir.file("shape"));
-            const std::string what = "shape " + std::to_string(int(s)) + " " + elementModeName(mode);
+            const std::string what =
+                "shape " + std::to_string(int(s)) + " " + elementModeName(mode);
             expectMeshValid(w, mode, what);
             MeshParams plain = params;
             plain.warpAlpha = 0.0;
             const VolumeMesh unwarped = meshScan(denseToScan(image), plain);
-            const InvariantReport before = checkMeshInvariants(toCheckMesh(unwarped), mode == ElementMode::HEX_TET);
-            const InvariantReport after = checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET);
+            const InvariantReport before =
+                checkMeshInvariants(toCheckMesh(unwarped), mode == ElementMode::HEX_TET);
+            const InvariantReport after =
+                checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET);
             EXPECT_NEAR(after.volume, before.volume, 0.01 * before.volume) << what;
             EXPECT_EQ(after.boundaryShells, before.boundaryShells) << what;
         }
@@ -98,7 +103,7 @@ TEST(CornerWarp, BoundaryNodesStayWhereSdfOnePutThem)
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     params.mode = ElementMode::TET;
     const VolumeMesh unwarped = meshScan(scan, params);
@@ -106,20 +111,28 @@ TEST(CornerWarp, BoundaryNodesStayWhereSdfOnePutThem)
     const VolumeMesh warped = meshScan(scan, params);
     ASSERT_LT(warped.edgeNodes, unwarped.edgeNodes);
     std::vector<std::array<double, 3>> surface;
-    for (std::uint64_t v = unwarped.cornerNodes; v < unwarped.cornerNodes + unwarped.edgeNodes; ++v) {
-        surface.push_back({unwarped.nodes[3 * v], unwarped.nodes[3 * v + 1], unwarped.nodes[3 * v + 2]});
+    for (std::uint64_t v = unwarped.cornerNodes; v < unwarped.cornerNodes + unwarped.edgeNodes;
+         ++v) {
+        surface.push_back(
+            {unwarped.nodes[3 * v], unwarped.nodes[3 * v + 1], unwarped.nodes[3 * v + 2]});
     }
     std::sort(surface.begin(), surface.end());
     for (std::uint64_t v = warped.cornerNodes; v < warped.cornerNodes + warped.edgeNodes; ++v) {
-        const std::array<double, 3> x{warped.nodes[3 * v], warped.nodes[3 * v + 1], warped.nodes[3 * v + 2]};
-        ASSERT_TRUE(std::binary_search(surface.begin(), surface.end(), x)) << "surface node " << v << " moved";
+        const std::array<double, 3> x{
+            warped.nodes[3 * v], warped.nodes[3 * v + 1], warped.nodes[3 * v + 2]};
+        ASSERT_TRUE(std::binary_search(surface.begin(), surface.end(), x))
+            << "surface node " << v << " moved";
     }
     // The corner nodes that stay are lattice points that were there before.
     std::vector<std::array<double, 3>> lattice;
-    for (std::uint64_t v = 0; v < unwarped.cornerNodes; ++v) lattice.push_back({unwarped.nodes[3 * v], unwarped.nodes[3 * v + 1], unwarped.nodes[3 * v + 2]});
+    for (std::uint64_t v = 0; v < unwarped.cornerNodes; ++v)
+        lattice.push_back(
+            {unwarped.nodes[3 * v], unwarped.nodes[3 * v + 1], unwarped.nodes[3 * v + 2]});
     std::sort(lattice.begin(), lattice.end());
     for (std::uint64_t v = 0; v < warped.cornerNodes; ++v) {
-        ASSERT_TRUE(std::binary_search(lattice.begin(), lattice.end(), std::array<double, 3>{warped.nodes[3 * v], warped.nodes[3 * v + 1], warped.nodes[3 * v + 2]}));
+        ASSERT_TRUE(std::binary_search(lattice.begin(), lattice.end(),
+            std::array<double, 3>{
+                warped.nodes[3 * v], warped.nodes[3 * v + 1], warped.nodes[3 * v + 2]}));
     }
 }
 
@@ -133,7 +146,7 @@ TEST(CornerWarp, FewerWarningsAtFullSmoothness)
     const Scan scan = denseToScan(makePhantom(p));
     for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
         MeshParams params;
-        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 150;
         params.mode = mode;
         const std::uint64_t before = warningsOf(meshScan(scan, params));
@@ -142,7 +155,8 @@ TEST(CornerWarp, FewerWarningsAtFullSmoothness)
         const std::uint64_t after = warningsOf(warped);
         ASSERT_GT(before, 50u) << elementModeName(mode);
         // Measured: tet 5x fewer or better; hex-tet, whose hex corners never move, 1.3x.
-        EXPECT_LT(double(after), (mode == ElementMode::TET ? 0.2 : 0.8) * double(before)) << elementModeName(mode) << ": " << before << " -> " << after;
+        EXPECT_LT(double(after), (mode == ElementMode::TET ? 0.2 : 0.8) * double(before))
+            << elementModeName(mode) << ": " << before << " -> " << after;
     }
 }
 
@@ -155,7 +169,7 @@ TEST(CornerWarp, OutputIsByteIdenticalForAnyThreadCount)
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     params.mode = ElementMode::TET;
     params.warpAlpha = 0.25;
@@ -166,27 +180,42 @@ TEST(CornerWarp, CommandLineOption)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 40,40,30 --noise 40 -o v.nii.gz -q", dir.path().string()).exitCode, 0);
-    auto r = runCommand(cli + " mesh v.nii.gz --iso 150 --mode tet --warp 0.25 -o w.inp --report w.json -q", dir.path().string());
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 40,40,30 --noise 40 -o v.nii.gz -q",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    auto r = runCommand(
+        cli + " mesh v.nii.gz --iso 150 --mode tet --warp 0.25 -o w.inp --report w.json -q",
+        dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const ParsedMesh warped = readInp(dir.file("w.inp"));
     bool named = false;
-    for (const auto& line : warped.heading) named = named || line.find(" warp=0.25 ") != std::string::npos;
+    for (const auto& line : warped.heading)
+        named = named || line.find(" warp=0.25 ") != std::string::npos;
     EXPECT_TRUE(named) << "the heading must name the warp";
     const auto report = nlohmann::json::parse(readBytes(dir.file("w.json")));
     EXPECT_EQ(report["options"]["warp"].get<double>(), 0.25);
-    EXPECT_GT(report["counts"]["warp"]["moves"].get<std::uint64_t>(), 0u) << "the warp moved nothing";
-    ASSERT_EQ(runCommand(cli + " mesh v.nii.gz --iso 150 --mode tet -o p.inp -q", dir.path().string()).exitCode, 0);
+    EXPECT_GT(report["counts"]["warp"]["moves"].get<std::uint64_t>(), 0u)
+        << "the warp moved nothing";
+    ASSERT_EQ(
+        runCommand(cli + " mesh v.nii.gz --iso 150 --mode tet -o p.inp -q", dir.path().string())
+            .exitCode,
+        0);
     EXPECT_LT(warped.mesh.nodes.size(), readInp(dir.file("p.inp")).mesh.nodes.size());
     for (const char* bad : {"--warp 0.7", "--warp -1", "--mode voxel --warp 0.2"}) {
-        r = runCommand(cli + " mesh v.nii.gz --iso 150 " + bad + " -o bad.inp", dir.path().string());
+        r = runCommand(
+            cli + " mesh v.nii.gz --iso 150 " + bad + " -o bad.inp", dir.path().string());
         EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
         EXPECT_NE(r.err.find("--warp"), std::string::npos) << r.err;
         EXPECT_FALSE(std::filesystem::exists(dir.file("bad.inp"))) << bad;
     }
-    r = runCommand(cli + " sweep v.nii.gz --iso 150 --sdf 0.5,1 --mode tet --warp 0.25 -o s.csv -q", dir.path().string());
+    r = runCommand(cli + " sweep v.nii.gz --iso 150 --sdf 0.5,1 --mode tet --warp 0.25 -o s.csv -q",
+        dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(runCommand(cli + " sweep v.nii.gz --iso 150 --warp 0.9 -o t.csv -q", dir.path().string()).exitCode, 2);
+    EXPECT_EQ(
+        runCommand(cli + " sweep v.nii.gz --iso 150 --warp 0.9 -o t.csv -q", dir.path().string())
+            .exitCode,
+        2);
 }
 
 TEST(CornerWarp, RefusesQuadraticMeshesAndAlphaOutOfRange)
@@ -213,23 +242,23 @@ struct TrianglePoints
 TEST(CornerWarp, TriangleMeetingTestOnHandMadeCases)
 {
     TrianglePoints t;
-    t.at = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0},          // 0-2: a triangle in z = 0
-        {0.5, 0.5, -1}, {0.5, 0.5, 1}, {3, 3, 1},       // 3-5: pierces it
-        {0, 0, 1}, {2, 0, 1}, {0, 2, 1},                // 6-8: above it, parallel
-        {-1, -1, 0}, {-2, 0, 0},                        // 9-10: beside vertex 0, in its plane
-        {1, 1, 0}, {1, 0.2, 0},                         // 11-12: inside it, in its plane
-        {0, 0, 2}, {0, 0, 3}, {3, 0, 0}, {4, 0, 0},     // 13-16: collinear pieces on the axes
-        {2, 2, 0}};                                     // 17: across its edge 1-2, in its plane
-    EXPECT_TRUE(t.meet({0, 1, 2}, {3, 4, 5}));          // one pierces the other
-    EXPECT_FALSE(t.meet({0, 1, 2}, {6, 7, 8}));         // parallel planes
-    EXPECT_FALSE(t.meet({0, 1, 2}, {0, 9, 10}));        // one shared vertex, coplanar, apart
-    EXPECT_TRUE(t.meet({0, 1, 2}, {0, 11, 12}));        // one shared vertex, coplanar, overlapping
-    EXPECT_FALSE(t.meet({0, 1, 2}, {1, 2, 17}));        // shared edge, opposite sides
-    EXPECT_TRUE(t.meet({0, 1, 2}, {1, 2, 12}));         // shared edge, folded onto it
-    EXPECT_FALSE(t.meet({0, 1, 2}, {1, 2, 4}));         // shared edge, bent up
+    t.at = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0},         // 0-2: a triangle in z = 0
+        {0.5, 0.5, -1}, {0.5, 0.5, 1}, {3, 3, 1},    // 3-5: pierces it
+        {0, 0, 1}, {2, 0, 1}, {0, 2, 1},             // 6-8: above it, parallel
+        {-1, -1, 0}, {-2, 0, 0},                     // 9-10: beside vertex 0, in its plane
+        {1, 1, 0}, {1, 0.2, 0},                      // 11-12: inside it, in its plane
+        {0, 0, 2}, {0, 0, 3}, {3, 0, 0}, {4, 0, 0},  // 13-16: collinear pieces on the axes
+        {2, 2, 0}};                                  // 17: across its edge 1-2, in its plane
+    EXPECT_TRUE(t.meet({0, 1, 2}, {3, 4, 5}));       // one pierces the other
+    EXPECT_FALSE(t.meet({0, 1, 2}, {6, 7, 8}));      // parallel planes
+    EXPECT_FALSE(t.meet({0, 1, 2}, {0, 9, 10}));     // one shared vertex, coplanar, apart
+    EXPECT_TRUE(t.meet({0, 1, 2}, {0, 11, 12}));     // one shared vertex, coplanar, overlapping
+    EXPECT_FALSE(t.meet({0, 1, 2}, {1, 2, 17}));     // shared edge, opposite sides
+    EXPECT_TRUE(t.meet({0, 1, 2}, {1, 2, 12}));      // shared edge, folded onto it
+    EXPECT_FALSE(t.meet({0, 1, 2}, {1, 2, 4}));      // shared edge, bent up
     // Collinear edges that do not overlap (a false alarm found on the phantom's flat faces).
     EXPECT_FALSE(t.meet({0, 6, 15}, {13, 14, 16}));
-    EXPECT_TRUE(t.meet({0, 1, 2}, {0, 1, 2}));          // the same triangle
+    EXPECT_TRUE(t.meet({0, 1, 2}, {0, 1, 2}));  // the same triangle
 }
 
 }  // namespace

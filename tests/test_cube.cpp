@@ -20,7 +20,7 @@ int
 det(const std::array<int, 3>& u, const std::array<int, 3>& v, const std::array<int, 3>& w)
 {
     return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-           u[2] * (v[0] * w[1] - v[1] * w[0]);
+        u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
 TEST(Cube, EdgesRunFromLowerCornerAlongTheirAxis)
@@ -50,8 +50,8 @@ TEST(Cube, FacesAreCounterClockwiseSeenFromOutside)
         }
         // Right-hand normal of (c0, c1, c2) against the outward axis direction.
         const auto u = diff(c[0], c[1]), v = diff(c[0], c[2]);
-        const std::array<int, 3> n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0]};
+        const std::array<int, 3> n{
+            u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
         EXPECT_EQ(n[axis], side ? 1 : -1) << "face " << f;
     }
 }

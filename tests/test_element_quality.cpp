@@ -10,7 +10,7 @@
 namespace vdbmesh::test {
 namespace {
 
-const double kRightTetDihedral = std::acos(1 / std::sqrt(3.0)) * 180 / M_PI;   // 54.7356 degrees
+const double kRightTetDihedral = std::acos(1 / std::sqrt(3.0)) * 180 / M_PI;  // 54.7356 degrees
 
 TEST(ElementQuality, RegularTetScoresOne)
 {
@@ -23,7 +23,7 @@ TEST(ElementQuality, RegularTetScoresOne)
     EXPECT_NEAR(q.edgeRatio, 1.0, 1e-12);
     EXPECT_NEAR(q.minFaceAngle, 60.0, 1e-9);
     EXPECT_NEAR(q.maxFaceAngle, 60.0, 1e-9);
-    EXPECT_NEAR(q.minDihedral, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);   // 70.53 degrees
+    EXPECT_NEAR(q.minDihedral, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);  // 70.53 degrees
     EXPECT_NEAR(q.maxDihedral, std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
 }
 
@@ -41,20 +41,22 @@ TEST(ElementQuality, RightTetByHand)
     // R = sqrt(3)/2 (centre (1/2,1/2,1/2)); r = 3V / area = 0.5 / (1.5 + sqrt(3)/2).
     const double R = std::sqrt(3.0) / 2, r = 0.5 / (1.5 + std::sqrt(3.0) / 2);
     EXPECT_NEAR(q.radiusRatio, R / (3 * r), 1e-12);
-    EXPECT_NEAR(q.shapeFactor, (1.0 / 6.0) / (8 * R * R * R / (9 * std::sqrt(3.0))), 1e-12);   // 0.5
+    EXPECT_NEAR(q.shapeFactor, (1.0 / 6.0) / (8 * R * R * R / (9 * std::sqrt(3.0))), 1e-12);  // 0.5
     EXPECT_NEAR(q.shapeFactor, 0.5, 1e-12);
 }
 
 TEST(ElementQuality, CubeAndShearedHexJacobians)
 {
-    const std::array<Point3, 8> cube{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+    const std::array<Point3, 8> cube{
+        {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
     ElementQuality q = hexQuality(cube);
     EXPECT_NEAR(q.volume, 1.0, 1e-15);
     EXPECT_NEAR(q.scaledJacobian, 1.0, 1e-15);
     EXPECT_NEAR(q.minDihedral, 90.0, 1e-9);
     EXPECT_NEAR(q.maxDihedral, 90.0, 1e-9);
     EXPECT_NEAR(q.minFaceAngle, 90.0, 1e-9);
-    EXPECT_FALSE(isWarningElement(ElementShape::HEX, q) || isStrictWarningElement(ElementShape::HEX, q) || isErrorElement(q));
+    EXPECT_FALSE(isWarningElement(ElementShape::HEX, q) ||
+        isStrictWarningElement(ElementShape::HEX, q) || isErrorElement(q));
     // The top face shifted by 1 along x: every corner's third edge is (1, 0, 1) / sqrt 2.
     std::array<Point3, 8> sheared = cube;
     for (int i = 4; i < 8; ++i) sheared[i][0] += 1;
@@ -69,8 +71,9 @@ TEST(ElementQuality, CubeAndShearedHexJacobians)
 
 TEST(ElementQuality, IdealPyramidAndTheCutCellPyramid)
 {
-    const double h = 1 / std::sqrt(2.0);   // all eight edges of length 1
-    ElementQuality q = pyramidQuality({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, h}}});
+    const double h = 1 / std::sqrt(2.0);  // all eight edges of length 1
+    ElementQuality q =
+        pyramidQuality({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, h}}});
     EXPECT_NEAR(q.volume, h / 3, 1e-15);
     EXPECT_NEAR(q.scaledJacobian, 1.0, 1e-12);
     EXPECT_NEAR(q.minFaceAngle, 60.0, 1e-9);
@@ -103,7 +106,8 @@ TEST(ElementQuality, FlagsAnInvertedElementAndASliver)
     EXPECT_FALSE(isWarningElement(ElementShape::TET, good));
     EXPECT_FALSE(isStrictWarningElement(ElementShape::TET, good));
     // A hex with one corner pushed through the opposite face: a negative corner Jacobian.
-    std::array<Point3, 8> bad{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+    std::array<Point3, 8> bad{
+        {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
     bad[6] = {0.2, 0.2, -0.5};
     EXPECT_TRUE(isErrorElement(hexQuality(bad)));
 }
@@ -127,7 +131,7 @@ TEST(ElementQuality, WarningMarginIsBelowOneExactlyForWarnings)
     int warnings = 0;
     for (int n = 0; n < 20000; ++n) {
         std::array<Point3, 4> p;
-        const double squash = n % 3 == 0 ? 0.01 : 1.0;   // many flat ones
+        const double squash = n % 3 == 0 ? 0.01 : 1.0;  // many flat ones
         for (auto& c : p) c = {next(), next(), squash * next()};
         const ElementQuality q = tetQuality(p);
         if (!(q.volume > 0)) continue;
@@ -155,7 +159,8 @@ TEST(ElementQuality, WarningCriteriaMeasuresAreTheSameBitsAsAll)
         const double squash = n % 3 == 0 ? 1e-9 : 1.0;
         for (auto& c : p) c = {next(), next(), squash * next()};
         if (n % 7 == 0) p[3] = p[1];
-        const ElementQuality all = tetQuality(p), lean = tetQuality(p, TetMeasures::WARNING_CRITERIA);
+        const ElementQuality all = tetQuality(p),
+                             lean = tetQuality(p, TetMeasures::WARNING_CRITERIA);
         degenerate += all.volume == 0.0;
         EXPECT_TRUE(same(all.volume, lean.volume)) << n;
         EXPECT_TRUE(same(all.scaledJacobian, lean.scaledJacobian)) << n;
@@ -163,10 +168,14 @@ TEST(ElementQuality, WarningCriteriaMeasuresAreTheSameBitsAsAll)
         EXPECT_TRUE(same(all.maxFaceAngle, lean.maxFaceAngle)) << n;
         EXPECT_TRUE(same(all.edgeRatio, lean.edgeRatio)) << n;
         EXPECT_TRUE(same(all.shapeFactor, lean.shapeFactor)) << n;
-        EXPECT_EQ(isWarningElement(ElementShape::TET, all), isWarningElement(ElementShape::TET, lean)) << n;
-        EXPECT_TRUE(same(warningMargin(ElementShape::TET, all), warningMargin(ElementShape::TET, lean))) << n;
+        EXPECT_EQ(
+            isWarningElement(ElementShape::TET, all), isWarningElement(ElementShape::TET, lean))
+            << n;
+        EXPECT_TRUE(
+            same(warningMargin(ElementShape::TET, all), warningMargin(ElementShape::TET, lean)))
+            << n;
     }
-    EXPECT_GT(degenerate, 1000);   // the branch without a circumsphere
+    EXPECT_GT(degenerate, 1000);  // the branch without a circumsphere
 }
 
 }  // namespace

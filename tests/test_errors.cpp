@@ -26,12 +26,13 @@ upperCase(std::string_view name)
 
 TEST(Errors, ParameterTokensAreRespelledAndNothingElse)
 {
-    EXPECT_EQ(spellParameters("{mesh.sdf} must be in [0, 1]", upperCase), "MESH.SDF must be in [0, 1]");
+    EXPECT_EQ(
+        spellParameters("{mesh.sdf} must be in [0, 1]", upperCase), "MESH.SDF must be in [0, 1]");
     EXPECT_EQ(spellParameters("{threads} and {mesh.sdf}.", upperCase), "THREADS and MESH.SDF.");
     // Not tokens: names the spelling does not know, upper-case or digit-led names, other
     // characters, an unclosed brace, a brace at the very end.
-    for (const std::string text : {"/scans/{fe.axis}/ct.nii: unreadable", "{Mesh.sdf}", "{1}", "{mesh sdf}",
-             "{mesh.sdf", "a {", "{}", "{{mesh.sdf}"}) {
+    for (const std::string text : {"/scans/{fe.axis}/ct.nii: unreadable", "{Mesh.sdf}", "{1}",
+             "{mesh sdf}", "{mesh.sdf", "a {", "{}", "{{mesh.sdf}"}) {
         const std::string expected = text == "{{mesh.sdf}" ? "{MESH.SDF" : text;
         EXPECT_EQ(spellParameters(text, upperCase), expected) << text;
     }
@@ -68,7 +69,8 @@ TEST(Errors, WhatNamesParametersByTheirPath)
     } catch (const ParameterError& e) {
         EXPECT_EQ(e.parameter, "fe.loadCase");
         EXPECT_STREQ(e.what(), "fe.loadCase needs materials: fe.material E,nu or fe.boneMaterials");
-        EXPECT_EQ(cli::commandLineMessage(e), "--deck needs materials: --material E,nu or --bone-materials");
+        EXPECT_EQ(cli::commandLineMessage(e),
+            "--deck needs materials: --material E,nu or --bone-materials");
     }
     // What is not a library error keeps its own words.
     EXPECT_EQ(cli::commandLineMessage(std::runtime_error("{mesh.sdf}")), "{mesh.sdf}");
@@ -91,8 +93,10 @@ stringLiterals(const std::string& code)
             const char quote = code[i];
             std::string literal;
             for (++i; i < code.size() && code[i] != quote; ++i) {
-                if (code[i] == '\\') ++i;
-                else literal += code[i];
+                if (code[i] == '\\')
+                    ++i;
+                else
+                    literal += code[i];
             }
             if (quote == '"') out.push_back(literal);
         }
@@ -116,11 +120,13 @@ TEST(Errors, EveryTokenInTheLibraryIsAParameterWithAnOption)
         std::ifstream in(entry.path());
         std::stringstream text;
         text << in.rdbuf();
-        for (const std::string& literal : stringLiterals(text.str())) spellParameters(literal, collect);
+        for (const std::string& literal : stringLiterals(text.str()))
+            spellParameters(literal, collect);
     }
     EXPECT_GE(used.size(), 30u) << "the scan of " << src << " found too few tokens";
     for (const std::string& name : used) {
-        EXPECT_TRUE(libraryParameterName(name).has_value()) << "{" << name << "} is not a parameter path";
+        EXPECT_TRUE(libraryParameterName(name).has_value())
+            << "{" << name << "} is not a parameter path";
     }
     for (std::string_view path : parameterPaths()) {
         EXPECT_TRUE(cli::optionName(path).has_value()) << path << " has no option";

@@ -1,6 +1,7 @@
-// Gmsh .msh, STL, PLY and the --grids .vdb, read back by independent readers (Debian's meshio and OpenVDB's
-// Python binding) and compared with the .inp and .vtu of the same run: element and facet
-// counts, bounding boxes, the volume the surface encloses, and the quadratic node order.
+// Gmsh .msh, STL, PLY and the --grids .vdb, read back by independent readers (Debian's meshio
+// and OpenVDB's Python binding) and compared with the .inp and .vtu of the same run: element
+// and facet counts, bounding boxes, the volume the surface encloses, and the quadratic node
+// order.
 #include "support/mesh_files.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
@@ -23,8 +24,10 @@ haveMeshio()
     return runCommand(kPython + " -c 'import meshio'", ".").exitCode == 0;
 }
 
-#define REQUIRE_MESHIO()                                                                               \
-    if (!haveMeshio()) GTEST_SKIP() << "meshio is not installed (apt-get install python3-meshio; scripts/setup.sh does)"
+#define REQUIRE_MESHIO()                                                                           \
+    if (!haveMeshio())                                                                             \
+    GTEST_SKIP()                                                                                   \
+        << "meshio is not installed (apt-get install python3-meshio; scripts/setup.sh does)"
 
 nlohmann::json
 meshioSummary(const TempDir& dir, const std::vector<std::string>& files)
@@ -55,7 +58,8 @@ inpBoundaryFaces(const std::string& path)
 }
 
 void
-expectBoxNear(const nlohmann::json& summary, const ParsedMesh& inp, double tolerance, const std::string& what)
+expectBoxNear(
+    const nlohmann::json& summary, const ParsedMesh& inp, double tolerance, const std::string& what)
 {
     for (int a = 0; a < 3; ++a) {
         double lo = 1e300, hi = -1e300;
@@ -69,8 +73,7 @@ expectBoxNear(const nlohmann::json& summary, const ParsedMesh& inp, double toler
 }
 
 class ExchangeFormats : public ::testing::TestWithParam<const char*>
-{
-};
+{};
 
 TEST_P(ExchangeFormats, MshStlAndPlyMatchTheInpOfTheSameRun)
 {
@@ -80,7 +83,7 @@ TEST_P(ExchangeFormats, MshStlAndPlyMatchTheInpOfTheSameRun)
     std::string command = cli + " phantom vertebra --dims 48,48,32 -q -o v.nii.gz";
     for (const char* ext : {"inp", "msh", "stl", "ply"}) {
         command += " && " + cli + " mesh v.nii.gz --iso 150 --mode " + mode + " -q -o v." + ext +
-                   (std::string(ext) == "inp" ? " --report r.json" : "");
+            (std::string(ext) == "inp" ? " --report r.json" : "");
     }
     const auto r = runCommand(command, dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -91,7 +94,8 @@ TEST_P(ExchangeFormats, MshStlAndPlyMatchTheInpOfTheSameRun)
 
     const auto& msh = s["v.msh"];
     auto cells = [](const nlohmann::json& summary, const char* type) {
-        return summary["cells"].contains(type) ? summary["cells"][type].get<std::size_t>() : std::size_t(0);
+        return summary["cells"].contains(type) ? summary["cells"][type].get<std::size_t>()
+                                               : std::size_t(0);
     };
     EXPECT_EQ(cells(msh, "hexahedron"), inp.hexes);
     EXPECT_EQ(cells(msh, "tetra"), inp.tets);
@@ -116,10 +120,11 @@ TEST_P(ExchangeFormats, MshStlAndPlyMatchTheInpOfTheSameRun)
     EXPECT_NEAR(stl["enclosed_volume"].get<double>(), volume, 1e-5 * volume);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, ExchangeFormats, ::testing::Values("hex-tet", "hex-pyramid-tet", "tet", "voxel"),
-    [](const auto& info) {
+INSTANTIATE_TEST_SUITE_P(Modes, ExchangeFormats,
+    ::testing::Values("hex-tet", "hex-pyramid-tet", "tet", "voxel"), [](const auto& info) {
         std::string name = info.param;
-        for (char& c : name) if (c == '-') c = '_';
+        for (char& c : name)
+            if (c == '-') c = '_';
         return name;
     });
 
@@ -134,7 +139,8 @@ TEST(ExchangeFormatsOrder, QuadraticMshHasTheVtuConnectivity)
     const std::string cli = cliPath();
     std::string command = cli + " phantom vertebra --dims 40,40,28 -q -o v.nii.gz";
     for (const char* ext : {"vtu", "msh"}) {
-        command += " && " + cli + " mesh v.nii.gz --iso 150 --mode hex-tet --order 2 -q -o q." + ext;
+        command +=
+            " && " + cli + " mesh v.nii.gz --iso 150 --mode hex-tet --order 2 -q -o q." + ext;
         command += " && " + cli + " mesh v.nii.gz --iso 150 --mode hex-pyramid-tet -q -o l." + ext;
     }
     const auto r = runCommand(command, dir.path().string());
@@ -143,7 +149,8 @@ TEST(ExchangeFormatsOrder, QuadraticMshHasTheVtuConnectivity)
     for (const char* stem : {"q", "l"}) {
         const auto& vtu = s[std::string(stem) + ".vtu"]["connectivity_sha1"];
         const auto& msh = s[std::string(stem) + ".msh"]["connectivity_sha1"];
-        EXPECT_EQ(vtu.size(), stem == std::string("q") ? 2u : 3u) << stem << ": hexes, tets (and pyramids)";
+        EXPECT_EQ(vtu.size(), stem == std::string("q") ? 2u : 3u)
+            << stem << ": hexes, tets (and pyramids)";
         EXPECT_EQ(msh, vtu) << stem;
     }
 }
@@ -156,10 +163,11 @@ TEST(CompressedVtu, HoldsWhatTheRawOneHolds)
     TempDir dir;
     const std::string cli = cliPath();
     const auto r = runCommand(cli + " phantom vertebra --dims 48,48,32 -q -o v.nii.gz && " + cli +
-                                  " mesh v.nii.gz --iso 150 -q -o raw.vtu && " + cli +
-                                  " mesh v.nii.gz --iso 150 -q -o zip.vtu --compress --threads 1 && " + cli +
-                                  " mesh v.nii.gz --iso 150 -q -o zip2.vtu --compress --threads 2 && " + cli +
-                                  " quality raw.vtu -q --report raw.json && " + cli + " quality zip.vtu -q --report zip.json",
+            " mesh v.nii.gz --iso 150 -q -o raw.vtu && " + cli +
+            " mesh v.nii.gz --iso 150 -q -o zip.vtu --compress --threads 1 && " + cli +
+            " mesh v.nii.gz --iso 150 -q -o zip2.vtu --compress --threads 2 && " + cli +
+            " quality raw.vtu -q --report raw.json && " + cli +
+            " quality zip.vtu -q --report zip.json",
         dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto s = meshioSummary(dir, {"raw.vtu", "zip.vtu"});
@@ -168,17 +176,20 @@ TEST(CompressedVtu, HoldsWhatTheRawOneHolds)
     EXPECT_LT(zipped.size(), readBytes(dir.file("raw.vtu")).size() / 2);
     EXPECT_EQ(zipped, readBytes(dir.file("zip2.vtu"))) << "the bytes depend on the thread count";
     std::ifstream rawReport(dir.file("raw.json")), zipReport(dir.file("zip.json"));
-    EXPECT_EQ(nlohmann::json::parse(zipReport)["quality"], nlohmann::json::parse(rawReport)["quality"]);
+    EXPECT_EQ(
+        nlohmann::json::parse(zipReport)["quality"], nlohmann::json::parse(rawReport)["quality"]);
 
     // Damage the middle of the compressed data.
     std::string damaged = zipped;
-    for (std::size_t i = damaged.size() / 2; i < damaged.size() / 2 + 64; ++i) damaged[i] = char(damaged[i] ^ 0x5a);
+    for (std::size_t i = damaged.size() / 2; i < damaged.size() / 2 + 64; ++i)
+        damaged[i] = char(damaged[i] ^ 0x5a);
     std::ofstream(dir.file("bad.vtu"), std::ios::binary) << damaged;
     const auto bad = runCommand(cli + " quality bad.vtu", dir.path().string());
     EXPECT_EQ(bad.exitCode, 3) << bad.err;
     EXPECT_NE(bad.err.find("bad.vtu"), std::string::npos) << bad.err;
     EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
-    const auto notVtu = runCommand(cli + " mesh v.nii.gz --iso 150 -q -o x.inp --compress", dir.path().string());
+    const auto notVtu =
+        runCommand(cli + " mesh v.nii.gz --iso 150 -q -o x.inp --compress", dir.path().string());
     EXPECT_EQ(notVtu.exitCode, 2);
 }
 
@@ -188,13 +199,15 @@ TEST(CompressedVtu, HoldsWhatTheRawOneHolds)
 TEST(ClassificationGrids, AgreeWithTheScanTheyCameFromAndWithTheMesh)
 {
     if (runCommand(kPython + " -c 'import pyopenvdb, numpy'", ".").exitCode != 0) {
-        GTEST_SKIP() << "OpenVDB's Python binding is not installed (apt-get install python3-openvdb; scripts/setup.sh does)";
+        GTEST_SKIP() << "OpenVDB's Python binding is not installed (apt-get install "
+                        "python3-openvdb; scripts/setup.sh does)";
     }
     TempDir dir;
     const std::string cli = cliPath();
-    const auto r = runCommand(cli + " phantom vertebra --dims 48,48,32 --spacing 1.5,1.5,1.25 -q -o v.nii.gz && " + cli +
-                                  " mesh v.nii.gz --iso 150 -q -o v.inp --grids v.vdb --report r.json && " + kPython +
-                                  " " VDBMESH_SOURCE_DIR "/tests/support/read_vdb_grids.py v.vdb 150",
+    const auto r = runCommand(cli +
+            " phantom vertebra --dims 48,48,32 --spacing 1.5,1.5,1.25 -q -o v.nii.gz && " + cli +
+            " mesh v.nii.gz --iso 150 -q -o v.inp --grids v.vdb --report r.json && " + kPython +
+            " " VDBMESH_SOURCE_DIR "/tests/support/read_vdb_grids.py v.vdb 150",
         dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto g = nlohmann::json::parse(r.out);
@@ -208,15 +221,18 @@ TEST(ClassificationGrids, AgreeWithTheScanTheyCameFromAndWithTheMesh)
     const auto report = nlohmann::json::parse(reportFile);
     // Every full cell is a hex, or six Kuhn tets where the relaxation split it.
     EXPECT_EQ(g["full_cells"].get<std::size_t>(),
-        report["counts"]["hexes"].get<std::size_t>() + report["counts"]["relax"]["split_hexes"].get<std::size_t>());
+        report["counts"]["hexes"].get<std::size_t>() +
+            report["counts"]["relax"]["split_hexes"].get<std::size_t>());
     EXPECT_EQ(g["voxel_size"], nlohmann::json({1.5, 1.5, 1.25}));
     // The same grids, the same bytes: OpenVDB's random UUID is replaced by one from the content.
-    const auto again = runCommand(cli + " mesh v.nii.gz --iso 150 -q -o v2.inp --grids v2.vdb", dir.path().string());
+    const auto again = runCommand(
+        cli + " mesh v.nii.gz --iso 150 -q -o v2.inp --grids v2.vdb", dir.path().string());
     ASSERT_EQ(again.exitCode, 0) << again.err;
     const std::string first = readBytes(dir.file("v.vdb")), second = readBytes(dir.file("v2.vdb"));
     EXPECT_TRUE(first == second) << "two runs wrote different .vdb files";
     EXPECT_EQ(first.substr(21 + 14, 1), "8") << "not a version-8 UUID: " << first.substr(21, 36);
-    const auto bad = runCommand(cli + " mesh v.nii.gz --iso 150 -q -o w.inp --grids w.nii", dir.path().string());
+    const auto bad =
+        runCommand(cli + " mesh v.nii.gz --iso 150 -q -o w.inp --grids w.nii", dir.path().string());
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("--grids w.nii"), std::string::npos) << bad.err;
 }

@@ -46,9 +46,10 @@ TEST(FeModel, BoundaryFacesAreTheMarchingCubesSurface)
     p.spacing = {{1, 1, 1}};
     p.radius = 6;
     const Scan scan = denseToScan(makePhantom(p));
-    for (auto mode : {ElementMode::HEX_TET, ElementMode::TET, ElementMode::HEX_PYRAMID_TET, ElementMode::VOXEL}) {
+    for (auto mode : {ElementMode::HEX_TET, ElementMode::TET, ElementMode::HEX_PYRAMID_TET,
+             ElementMode::VOXEL}) {
         MeshParams params;
-        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const VolumeMesh mesh = meshScan(scan, params);
@@ -76,9 +77,12 @@ TEST(FeModel, BoneMaterialsFollowTheCalibration)
     image.values.resize(image.voxelCount());
     for (int k = 0; k < 12; ++k)
         for (int j = 0; j < 12; ++j)
-            for (int i = 0; i < 12; ++i) image.values[image.index(i, j, k)] = (i >= 2 && i <= 9 && j >= 2 && j <= 9 && k >= 2 && k <= 9) ? float(100 * i) : -1000.0f;
+            for (int i = 0; i < 12; ++i)
+                image.values[image.index(i, j, k)] =
+                    (i >= 2 && i <= 9 && j >= 2 && j <= 9 && k >= 2 && k <= 9) ? float(100 * i)
+                                                                               : -1000.0f;
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     const VolumeMesh mesh = meshScan(denseToScan(image), params);
     const auto hu = centroidValues(mesh, image);
@@ -109,17 +113,24 @@ TEST(FeModel, CompressedCylinderMatchesEAStrain)
     const double displacement = 0.4;
     for (const char* mode : {"hex-tet", "hex-pyramid-tet", "tet", "voxel"}) {
         SolvedDeck solved;
-        solveCylinder(dir, std::string("cyl_") + mode, std::string("--iso 500 --sdf 1 --mode ") + mode +
-                          " --material 10000,0.3 --deck compression --displacement 0.4 --band 0.1 --solver iterative-scaling", solved);
+        solveCylinder(dir, std::string("cyl_") + mode,
+            std::string("--iso 500 --sdf 1 --mode ") + mode +
+                " --material 10000,0.3 --deck compression --displacement 0.4 --band 0.1 --solver "
+                "iterative-scaling",
+            solved);
         ASSERT_FALSE(HasFatalFailure());
         const double force = -solved.report.at("axial_force_N").get<double>();
         // fe-run's sum over the nodes against CalculiX's own total.
-        EXPECT_NEAR(force, -totalForce(readBytes(dir.file(std::string("cyl_") + mode + ".dat")), 2), 1e-6 * force);
-        const double expected = kCylinderModulus * M_PI * kCylinderRadius * kCylinderRadius * displacement / solved.length();
+        EXPECT_NEAR(force, -totalForce(readBytes(dir.file(std::string("cyl_") + mode + ".dat")), 2),
+            1e-6 * force);
+        const double expected = kCylinderModulus * M_PI * kCylinderRadius * kCylinderRadius *
+            displacement / solved.length();
         const double error = (force - expected) / expected;
-        std::cout << mode << ": reaction " << force << " N, E A strain " << expected << " N, error " << 100 * error << "%\n";
+        std::cout << mode << ": reaction " << force << " N, E A strain " << expected << " N, error "
+                  << 100 * error << "%\n";
         if (std::string(mode) == "voxel") {
-            EXPECT_LT(std::abs(error), 0.05) << "voxel mode";   // staircase area: stated, not required
+            EXPECT_LT(std::abs(error), 0.05)
+                << "voxel mode";  // staircase area: stated, not required
         } else {
             EXPECT_LT(std::abs(error), 0.02) << mode;
         }
@@ -138,28 +149,36 @@ TEST(FeModel, ObliqueAxisGivesTheAxisAlignedAnswers)
     axis.precision(17);
     direction << "1,0,0,0," << c << "," << -s << ",0," << s << "," << c;
     axis << "0," << -s << "," << c;
-    auto r = runCommand(cliPath() + " phantom cylinder --dims 32,32,48 --spacing 1,1,1 --radius 12 --length 40 --direction " +
-                            direction.str() + " -o cyl.nii.gz -q",
+    auto r = runCommand(cliPath() +
+            " phantom cylinder --dims 32,32,48 --spacing 1,1,1 --radius 12 --length 40 "
+            "--direction " +
+            direction.str() + " -o cyl.nii.gz -q",
         dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const std::string common = "--iso 500 --mode hex-tet --material 10000,0.3 --band 0.1 --solver iterative-scaling --axis " + axis.str();
+    const std::string common = "--iso 500 --mode hex-tet --material 10000,0.3 --band 0.1 --solver "
+                               "iterative-scaling --axis " +
+        axis.str();
     SolvedDeck compressed, twisted;
     solveCylinder(dir, "c", common + " --deck compression --displacement 0.4", compressed);
     ASSERT_FALSE(HasFatalFailure());
-    EXPECT_NE(readBytes(dir.file("c.inp")).find("*TRANSFORM, NSET=SUPERIOR, TYPE=R"), std::string::npos);
+    EXPECT_NE(
+        readBytes(dir.file("c.inp")).find("*TRANSFORM, NSET=SUPERIOR, TYPE=R"), std::string::npos);
     double lo = 1e300, hi = -1e300;
     for (std::size_t i = 0; i < compressed.deck.nodeCount(); ++i) {
-        const double h = compressed.deck.nodes[3 * i + 1] * -s + compressed.deck.nodes[3 * i + 2] * c;
+        const double h =
+            compressed.deck.nodes[3 * i + 1] * -s + compressed.deck.nodes[3 * i + 2] * c;
         lo = std::min(lo, h);
         hi = std::max(hi, h);
     }
     const double force = -compressed.report.at("axial_force_N").get<double>();
-    const double expected = kCylinderModulus * M_PI * kCylinderRadius * kCylinderRadius * 0.4 / (hi - lo);
+    const double expected =
+        kCylinderModulus * M_PI * kCylinderRadius * kCylinderRadius * 0.4 / (hi - lo);
     EXPECT_NEAR(force, expected, 0.02 * expected);
     solveCylinder(dir, "t", common + " --deck torsion --angle 0.5", twisted);
     ASSERT_FALSE(HasFatalFailure());
     const double G = kCylinderModulus / 2.6, J = M_PI * std::pow(kCylinderRadius, 4) / 2;
-    const double torque = twisted.report.at("torque_Nmm").get<double>(), expectedTorque = G * J * (0.5 * M_PI / 180) / (hi - lo);
+    const double torque = twisted.report.at("torque_Nmm").get<double>(),
+                 expectedTorque = G * J * (0.5 * M_PI / 180) / (hi - lo);
     EXPECT_NEAR(torque, expectedTorque, 0.03 * expectedTorque);
 }
 
@@ -176,22 +195,32 @@ TEST(FeModel, RigidPlatesCarryTheSameLoad)
     if (!haveCcx()) GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed";
     TempDir dir;
     writeValidationCylinder(dir);
-    const std::string abaqus = "--iso 500 --mode hex-tet --dialect abaqus --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1";
-    ASSERT_EQ(runCommand(cliPath() + " mesh cyl.nii.gz " + abaqus + " -o a.inp -q", dir.path().string()).exitCode, 0);
-    EXPECT_NE(readBytes(dir.file("a.inp")).find("*RIGID BODY, TIE NSET=SUPERIOR"), std::string::npos);   // no ABAQUS here to run it
+    const std::string abaqus = "--iso 500 --mode hex-tet --dialect abaqus --material 10000,0 "
+                               "--deck compression --plates --displacement 0.4 --band 0.1";
+    ASSERT_EQ(
+        runCommand(cliPath() + " mesh cyl.nii.gz " + abaqus + " -o a.inp -q", dir.path().string())
+            .exitCode,
+        0);
+    EXPECT_NE(readBytes(dir.file("a.inp")).find("*RIGID BODY, TIE NSET=SUPERIOR"),
+        std::string::npos);  // no ABAQUS here to run it
     SolvedDeck plates, twisted;
-    solveCylinder(dir, "p", "--iso 500 --mode hex-tet --material 10000,0 --deck compression --plates --displacement 0.4 --band 0.1 --solver iterative-scaling",
+    solveCylinder(dir, "p",
+        "--iso 500 --mode hex-tet --material 10000,0 --deck compression --plates --displacement "
+        "0.4 --band 0.1 --solver iterative-scaling",
         plates);
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_NE(readBytes(dir.file("p.inp")).find("*RIGID BODY, NSET=SUPERIOR"), std::string::npos);
     const double expected = kCylinderModulus * M_PI * 144.0 * 0.4 / plates.length();
     EXPECT_NEAR(-plates.report.at("axial_force_N").get<double>(), expected, 0.02 * expected);
-    solveCylinder(dir, "t", "--iso 500 --mode hex-tet --material 10000,0 --deck torsion --plates --angle 0.5 --band 0.1 --solver iterative-scaling",
+    solveCylinder(dir, "t",
+        "--iso 500 --mode hex-tet --material 10000,0 --deck torsion --plates --angle 0.5 --band "
+        "0.1 --solver iterative-scaling",
         twisted);
     ASSERT_FALSE(HasFatalFailure());
     const double G = kCylinderModulus / 2, J = M_PI * std::pow(kCylinderRadius, 4) / 2;
     const double expectedTorque = G * J * (0.5 * M_PI / 180) / twisted.length();
-    EXPECT_NEAR(twisted.report.at("torque_Nmm").get<double>(), expectedTorque, 0.03 * expectedTorque);
+    EXPECT_NEAR(
+        twisted.report.at("torque_Nmm").get<double>(), expectedTorque, 0.03 * expectedTorque);
 }
 
 TEST(FeModel, L3DeckWithBoneMaterialsRunsInCalculix)
@@ -201,7 +230,8 @@ TEST(FeModel, L3DeckWithBoneMaterialsRunsInCalculix)
     VDBMESH_REQUIRE_SHARED(vert, "tptbox-l3-ct/sub-ct_seg-vert_label-22_msk.nii.gz");
     TempDir dir;
     auto r = runCommand(cliPath() + " mesh '" + ct + "' --labels '" + vert +
-                            "' --label 22 --fill-cavities --bone-materials --deck compression --displacement 0.2 --dialect calculix -o l3.inp -q",
+            "' --label 22 --fill-cavities --bone-materials --deck compression --displacement 0.2 "
+            "--dialect calculix -o l3.inp -q",
         dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string deck = readBytes(dir.file("l3.inp"));
@@ -224,7 +254,9 @@ TEST(FeModel, IslandsAreRefusedForADeck)
             for (int i = 2; i < 6; ++i) image.values[image.index(i, j, k)] = 1000.0f;
     image.values[image.index(9, 9, 9)] = 1000.0f;
     writeImage(dir.file("two.nii"), image);
-    const auto r = runCommand(cliPath() + " mesh two.nii --iso 500 --min-volume 0 --material 1000,0.3 --deck compression -o d.inp",
+    const auto r = runCommand(cliPath() +
+            " mesh two.nii --iso 500 --min-volume 0 --material 1000,0.3 --deck compression -o "
+            "d.inp",
         dir.path().string());
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("components"), std::string::npos) << r.err;

@@ -73,7 +73,9 @@ TEST(InpDeck, ErrorsNameTheFileAndLine)
         readInpDeck(path);
         FAIL() << "an element on undefined nodes was accepted";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(path + ":4: element 1 names undefined node 2"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(path + ":4: element 1 names undefined node 2"),
+            std::string::npos)
+            << e.what();
     }
     writeText(path, "*NODE\n1, 0, x, 0\n");
     EXPECT_THROW(readInpDeck(path), InputError);
@@ -86,7 +88,9 @@ TEST(InpDeck, ErrorsNameTheFileAndLine)
     writeText(path, "*NODE\n1, 0, 0, 0\n*NSET, NSET=A, GENERATE\n1, 1000000000000, 1\n");
     EXPECT_THROW(readInpDeck(path), InputError);
     std::string doubling = "*NODE\n1, 0, 0, 0\n*NSET, NSET=A\n1\n";
-    for (char c = 'B'; c <= 'Z'; ++c) doubling += std::string("*NSET, NSET=") + c + "\n" + char(c - 1) + ", " + char(c - 1) + "\n";
+    for (char c = 'B'; c <= 'Z'; ++c)
+        doubling +=
+            std::string("*NSET, NSET=") + c + "\n" + char(c - 1) + ", " + char(c - 1) + "\n";
     writeText(path, doubling);
     try {
         readInpDeck(path);
@@ -94,8 +98,11 @@ TEST(InpDeck, ErrorsNameTheFileAndLine)
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("ids in all"), std::string::npos) << e.what();
     }
-    writeText(path, "*NODE\n1, 0, 0, 0\n*NSET, NSET=A, GENERATE\n18446744073709551614, 18446744073709551615, 2\n");
-    EXPECT_EQ(readInpDeck(path).nodeSets.at("A"), (std::vector<std::uint64_t>{18446744073709551614u}));
+    writeText(path,
+        "*NODE\n1, 0, 0, 0\n*NSET, NSET=A, GENERATE\n18446744073709551614, 18446744073709551615, "
+        "2\n");
+    EXPECT_EQ(
+        readInpDeck(path).nodeSets.at("A"), (std::vector<std::uint64_t>{18446744073709551614u}));
 }
 
 TEST(CcxResults, ReadsTheDatBlocksOfTheLastStep)
@@ -118,7 +125,8 @@ TEST(CcxResults, ReadsTheDatBlocksOfTheLastStep)
 )");
     const CcxDat dat = readCcxDat(dir.file("r.dat"));
     ASSERT_EQ(dat.forces.count("TOP"), 1u);
-    EXPECT_EQ(dat.forces.at("TOP").nodes, (std::vector<std::uint64_t>{7, 9}));   // not the totals line
+    EXPECT_EQ(
+        dat.forces.at("TOP").nodes, (std::vector<std::uint64_t>{7, 9}));  // not the totals line
     EXPECT_DOUBLE_EQ(dat.forces.at("TOP").values[5], 6.0);
     const auto& s = dat.stresses.at("SURFACE_ELEMENTS");
     EXPECT_EQ(s.points, (std::vector<int>{1, 2}));
@@ -128,16 +136,17 @@ TEST(CcxResults, ReadsTheDatBlocksOfTheLastStep)
 TEST(CcxResults, ReadsFrdFixedColumnsWithoutSeparators)
 {
     TempDir dir;
-    writeText(dir.file("r.frd"), "    1C\n"
-                                 "  100CL  101 1.000000000           2                     0    1           1\n"
-                                 " -4  DISP        4    1\n"
-                                 " -5  D1          1    2    1    0\n"
-                                 " -5  D2          1    2    2    0\n"
-                                 " -5  D3          1    2    3    0\n"
-                                 " -5  ALL         1    2    0    0    1ALL\n"
-                                 " -1         1-1.50000E+01 2.00000E-03-3.00000E+00\n"
-                                 " -1        12 4.00000E+00-5.00000E+00 6.00000E+00\n"
-                                 " -3\n 9999\n");
+    writeText(dir.file("r.frd"),
+        "    1C\n"
+        "  100CL  101 1.000000000           2                     0    1           1\n"
+        " -4  DISP        4    1\n"
+        " -5  D1          1    2    1    0\n"
+        " -5  D2          1    2    2    0\n"
+        " -5  D3          1    2    3    0\n"
+        " -5  ALL         1    2    0    0    1ALL\n"
+        " -1         1-1.50000E+01 2.00000E-03-3.00000E+00\n"
+        " -1        12 4.00000E+00-5.00000E+00 6.00000E+00\n"
+        " -3\n 9999\n");
     const auto fields = readFrdNodalResults(dir.file("r.frd"));
     const FrdField& u = fields.at("DISP");
     EXPECT_EQ(u.components, 3);
@@ -164,7 +173,9 @@ TEST(FeRun, FailsWithOneLineAndNoResults)
     EXPECT_EQ(r.exitCode, 3);
     EXPECT_NE(r.err.find("plain.inp: no \"** vdbmesh load:\" line"), std::string::npos) << r.err;
     // A deck ccx rejects (no material for its elements).
-    writeText(dir.file("broken.inp"), std::string(kDeck).replace(std::string(kDeck).find("*STEP"), 5, "*BOUNDARY\nBOTTOM, 1, 3\n*STEP\n*STATIC"));
+    writeText(dir.file("broken.inp"),
+        std::string(kDeck).replace(
+            std::string(kDeck).find("*STEP"), 5, "*BOUNDARY\nBOTTOM, 1, 3\n*STEP\n*STATIC"));
     r = runCommand(cli + " fe-run broken.inp --ccx /nonexistent/ccx", dir.path().string());
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("/nonexistent/ccx: not found"), std::string::npos) << r.err;

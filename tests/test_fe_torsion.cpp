@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <tuple>
 #include <iostream>
+#include <tuple>
 
 namespace vdbmesh::test {
 namespace {
@@ -22,11 +22,15 @@ expectTorsionMatchesTheory(const std::string& mode, const std::string& extra, bo
     TempDir dir;
     writeValidationCylinder(dir);
     SolvedDeck solved;
-    solveCylinder(dir, "tor", "--iso 500 --sdf 1 --mode " + mode + " " + extra +
-                      " --material 10000,0.3 --deck torsion --angle 0.5 --band 0.1", solved);
+    solveCylinder(dir, "tor",
+        "--iso 500 --sdf 1 --mode " + mode + " " + extra +
+            " --material 10000,0.3 --deck torsion --angle 0.5 --band 0.1",
+        solved);
     if (::testing::Test::HasFatalFailure()) return;
     const bool scaling = extra.find("iterative-scaling") != std::string::npos;
-    EXPECT_NE(readBytes(dir.file("tor.inp")).find(scaling ? "*STATIC, SOLVER=ITERATIVE SCALING\n" : "*STATIC, SOLVER=ITERATIVE CHOLESKY\n"),
+    EXPECT_NE(readBytes(dir.file("tor.inp"))
+                  .find(scaling ? "*STATIC, SOLVER=ITERATIVE SCALING\n"
+                                : "*STATIC, SOLVER=ITERATIVE CHOLESKY\n"),
         std::string::npos);
     const double G = kCylinderModulus / (2 * (1 + kPoisson)), theta = kAngleDeg * M_PI / 180;
     const double J = M_PI * std::pow(kCylinderRadius, 4) / 2;
@@ -34,8 +38,9 @@ expectTorsionMatchesTheory(const std::string& mode, const std::string& extra, bo
     const double torque = solved.report.at("torque_Nmm").get<double>();
     const double error = (torque - expected) / expected;
     const ShearCheck shear = checkSurfaceShear(solved, G, theta, 0.10);
-    std::cout << mode << " " << extra << ": torque " << torque << " N mm, G J theta / L " << expected << " N mm, error "
-              << 100 * error << "%; surface shear within 10%: " << shear.within << " of " << shear.elements << " ("
+    std::cout << mode << " " << extra << ": torque " << torque << " N mm, G J theta / L "
+              << expected << " N mm, error " << 100 * error
+              << "%; surface shear within 10%: " << shear.within << " of " << shear.elements << " ("
               << 100 * shear.fraction() << "%)\n";
     EXPECT_GT(shear.elements, 100u) << "the middle half of the surface has elements";
     if (smooth) {
@@ -58,11 +63,13 @@ TEST_P(CylinderTorsion, TorqueAndSurfaceShearMatchTheory)
     const std::string mode = std::get<0>(GetParam());
     const int order = std::get<1>(GetParam());
     const std::string solver = order == 2 && mode == "tet" ? "iterative" : "iterative-scaling";
-    expectTorsionMatchesTheory(mode, (order == 2 ? "--order 2 --solver " : "--solver ") + solver, mode != "voxel");
+    expectTorsionMatchesTheory(
+        mode, (order == 2 ? "--order 2 --solver " : "--solver ") + solver, mode != "voxel");
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, CylinderTorsion,
-    ::testing::Combine(::testing::Values("hex-tet", "hex-pyramid-tet", "tet", "voxel"), ::testing::Values(1, 2)),
+    ::testing::Combine(
+        ::testing::Values("hex-tet", "hex-pyramid-tet", "tet", "voxel"), ::testing::Values(1, 2)),
     [](const auto& info) {
         std::string n = std::get<0>(info.param);
         for (char& c : n) c = c == '-' ? '_' : c;

@@ -31,7 +31,8 @@
 namespace vdbmesh::test {
 namespace {
 
-constexpr ElementMode kRelaxModes[3] = {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
+constexpr ElementMode kRelaxModes[3] = {
+    ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
 
 // The largest distance, in voxels of `spacing`, between an edge node of `a` and the same node of
 // `b` (relaxation keeps node ids).
@@ -41,8 +42,11 @@ largestBoundaryShift(const VolumeMesh& a, const VolumeMesh& b, const std::array<
     EXPECT_EQ(a.nodeCount(), b.nodeCount());
     EXPECT_EQ(a.edgeNodes, b.edgeNodes);
     double worst = 0;
-    for (std::uint64_t v = a.cornerNodes; v < a.cornerNodes + a.edgeNodes && v < b.nodeCount(); ++v) {
-        worst = std::max(worst, std::hypot(a.nodes[3 * v] - b.nodes[3 * v], a.nodes[3 * v + 1] - b.nodes[3 * v + 1], a.nodes[3 * v + 2] - b.nodes[3 * v + 2]));
+    for (std::uint64_t v = a.cornerNodes; v < a.cornerNodes + a.edgeNodes && v < b.nodeCount();
+         ++v) {
+        worst = std::max(worst,
+            std::hypot(a.nodes[3 * v] - b.nodes[3 * v], a.nodes[3 * v + 1] - b.nodes[3 * v + 1],
+                a.nodes[3 * v + 2] - b.nodes[3 * v + 2]));
     }
     return worst / std::cbrt(spacing[0] * spacing[1] * spacing[2]);
 }
@@ -70,7 +74,8 @@ TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
             InteriorRelaxReport report;
             params.relaxReport = &report;
             const auto w = meshAndReadBack(image, params, dir.file("relaxed"));
-            const std::string what = "random volume " + std::to_string(n) + " " + elementModeName(mode);
+            const std::string what =
+                "random volume " + std::to_string(n) + " " + elementModeName(mode);
             expectMeshValid(w, mode, what);
             if (HasFailure()) return;
             moved += report.moves;
@@ -82,10 +87,14 @@ TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
                 MeshParams plain = params;
                 plain.relaxPasses = 0;
                 const VolumeMesh unrelaxed = meshScan(scan, plain);
-                const double shift = largestBoundaryShift(unrelaxed, w.mesh, image.geometry.spacing);
+                const double shift =
+                    largestBoundaryShift(unrelaxed, w.mesh, image.geometry.spacing);
                 EXPECT_LE(shift, params.relaxShift * (1 + 1e-9)) << what;
-                const double before = checkMeshInvariants(toCheckMesh(unrelaxed), mode == ElementMode::HEX_TET).volume;
-                const double after = checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET).volume;
+                const double before =
+                    checkMeshInvariants(toCheckMesh(unrelaxed), mode == ElementMode::HEX_TET)
+                        .volume;
+                const double after =
+                    checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET).volume;
                 // A moved boundary changes the volume by at most its area times the shift;
                 // these small volumes have about one voxel of area per 3-5 of volume.
                 EXPECT_NEAR(after, before, (1e-9 + 0.3 * params.relaxShift) * before) << what;
@@ -94,7 +103,8 @@ TEST(InteriorRelax, RandomVolumesStayValidWithTheirBoundary)
     }
     EXPECT_GT(moved, 100u) << "relaxation hardly moved anything: the test proves little";
     EXPECT_GT(split, 20u) << "no hex was split: the hex-tet path is untested";
-    EXPECT_GT(boundaryMoved, 100u) << "hardly a boundary node moved: the surface checks are untested";
+    EXPECT_GT(boundaryMoved, 100u)
+        << "hardly a boundary node moved: the surface checks are untested";
 }
 
 // Boundary triangles that meet other boundary triangles anywhere but where they share
@@ -113,7 +123,8 @@ selfIntersections(const VolumeMesh& mesh, const ScanGeometry& geometry)
             return x;
         };
         const auto key = sorted(t);
-        count += surface.crosses({t}, [&](const detail::SurfaceTriangle& o) { return sorted(o) == key; });
+        count += surface.crosses(
+            {t}, [&](const detail::SurfaceTriangle& o) { return sorted(o) == key; });
     }
     return count;
 }
@@ -138,7 +149,8 @@ TEST(InteriorRelax, ThinGapsStayOpen)
                     const double w = x + 0.7 * std::sin(0.9 * y + phase) * std::cos(0.7 * z);
                     const double gap = std::abs(std::fmod(w + 100.0, 3.0) - 1.5);
                     const bool border = x == 0 || y == 0 || z == 0 || x == 13 || y == 13 || z == 13;
-                    image.values[image.index(x, y, z)] = border ? -1.0f : float(gap - 0.03 + 0.02 * u(rng));
+                    image.values[image.index(x, y, z)] =
+                        border ? -1.0f : float(gap - 0.03 + 0.02 * u(rng));
                 }
         const Scan scan = denseToScan(image);
         for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
@@ -154,9 +166,11 @@ TEST(InteriorRelax, ThinGapsStayOpen)
                 p.relaxPasses = 0;
                 return meshScan(scan, p);
             }();
-            ASSERT_EQ(selfIntersections(plain, scan.geometry), 0u) << "the test volume itself is wrong";
+            ASSERT_EQ(selfIntersections(plain, scan.geometry), 0u)
+                << "the test volume itself is wrong";
             const VolumeMesh relaxed = meshScan(scan, params);
-            EXPECT_EQ(selfIntersections(relaxed, scan.geometry), 0u) << "volume " << n << " " << elementModeName(mode);
+            EXPECT_EQ(selfIntersections(relaxed, scan.geometry), 0u)
+                << "volume " << n << " " << elementModeName(mode);
             boundaryMoves += report.boundaryMoves;
         }
     }
@@ -217,7 +231,8 @@ TEST(InteriorRelax, FewerWarningsAtFullSmoothness)
         const std::uint64_t relaxed = warningsOf(meshScan(scan, params));
         ASSERT_GT(warped, 10u) << elementModeName(mode);
         // Measured on the paper-size phantom: tet 0.07% -> 0%, hex-tet 1.73% -> 0%.
-        EXPECT_LT(double(relaxed), 0.2 * double(warped)) << elementModeName(mode) << ": " << warped << " -> " << relaxed;
+        EXPECT_LT(double(relaxed), 0.2 * double(warped))
+            << elementModeName(mode) << ": " << warped << " -> " << relaxed;
     }
 }
 
@@ -243,26 +258,39 @@ TEST(InteriorRelax, CommandLineOption)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 40,40,30 --noise 40 -o v.nii.gz -q", dir.path().string()).exitCode, 0);
-    auto r = runCommand(cli + " mesh v.nii.gz --iso 150 --warp 0.25 --relax 3 -o r.inp --report r.json -q", dir.path().string());
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 40,40,30 --noise 40 -o v.nii.gz -q",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    auto r = runCommand(
+        cli + " mesh v.nii.gz --iso 150 --warp 0.25 --relax 3 -o r.inp --report r.json -q",
+        dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const ParsedMesh relaxed = readInp(dir.file("r.inp"));
     bool named = false;
-    for (const auto& line : relaxed.heading) named = named || line.find(" relax=3 ") != std::string::npos;
+    for (const auto& line : relaxed.heading)
+        named = named || line.find(" relax=3 ") != std::string::npos;
     EXPECT_TRUE(named) << "the heading must name the relaxation";
     const auto report = nlohmann::json::parse(readBytes(dir.file("r.json")));
     EXPECT_EQ(report["options"]["relax"].get<int>(), 3);
-    EXPECT_GT(report["counts"]["relax"]["moves"].get<std::uint64_t>(), 0u) << "relaxation moved nothing";
-    EXPECT_GT(report["counts"]["relax"]["split_hexes"].get<std::uint64_t>(), 0u) << "hex-tet mode split no hex";
+    EXPECT_GT(report["counts"]["relax"]["moves"].get<std::uint64_t>(), 0u)
+        << "relaxation moved nothing";
+    EXPECT_GT(report["counts"]["relax"]["split_hexes"].get<std::uint64_t>(), 0u)
+        << "hex-tet mode split no hex";
     for (const char* bad : {"--relax 11", "--relax -1", "--mode voxel --relax 2"}) {
-        r = runCommand(cli + " mesh v.nii.gz --iso 150 " + bad + " -o bad.inp", dir.path().string());
+        r = runCommand(
+            cli + " mesh v.nii.gz --iso 150 " + bad + " -o bad.inp", dir.path().string());
         EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
         EXPECT_NE(r.err.find("--relax"), std::string::npos) << r.err;
         EXPECT_FALSE(std::filesystem::exists(dir.file("bad.inp"))) << bad;
     }
-    r = runCommand(cli + " sweep v.nii.gz --iso 150 --sdf 0.5,1 --warp 0.25 --relax 3 -o s.csv -q", dir.path().string());
+    r = runCommand(cli + " sweep v.nii.gz --iso 150 --sdf 0.5,1 --warp 0.25 --relax 3 -o s.csv -q",
+        dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(runCommand(cli + " sweep v.nii.gz --iso 150 --relax 12 -o t.csv -q", dir.path().string()).exitCode, 2);
+    EXPECT_EQ(
+        runCommand(cli + " sweep v.nii.gz --iso 150 --relax 12 -o t.csv -q", dir.path().string())
+            .exitCode,
+        2);
 }
 
 TEST(InteriorRelax, RefusesQuadraticMeshesAndPassesOutOfRange)

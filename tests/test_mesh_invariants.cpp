@@ -29,7 +29,7 @@ twoTets(const CheckElement& second)
 TEST(MeshInvariants, TwoTetsAcrossAFaceAreOneClosedSolid)
 {
     CheckMesh m = twoTets(tet(0, 2, 1, 4));
-    m.nodes.pop_back();   // node 5 is not used here
+    m.nodes.pop_back();  // node 5 is not used here
     const InvariantReport r = checkMeshInvariants(m, false);
     EXPECT_TRUE(r.ok()) << r.firstProblem;
     EXPECT_EQ(r.overusedFaces, 0u);

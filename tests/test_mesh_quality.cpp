@@ -22,7 +22,8 @@ readJson(const std::string& path)
     return nlohmann::json::parse(in);
 }
 
-const char* kNodes = "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0.5, 0.5, 0.5\n6, 0, 0, 1\n";
+const char* kNodes =
+    "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0.5, 0.5, 0.5\n6, 0, 0, 1\n";
 
 TEST(VtuMesh, BadAppendedOffsetIsAnInputError)
 {
@@ -31,8 +32,11 @@ TEST(VtuMesh, BadAppendedOffsetIsAnInputError)
     for (const char* offset : {"x", "", "99999999999999999999999"}) {
         std::ofstream(dir.file("bad.vtu"))
             << "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece>"
-               "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\""
-            << offset << "\"/></Points></Piece></UnstructuredGrid><AppendedData encoding=\"raw\">_</AppendedData></VTKFile>";
+               "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" "
+               "offset=\""
+            << offset
+            << "\"/></Points></Piece></UnstructuredGrid><AppendedData "
+               "encoding=\"raw\">_</AppendedData></VTKFile>";
         try {
             readVtuCorners(dir.file("bad.vtu"));
             ADD_FAILURE() << "offset '" << offset << "' was accepted";
@@ -48,8 +52,10 @@ TEST(VtuMesh, IndexOutOfRangeIsAnInputError)
     TempDir dir;
     std::ofstream(dir.file("big.vtu"))
         << "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece>"
-           "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>"
-           "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 7.8e45</DataArray>"
+           "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 "
+           "0 0 0 1 0 0 0 1</DataArray></Points>"
+           "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 "
+           "7.8e45</DataArray>"
            "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
            "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray></Cells>"
            "</Piece></UnstructuredGrid></VTKFile>";
@@ -65,11 +71,14 @@ TEST(QualityCommand, PyramidIsJudgedAlikeAsC3D5AndCollapsedC3D8)
 {
     TempDir dir;
     std::ofstream(dir.file("c3d5.inp")) << kNodes << "*ELEMENT, TYPE=C3D5\n1, 1, 2, 3, 4, 5\n";
-    std::ofstream(dir.file("c3d8.inp")) << kNodes << "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 5, 5, 5\n";
+    std::ofstream(dir.file("c3d8.inp"))
+        << kNodes << "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 5, 5, 5\n";
     double jacobian[2];
     int i = 0;
     for (const char* name : {"c3d5", "c3d8"}) {
-        const auto r = runCommand(cliPath() + " quality " + name + ".inp --report " + name + ".json", dir.path().string());
+        const auto r =
+            runCommand(cliPath() + " quality " + name + ".inp --report " + name + ".json",
+                dir.path().string());
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const auto q = readJson(dir.file(std::string(name) + ".json")).at("quality");
         EXPECT_EQ(q.at("errors"), 0);
@@ -84,9 +93,10 @@ TEST(QualityCommand, InvertedElementFailsAndSliverWarns)
 {
     TempDir dir;
     // Tet 1 is positive, tet 2 inverted, tet 3 a sliver (nodes 7-10 nearly coplanar).
-    std::ofstream(dir.file("bad.inp")) << kNodes
-                                       << "7, 0, 0, 0\n8, 1, 1, 0\n9, 0, 1, 0.00001\n10, 1, 0, 0.00001\n"
-                                          "*ELEMENT, TYPE=C3D4\n1, 1, 2, 4, 6\n2, 1, 4, 2, 6\n3, 7, 8, 9, 10\n";
+    std::ofstream(dir.file("bad.inp"))
+        << kNodes
+        << "7, 0, 0, 0\n8, 1, 1, 0\n9, 0, 1, 0.00001\n10, 1, 0, 0.00001\n"
+           "*ELEMENT, TYPE=C3D4\n1, 1, 2, 4, 6\n2, 1, 4, 2, 6\n3, 7, 8, 9, 10\n";
     auto r = runCommand(cliPath() + " quality bad.inp --report q.json", dir.path().string());
     EXPECT_EQ(r.exitCode, 6);
     EXPECT_NE(r.err.find("bad.inp: 1 error elements"), std::string::npos) << r.err;
@@ -105,11 +115,19 @@ TEST(QualityCommand, MeshReportAgreesWithInpAndVtu)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 64,64,24 --noise 40 -o v.nii.gz -q", dir.path().string()).exitCode, 0);
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 64,64,24 --noise 40 -o v.nii.gz -q",
+                  dir.path().string())
+                  .exitCode,
+        0);
     for (const char* mode : {"hex-tet", "hex-pyramid-tet"}) {
-        auto r = runCommand(cli + " mesh v.nii.gz --iso 150 --mode " + mode + " --dialect calculix -o v.inp --report m.json -q", dir.path().string());
+        auto r = runCommand(cli + " mesh v.nii.gz --iso 150 --mode " + mode +
+                " --dialect calculix -o v.inp --report m.json -q",
+            dir.path().string());
         ASSERT_EQ(r.exitCode, 0) << r.err;
-        ASSERT_EQ(runCommand(cli + " mesh v.nii.gz --iso 150 --mode " + mode + " -o v.vtu -q", dir.path().string()).exitCode, 0);
+        ASSERT_EQ(runCommand(cli + " mesh v.nii.gz --iso 150 --mode " + mode + " -o v.vtu -q",
+                      dir.path().string())
+                      .exitCode,
+            0);
         const auto m = readJson(dir.file("m.json"));
         const auto& q = m.at("quality");
         EXPECT_EQ(q.at("errors"), 0) << mode;
@@ -124,7 +142,8 @@ TEST(QualityCommand, MeshReportAgreesWithInpAndVtu)
             EXPECT_EQ(f.at("warnings"), q.at("warnings")) << file;
             EXPECT_EQ(f.at("strict_warnings"), q.at("strict_warnings")) << file;
             EXPECT_EQ(f.at("faces"), q.at("faces")) << file;
-            EXPECT_NEAR(f.at("volume_mm3").get<double>(), q.at("volume_mm3").get<double>(), 1e-9 * q.at("volume_mm3").get<double>());
+            EXPECT_NEAR(f.at("volume_mm3").get<double>(), q.at("volume_mm3").get<double>(),
+                1e-9 * q.at("volume_mm3").get<double>());
         }
     }
 }

@@ -28,8 +28,8 @@
 namespace vdbmesh::test {
 namespace {
 
-constexpr ElementMode kModes[4] = {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET,
-    ElementMode::TET, ElementMode::VOXEL};
+constexpr ElementMode kModes[4] = {
+    ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET, ElementMode::VOXEL};
 constexpr double kSdfs[4] = {0.0, 0.2, 0.5, 1.0};
 
 PhantomParams
@@ -49,7 +49,7 @@ TEST(MeshScan, OneInsideVoxelGivesEightCornerTets)
     image.values[image.index(4, 4, 4)] = 10.0f;
     const Scan scan = denseToScan(image);
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 5.0;
     const VolumeMesh m = meshScan(scan, params);
     EXPECT_EQ(m.cornerNodes, 1u);
@@ -72,12 +72,13 @@ TEST(MeshScan, ActiveTilesAreMeshed)
     }());
     Scan scan = empty;
     scan.grid = empty.grid->deepCopy();
-    scan.grid->tree().fill(openvdb::CoordBBox(openvdb::Coord(8), openvdb::Coord(23)), 1000.0f, true);
+    scan.grid->tree().fill(
+        openvdb::CoordBBox(openvdb::Coord(8), openvdb::Coord(23)), 1000.0f, true);
     ASSERT_EQ(scan.grid->tree().leafCount(), 0u) << "the fixture should be tiles only";
     ASSERT_GT(scan.grid->tree().activeTileCount(), 0u);
     for (ElementMode mode : kModes) {
         MeshParams params;
-        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const VolumeMesh m = meshScan(scan, params);
@@ -97,19 +98,22 @@ TEST(MeshScan, ActiveTilesAreMeshed)
 TEST(MeshScan, AnalyticShapesInEveryModeAndSdf)
 {
     TempDir dir;
-    for (auto s : {PhantomShape::SPHERE, PhantomShape::TORUS, PhantomShape::CYLINDER, PhantomShape::VERTEBRA}) {
+    for (auto s : {PhantomShape::SPHERE, PhantomShape::TORUS, PhantomShape::CYLINDER,
+             PhantomShape::VERTEBRA}) {
         const bool bone = s == PhantomShape::VERTEBRA;
         const DenseImage image = makePhantom(shape(s, bone ? 40 : 28));
         for (ElementMode mode : kModes) {
             for (double sdf : kSdfs) {
                 MeshParams params;
-                params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+                params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
                 params.iso = bone ? 150 : 500;
                 params.sdf = sdf;
                 params.mode = mode;
                 const auto w = meshAndReadBack(image, params, dir.file("shape"));
                 ASSERT_GT(w.inp.mesh.elements.size(), 100u);
-                expectMeshValid(w, mode, "shape " + std::to_string(int(s)) + " " + elementModeName(mode) + " sdf " + std::to_string(sdf));
+                expectMeshValid(w, mode,
+                    "shape " + std::to_string(int(s)) + " " + elementModeName(mode) + " sdf " +
+                        std::to_string(sdf));
             }
         }
     }
@@ -133,12 +137,13 @@ TEST(MeshScan, RandomIntegerVolumesWithTies)
         for (auto& v : image.values) v = float(int(rng() % (2 * spread + 1)) - spread);
         for (ElementMode mode : kModes) {
             MeshParams params;
-            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = 0.0;
             params.sdf = kSdfs[n % 4];
             params.mode = mode;
             const auto w = meshAndReadBack(image, params, dir.file("random"));
-            expectMeshValid(w, mode, "random volume " + std::to_string(n) + " " + elementModeName(mode));
+            expectMeshValid(
+                w, mode, "random volume " + std::to_string(n) + " " + elementModeName(mode));
             if (HasFailure()) return;
         }
     }
@@ -152,7 +157,7 @@ obliqueSphere()
     p.spacing = {{0.664, 0.664, 1.0}};
     p.radius = 9.0;
     p.origin = {{-120.5, 60.25, -800.0}};
-    const double a = 0.3;   // rotation about z, then x mirrored
+    const double a = 0.3;  // rotation about z, then x mirrored
     p.direction = {-std::cos(a), -std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1};
     return makePhantom(p);
 }
@@ -173,7 +178,7 @@ TEST(MeshScan, ObliqueMirroredScanNodesAreItkPhysicalPoints)
 
     for (ElementMode mode : kModes) {
         MeshParams params;
-        params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const auto w = meshAndReadBack(image, params, dir.file("oblique"));
@@ -205,7 +210,7 @@ sphereErrors(double spacing, int dims, double radius, const TempDir& dir)
     p.spacing = {{spacing, spacing, spacing}};
     p.radius = radius;
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 500;
     params.sdf = 1.0;
     const auto w = meshAndReadBack(makePhantom(p), params, dir.file("sphere"));
@@ -214,7 +219,8 @@ sphereErrors(double spacing, int dims, double radius, const TempDir& dir)
     double worst = 0;
     for (int n : w.inp.surfaceNodes) {
         const auto& q = w.inp.mesh.nodes[std::size_t(n)];
-        worst = std::max(worst, std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]) - radius));
+        worst =
+            std::max(worst, std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]) - radius));
     }
     const double exact = 4.0 / 3.0 * M_PI * radius * radius * radius;
     return {std::abs(r.volume - exact) / exact, worst / spacing};
@@ -244,13 +250,14 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
         for (int threads : {1, 2, 8}) {
             std::atomic<std::uint64_t> seen{0};
             MeshParams params;
-            params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = 150;
             params.mode = mode;
             params.threadSlotsSeen = &seen;
             VolumeMesh m;
             // The global limit defaults to the core count; raise it so 8 threads can run here.
-            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+            tbb::global_control limit(
+                tbb::global_control::max_allowed_parallelism, std::size_t(threads));
             tbb::task_arena arena(threads);
             arena.execute([&] { m = meshScan(scan, params); });
             MeshFileOptions options;
@@ -258,20 +265,25 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
             const std::string stem = dir.file("t" + std::to_string(threads));
             writeMesh(stem + ".inp", m, options);
             writeMesh(stem + ".vtu", m, options);
-            arena.execute([&] { elevateToQuadratic(m); });   // --order 2 numbers its nodes in parallel too
+            arena.execute(
+                [&] { elevateToQuadratic(m); });  // --order 2 numbers its nodes in parallel too
             writeMesh(stem + "_q.vtu", m, options);
-            const std::string bytes[2] = {readBytes(stem + ".inp"), readBytes(stem + ".vtu") + readBytes(stem + "_q.vtu")};
+            const std::string bytes[2] = {
+                readBytes(stem + ".inp"), readBytes(stem + ".vtu") + readBytes(stem + "_q.vtu")};
             if (threads == 1) {
                 first[0] = bytes[0];
                 first[1] = bytes[1];
             } else {
-                EXPECT_TRUE(bytes[0] == first[0]) << elementModeName(mode) << " .inp differs at " << threads << " threads";
-                EXPECT_TRUE(bytes[1] == first[1]) << elementModeName(mode) << " .vtu differs at " << threads << " threads";
+                EXPECT_TRUE(bytes[0] == first[0])
+                    << elementModeName(mode) << " .inp differs at " << threads << " threads";
+                EXPECT_TRUE(bytes[1] == first[1])
+                    << elementModeName(mode) << " .vtu differs at " << threads << " threads";
             }
             if (threads == 8 && mode != ElementMode::VOXEL) {
                 // On a loaded machine one worker can take every leaf of a run; a few more runs
                 // give the others a chance (the bytes are checked above, once).
-                for (int again = 0; again < 10 && std::bitset<64>(seen.load()).count() <= 1; ++again) {
+                for (int again = 0; again < 10 && std::bitset<64>(seen.load()).count() <= 1;
+                     ++again) {
                     arena.execute([&] { meshScan(scan, params); });
                 }
                 EXPECT_GT(std::bitset<64>(seen.load()).count(), 1u) << "only one thread took part";
@@ -286,9 +298,10 @@ TEST(WriteMesh, LateTextGivesTheBytesOfTheTextGivenAtOnce)
 {
     TempDir dir;
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
-    const VolumeMesh m = meshScan(denseToScan(makePhantom(shape(PhantomShape::VERTEBRA, 32))), params);
+    const VolumeMesh m =
+        meshScan(denseToScan(makePhantom(shape(PhantomShape::VERTEBRA, 32))), params);
     const std::string text(64, 'c');
     for (const char* ext : {".inp", ".vtu"}) {
         MeshFileOptions atOnce;
@@ -298,7 +311,9 @@ TEST(WriteMesh, LateTextGivesTheBytesOfTheTextGivenAtOnce)
         late.heading = {"tool", "input digest " + kLateTextPlaceholder, "options"};
         late.lateText = [&] { return text; };
         writeMesh(dir.file(std::string("late") + ext), m, late);
-        EXPECT_TRUE(readBytes(dir.file(std::string("once") + ext)) == readBytes(dir.file(std::string("late") + ext))) << ext;
+        EXPECT_TRUE(readBytes(dir.file(std::string("once") + ext)) ==
+            readBytes(dir.file(std::string("late") + ext)))
+            << ext;
 
         late.lateText = []() -> std::string { throw InputError("the input went away"); };
         EXPECT_THROW(writeMesh(dir.file(std::string("failed") + ext), m, late), InputError);

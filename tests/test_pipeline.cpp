@@ -38,7 +38,8 @@ std::vector<std::string>
 filesIn(const TempDir& dir)
 {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+        names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
 }
@@ -48,13 +49,18 @@ TEST(Pipeline, ExampleEqualsTheCliByteForByte)
     TempDir dir;
     const std::string input = writeVertebra(dir, "vertebra.nii.gz", {64, 64, 40});
     for (const std::string ext : {".inp", ".vtu"}) {
-        const auto example = runCommand(std::string(VDBMESH_MESH_FILE) + " " + input + " example" + ext + " 150", dir.path().string());
+        const auto example =
+            runCommand(std::string(VDBMESH_MESH_FILE) + " " + input + " example" + ext + " 150",
+                dir.path().string());
         ASSERT_EQ(example.exitCode, 0) << example.err;
-        const auto cli = runCommand(cliPath() + " mesh " + input + " -o cli" + ext + " --iso 150 -q", dir.path().string());
+        const auto cli = runCommand(
+            cliPath() + " mesh " + input + " -o cli" + ext + " --iso 150 -q", dir.path().string());
         ASSERT_EQ(cli.exitCode, 0) << cli.err;
-        const std::string a = readBytes(dir.file("example" + ext)), b = readBytes(dir.file("cli" + ext));
+        const std::string a = readBytes(dir.file("example" + ext)),
+                          b = readBytes(dir.file("cli" + ext));
         EXPECT_GT(a.size(), 10000u);
-        EXPECT_TRUE(a == b) << ext << ": the example and the CLI differ (" << a.size() << " vs " << b.size() << " bytes)";
+        EXPECT_TRUE(a == b) << ext << ": the example and the CLI differ (" << a.size() << " vs "
+                            << b.size() << " bytes)";
     }
 }
 
@@ -80,7 +86,8 @@ TEST(Pipeline, TwoCallsInTwoThreadsGiveTheBytesOfEachAlone)
     tb.join();
     EXPECT_TRUE(readBytes(dir.file("a_alone.inp")) == readBytes(dir.file("a_together.inp")));
     EXPECT_TRUE(readBytes(dir.file("b_alone.inp")) == readBytes(dir.file("b_together.inp")));
-    EXPECT_FALSE(readBytes(dir.file("a_alone.inp")) == readBytes(dir.file("b_alone.inp"))) << "the two calls must differ to show anything";
+    EXPECT_FALSE(readBytes(dir.file("a_alone.inp")) == readBytes(dir.file("b_alone.inp")))
+        << "the two calls must differ to show anything";
 }
 
 // Raised as `stage` starts: the call ends with CancelledError within a second, nothing written.
@@ -107,7 +114,8 @@ expectCancelledAt(Stage stage, const std::string& input, const TempDir& out)
         ADD_FAILURE() << stageName(stage) << ": not cancelled";
     } catch (const CancelledError&) {
         ASSERT_TRUE(raised.has_value());
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - *raised).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - *raised).count();
         EXPECT_LT(seconds, 1.0) << stageName(stage);
     }
     EXPECT_TRUE(filesIn(out).empty()) << stageName(stage) << ": something was written";
@@ -117,7 +125,8 @@ TEST(Pipeline, CancelFromTheObserverEndsTheCallWithNoFile)
 {
     TempDir dir, out;
     const std::string input = writeVertebra(dir, "vertebra.nii.gz", {96, 96, 64});
-    for (Stage s : {Stage::READ, Stage::PREPARE, Stage::CLASSIFY, Stage::EMIT, Stage::RELAX, Stage::QUALITY, Stage::WRITE, Stage::INPUT_HASH}) {
+    for (Stage s : {Stage::READ, Stage::PREPARE, Stage::CLASSIFY, Stage::EMIT, Stage::RELAX,
+             Stage::QUALITY, Stage::WRITE, Stage::INPUT_HASH}) {
         expectCancelledAt(s, input, out);
     }
 }
@@ -143,7 +152,8 @@ TEST(Pipeline, CancelFromAnotherThreadStopsTheMesher)
     });
     EXPECT_THROW(meshFile(input, params, progress), CancelledError);
     canceller.join();
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - raised).count(), 1.0);
+    EXPECT_LT(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - raised).count(), 1.0);
 }
 
 TEST(Pipeline, SweepMeshesTheFieldMeshMeshes)
@@ -165,7 +175,8 @@ TEST(Pipeline, SweepMeshesTheFieldMeshMeshes)
     PipelineParams params;
     params.prepare.iso = 500;
     const PipelineResult meshed = meshFile(input, params);
-    ASSERT_GT(meshed.preparation.removedComponents, 0u) << "the specks must be dropped to show anything";
+    ASSERT_GT(meshed.preparation.removedComponents, 0u)
+        << "the specks must be dropped to show anything";
     auto sdfOne = [&](const PipelineParams& q) {
         for (const auto& row : sweepFile(input, q, {0.5, 1.0})) {
             if (row.sdf == 1.0) return row.elements;
@@ -188,7 +199,8 @@ TEST(Pipeline, ParametersAreCheckedBeforeAnyWork)
         PipelineParams q;
         change(q);
         EXPECT_THROW(checkParams(q), UsageError);
-        EXPECT_THROW(meshFile("/nonexistent/scan.nii.gz", q), UsageError) << "checked before the read";
+        EXPECT_THROW(meshFile("/nonexistent/scan.nii.gz", q), UsageError)
+            << "checked before the read";
     };
     refused([](PipelineParams& q) { q.mesh.sdf = 1.5; });
     refused([](PipelineParams& q) { q.mesh.order = 3; });
@@ -197,7 +209,7 @@ TEST(Pipeline, ParametersAreCheckedBeforeAnyWork)
     refused([](PipelineParams& q) { q.improve.relaxShift = -1; });
     refused([](PipelineParams& q) { q.threads = -1; });
     refused([](PipelineParams& q) { q.fe.loadCase = LoadCase::COMPRESSION; });
-    refused([](PipelineParams& q) {   // an ABAQUS deck has no CalculiX solver line
+    refused([](PipelineParams& q) {  // an ABAQUS deck has no CalculiX solver line
         q.fe.material = {{10000, 0.3}};
         q.fe.loadCase = LoadCase::COMPRESSION;
         q.fe.solver = CcxSolver::ITERATIVE_SCALING;

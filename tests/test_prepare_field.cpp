@@ -10,9 +10,9 @@
 #include "vdbmesh/components.h"
 #include "vdbmesh/image_filters.h"
 #include "vdbmesh/label_map.h"
-#include "vdbmesh/phantom.h"
 #include "vdbmesh/mesh_components.h"
 #include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/phantom.h"
 #include "vdbmesh/prepare_field.h"
 #include "vdbmesh/scan.h"
 
@@ -49,7 +49,7 @@ std::size_t
 meshComponents(const DenseImage& image, double iso, std::size_t* shells = nullptr)
 {
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = iso;
     params.mode = ElementMode::TET;
     const VolumeMesh mesh = meshScan(denseToScan(image), params);
@@ -78,7 +78,8 @@ TEST(PrepareField, ComponentsUseTheMeshConnectivity)
 // The labelling (runs joined by union-find) against a plain flood fill over the voxels, on
 // random masks of several densities, both connectivities, ids and all.
 ComponentLabels
-floodFillLabels(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& d, std::uint8_t value, bool edges)
+floodFillLabels(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& d,
+    std::uint8_t value, bool edges)
 {
     ComponentLabels out;
     out.id.assign(mask.size(), -1);
@@ -97,15 +98,19 @@ floodFillLabels(const std::vector<std::uint8_t>& mask, const std::array<int, 3>&
                     const auto [a, b, c] = stack.back();
                     stack.pop_back();
                     ++out.sizes.back();
-                    if (a == 0 || b == 0 || c == 0 || a == d[0] - 1 || b == d[1] - 1 || c == d[2] - 1) out.touchesBorder.back() = true;
+                    if (a == 0 || b == 0 || c == 0 || a == d[0] - 1 || b == d[1] - 1 ||
+                        c == d[2] - 1)
+                        out.touchesBorder.back() = true;
                     for (int dz = -1; dz <= 1; ++dz)
                         for (int dy = -1; dy <= 1; ++dy)
                             for (int dx = -1; dx <= 1; ++dx) {
                                 const int n = std::abs(dx) + std::abs(dy) + std::abs(dz);
                                 if (n == 0 || n == 3 || (n == 2 && !edges)) continue;
                                 const int p = a + dx, q = b + dy, r = c + dz;
-                                if (p < 0 || q < 0 || r < 0 || p >= d[0] || q >= d[1] || r >= d[2]) continue;
-                                if (mask[at(p, q, r)] != value || out.id[at(p, q, r)] >= 0) continue;
+                                if (p < 0 || q < 0 || r < 0 || p >= d[0] || q >= d[1] || r >= d[2])
+                                    continue;
+                                if (mask[at(p, q, r)] != value || out.id[at(p, q, r)] >= 0)
+                                    continue;
                                 out.id[at(p, q, r)] = id;
                                 stack.push_back({p, q, r});
                             }
@@ -124,14 +129,17 @@ TEST(PrepareField, ComponentLabelsMatchAFloodFillOnRandomMasks)
         for (auto& m : mask) m = std::uint8_t((rng() % 1000) < density * 1000);
         for (const bool edges : {true, false}) {
             for (const std::uint8_t value : {std::uint8_t(0), std::uint8_t(1)}) {
-                const auto got = labelComponents(mask, d, value, edges ? Connectivity::FACE_EDGE_18 : Connectivity::FACE_6);
+                const auto got = labelComponents(
+                    mask, d, value, edges ? Connectivity::FACE_EDGE_18 : Connectivity::FACE_6);
                 const auto want = floodFillLabels(mask, d, value, edges);
-                SCOPED_TRACE("trial " + std::to_string(trial) + (edges ? " 18" : " 6") + " value " + std::to_string(value));
+                SCOPED_TRACE("trial " + std::to_string(trial) + (edges ? " 18" : " 6") + " value " +
+                    std::to_string(value));
                 EXPECT_EQ(got.id, want.id);
                 EXPECT_EQ(got.sizes, want.sizes);
                 EXPECT_EQ(got.firstVoxel, want.firstVoxel);
                 EXPECT_EQ(got.touchesBorder, want.touchesBorder);
-                const auto statsOnly = labelComponents(mask, d, value, edges ? Connectivity::FACE_EDGE_18 : Connectivity::FACE_6, false);
+                const auto statsOnly = labelComponents(mask, d, value,
+                    edges ? Connectivity::FACE_EDGE_18 : Connectivity::FACE_6, false);
                 EXPECT_TRUE(statsOnly.id.empty());
                 EXPECT_EQ(statsOnly.sizes, want.sizes);
                 EXPECT_EQ(statsOnly.touchesBorder, want.touchesBorder);
@@ -149,8 +157,8 @@ TEST(PrepareField, IslandsAndCavitiesAreFoundRemovedAndFilled)
 
     PrepareParams params;
     params.iso = 500;
-    params.minVolumeMm3 = 0;   // every component, however small
-    const PrepareReport seen = prepareField(image, params);   // analysis only
+    params.minVolumeMm3 = 0;                                 // every component, however small
+    const PrepareReport seen = prepareField(image, params);  // analysis only
     ASSERT_EQ(seen.components.size(), 3u);
     EXPECT_EQ(seen.components[0].voxels, 16u * 16 * 16 - 64);
     EXPECT_EQ(seen.components[2].voxels, 1u);
@@ -158,7 +166,7 @@ TEST(PrepareField, IslandsAndCavitiesAreFoundRemovedAndFilled)
     EXPECT_EQ(seen.cavities[0].voxels, 64u);
     EXPECT_EQ(seen.removedComponents, 0u);
 
-    params.minVolumeMm3 = 1.5;   // drops the 1-voxel island only
+    params.minVolumeMm3 = 1.5;  // drops the 1-voxel island only
     DenseImage small = blockWithCavityAndIslands();
     EXPECT_EQ(prepareField(small, params).removedComponents, 1u);
     EXPECT_EQ(meshComponents(small, 500), 2u);
@@ -177,12 +185,12 @@ TEST(PrepareField, SeedsKeepTheirComponents)
 {
     DenseImage image = blockWithCavityAndIslands();
     PrepareParams params;
-    params.minVolumeMm3 = 0;   // every component, however small
+    params.minVolumeMm3 = 0;  // every component, however small
     params.iso = 500;
     params.seeds = {image.geometry.indexToWorld(25, 5, 5)};
     prepareField(image, params);
     EXPECT_EQ(meshComponents(image, 500), 1u);
-    params.seeds = {image.geometry.indexToWorld(12, 12, 12)};   // in the cavity
+    params.seeds = {image.geometry.indexToWorld(12, 12, 12)};  // in the cavity
     EXPECT_THROW(prepareField(image, params), std::invalid_argument);
 }
 
@@ -191,16 +199,20 @@ TEST(PrepareField, SharedL3ScanBecomesOneSolid)
     VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
     TempDir dir;
     const std::string cli = cliPath();
-    auto r = runCommand(cli + " mesh '" + ct + "' --iso 200 --min-volume 0 -o raw.inp --report raw.json -q", dir.path().string());
+    auto r = runCommand(
+        cli + " mesh '" + ct + "' --iso 200 --min-volume 0 -o raw.inp --report raw.json -q",
+        dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream rawIn(dir.file("raw.json"));
     const auto raw = nlohmann::json::parse(rawIn);
     EXPECT_GT(raw["prepare"]["components"].get<int>(), 1) << "a threshold alone leaves islands";
     EXPECT_GT(raw["prepare"]["cavities"].get<int>(), 0) << "and cavities";
     EXPECT_FALSE(raw["prepare"]["largest_cavities"].empty());
-    EXPECT_EQ(raw["prepare"]["components"], raw["counts"]["components"]) << "analysis and mesh agree";
+    EXPECT_EQ(raw["prepare"]["components"], raw["counts"]["components"])
+        << "analysis and mesh agree";
 
-    r = runCommand(cli + " mesh '" + ct + "' --iso 200 --largest --fill-cavities --mode tet -o clean.inp --report clean.json -q",
+    r = runCommand(cli + " mesh '" + ct +
+            "' --iso 200 --largest --fill-cavities --mode tet -o clean.inp --report clean.json -q",
         dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream cleanIn(dir.file("clean.json"));
@@ -246,7 +258,8 @@ TEST(PrepareSteps, CropKeepsEveryVoxelAtItsWorldPoint)
     const auto a = crop.geometry.indexToWorld(1, 2, 3), b = image.geometry.indexToWorld(3, 5, 4);
     for (int x = 0; x < 3; ++x) EXPECT_DOUBLE_EQ(a[x], b[x]);
     std::array<int, 3> lo, hi;
-    worldBoxToIndexBox(image, image.geometry.indexToWorld(2, 3, 1), image.geometry.indexToWorld(7, 8, 5), lo, hi);
+    worldBoxToIndexBox(
+        image, image.geometry.indexToWorld(2, 3, 1), image.geometry.indexToWorld(7, 8, 5), lo, hi);
     EXPECT_EQ(lo, (std::array<int, 3>{2, 3, 1}));
     EXPECT_EQ(hi, (std::array<int, 3>{7, 8, 5}));
     EXPECT_THROW(cropImage(image, {20, 20, 20}, {30, 30, 30}), std::invalid_argument);
@@ -266,7 +279,7 @@ TEST(PrepareSteps, ResamplingKeepsTheObject)
     for (int x = 0; x < 3; ++x) EXPECT_NEAR(a[x], b[x], 1e-12);
     EXPECT_FLOAT_EQ(coarse.values[coarse.index(3, 4, 5)], fine.values[fine.index(6, 8, 10)]);
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 500;
     const double exact = 4.0 / 3.0 * M_PI * 343.0;
     for (const DenseImage* image : {&fine, &coarse}) {
@@ -296,11 +309,11 @@ TEST(PrepareSteps, SmoothingLowersNoiseAndKeepsTheMean)
 TEST(PrepareSteps, HysteresisGrowsOnlyFromBrightBone)
 {
     DenseImage image = zeros(30, 20, 20);
-    fillBox(image, {2, 2, 2}, {8, 17, 17}, 900);      // bright bone
-    fillBox(image, {9, 2, 2}, {12, 17, 17}, 300);     // dimmer bone continuing it
-    fillBox(image, {20, 2, 2}, {26, 17, 17}, 300);    // a dim blob on its own
+    fillBox(image, {2, 2, 2}, {8, 17, 17}, 900);    // bright bone
+    fillBox(image, {9, 2, 2}, {12, 17, 17}, 300);   // dimmer bone continuing it
+    fillBox(image, {20, 2, 2}, {26, 17, 17}, 300);  // a dim blob on its own
     PrepareParams params;
-    params.minVolumeMm3 = 0;   // every component, however small
+    params.minVolumeMm3 = 0;  // every component, however small
     params.iso = 500;
     params.hysteresisLow = 250;
     const PrepareReport r = prepareField(image, params);
@@ -320,7 +333,7 @@ TEST(PrepareSteps, ClosingJoinsAndOpeningCuts)
                 for (int i = lo[0]; i <= hi[0]; ++i) mask[image.index(i, j, k)] = 1;
     };
     box({3, 3, 3}, {12, 12, 12});
-    box({14, 3, 3}, {23, 12, 12});   // a one-voxel gap at x = 13
+    box({14, 3, 3}, {23, 12, 12});  // a one-voxel gap at x = 13
     const auto count = [&](const std::vector<std::uint8_t>& m) {
         return labelComponents(m, image.dims, 1, Connectivity::FACE_EDGE_18).sizes.size();
     };
@@ -333,7 +346,7 @@ TEST(PrepareSteps, ClosingJoinsAndOpeningCuts)
     EXPECT_EQ(count(closeOrOpenMask(image, mask, -1)), 2u);
     // Meshed through its signed distance, the closed mask is one valid solid.
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 0.0;
     params.mode = ElementMode::TET;
     const VolumeMesh m = meshScan(denseToScan(signedDistanceOfMask(image, closed)), params);

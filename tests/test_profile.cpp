@@ -17,19 +17,24 @@ TEST(Profile, TotalIsWithinFivePercentOfTheWallTimeMeasuredOutside)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 128,128,80 -q -o v.nii.gz", dir.path().string()).exitCode, 0);
+    ASSERT_EQ(
+        runCommand(cli + " phantom vertebra --dims 128,128,80 -q -o v.nii.gz", dir.path().string())
+            .exitCode,
+        0);
     // Leak checking at exit (under ASan) is the sanitizer's time, not the program's.
-    const std::string command = "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 " + cli +
-                                " mesh v.nii.gz --iso 150 -o v.vtu --profile --report r.json -q";
+    const std::string command = "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 " +
+        cli + " mesh v.nii.gz --iso 150 -o v.vtu --profile --report r.json -q";
     const auto begin = std::chrono::steady_clock::now();
     const auto r = runCommand(command, dir.path().string());
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.err, "") << "no progress line when stderr is not a terminal";
     std::ifstream in(dir.file("r.json"));
     const auto profile = nlohmann::json::parse(in)["profile"];
     const double total = profile["total_wall_s"].get<double>();
-    EXPECT_NEAR(total, wall, 0.05 * wall) << "profile total " << total << " s, measured outside " << wall << " s";
+    EXPECT_NEAR(total, wall, 0.05 * wall)
+        << "profile total " << total << " s, measured outside " << wall << " s";
 
     // Every stage once, the mesher's among them, with CPU time and memory; the table shows them.
     std::set<std::string> names;
@@ -40,10 +45,12 @@ TEST(Profile, TotalIsWithinFivePercentOfTheWallTimeMeasuredOutside)
         EXPECT_GE(s["cpu_s"].get<double>(), 0) << name;
         EXPECT_GT(s["peak_rss_mb"].get<double>(), 0) << name;
         sum += s["wall_s"].get<double>();
-        EXPECT_NE(r.out.find(name), std::string::npos) << name << " missing from the table:\n" << r.out;
+        EXPECT_NE(r.out.find(name), std::string::npos) << name << " missing from the table:\n"
+                                                       << r.out;
     }
     EXPECT_NEAR(sum, total, 1e-9);
-    for (const char* name : {"startup", "read", "classify", "number", "emit", "fe model", "quality", "write", "release"}) {
+    for (const char* name : {"startup", "read", "classify", "number", "emit", "fe model", "quality",
+             "write", "release"}) {
         EXPECT_TRUE(names.count(name)) << name;
     }
     for (const auto& s : profile["stages"]) {
@@ -61,9 +68,13 @@ TEST(Profile, ReportNamesTheAllocatorAndItsHugePageMode)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 48,48,40 -q -o v.nii", dir.path().string()).exitCode, 0);
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 48,48,40 -q -o v.nii", dir.path().string())
+                  .exitCode,
+        0);
     auto allocatorOf = [&](const std::string& environment) {
-        const auto r = runCommand(environment + cli + " mesh v.nii --iso 150 -o v.vtu --report r.json -q", dir.path().string());
+        const auto r =
+            runCommand(environment + cli + " mesh v.nii --iso 150 -o v.vtu --report r.json -q",
+                dir.path().string());
         EXPECT_EQ(r.exitCode, 0) << r.err;
         std::ifstream in(dir.file("r.json"));
         return nlohmann::json::parse(in)["allocator"].get<std::string>();
@@ -75,7 +86,8 @@ TEST(Profile, ReportNamesTheAllocatorAndItsHugePageMode)
     const std::string without = allocatorOf("MALLOC_CONF=thp:default ");
     EXPECT_NE(without.find(", thp default"), std::string::npos) << without;
 #else
-    EXPECT_EQ(allocatorOf(""), "glibc malloc") << "a build without jemalloc (sanitizers, or -DVDBMESH_JEMALLOC=OFF)";
+    EXPECT_EQ(allocatorOf(""), "glibc malloc")
+        << "a build without jemalloc (sanitizers, or -DVDBMESH_JEMALLOC=OFF)";
 #endif
 }
 

@@ -37,7 +37,7 @@ formatPhantom()
     PhantomParams p;
     p.shape = PhantomShape::SPHERE;
     p.dims = {20, 18, 16};
-    p.spacing = {{0.75, 0.5, 1.25}};   // exact in float32 headers (NIfTI)
+    p.spacing = {{0.75, 0.5, 1.25}};  // exact in float32 headers (NIfTI)
     p.radius = 5.0;
     p.origin = {{-10.5, 20.25, -800.0}};
     p.direction = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
@@ -50,19 +50,23 @@ TEST(ScanInput, EveryFormatReadsTheSameValuesAtTheSameWorldPoints)
     const DenseImage truth = formatPhantom();
     for (const char* ext : {".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".vdb"}) {
         // Not phantom.nii.gz beside phantom.nii: that pair is refused (ITK would read the .nii).
-        const std::string path = dir.file(std::string(std::strcmp(ext, ".nii.gz") == 0 ? "phantom-gz" : "phantom") + ext);
+        const std::string path = dir.file(
+            std::string(std::strcmp(ext, ".nii.gz") == 0 ? "phantom-gz" : "phantom") + ext);
         if (isVdbPath(path)) {
             writeVdb(path, denseToScan(truth));
         } else {
             writeImage(path, truth);
         }
         const Scan scan = loadScan(path, {});
-        ASSERT_EQ(scan.indexBox, openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(19, 17, 15))) << ext;
+        ASSERT_EQ(scan.indexBox, openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(19, 17, 15)))
+            << ext;
         auto acc = scan.grid->getConstAccessor();
         for (int k = 0; k < 16; ++k)
             for (int j = 0; j < 18; ++j)
                 for (int i = 0; i < 20; ++i) {
-                    ASSERT_EQ(acc.getValue(openvdb::Coord(i, j, k)), truth.values[truth.index(i, j, k)]) << ext;
+                    ASSERT_EQ(
+                        acc.getValue(openvdb::Coord(i, j, k)), truth.values[truth.index(i, j, k)])
+                        << ext;
                 }
         for (auto c : {std::array<double, 3>{0, 0, 0}, {19, 17, 15}, {3.5, 2.25, 7}}) {
             const auto a = scan.geometry.indexToWorld(c[0], c[1], c[2]);
@@ -82,7 +86,9 @@ TEST(ScanInput, IntegerVoxelTypesAreRead)
     image->SetRegions(size);
     image->Allocate();
     short v = -1024;
-    for (itk::ImageRegionIterator<ShortImage> it(image, image->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it) it.Set(v += 7);
+    for (itk::ImageRegionIterator<ShortImage> it(image, image->GetLargestPossibleRegion());
+         !it.IsAtEnd(); ++it)
+        it.Set(v += 7);
     auto writer = itk::ImageFileWriter<ShortImage>::New();
     writer->SetFileName(dir.file("int16.nii.gz"));
     writer->SetInput(image);
@@ -116,7 +122,8 @@ meshBox(const std::string& inp)
 }
 
 void
-expectBoxesWithin(const Box& mesh, const Box& voxels, const std::array<double, 3>& tolerance, const std::string& what)
+expectBoxesWithin(const Box& mesh, const Box& voxels, const std::array<double, 3>& tolerance,
+    const std::string& what)
 {
     for (int a = 0; a < 3; ++a) {
         EXPECT_NEAR(mesh.lo[a], voxels.lo[a], tolerance[a]) << what << " axis " << a;
@@ -142,7 +149,9 @@ TEST(ScanInput, DicomSeriesLandsWhereItsHeadersSay)
     ASSERT_EQ(info.exitCode, 0) << info.err;
     EXPECT_NE(info.out.find("20 slices of 512 x 512"), std::string::npos) << info.out;
     const double iso = 400;
-    const auto run = runCommand(cliPath() + " mesh '" + dicom + "' --iso 400 --min-volume 0 -o m.inp -q", dir.path().string());
+    const auto run =
+        runCommand(cliPath() + " mesh '" + dicom + "' --iso 400 --min-volume 0 -o m.inp -q",
+            dir.path().string());
     ASSERT_EQ(run.exitCode, 0) << run.err;
 
     // Independent: physical points from ImagePositionPatient, ImageOrientationPatient and
@@ -157,8 +166,8 @@ TEST(ScanInput, DicomSeriesLandsWhereItsHeadersSay)
         reader->SetFileName(e.path().string());
         reader->Update();
         std::string ipp, iop, ps;
-        ASSERT_TRUE(io->GetValueFromTag("0020|0032", ipp) && io->GetValueFromTag("0020|0037", iop) &&
-                    io->GetValueFromTag("0028|0030", ps));
+        ASSERT_TRUE(io->GetValueFromTag("0020|0032", ipp) &&
+            io->GetValueFromTag("0020|0037", iop) && io->GetValueFromTag("0028|0030", ps));
         const auto p = numbers(ipp), o = numbers(iop), s = numbers(ps);
         spacing = {s[1], s[0], 2.0};
         const Slice* img = reader->GetOutput();
@@ -168,7 +177,8 @@ TEST(ScanInput, DicomSeriesLandsWhereItsHeadersSay)
             for (std::size_t c = 0; c < size[0]; ++c) {
                 if (v[r * size[0] + c] < iso) continue;
                 // DICOM: column index steps along the row direction by the column spacing.
-                voxels.add({p[0] + c * s[1] * o[0] + r * s[0] * o[3], p[1] + c * s[1] * o[1] + r * s[0] * o[4],
+                voxels.add({p[0] + c * s[1] * o[0] + r * s[0] * o[3],
+                    p[1] + c * s[1] * o[1] + r * s[0] * o[4],
                     p[2] + c * s[1] * o[2] + r * s[0] * o[5]});
             }
         }
@@ -213,19 +223,29 @@ TEST(ScanInput, PermutedNiftiLandsWhereItsAffineSays)
     const auto info = runCommand(cliPath() + " info '" + ct + "'", dir.path().string());
     ASSERT_EQ(info.exitCode, 0) << info.err;
     EXPECT_NE(info.out.find("P-I-R"), std::string::npos) << info.out;
-    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 -o lps.inp -q", dir.path().string()).exitCode, 0);
-    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 --ras -o ras.inp -q", dir.path().string()).exitCode, 0);
+    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 -o lps.inp -q",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    ASSERT_EQ(
+        runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 --ras -o ras.inp -q",
+            dir.path().string())
+            .exitCode,
+        0);
 
     const RawNifti n = readNiftiInt16(ct);
     Box ras, lps;
     for (int k = 0; k < n.dims[2]; ++k)
         for (int j = 0; j < n.dims[1]; ++j)
             for (int i = 0; i < n.dims[0]; ++i) {
-                if (n.voxels[std::size_t(i) + std::size_t(n.dims[0]) * (j + std::size_t(n.dims[1]) * k)] < 250) continue;
+                if (n.voxels[std::size_t(i) +
+                        std::size_t(n.dims[0]) * (j + std::size_t(n.dims[1]) * k)] < 250)
+                    continue;
                 std::array<double, 3> p;
-                for (int r = 0; r < 3; ++r) p[r] = n.srow[r][0] * i + n.srow[r][1] * j + n.srow[r][2] * k + n.srow[r][3];
+                for (int r = 0; r < 3; ++r)
+                    p[r] = n.srow[r][0] * i + n.srow[r][1] * j + n.srow[r][2] * k + n.srow[r][3];
                 ras.add(p);
-                lps.add({-p[0], -p[1], p[2]});   // NIfTI's world is RAS; ITK's is LPS
+                lps.add({-p[0], -p[1], p[2]});  // NIfTI's world is RAS; ITK's is LPS
             }
     expectBoxesWithin(meshBox(dir.file("lps.inp")), lps, {1.5, 1.5, 1.5}, "LPS");
     expectBoxesWithin(meshBox(dir.file("ras.inp")), ras, {1.5, 1.5, 1.5}, "RAS");
@@ -254,10 +274,10 @@ patchFile(const std::string& path, std::size_t offset, const void* bytes, std::s
 
 struct BrokenCase
 {
-    std::string name;      // input file or directory, made inside "in_" names
-    std::string args;      // extra arguments
+    std::string name;  // input file or directory, made inside "in_" names
+    std::string args;  // extra arguments
     int exitCode;
-    std::string message;   // a phrase the error must contain
+    std::string message;  // a phrase the error must contain
 };
 
 TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
@@ -367,7 +387,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         cases.push_back({"in_gap", "", EXIT_INPUT, "missing"});
     }
     for (const auto& c : cases) {
-        const auto r = runCommand(cliPath() + " mesh " + c.name + " " + c.args + " -o out.inp --report out.json",
+        const auto r = runCommand(
+            cliPath() + " mesh " + c.name + " " + c.args + " -o out.inp --report out.json",
             dir.path().string());
         if (std::getenv("VDBMESH_SHOW_ERRORS")) std::cout << r.exitCode << " " << r.err;
         EXPECT_EQ(r.exitCode, c.exitCode) << c.name << " " << c.args << ": " << r.err;
@@ -377,22 +398,27 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             EXPECT_NE(r.err.find(c.name), std::string::npos) << c.name << ": " << r.err;
         }
         EXPECT_EQ(visibleFiles(dir, "in_"), 0u) << c.name << " left output behind";
-#ifndef __SANITIZE_ADDRESS__   // AddressSanitizer's shadow memory alone exceeds the bound
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory alone exceeds the bound
         EXPECT_LT(r.maxRssKb / 1024, 200) << c.name << ": peak RSS, MiB";
 #endif
     }
 
     // --allow-empty turns the empty mesh into success.
-    const auto empty = runCommand(cliPath() + " mesh in_good.nii --iso 99999 --allow-empty -o out.inp -q", dir.path().string());
+    const auto empty =
+        runCommand(cliPath() + " mesh in_good.nii --iso 99999 --allow-empty -o out.inp -q",
+            dir.path().string());
     EXPECT_EQ(empty.exitCode, 0) << empty.err;
     EXPECT_TRUE(fs::exists(dir.file("out.inp")));
     // An output path that cannot be written fails before any work.
-    const auto unwritable = runCommand(cliPath() + " mesh in_good.nii --iso 500 -o /nonexistent-dir/out.inp", dir.path().string());
+    const auto unwritable = runCommand(
+        cliPath() + " mesh in_good.nii --iso 500 -o /nonexistent-dir/out.inp", dir.path().string());
     EXPECT_EQ(unwritable.exitCode, EXIT_OUTPUT) << unwritable.err;
     EXPECT_NE(unwritable.err.find("/nonexistent-dir/out.inp"), std::string::npos) << unwritable.err;
     if (fs::exists(dir.file("in_gap"))) {
         // --resample fills the gap by interpolation: 20 uniform slices at 2 mm again.
-        const auto r = runCommand(cliPath() + " mesh in_gap --resample --iso 400 -o gap.inp --report gap.json -q", dir.path().string());
+        const auto r = runCommand(
+            cliPath() + " mesh in_gap --resample --iso 400 -o gap.inp --report gap.json -q",
+            dir.path().string());
         EXPECT_EQ(r.exitCode, 0) << r.err;
         std::ifstream in(dir.file("gap.json"));
         std::stringstream json;
@@ -402,7 +428,6 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         fs::remove(dir.file("gap.inp"));
         fs::remove(dir.file("gap.json"));
     }
-
 }
 
 }  // namespace

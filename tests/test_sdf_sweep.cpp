@@ -1,7 +1,7 @@
 // The SDF sweep (Table 3 for any scan): what smoothness costs, on a phantom.
+#include "support/mesh_files.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
-#include "support/mesh_files.h"
 
 #include "vdbmesh/errors.h"
 #include "vdbmesh/phantom.h"
@@ -39,7 +39,7 @@ TEST(SdfSweep, ShiftsShrinkToZeroAtSdfOne)
     p.noise = 40;
     p.spacing = {{1.0, 1.0, 1.5}};
     MeshParams params;
-    params.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     const auto rows = sweepSdf(denseToScan(makePhantom(p)), params, {0.0, 0.5, 1.0});
     ASSERT_EQ(rows.size(), 3u);
@@ -47,7 +47,8 @@ TEST(SdfSweep, ShiftsShrinkToZeroAtSdfOne)
     EXPECT_EQ(rows[2].maxShift, 0.0);
     EXPECT_GT(rows[0].meanShift, rows[1].meanShift);
     // A midpoint is at most half an edge from the interpolated point .
-    const double edge = 1.5 / std::cbrt(1.0 * 1.0 * 1.5);   // the longest edge, in the sweep's voxel unit
+    const double edge =
+        1.5 / std::cbrt(1.0 * 1.0 * 1.5);  // the longest edge, in the sweep's voxel unit
     EXPECT_LE(rows[0].maxShift, 0.5 * edge + 1e-9);
     for (const auto& r : rows) {
         EXPECT_EQ(r.elements, rows[0].elements) << "the topology does not depend on the SDF";
@@ -66,8 +67,12 @@ TEST(SdfSweep, CommandWritesCsvAndPlot)
 {
     TempDir dir;
     const std::string cli = cliPath();
-    ASSERT_EQ(runCommand(cli + " phantom sphere --dims 24,24,24 --radius 8 -o s.nii.gz -q", dir.path().string()).exitCode, 0);
-    auto r = runCommand(cli + " sweep s.nii.gz --iso 500 --sdf 0:1:0.5 -o t.csv --plot t.svg", dir.path().string());
+    ASSERT_EQ(runCommand(cli + " phantom sphere --dims 24,24,24 --radius 8 -o s.nii.gz -q",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    auto r = runCommand(
+        cli + " sweep s.nii.gz --iso 500 --sdf 0:1:0.5 -o t.csv --plot t.svg", dir.path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(" 0.50 "), std::string::npos) << r.out;
     const std::string csv = readBytes(dir.file("t.csv"));

@@ -30,7 +30,8 @@ namespace fs = std::filesystem;
 // geometry that is neither axis-aligned in sign nor unit in spacing.
 template<typename T>
 void
-writeRandomScan(const std::string& path, std::array<int, 3> dims, unsigned seed, double slope, double inter)
+writeRandomScan(
+    const std::string& path, std::array<int, 3> dims, unsigned seed, double slope, double inter)
 {
     using Image = itk::Image<T, 3>;
     auto image = Image::New();
@@ -50,20 +51,29 @@ writeRandomScan(const std::string& path, std::array<int, 3> dims, unsigned seed,
     image->Allocate();
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0, 1);
-    struct Blob { double x, y, z, r; };
+    struct Blob
+    {
+        double x, y, z, r;
+    };
     std::vector<Blob> blobs;
-    for (int b = 0; b < 6; ++b) blobs.push_back({unit(rng) * dims[0], unit(rng) * dims[1], unit(rng) * dims[2], 1 + unit(rng) * 6});
+    for (int b = 0; b < 6; ++b)
+        blobs.push_back(
+            {unit(rng) * dims[0], unit(rng) * dims[1], unit(rng) * dims[2], 1 + unit(rng) * 6});
     T* v = image->GetBufferPointer();
     for (int k = 0; k < dims[2]; ++k) {
         for (int j = 0; j < dims[1]; ++j) {
             for (int i = 0; i < dims[0]; ++i) {
-                double hu = -1000;   // air outside a body that fills most of the box
-                if (std::hypot(i - dims[0] / 2.0, j - dims[1] / 2.0) < 0.45 * dims[0]) hu = 40 + 60 * (unit(rng) - 0.5);
+                double hu = -1000;  // air outside a body that fills most of the box
+                if (std::hypot(i - dims[0] / 2.0, j - dims[1] / 2.0) < 0.45 * dims[0])
+                    hu = 40 + 60 * (unit(rng) - 0.5);
                 for (const auto& b : blobs) {
-                    const double d = std::sqrt((i - b.x) * (i - b.x) + (j - b.y) * (j - b.y) + (k - b.z) * (k - b.z));
-                    if (d < b.r) hu = d < 0.4 * b.r ? 0 : 400 + 600 * unit(rng);   // a shell round a cavity
+                    const double d = std::sqrt(
+                        (i - b.x) * (i - b.x) + (j - b.y) * (j - b.y) + (k - b.z) * (k - b.z));
+                    if (d < b.r)
+                        hu = d < 0.4 * b.r ? 0 : 400 + 600 * unit(rng);  // a shell round a cavity
                 }
-                v[i + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k)] = T(std::lround((hu - inter) / slope));
+                v[i + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k)] =
+                    T(std::lround((hu - inter) / slope));
             }
         }
     }
@@ -71,7 +81,7 @@ writeRandomScan(const std::string& path, std::array<int, 3> dims, unsigned seed,
     writer->SetFileName(path);
     writer->SetInput(image);
     writer->Update();
-    if (slope != 1 || inter != 0) {   // scl_slope and scl_inter: bytes 112 and 116 of the header
+    if (slope != 1 || inter != 0) {  // scl_slope and scl_inter: bytes 112 and 116 of the header
         ASSERT_EQ(path.substr(path.size() - 4), ".nii");
         std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
         const float s = float(slope), c = float(inter);
@@ -82,7 +92,8 @@ writeRandomScan(const std::string& path, std::array<int, 3> dims, unsigned seed,
 }
 
 void
-expectSameParts(const std::vector<PrepareReport::Part>& a, const std::vector<PrepareReport::Part>& b, const std::string& what)
+expectSameParts(const std::vector<PrepareReport::Part>& a,
+    const std::vector<PrepareReport::Part>& b, const std::string& what)
 {
     ASSERT_EQ(a.size(), b.size()) << what;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -93,7 +104,8 @@ expectSameParts(const std::vector<PrepareReport::Part>& a, const std::vector<Pre
 
 // streamScan against readImage + prepareField + denseToScan: values, report, mesh.
 void
-expectStreamMatchesDense(const std::string& path, const PrepareParams& params, const std::string& what)
+expectStreamMatchesDense(
+    const std::string& path, const PrepareParams& params, const std::string& what)
 {
     DenseImage image = readImage(path);
     const PrepareReport denseReport = prepareField(image, params);
@@ -125,10 +137,12 @@ expectStreamMatchesDense(const std::string& path, const PrepareParams& params, c
                     for (int dj = -1; dj <= 1 && !near; ++dj)
                         for (int di = -1; di <= 1 && !near; ++di) {
                             const int a = i + di, b = j + dj, c = k + dk;
-                            if (a < 0 || b < 0 || c < 0 || a >= d[0] || b >= d[1] || c >= d[2]) continue;
+                            if (a < 0 || b < 0 || c < 0 || a >= d[0] || b >= d[1] || c >= d[2])
+                                continue;
                             near = double(image.values[image.index(a, b, c)]) >= params.iso;
                         }
-                const float got = acc.getValue(openvdb::Coord(i, j, k)), want = image.values[image.index(i, j, k)];
+                const float got = acc.getValue(openvdb::Coord(i, j, k)),
+                            want = image.values[image.index(i, j, k)];
                 if (near) {
                     ++compared;
                     differing += got != want;
@@ -143,7 +157,7 @@ expectStreamMatchesDense(const std::string& path, const PrepareParams& params, c
 
     for (ElementMode mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET}) {
         MeshParams mp;
-        mp.relaxPasses = 0;   // the mesher's own nodes, unrelaxed
+        mp.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         mp.iso = params.iso;
         mp.mode = mode;
         const VolumeMesh a = meshScan(streamed.scan, mp), b = meshScan(dense, mp);
@@ -159,7 +173,7 @@ TEST(StreamScan, MatchesTheWholeImageReadOnRandomScansOfEveryVoxelType)
 {
     TempDir dir;
     std::vector<PrepareParams> variants(5);
-    for (auto& p : variants) p.iso = 250, p.minVolumeMm3 = 0;   // variant 0: no clean-up
+    for (auto& p : variants) p.iso = 250, p.minVolumeMm3 = 0;  // variant 0: no clean-up
     variants[1].minVolumeMm3 = 20;
     variants[2].keepLargest = true;
     variants[3].fillCavities = true;
@@ -167,16 +181,27 @@ TEST(StreamScan, MatchesTheWholeImageReadOnRandomScansOfEveryVoxelType)
     // Odd sizes: slabs (8 slices) and leaves (8^3) that do not fit evenly.
     const std::array<int, 3> dims{37, 29, 45};
     unsigned seed = 1;
-    struct File { std::string name; std::function<void(const std::string&)> write; };
+    struct File
+    {
+        std::string name;
+        std::function<void(const std::string&)> write;
+    };
     const std::vector<File> files = {
         {"f32.nii", [&](const std::string& p) { writeRandomScan<float>(p, dims, seed, 1, 0); }},
         // Not beside f32.nii: given x.nii.gz, ITK's reader reads x.nii when that exists too.
-        {"f32gz.nii.gz", [&](const std::string& p) { writeRandomScan<float>(p, dims, seed, 1, 0); }},
+        {"f32gz.nii.gz",
+            [&](const std::string& p) { writeRandomScan<float>(p, dims, seed, 1, 0); }},
         {"i16.nii", [&](const std::string& p) { writeRandomScan<short>(p, dims, seed, 1, 0); }},
-        {"i16_scaled.nii", [&](const std::string& p) { writeRandomScan<short>(p, dims, seed, 0.5, -1024); }},
-        {"u16_scaled.nii", [&](const std::string& p) { writeRandomScan<unsigned short>(p, dims, seed, 1, -1024); }},
-        {"u8_scaled.nii", [&](const std::string& p) { writeRandomScan<unsigned char>(p, dims, seed, 8, -1000); }},
-        {"f32_scaled.nii", [&](const std::string& p) { writeRandomScan<float>(p, dims, seed, 0.3, 7.1); }},
+        {"i16_scaled.nii",
+            [&](const std::string& p) { writeRandomScan<short>(p, dims, seed, 0.5, -1024); }},
+        {"u16_scaled.nii",
+            [&](const std::string& p) {
+                writeRandomScan<unsigned short>(p, dims, seed, 1, -1024);
+            }},
+        {"u8_scaled.nii",
+            [&](const std::string& p) { writeRandomScan<unsigned char>(p, dims, seed, 8, -1000); }},
+        {"f32_scaled.nii",
+            [&](const std::string& p) { writeRandomScan<float>(p, dims, seed, 0.3, 7.1); }},
         {"i32.nii", [&](const std::string& p) { writeRandomScan<int>(p, dims, seed, 1, 0); }},
         {"f64.nii", [&](const std::string& p) { writeRandomScan<double>(p, dims, seed, 1, 0); }},
     };
@@ -196,7 +221,7 @@ TEST(StreamScan, SeedsChooseTheSameComponents)
     writeRandomScan<short>(path, {40, 32, 30}, 7, 1, 0);
     DenseImage image = readImage(path);
     PrepareParams probe;
-    probe.minVolumeMm3 = 0;   // every component, however small
+    probe.minVolumeMm3 = 0;  // every component, however small
     probe.iso = 250;
     const PrepareReport parts = prepareField(image, probe);
     ASSERT_GE(parts.components.size(), 2u);
@@ -223,12 +248,17 @@ TEST(StreamScan, MeshCommandWritesTheSameFileStreamedOrNot)
     VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
     TempDir dir;
     for (const std::string options : {"--iso 250", "--iso 250 --largest --fill-cavities"}) {
-        const auto a = runCommand(cliPath() + " mesh " + ct + " " + options + " -o a.inp --report a.json -q", dir.path().string());
-        const auto b = runCommand(cliPath() + " mesh " + ct + " " + options + " --no-streaming -o b.inp --report b.json -q", dir.path().string());
+        const auto a =
+            runCommand(cliPath() + " mesh " + ct + " " + options + " -o a.inp --report a.json -q",
+                dir.path().string());
+        const auto b = runCommand(cliPath() + " mesh " + ct + " " + options +
+                " --no-streaming -o b.inp --report b.json -q",
+            dir.path().string());
         ASSERT_EQ(a.exitCode, 0) << a.err;
         ASSERT_EQ(b.exitCode, 0) << b.err;
         std::ifstream fa(dir.file("a.inp")), fb(dir.file("b.inp"));
-        const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+        const std::string sa((std::istreambuf_iterator<char>(fa)), {}),
+            sb((std::istreambuf_iterator<char>(fb)), {});
         EXPECT_GT(sa.size(), 100000u) << options;
         EXPECT_TRUE(sa == sb) << options << ": the streamed .inp differs";
     }

@@ -29,7 +29,7 @@ private:
     std::string mPath;
     std::string mTemporary;
     bool mCommitted = false;
-    int mSlot = -1;   // in the interruption handler's list of unfinished outputs
+    int mSlot = -1;  // in the interruption handler's list of unfinished outputs
 };
 
 /// @brief Checks, before any work, that `path` can be created: makes and removes the file's

@@ -16,15 +16,16 @@ std::vector<double> centroidValues(const VolumeMesh& mesh, const DenseImage& sca
 
 /// @brief Bins the elements' moduli into params.bins materials BONE_01.. (each the mean
 /// modulus of its elements) and sets model.materials and model.elementMaterial.
-void assignBoneMaterials(const VolumeMesh& mesh, const DenseImage& scan, const BoneMaterialParams& params,
-    FeModel& model);
+void assignBoneMaterials(const VolumeMesh& mesh, const DenseImage& scan,
+    const BoneMaterialParams& params, FeModel& model);
 
 /// @brief One material for every element.
-void assignHomogeneousMaterial(const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model);
+void assignHomogeneousMaterial(
+    const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model);
 
 /// @brief Elements of each listed label get that label's own material (e.g. PMMA disks),
 /// overriding what assignBone/HomogeneousMaterial gave them.
-void overrideLabelMaterials(const VolumeMesh& mesh, const std::map<std::int32_t, std::pair<double, double>>& perLabel,
-    FeModel& model);
+void overrideLabelMaterials(const VolumeMesh& mesh,
+    const std::map<std::int32_t, std::pair<double, double>>& perLabel, FeModel& model);
 
 }  // namespace vdbmesh

@@ -19,6 +19,7 @@ std::vector<ElementFace> boundaryFaces(const VolumeMesh& mesh);
 
 /// @brief A boundary face's corner nodes ordered so that their right-hand normal points out of
 /// its element (away from the element's centroid); returns their number (3 or 4).
-int outwardFaceCorners(const VolumeMesh& mesh, const ElementFace& face, std::array<std::uint32_t, 4>& out);
+int outwardFaceCorners(
+    const VolumeMesh& mesh, const ElementFace& face, std::array<std::uint32_t, 4>& out);
 
 }  // namespace vdbmesh

@@ -15,7 +15,7 @@ namespace vdbmesh {
 struct CcxNodeVectors
 {
     std::vector<std::uint64_t> nodes;
-    std::vector<double> values;   ///< 3 per node
+    std::vector<double> values;  ///< 3 per node
 };
 
 /// @brief Integration-point stresses of one *EL PRINT block: xx, yy, zz, xy, xz, yz.
@@ -23,13 +23,13 @@ struct CcxPointStresses
 {
     std::vector<std::uint64_t> elements;
     std::vector<int> points;
-    std::vector<double> values;   ///< 6 per point
+    std::vector<double> values;  ///< 6 per point
 };
 
 struct CcxDat
 {
-    std::map<std::string, CcxNodeVectors> forces;       ///< by upper-case set name
-    std::map<std::string, CcxPointStresses> stresses;   ///< by upper-case set name
+    std::map<std::string, CcxNodeVectors> forces;      ///< by upper-case set name
+    std::map<std::string, CcxPointStresses> stresses;  ///< by upper-case set name
 };
 
 /// @throw InputError naming the file when it is missing or a value line is malformed.
@@ -43,7 +43,7 @@ struct FrdField
     int components = 0;
     std::vector<std::string> componentNames;
     std::vector<std::uint64_t> nodes;
-    std::vector<double> values;   ///< `components` per node
+    std::vector<double> values;  ///< `components` per node
 };
 
 /// @brief The last step's nodal fields, by name.

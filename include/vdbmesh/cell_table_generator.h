@@ -15,8 +15,8 @@ namespace vdbmesh {
 
 /// @brief Which table: the paper's mixed mesh, or its conforming pyramid variant.
 enum class CellTableMode : std::uint8_t {
-    HEX_TET,           ///< full faces of cut cells split on their lowest-highest diagonal
-    HEX_PYRAMID_TET,   ///< full faces of cut cells kept whole as pyramid bases
+    HEX_TET,          ///< full faces of cut cells split on their lowest-highest diagonal
+    HEX_PYRAMID_TET,  ///< full faces of cut cells kept whole as pyramid bases
 };
 
 /// @brief How a case's elements were found (reported, and written as a comment in the table).
@@ -61,7 +61,6 @@ std::string renderCellTablesSource(const GeneratedCellTable& hexTet,
     const GeneratedCellTable& hexPyramidTet, const std::string& command);
 
 /// @brief The command line that writes the checked-in tables.
-constexpr const char* kCellTablesCommand =
-    "vdbmesh tables --write src/cell_table/cell_tables.inc";
+constexpr const char* kCellTablesCommand = "vdbmesh tables --write src/cell_table/cell_tables.inc";
 
 }  // namespace vdbmesh

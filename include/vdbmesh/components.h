@@ -20,7 +20,7 @@ struct MaskRuns
 {
     struct Run
     {
-        std::int32_t begin, end;   ///< [begin, end) along x
+        std::int32_t begin, end;  ///< [begin, end) along x
     };
     std::array<int, 3> dims{0, 0, 0};
     std::vector<Run> runs;
@@ -36,7 +36,8 @@ struct MaskRuns
 };
 
 /// @brief The runs of the voxels equal to `value` in a dense mask (x fastest).
-MaskRuns maskRuns(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims, std::uint8_t value);
+MaskRuns maskRuns(
+    const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims, std::uint8_t value);
 
 /// @brief The runs of the complement of `runs` (all rows complete).
 MaskRuns complementRuns(const MaskRuns& runs);
@@ -67,7 +68,8 @@ struct ComponentLabels
 
 /// @param voxelIds false: leave `id` empty (sizes, first voxels and border flags only), which
 /// saves 4 bytes per voxel when only the components' statistics are wanted.
-ComponentLabels labelComponents(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
-    std::uint8_t value, Connectivity connectivity, bool voxelIds = true);
+ComponentLabels labelComponents(const std::vector<std::uint8_t>& mask,
+    const std::array<int, 3>& dims, std::uint8_t value, Connectivity connectivity,
+    bool voxelIds = true);
 
 }  // namespace vdbmesh

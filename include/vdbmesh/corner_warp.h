@@ -59,9 +59,9 @@ struct CornerWarpParams
 struct CornerWarpReport
 {
     std::uint64_t passes = 0;
-    std::uint64_t candidates = 0;    ///< summed over the passes
-    std::uint64_t moves = 0;         ///< points moved onto the surface
-    std::uint64_t removedTets = 0;   ///< tets that lost their volume
+    std::uint64_t candidates = 0;   ///< summed over the passes
+    std::uint64_t moves = 0;        ///< points moved onto the surface
+    std::uint64_t removedTets = 0;  ///< tets that lost their volume
 };
 
 /// @brief The range check of the warp distance, the one place it is written.

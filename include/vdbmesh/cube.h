@@ -54,9 +54,9 @@ cornerOffset(int c)
 
 /// @brief Corners of each edge, lower corner first; edge e runs along axis e / 4.
 constexpr std::array<std::array<int, 2>, kCubeEdges> kEdgeCorners = {{
-    {0, 1}, {2, 3}, {4, 5}, {6, 7},   // x
-    {0, 2}, {1, 3}, {4, 6}, {5, 7},   // y
-    {0, 4}, {1, 5}, {2, 6}, {3, 7},   // z
+    {0, 1}, {2, 3}, {4, 5}, {6, 7},  // x
+    {0, 2}, {1, 3}, {4, 6}, {5, 7},  // y
+    {0, 4}, {1, 5}, {2, 6}, {3, 7},  // z
 }};
 
 /// @brief Axis (0 x, 1 y, 2 z) of edge e.
@@ -68,12 +68,12 @@ edgeAxis(int e)
 
 /// @brief Corners of each face, counter-clockwise seen from outside; face f = 2 * axis + side.
 constexpr std::array<std::array<int, 4>, kCubeFaces> kFaceCorners = {{
-    {0, 4, 6, 2},   // x = 0
-    {1, 3, 7, 5},   // x = 1
-    {0, 1, 5, 4},   // y = 0
-    {2, 6, 7, 3},   // y = 1
-    {0, 2, 3, 1},   // z = 0
-    {4, 5, 7, 6},   // z = 1
+    {0, 4, 6, 2},  // x = 0
+    {1, 3, 7, 5},  // x = 1
+    {0, 1, 5, 4},  // y = 0
+    {2, 6, 7, 3},  // y = 1
+    {0, 2, 3, 1},  // z = 0
+    {4, 5, 7, 6},  // z = 1
 }};
 
 /// @brief The Kuhn (Freudenthal) split of a full cell into six positive tetrahedra around the
@@ -81,7 +81,12 @@ constexpr std::array<std::array<int, 4>, kCubeFaces> kFaceCorners = {{
 /// lowest to its highest corner, the diagonal rule 2 of DESIGN.md §3 gives full faces of cut
 /// cells, so the split conforms with the cut-cell tables.
 constexpr std::array<std::array<int, 4>, 6> kKuhnTets = {{
-    {0, 1, 3, 7}, {0, 5, 1, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 6, 4, 7},
+    {0, 1, 3, 7},
+    {0, 5, 1, 7},
+    {0, 3, 2, 7},
+    {0, 2, 6, 7},
+    {0, 4, 5, 7},
+    {0, 6, 4, 7},
 }};
 
 /// @brief Cell corners in ABAQUS C3D8 (and VTK_HEXAHEDRON) node order: the z = 0 face
@@ -113,7 +118,7 @@ constexpr bool
 edgeCrosses(unsigned caseIndex, int e)
 {
     return cornerInside(caseIndex, kEdgeCorners[e][0]) !=
-           cornerInside(caseIndex, kEdgeCorners[e][1]);
+        cornerInside(caseIndex, kEdgeCorners[e][1]);
 }
 
 }  // namespace vdbmesh

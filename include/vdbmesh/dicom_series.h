@@ -11,13 +11,13 @@ namespace vdbmesh {
 
 struct DicomSeriesInfo
 {
-    std::string uid;           ///< (0020,000E) SeriesInstanceUID
-    std::string description;   ///< (0008,103E) SeriesDescription, may be empty
-    std::vector<std::string> files;   ///< sorted along the slice normal by GDCM
+    std::string uid;                 ///< (0020,000E) SeriesInstanceUID
+    std::string description;         ///< (0008,103E) SeriesDescription, may be empty
+    std::vector<std::string> files;  ///< sorted along the slice normal by GDCM
     int columns = 0, rows = 0;
-    std::array<double, 2> pixelSpacing{0, 0};   ///< in-plane, mm
-    double sliceSpacing = 0;                    ///< median distance between slice positions, mm
-    std::array<double, 9> direction{};          ///< as ITK reads it (row-major)
+    std::array<double, 2> pixelSpacing{0, 0};  ///< in-plane, mm
+    double sliceSpacing = 0;                   ///< median distance between slice positions, mm
+    std::array<double, 9> direction{};         ///< as ITK reads it (row-major)
 };
 
 /// @brief The series found in `dir` (not recursive), largest first.
@@ -30,6 +30,7 @@ std::vector<DicomSeriesInfo> listDicomSeries(const std::string& dir);
 /// uneven spacing is an InputError that names the gap, unless `resample`: then the slices are
 /// interpolated linearly onto a uniform grid at the series' median slice spacing.
 /// @param chosenUid receives the UID read, if not null.
-DenseImage readDicomSeries(const std::string& dir, const std::string& uid, bool resample, std::string* chosenUid);
+DenseImage readDicomSeries(
+    const std::string& dir, const std::string& uid, bool resample, std::string* chosenUid);
 
 }  // namespace vdbmesh

@@ -11,12 +11,14 @@
 namespace vdbmesh {
 
 constexpr int kTetFaceNodes[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
-constexpr int kHexFaceNodes[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+constexpr int kHexFaceNodes[6][4] = {
+    {0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
 
 /// @brief The corner nodes of face `face` (1-based) of element `element` (written order:
 /// hexes, then tets), in face order; returns their number (3 or 4).
 inline int
-faceCorners(const VolumeMesh& mesh, std::uint64_t element, int face, std::array<std::uint32_t, 4>& out)
+faceCorners(
+    const VolumeMesh& mesh, std::uint64_t element, int face, std::array<std::uint32_t, 4>& out)
 {
     if (element < mesh.hexCount()) {
         for (int i = 0; i < 4; ++i) out[i] = mesh.hexes[8 * element + kHexFaceNodes[face - 1][i]];

@@ -36,8 +36,8 @@ struct ElementQuality
     double minFaceAngle = 180, maxFaceAngle = 0;
     double minDihedral = 180, maxDihedral = 0;
     double edgeRatio = 1;
-    double radiusRatio = 1;     ///< tets; 1 for the others
-    double shapeFactor = 1;     ///< tets; 1 for the others
+    double radiusRatio = 1;  ///< tets; 1 for the others
+    double shapeFactor = 1;  ///< tets; 1 for the others
     double scaledJacobian = 1;
 };
 
@@ -77,6 +77,7 @@ bool isWarningElement(ElementShape shape, const ElementQuality& q, const Quality
 /// isWarningElement (up to rounding at a limit); larger is better (interior_relax.h climbs it).
 double warningMargin(ElementShape shape, const ElementQuality& q, const QualityCriteria& c = {});
 /// @brief Fails the strict tier.
-bool isStrictWarningElement(ElementShape shape, const ElementQuality& q, const QualityCriteria& c = {});
+bool isStrictWarningElement(
+    ElementShape shape, const ElementQuality& q, const QualityCriteria& c = {});
 
 }  // namespace vdbmesh

@@ -12,7 +12,9 @@
 /// | 6 | bad elements: `quality` found elements with non-positive volume or Jacobian |
 /// | 7 | memory: the mesh's estimated memory exceeds --max-memory (mesh_memory.h) |
 /// | 8 | batch: one or more jobs failed (the summary names them; the others completed) |
-/// | 128 + n | interrupted by signal n (SIGINT 130, SIGTERM 143, SIGHUP 129); unfinished outputs removed (interruption.h) |
+/// | 128 + n | interrupted by signal n (SIGINT 130, SIGTERM 143, SIGHUP 129); outputs removed |
+///
+/// (An interrupted run removes its unfinished outputs: interruption.h.)
 #pragma once
 
 #include <functional>
@@ -29,7 +31,8 @@ namespace vdbmesh {
 /// never as a front end's option; `spell` gives each path's spelling, or nothing to leave the
 /// token as it is. Only tokens of lower-case-led names and dots are parameters (a file name
 /// with braces in a message stays whole unless it is exactly such a token).
-std::string spellParameters(std::string_view text, const std::function<std::optional<std::string>(std::string_view)>& spell);
+std::string spellParameters(std::string_view text,
+    const std::function<std::optional<std::string>(std::string_view)>& spell);
 
 /// @brief Every parameter a library message may name: PipelineParams' fields by their path,
 /// and the sweep's list of SDFs ("sweep.sdfs", sweepFile's argument).
@@ -54,11 +57,13 @@ private:
 
 namespace detail {
 /// what() spells the parameters as their paths; text() keeps the tokens.
-template <class StdError>
+template<class StdError>
 class WordedError : public StdError, public ErrorText
 {
 public:
-    explicit WordedError(const std::string& text) : StdError(spellParameters(text, libraryParameterName)), ErrorText(text) {}
+    explicit WordedError(const std::string& text)
+        : StdError(spellParameters(text, libraryParameterName)), ErrorText(text)
+    {}
 };
 }  // namespace detail
 

@@ -24,7 +24,7 @@ struct ElementFace
 struct ElasticMaterial
 {
     std::string name;
-    double youngsModulus = 0;   ///< MPa
+    double youngsModulus = 0;  ///< MPa
     double poissonRatio = 0.3;
 };
 
@@ -44,23 +44,23 @@ enum class CcxSolver : std::uint8_t { DIRECT, ITERATIVE_CHOLESKY, ITERATIVE_SCAL
 struct LoadFrame
 {
     bool transformed = false;
-    int axialDof = 3;                   ///< 1-3, in the (local or global) system
-    double axialSign = 1;               ///< +1 if that dof points along the axis
+    int axialDof = 3;      ///< 1-3, in the (local or global) system
+    double axialSign = 1;  ///< +1 if that dof points along the axis
     std::array<int, 2> lateralDofs{1, 2};
-    std::array<double, 3> e1{1, 0, 0}, e2{0, 1, 0};   ///< local x, y (transformed only)
+    std::array<double, 3> e1{1, 0, 0}, e2{0, 1, 0};  ///< local x, y (transformed only)
 };
 
 struct FeModel
 {
-    std::array<double, 3> axis{0, 0, 1};   ///< unit vector, inferior -> superior (world)
-    std::vector<std::uint32_t> inferiorNodes, superiorNodes;   ///< 0-based node ids, ascending
+    std::array<double, 3> axis{0, 0, 1};  ///< unit vector, inferior -> superior (world)
+    std::vector<std::uint32_t> inferiorNodes, superiorNodes;  ///< 0-based node ids, ascending
     std::vector<ElementFace> boundaryFaces, inferiorFaces, superiorFaces;
     std::vector<ElasticMaterial> materials;
-    std::vector<std::uint16_t> elementMaterial;   ///< per element in written order
+    std::vector<std::uint16_t> elementMaterial;  ///< per element in written order
     LoadCase loadCase = LoadCase::NONE;
     LoadFrame frame;
-    double displacement = 0;   ///< compression: mm along -axis at the superior end
-    double angle = 0;          ///< torsion: radians about +axis (right hand) at the superior end
+    double displacement = 0;  ///< compression: mm along -axis at the superior end
+    double angle = 0;         ///< torsion: radians about +axis (right hand) at the superior end
     /// Torsion: a point of the rotation axis (the superior set's centroid).
     std::array<double, 3> rotationCentre{};
     /// The extra single-dof constraints that remove rigid-body motion: (0-based node, dof 1-3

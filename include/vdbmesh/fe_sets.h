@@ -1,5 +1,6 @@
 /// @file fe_sets.h
-/// @brief The FE model's sets (DESIGN.md §7): the end node sets along an axis and the boundary faces.
+/// @brief The FE model's sets (DESIGN.md §7): the end node sets along an axis and the boundary
+/// faces.
 #pragma once
 
 #include "vdbmesh/fe_model.h"

@@ -17,8 +17,8 @@ namespace vdbmesh {
 DenseImage cropImage(const DenseImage& image, std::array<int, 3> lo, std::array<int, 3> hi);
 
 /// @brief The inclusive index box covering a world box (LPS mm, any two opposite corners).
-void worldBoxToIndexBox(const DenseImage& image, const std::array<double, 3>& a, const std::array<double, 3>& b,
-    std::array<int, 3>& lo, std::array<int, 3>& hi);
+void worldBoxToIndexBox(const DenseImage& image, const std::array<double, 3>& a,
+    const std::array<double, 3>& b, std::array<int, 3>& lo, std::array<int, 3>& hi);
 
 /// @brief Trilinear resampling onto voxels of `spacing` mm over the same physical extent (the
 /// paper sub-sampled its scan to coarser grids); direction and first voxel centre are kept.
@@ -30,6 +30,7 @@ DenseImage smoothImage(const DenseImage& image, double sigmaMm);
 
 /// @brief Binary closing (radius > 0) or opening (radius < 0) of `mask` with a ball of
 /// |radius| voxels (ITK's binary morphology).
-std::vector<std::uint8_t> closeOrOpenMask(const DenseImage& grid, const std::vector<std::uint8_t>& mask, int radius);
+std::vector<std::uint8_t> closeOrOpenMask(
+    const DenseImage& grid, const std::vector<std::uint8_t>& mask, int radius);
 
 }  // namespace vdbmesh

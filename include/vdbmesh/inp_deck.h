@@ -27,27 +27,28 @@ const InpElementType* findInpElementType(const std::string& name);
 struct InpElementBlock
 {
     const InpElementType* type = nullptr;
-    std::vector<std::uint64_t> ids;          ///< element ids as written
-    std::vector<std::uint32_t> connectivity; ///< 0-based node indices, type->nodes per element
+    std::vector<std::uint64_t> ids;           ///< element ids as written
+    std::vector<std::uint32_t> connectivity;  ///< 0-based node indices, type->nodes per element
 };
 
 /// @brief The load case vdbmesh wrote (empty `loadCase` if the deck has none).
 struct InpLoad
 {
-    std::string loadCase;                 ///< "compression" or "torsion"
-    std::string reactionSet, momentSet;   ///< node sets whose reactions carry the load
+    std::string loadCase;                ///< "compression" or "torsion"
+    std::string reactionSet, momentSet;  ///< node sets whose reactions carry the load
     std::array<double, 3> axis{0, 0, 1}, centre{0, 0, 0};
-    double value = 0;                     ///< mm (compression) or radians (torsion)
+    double value = 0;  ///< mm (compression) or radians (torsion)
 };
 
 struct InpDeck
 {
-    std::vector<std::uint64_t> nodeIds;     ///< as written, in file order
-    std::vector<double> nodes;              ///< x, y, z per node
-    std::map<std::uint64_t, std::uint32_t> nodeIndex;   ///< id -> index
-    std::vector<InpElementBlock> elements;  ///< in file order
-    std::map<std::string, std::vector<std::uint64_t>> nodeSets;      ///< upper-case name -> node ids
-    std::map<std::string, std::vector<std::uint64_t>> elementSets;   ///< upper-case name -> element ids
+    std::vector<std::uint64_t> nodeIds;                          ///< as written, in file order
+    std::vector<double> nodes;                                   ///< x, y, z per node
+    std::map<std::uint64_t, std::uint32_t> nodeIndex;            ///< id -> index
+    std::vector<InpElementBlock> elements;                       ///< in file order
+    std::map<std::string, std::vector<std::uint64_t>> nodeSets;  ///< upper-case name -> node ids
+    std::map<std::string, std::vector<std::uint64_t>>
+        elementSets;  ///< upper-case name -> element ids
     std::vector<std::string> heading;
     InpLoad load;
 

@@ -8,8 +8,8 @@
 namespace vdbmesh {
 
 enum class InpDialect : std::uint8_t {
-    ABAQUS,     ///< pyramids as C3D5
-    CALCULIX,   ///< pyramids as collapsed C3D8 (nodes 5-8 at the apex): CalculiX has no C3D5
+    ABAQUS,    ///< pyramids as C3D5
+    CALCULIX,  ///< pyramids as collapsed C3D8 (nodes 5-8 at the apex): CalculiX has no C3D5
 };
 
 /// @brief "abaqus" / "calculix".

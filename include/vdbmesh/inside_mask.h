@@ -10,8 +10,8 @@ namespace vdbmesh {
 /// voxel of 900 HU is bone). Inside tiles are voxelized, clipped to `scanBox` (inclusive, index
 /// space) so that a huge tile in a .vdb file cannot make memory explode beyond the scan.
 /// TBB-parallel over the grid's leaves; deterministic.
-openvdb::MaskTree::Ptr buildInsideMask(const openvdb::FloatTree& tree, double iso,
-    const openvdb::CoordBBox& scanBox);
+openvdb::MaskTree::Ptr buildInsideMask(
+    const openvdb::FloatTree& tree, double iso, const openvdb::CoordBBox& scanBox);
 
 /// @brief The cells (by their lowest corner) that may have an inside corner: `inside`
 /// dilated by one in all 26 directions. A superset: the extra cells classify as empty.

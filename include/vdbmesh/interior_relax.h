@@ -24,7 +24,8 @@
 ///   `boundaryShift` voxels of where it started (where SDF 1 put it), and a position is taken
 ///   only when the node's new boundary triangles meet no other boundary triangle
 ///   (surface_index.h).
-/// - Up to `passes` passes over the nodes in id order (lattice nodes, then edge nodes); a pass that moves nothing ends it.
+/// - Up to `passes` passes over the nodes in id order (lattice nodes, then edge nodes); a pass
+///   that moves nothing ends it.
 ///
 /// Why the mesh stays valid: for an interior node, the star's outer faces (the node's link) do
 /// not move, and with every tet positive the number of tets over a point inside the link is
@@ -71,10 +72,10 @@ struct InteriorRelaxParams
 struct InteriorRelaxReport
 {
     std::uint64_t passes = 0;
-    std::uint64_t splitHexes = 0;   ///< hexes split into Kuhn tets
-    std::uint64_t candidates = 0;   ///< movable nodes with a warning tet, summed over the passes
-    std::uint64_t moves = 0;        ///< nodes moved, summed over the passes
-    std::uint64_t boundaryMoves = 0;   ///< of those, boundary nodes
+    std::uint64_t splitHexes = 0;     ///< hexes split into Kuhn tets
+    std::uint64_t candidates = 0;     ///< movable nodes with a warning tet, summed over the passes
+    std::uint64_t moves = 0;          ///< nodes moved, summed over the passes
+    std::uint64_t boundaryMoves = 0;  ///< of those, boundary nodes
 };
 
 /// @brief The range checks of the relaxation's passes and boundary shift, the one place each

@@ -24,7 +24,7 @@ DenseImage signedDistanceOfMask(const DenseImage& grid, const std::vector<std::u
 /// nearest to its centroid; where that voxel's label is not one of `chosen` (the centroid of
 /// a boundary element can fall just outside), the chosen label nearest to the centroid within
 /// two voxels. Stored in mesh.elementLabel.
-void assignElementLabels(VolumeMesh& mesh, const DenseImage& grid, const std::vector<std::int32_t>& labels,
-    const std::vector<std::int32_t>& chosen);
+void assignElementLabels(VolumeMesh& mesh, const DenseImage& grid,
+    const std::vector<std::int32_t>& labels, const std::vector<std::int32_t>& chosen);
 
 }  // namespace vdbmesh

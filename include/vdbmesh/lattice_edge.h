@@ -21,14 +21,15 @@ inline std::uint64_t
 latticePointKey(std::int64_t x, std::int64_t y, std::int64_t z)
 {
     constexpr std::int64_t kOffset = std::int64_t(1) << 20;
-    return (std::uint64_t(z + kOffset) << 42) | (std::uint64_t(y + kOffset) << 21) | std::uint64_t(x + kOffset);
+    return (std::uint64_t(z + kOffset) << 42) | (std::uint64_t(y + kOffset) << 21) |
+        std::uint64_t(x + kOffset);
 }
 
 struct LatticeEdge
 {
-    std::array<std::int64_t, 3> lower{};   ///< the edge's lower end (index space)
-    int axis = 0;                          ///< the edge runs from lower to lower + unit(axis)
-    double fraction = 0.0;                 ///< where the node is, from the lower end
+    std::array<std::int64_t, 3> lower{};  ///< the edge's lower end (index space)
+    int axis = 0;                         ///< the edge runs from lower to lower + unit(axis)
+    double fraction = 0.0;                ///< where the node is, from the lower end
 
     std::uint64_t lowerKey() const { return latticePointKey(lower[0], lower[1], lower[2]); }
     std::uint64_t upperKey() const
@@ -49,7 +50,8 @@ latticeEdgeOf(const ScanGeometry& geometry, const std::array<double, 3>& p)
     const auto q = geometry.worldToIndex(p);
     LatticeEdge e;
     for (int i = 1; i < 3; ++i) {
-        if (std::abs(q[i] - std::round(q[i])) > std::abs(q[e.axis] - std::round(q[e.axis]))) e.axis = i;
+        if (std::abs(q[i] - std::round(q[i])) > std::abs(q[e.axis] - std::round(q[e.axis])))
+            e.axis = i;
     }
     for (int i = 0; i < 3; ++i) e.lower[std::size_t(i)] = std::llround(q[i]);
     e.lower[std::size_t(e.axis)] = std::int64_t(std::floor(q[e.axis]));

@@ -14,8 +14,8 @@ namespace vdbmesh {
 struct LoadParams
 {
     LoadCase loadCase = PipelineParams::Fe{}.loadCase;
-    double displacement = PipelineParams::Fe{}.displacementMm;   ///< compression, mm
-    double angle = PipelineParams::Fe{}.angleDeg * M_PI / 180.0;   ///< torsion, radians
+    double displacement = PipelineParams::Fe{}.displacementMm;    ///< compression, mm
+    double angle = PipelineParams::Fe{}.angleDeg * M_PI / 180.0;  ///< torsion, radians
     bool plates = PipelineParams::Fe{}.plates;                    ///< through rigid end plates
 };
 

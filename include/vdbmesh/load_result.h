@@ -10,13 +10,13 @@ namespace vdbmesh {
 
 struct LoadResult
 {
-    std::string loadCase;     ///< "compression" or "torsion"
-    double applied = 0;       ///< the deck's displacement (mm) or angle (rad)
-    double force = 0;         ///< N, reaction on the loaded end along the axis
-    double torque = 0;        ///< N mm, reaction moment on the loaded end about the axis
+    std::string loadCase;  ///< "compression" or "torsion"
+    double applied = 0;    ///< the deck's displacement (mm) or angle (rad)
+    double force = 0;      ///< N, reaction on the loaded end along the axis
+    double torque = 0;     ///< N mm, reaction moment on the loaded end about the axis
     /// N/mm (compression: -force / displacement) or N mm/rad (torsion: torque / angle).
     double stiffness = 0;
-    std::size_t nodes = 0;    ///< nodes whose reactions were summed
+    std::size_t nodes = 0;  ///< nodes whose reactions were summed
 };
 
 /// @brief Sums the reactions of the deck's reaction set (and moment set, for CalculiX's rigid

@@ -27,11 +27,13 @@ bool isVdbPath(const std::string& path);
 /// @param description receives a one-line description of what was read (e.g. the series), if
 /// not null.
 /// @throw InputError naming the file and the cause.
-DenseImage loadImage(const std::string& path, const LoadOptions& options, std::string* description = nullptr);
+DenseImage loadImage(
+    const std::string& path, const LoadOptions& options, std::string* description = nullptr);
 
 /// @brief The scan at `path`: a .vdb's first float grid with its transform, or loadImage().
 /// @throw InputError naming the file and the cause.
-Scan loadScan(const std::string& path, const LoadOptions& options, std::string* description = nullptr);
+Scan loadScan(
+    const std::string& path, const LoadOptions& options, std::string* description = nullptr);
 
 /// @brief Writes the scan's grid and transform to a .vdb file (complete or not at all).
 /// @throw OutputError naming the file.

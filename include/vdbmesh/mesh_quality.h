@@ -21,14 +21,15 @@ namespace vdbmesh {
 /// do not change these measures when they sit at the midpoints, as vdbmesh writes them).
 struct CornerMesh
 {
-    std::vector<double> nodes;   ///< x, y, z
+    std::vector<double> nodes;  ///< x, y, z
     std::vector<ElementShape> shapes;
-    std::vector<std::array<std::uint32_t, 8>> corners;   ///< 4, 5 or 8 used
-    std::vector<std::uint8_t> typeOf;                    ///< per element: its index in typeNames
-    std::vector<std::string> typeNames;                  ///< the element types: C3D4, C3D10, ...
+    std::vector<std::array<std::uint32_t, 8>> corners;  ///< 4, 5 or 8 used
+    std::vector<std::uint8_t> typeOf;                   ///< per element: its index in typeNames
+    std::vector<std::string> typeNames;                 ///< the element types: C3D4, C3D10, ...
 
     /// @brief Appends an element of type `typeName` (at most 256 types in all).
-    void add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners, const std::string& typeName);
+    void add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners,
+        const std::string& typeName);
 };
 
 CornerMesh cornerMeshOf(const VolumeMesh& mesh);
@@ -38,7 +39,7 @@ CornerMesh cornerMeshOf(const InpDeck& deck);
 struct MeasureRange
 {
     double min = 0, max = 0, mean = 0;
-    std::vector<std::uint64_t> histogram;   ///< equal bins over [lo, hi]; the ends take the rest
+    std::vector<std::uint64_t> histogram;  ///< equal bins over [lo, hi]; the ends take the rest
     double lo = 0, hi = 1;
 };
 
@@ -47,12 +48,13 @@ struct TypeQuality
     std::string type;
     std::uint64_t elements = 0, errors = 0, warnings = 0, strictWarnings = 0;
     double volume = 0;
-    MeasureRange scaledJacobian, minDihedral, maxDihedral, minFaceAngle, maxFaceAngle, edgeRatio, radiusRatio, shapeFactor;
+    MeasureRange scaledJacobian, minDihedral, maxDihedral, minFaceAngle, maxFaceAngle, edgeRatio,
+        radiusRatio, shapeFactor;
 };
 
 struct MeshQuality
 {
-    std::vector<TypeQuality> types;   ///< by type name, ascending
+    std::vector<TypeQuality> types;  ///< by type name, ascending
     std::uint64_t elements = 0, errors = 0, warnings = 0, strictWarnings = 0;
     double volume = 0;
     /// Conformity: faces of one element (boundary), of two (interior), of more (never valid),

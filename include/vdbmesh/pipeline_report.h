@@ -13,6 +13,7 @@
 namespace vdbmesh {
 
 /// @param outputPath the mesh file written, as the report names it.
-nlohmann::json pipelineReport(const PipelineResult& result, const PipelineParams& params, const std::string& outputPath);
+nlohmann::json pipelineReport(
+    const PipelineResult& result, const PipelineParams& params, const std::string& outputPath);
 
 }  // namespace vdbmesh

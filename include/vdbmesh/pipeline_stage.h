@@ -11,30 +11,30 @@
 namespace vdbmesh {
 
 enum class Stage : std::uint8_t {
-    READ,          ///< the scan into memory (or slice by slice into the grid)
-    ROI,           ///< cropped to an index or world box
-    RESAMPLE,      ///< resampled to a voxel size
-    SMOOTH,        ///< Gaussian smoothing
-    LABELS,        ///< a label map onto the scan's grid, and its signed distance
-    PREPARE,       ///< threshold, components, cavities (prepare_field.h)
-    MORPHOLOGY,    ///< closing / opening of the mask, and its signed distance
-    GRID,          ///< the dense field to the sparse grid
-    GRIDS,         ///< the grids behind the mesh written to a .vdb
-    INSIDE_MASK,   ///< the mesher: corners >= iso
-    CELL_MASK,     ///< cells with an inside corner
-    NODE_MASK,     ///< voxel mode: the voxels' corner nodes
-    CLASSIFY,      ///< each cell's case and what it owns
-    NUMBER,        ///< node ids and positions
-    EMIT,          ///< elements into their slots
-    SPLIT,         ///< hexes at warning corners into tets, before the relaxation
-    WARP,          ///< lattice points onto the surface
-    RELAX,         ///< node relaxation
-    ORDER_2,       ///< mid-edge nodes
-    FE_MODEL,      ///< node sets, surfaces, materials, the load case
-    COMPONENTS,    ///< connected parts of the mesh
-    QUALITY,       ///< the element quality summary
-    INPUT_HASH,    ///< waiting for the input's SHA-256 (it runs beside the other stages)
-    WRITE,         ///< the mesh file
+    READ,         ///< the scan into memory (or slice by slice into the grid)
+    ROI,          ///< cropped to an index or world box
+    RESAMPLE,     ///< resampled to a voxel size
+    SMOOTH,       ///< Gaussian smoothing
+    LABELS,       ///< a label map onto the scan's grid, and its signed distance
+    PREPARE,      ///< threshold, components, cavities (prepare_field.h)
+    MORPHOLOGY,   ///< closing / opening of the mask, and its signed distance
+    GRID,         ///< the dense field to the sparse grid
+    GRIDS,        ///< the grids behind the mesh written to a .vdb
+    INSIDE_MASK,  ///< the mesher: corners >= iso
+    CELL_MASK,    ///< cells with an inside corner
+    NODE_MASK,    ///< voxel mode: the voxels' corner nodes
+    CLASSIFY,     ///< each cell's case and what it owns
+    NUMBER,       ///< node ids and positions
+    EMIT,         ///< elements into their slots
+    SPLIT,        ///< hexes at warning corners into tets, before the relaxation
+    WARP,         ///< lattice points onto the surface
+    RELAX,        ///< node relaxation
+    ORDER_2,      ///< mid-edge nodes
+    FE_MODEL,     ///< node sets, surfaces, materials, the load case
+    COMPONENTS,   ///< connected parts of the mesh
+    QUALITY,      ///< the element quality summary
+    INPUT_HASH,   ///< waiting for the input's SHA-256 (it runs beside the other stages)
+    WRITE,        ///< the mesh file
 };
 
 /// @brief The stage's name in timings, profiles and reports: "read", "inside mask", "order 2", ...

@@ -26,14 +26,15 @@ using PrepareParams = PipelineParams::Prepare;
 struct PreparePlan
 {
     PrepareReport report;
-    MaskRuns removed;   ///< inside voxels of the components dropped: they take the background
-    MaskRuns filled;    ///< voxels of the cavities filled: they take max(value, iso)
+    MaskRuns removed;  ///< inside voxels of the components dropped: they take the background
+    MaskRuns filled;   ///< voxels of the cavities filled: they take max(value, iso)
 };
 
 /// @brief The plan for an image of `inside.dims` with `geometry`, whose voxels >= iso are
 /// `inside` (hysteresis, which needs the values, is left to prepareField).
 /// @throw UsageError if a seed lies outside the scan or in no inside component.
-PreparePlan planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const PrepareParams& params);
+PreparePlan planPreparation(
+    const MaskRuns& inside, const ScanGeometry& geometry, const PrepareParams& params);
 
 /// @brief Analyses the inside region (value >= iso, 18-connected) and its cavities (outside,
 /// 6-connected, not reaching the border) and applies the clean-up of `params` to `image`:

@@ -15,13 +15,13 @@ struct PrepareReport
     {
         std::uint64_t voxels = 0;
         double volumeMm3 = 0;
-        std::array<double, 3> worldPoint{};   ///< the part's first voxel, world mm
+        std::array<double, 3> worldPoint{};  ///< the part's first voxel, world mm
     };
-    std::vector<Part> components;         ///< inside components before clean-up, largest first
-    std::vector<Part> cavities;           ///< enclosed outside components
+    std::vector<Part> components;  ///< inside components before clean-up, largest first
+    std::vector<Part> cavities;    ///< enclosed outside components
     std::uint64_t removedComponents = 0, removedVoxels = 0;
     std::uint64_t filledCavities = 0, filledVoxels = 0;
-    std::uint64_t grownVoxels = 0;   ///< voxels added by hysteresis
+    std::uint64_t grownVoxels = 0;  ///< voxels added by hysteresis
 };
 
 }  // namespace vdbmesh

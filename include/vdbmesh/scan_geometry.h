@@ -48,7 +48,7 @@ struct ScanGeometry
     {
         const auto& d = direction;
         const double det = d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) +
-                           d[2] * (d[3] * d[7] - d[4] * d[6]);
+            d[2] * (d[3] * d[7] - d[4] * d[6]);
         return det * spacing[0] * spacing[1] * spacing[2];
     }
 };

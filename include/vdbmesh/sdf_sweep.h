@@ -16,7 +16,7 @@ namespace vdbmesh {
 struct SweepRow
 {
     double sdf = 0;
-    std::uint64_t elements = 0, cutCellElements = 0;   ///< cut-cell elements: tets and pyramids
+    std::uint64_t elements = 0, cutCellElements = 0;  ///< cut-cell elements: tets and pyramids
     std::uint64_t errors = 0, warnings = 0, strictWarnings = 0, cutCellWarnings = 0;
     double volume = 0;
     /// Boundary (edge) nodes' distance from their SDF-1 position, in voxels (the along-edge

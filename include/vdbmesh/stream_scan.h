@@ -32,6 +32,7 @@ bool canStreamScan(const std::string& path);
 /// @param progress starts Stage::PREPARE when the reading (with the grid) is done.
 /// @throw InputError naming the file, as readImage() does; UsageError for a bad seed;
 /// CancelledError.
-StreamedScan streamScan(const std::string& path, const PrepareParams& params, const Progress& progress = {});
+StreamedScan streamScan(
+    const std::string& path, const PrepareParams& params, const Progress& progress = {});
 
 }  // namespace vdbmesh

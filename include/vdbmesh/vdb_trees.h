@@ -10,8 +10,8 @@
 
 #include <openvdb/openvdb.h>
 
-#define VDBMESH_VDB_TREE_CLASSES(prefix, TreeT)                        \
-    prefix template class openvdb::tree::Tree<openvdb::TreeT::RootNodeType>; \
+#define VDBMESH_VDB_TREE_CLASSES(prefix, TreeT)                                                    \
+    prefix template class openvdb::tree::Tree<openvdb::TreeT::RootNodeType>;                       \
     prefix template class openvdb::Grid<openvdb::TreeT>;
 
 VDBMESH_VDB_TREE_CLASSES(extern, FloatTree)

@@ -41,13 +41,13 @@ struct SweepRow;
 /// 2003, rho apparent density in g/cm^3).
 struct BoneMaterialParams
 {
-    double densityIntercept = 0.0;   ///< g/cm^3
-    double densitySlope = 0.001;     ///< g/cm^3 per HU
-    double modulusCoefficient = 4730.0;   ///< MPa
+    double densityIntercept = 0.0;       ///< g/cm^3
+    double densitySlope = 0.001;         ///< g/cm^3 per HU
+    double modulusCoefficient = 4730.0;  ///< MPa
     double modulusExponent = 1.56;
-    double minimumModulus = 1.0;     ///< MPa, where density <= 0 (soft tissue, noise)
+    double minimumModulus = 1.0;  ///< MPa, where density <= 0 (soft tissue, noise)
     double poissonRatio = 0.3;
-    int bins = 10;                   ///< materials, equal-width in E between min and max
+    int bins = 10;  ///< materials, equal-width in E between min and max
 };
 
 /// @brief Passes of node relaxation unless given: later passes find little (the L3 CT: 3
@@ -145,7 +145,10 @@ struct PipelineParams
         double relaxShift = kDefaultRelaxShift;
 
         /// relaxPasses, or its default for `mode`.
-        int passes(ElementMode mode) const { return relaxPasses ? *relaxPasses : defaultRelaxPasses(mode); }
+        int passes(ElementMode mode) const
+        {
+            return relaxPasses ? *relaxPasses : defaultRelaxPasses(mode);
+        }
     } improve;
 
     /// The FE model written with the mesh (fe_model.h, bone_materials.h).
@@ -248,7 +251,8 @@ void checkParams(const PipelineParams& params);
 /// the quality summary, on params.threads threads of its own arena.
 /// @throw InputError, UsageError, EmptyMeshError, MemoryLimitError, CancelledError (the flag
 /// of `progress` was raised); nothing is written but params.output.gridsPath.
-PipelineResult meshFile(const std::string& path, const PipelineParams& params, const Progress& progress = {});
+PipelineResult meshFile(
+    const std::string& path, const PipelineParams& params, const Progress& progress = {});
 
 /// @brief The same for an image in memory (no streaming, no digest; bone materials read its
 /// values). `name` stands for the input in messages and the heading.
@@ -266,12 +270,14 @@ inline const char* const kDefaultSweepSdfs = "0:1:0.1";
 /// the same way, meshed at each SDF in `sdfs` (and at 1, the reference) with the mesher's and
 /// improvement parameters of `params` (params.mesh.sdf is not used).
 /// @param description receives a one-line description of what was read, if not null.
-std::vector<SweepRow> sweepFile(const std::string& path, const PipelineParams& params, const std::vector<double>& sdfs,
-    const Progress& progress = {}, std::string* description = nullptr);
+std::vector<SweepRow> sweepFile(const std::string& path, const PipelineParams& params,
+    const std::vector<double>& sdfs, const Progress& progress = {},
+    std::string* description = nullptr);
 
 /// @brief The heading lines of the mesh file: the tool, the input and its digest (or
 /// `digest` as given), the options that made the mesh.
-std::vector<std::string> headingLines(const PipelineResult& result, const PipelineParams& params, const std::string& digest);
+std::vector<std::string> headingLines(
+    const PipelineResult& result, const PipelineParams& params, const std::string& digest);
 
 /// @brief Writes the mesh in the format of `path`'s extension with its FE model and heading;
 /// the file appears whole or not at all. Waits for the input digest (Stage::INPUT_HASH).

@@ -9,25 +9,26 @@ namespace vdbmesh {
 
 /// @brief How cells become elements (DESIGN.md §3.6).
 enum class ElementMode : std::uint8_t {
-    HEX_TET,           ///< the paper's: hexes inside, table tets in cut cells
-    HEX_PYRAMID_TET,   ///< conforming: full faces of cut cells kept as pyramid bases
-    TET,               ///< conforming: interior hexes split into 6 Kuhn tets
-    VOXEL,             ///< the conventional staircase: one hex per inside voxel
+    HEX_TET,          ///< the paper's: hexes inside, table tets in cut cells
+    HEX_PYRAMID_TET,  ///< conforming: full faces of cut cells kept as pyramid bases
+    TET,              ///< conforming: interior hexes split into 6 Kuhn tets
+    VOXEL,            ///< the conventional staircase: one hex per inside voxel
 };
 
 /// @brief Node ids are 0-based and grouped: lattice (corner) nodes [0, cornerNodes), edge
 /// nodes [cornerNodes, cornerNodes + edgeNodes) (every one on the boundary surface), then
-/// cell-centre nodes, then (quadratic meshes only) mid-edge nodes. Connectivity is in ABAQUS/VTK order with positive volume: C3D8 hexes,
-/// C3D4 tets, C3D5 pyramids (base counter-clockwise seen from the apex).
+/// cell-centre nodes, then (quadratic meshes only) mid-edge nodes. Connectivity is in
+/// ABAQUS/VTK order with positive volume: C3D8 hexes, C3D4 tets, C3D5 pyramids (base
+/// counter-clockwise seen from the apex).
 struct VolumeMesh
 {
-    std::vector<double> nodes;   ///< x, y, z per node, world millimetres
+    std::vector<double> nodes;  ///< x, y, z per node, world millimetres
     std::uint64_t cornerNodes = 0, edgeNodes = 0, centreNodes = 0;
 
-    std::vector<std::uint32_t> hexes;      ///< 8 node ids per hex
-    std::vector<std::uint32_t> tets;       ///< 4 per tet
-    std::vector<std::uint32_t> pyramids;   ///< 5 per pyramid
-    std::vector<std::uint8_t> hexCase, tetCase, pyramidCase;   ///< cell case of each element
+    std::vector<std::uint32_t> hexes;                         ///< 8 node ids per hex
+    std::vector<std::uint32_t> tets;                          ///< 4 per tet
+    std::vector<std::uint32_t> pyramids;                      ///< 5 per pyramid
+    std::vector<std::uint8_t> hexCase, tetCase, pyramidCase;  ///< cell case of each element
 
     /// Quadratic meshes (elevateToQuadratic): one node at the middle of every element edge,
     /// shared by all elements on that edge. midEdgeKeys[i] = (a << 32) | b, a < b the edge's

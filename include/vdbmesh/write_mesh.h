@@ -1,6 +1,7 @@
 /// @file write_mesh.h
 /// @brief Mesh files by extension: ABAQUS/CalculiX input (.inp), VTK XML unstructured grid
-/// (.vtu), Gmsh (.msh), and the boundary surface as STL or PLY. Files appear whole or not at all (written to a temporary name, then renamed).
+/// (.vtu), Gmsh (.msh), and the boundary surface as STL or PLY. Files appear whole or not at
+/// all (written to a temporary name, then renamed).
 #pragma once
 
 #include "vdbmesh/fe_model.h"

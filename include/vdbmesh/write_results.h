@@ -17,6 +17,7 @@ double vonMises(const double* s);
 /// @brief Writes `deck`'s nodes and elements (a C3D8 or C3D20 collapsed onto one apex as a
 /// pyramid) with the nodal `fields` to `path`, whole or not at all.
 /// @throw OutputError naming the file.
-void writeResultsVtu(const std::string& path, const InpDeck& deck, const std::map<std::string, FrdField>& fields);
+void writeResultsVtu(
+    const std::string& path, const InpDeck& deck, const std::map<std::string, FrdField>& fields);
 
 }  // namespace vdbmesh

@@ -124,8 +124,8 @@ buildCellBoundary(unsigned caseIndex)
         b.faceComponent[f] = -1;
         if (polygon.empty()) continue;
         b.fullFace[f] = polygon.size() == 4 && polygon[0] < kEdgeVertexBase &&
-                        polygon[1] < kEdgeVertexBase && polygon[2] < kEdgeVertexBase &&
-                        polygon[3] < kEdgeVertexBase;
+            polygon[1] < kEdgeVertexBase && polygon[2] < kEdgeVertexBase &&
+            polygon[3] < kEdgeVertexBase;
         b.faceTriangles[f] = fanTriangles(polygon, fanStartIndex(polygon));
         for (int v : polygon) {
             if (v < kEdgeVertexBase) b.faceComponent[f] = b.cornerComponent[v];

@@ -30,7 +30,7 @@ struct ComponentBoundary
 {
     std::vector<int> vertices;
     std::vector<Triangle> faceTriangles;
-    std::vector<Quad> fullFaces;   // pyramid mode only
+    std::vector<Quad> fullFaces;  // pyramid mode only
     std::vector<std::vector<int>> loops;
     unsigned fullFaceMask = 0;
 };

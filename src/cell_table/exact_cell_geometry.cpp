@@ -33,7 +33,7 @@ exactVertexPosition(unsigned caseIndex, int v, unsigned farBits)
     }
     const int e = v - kEdgeVertexBase;
     const auto [in, out] = insideOutsideCorners(caseIndex, e);
-    const std::int64_t t = ((farBits >> e) & 1u) ? kExactScale - 1 : 1;   // tau or 1 - tau
+    const std::int64_t t = ((farBits >> e) & 1u) ? kExactScale - 1 : 1;  // tau or 1 - tau
     const auto a = cornerOffset(in);
     const auto b = cornerOffset(out);
     ExactPoint p{};
@@ -104,9 +104,9 @@ bool
 pyramidPositiveOverBox(unsigned caseIndex, const std::array<int, 5>& v)
 {
     return tetPositiveOverBox(caseIndex, {v[0], v[1], v[2], v[4]}) &&
-           tetPositiveOverBox(caseIndex, {v[0], v[2], v[3], v[4]}) &&
-           tetPositiveOverBox(caseIndex, {v[0], v[1], v[3], v[4]}) &&
-           tetPositiveOverBox(caseIndex, {v[1], v[2], v[3], v[4]});
+        tetPositiveOverBox(caseIndex, {v[0], v[2], v[3], v[4]}) &&
+        tetPositiveOverBox(caseIndex, {v[0], v[1], v[3], v[4]}) &&
+        tetPositiveOverBox(caseIndex, {v[1], v[2], v[3], v[4]});
 }
 
 unsigned

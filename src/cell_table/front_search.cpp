@@ -25,8 +25,8 @@ orientationSign(const Triangle& t, FaceKey& key)
     std::sort(key.sorted.begin(), key.sorted.end());
     // Even rotations of the sorted triple keep the orientation.
     const bool even = (t[0] == key.sorted[0] && t[1] == key.sorted[1]) ||
-                      (t[1] == key.sorted[0] && t[2] == key.sorted[1]) ||
-                      (t[2] == key.sorted[0] && t[0] == key.sorted[1]);
+        (t[1] == key.sorted[0] && t[2] == key.sorted[1]) ||
+        (t[2] == key.sorted[0] && t[0] == key.sorted[1]);
     return even ? 1 : -1;
 }
 
@@ -108,8 +108,8 @@ constexpr int kSampleCount = 3;
 class FrontSearch
 {
 public:
-    FrontSearch(unsigned caseIndex, const std::vector<int>& vertices,
-        const std::vector<Triangle>& boundary)
+    FrontSearch(
+        unsigned caseIndex, const std::vector<int>& vertices, const std::vector<Triangle>& boundary)
         : mCase(caseIndex), mVertices(vertices), mBoundary(boundary)
     {
         for (int s = 0; s < kSampleCount; ++s) {
@@ -143,11 +143,10 @@ private:
     bool overlapsExisting(const Tet& t) const
     {
         for (int s = 0; s < kSampleCount; ++s) {
-            const std::vector<Vec> p = {
-                mPos[s][t[0]], mPos[s][t[1]], mPos[s][t[2]], mPos[s][t[3]]};
+            const std::vector<Vec> p = {mPos[s][t[0]], mPos[s][t[1]], mPos[s][t[2]], mPos[s][t[3]]};
             for (const auto& other : mTets) {
-                const std::vector<Vec> q = {mPos[s][other[0]], mPos[s][other[1]],
-                    mPos[s][other[2]], mPos[s][other[3]]};
+                const std::vector<Vec> q = {
+                    mPos[s][other[0]], mPos[s][other[1]], mPos[s][other[2]], mPos[s][other[3]]};
                 if (interiorsOverlap(p, kTetFaces, kTetEdges, q, kTetFaces, kTetEdges)) {
                     return true;
                 }
@@ -204,8 +203,8 @@ private:
             if (!first && bestCandidates.size() <= 1) continue;
             // The open side of this face: orientation with residual +1, tets cover it from
             // the inside of that orientation.
-            const Triangle g = r > 0 ? key.sorted
-                                     : Triangle{key.sorted[0], key.sorted[2], key.sorted[1]};
+            const Triangle g =
+                r > 0 ? key.sorted : Triangle{key.sorted[0], key.sorted[2], key.sorted[1]};
             std::vector<Tet> candidates;
             for (int v : mVertices) {
                 if (v == g[0] || v == g[1] || v == g[2]) continue;

@@ -11,11 +11,14 @@ void
 checkParams(const PipelineParams& params)
 {
     if (params.threads < 0) {
-        throw ParameterError("threads", std::to_string(params.threads), "{threads} must be >= 1 (0: all cores)");
+        throw ParameterError(
+            "threads", std::to_string(params.threads), "{threads} must be >= 1 (0: all cores)");
     }
     checkMeshParams(mesherParams(params, params.prepare.iso));
     const auto& mesh = params.mesh;
-    if (mesh.order != 1 && mesh.order != 2) throw ParameterError("mesh.order", std::to_string(mesh.order), "{mesh.order} must be 1 or 2");
+    if (mesh.order != 1 && mesh.order != 2)
+        throw ParameterError(
+            "mesh.order", std::to_string(mesh.order), "{mesh.order} must be 1 or 2");
     const auto& fe = params.fe;
     const bool materials = fe.material.has_value() || fe.boneMaterials;
     if (!fe.labelMaterials.empty() && !materials) {
@@ -23,11 +26,14 @@ checkParams(const PipelineParams& params)
             "{fe.labelMaterials} needs {fe.material} or {fe.boneMaterials} for the other elements");
     }
     if (fe.loadCase != LoadCase::NONE && !materials) {
-        throw ParameterError("fe.loadCase", "", "{fe.loadCase} needs materials: {fe.material} E,nu or {fe.boneMaterials}");
+        throw ParameterError("fe.loadCase", "",
+            "{fe.loadCase} needs materials: {fe.material} E,nu or {fe.boneMaterials}");
     }
-    if (fe.loadCase != LoadCase::NONE && fe.solver != CcxSolver::DIRECT && params.output.dialect != InpDialect::CALCULIX) {
+    if (fe.loadCase != LoadCase::NONE && fe.solver != CcxSolver::DIRECT &&
+        params.output.dialect != InpDialect::CALCULIX) {
         throw ParameterError("fe.solver", "",
-            "{fe.solver} iterative and iterative-scaling are CalculiX parameters (use {output.dialect} calculix)");
+            "{fe.solver} iterative and iterative-scaling are CalculiX parameters (use "
+            "{output.dialect} calculix)");
     }
 }
 

@@ -15,7 +15,8 @@
 namespace vdbmesh::detail {
 
 void
-buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result)
+buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result)
 {
     progress.start(Stage::FE_MODEL);
     const auto& fe = params.fe;
@@ -32,7 +33,8 @@ buildFeModel(const Field& field, const PipelineParams& params, const Progress& p
     }
     if (!fe.labelMaterials.empty()) {
         std::map<std::int32_t, std::pair<double, double>> perLabel;
-        for (const auto& [label, m] : fe.labelMaterials) perLabel[parseLabel(label, result.labelNames)] = {m[0], m[1]};
+        for (const auto& [label, m] : fe.labelMaterials)
+            perLabel[parseLabel(label, result.labelNames)] = {m[0], m[1]};
         overrideLabelMaterials(mesh, perLabel, model);
     }
     if (fe.loadCase != LoadCase::NONE) {
@@ -52,8 +54,10 @@ inspectMesh(const PipelineParams& params, const Progress& progress, PipelineResu
     progress.start(Stage::COMPONENTS);
     result.components = componentSizes(result.mesh);
     if (params.fe.loadCase != LoadCase::NONE && result.components.size() > 1) {
-        throw UsageError(result.inputPath + ": the mesh has " + std::to_string(result.components.size()) +
-                         " components; a loose island makes the FE system singular (use {prepare.keepLargest} or {prepare.seeds})");
+        throw UsageError(result.inputPath + ": the mesh has " +
+            std::to_string(result.components.size()) +
+            " components; a loose island makes the FE system singular (use {prepare.keepLargest} "
+            "or {prepare.seeds})");
     }
     if (params.quality.measure) {
         progress.start(Stage::QUALITY);

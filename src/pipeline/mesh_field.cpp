@@ -23,7 +23,8 @@ mesherParams(const PipelineParams& params, double iso)
     mesher.warpAlpha = params.improve.warpAlpha;
     mesher.relaxPasses = params.improve.passes(params.mesh.mode);
     mesher.relaxShift = params.improve.relaxShift;
-    mesher.maxMemoryBytes = params.mesh.maxMemoryBytes ? *params.mesh.maxMemoryBytes : availableMemoryBytes();
+    mesher.maxMemoryBytes =
+        params.mesh.maxMemoryBytes ? *params.mesh.maxMemoryBytes : availableMemoryBytes();
     return mesher;
 }
 
@@ -32,7 +33,8 @@ mesherParams(const PipelineParams& params, double iso)
 namespace vdbmesh::detail {
 
 void
-meshField(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result)
+meshField(const Field& field, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result)
 {
     MeshParams mesher = mesherParams(params, result.meshedIso);
     mesher.warpReport = &result.warp;
@@ -52,12 +54,14 @@ meshField(const Field& field, const PipelineParams& params, const Progress& prog
         throw MemoryLimitError(input + ": " + e.text(), e.estimatedBytes, e.limitBytes);
     }
     VolumeMesh& mesh = result.mesh;
-    if (!params.prepare.labelsFile.empty()) assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
+    if (!params.prepare.labelsFile.empty())
+        assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
     if (params.output.ras) convertToRas(mesh);
     if (mesh.elementCount() == 0 && !params.mesh.allowEmpty) {
         std::ostringstream iso;
         iso << result.meshedIso;
-        throw EmptyMeshError(input + ": no voxel has a value >= iso " + iso.str() + "; nothing to mesh (lower {prepare.iso}, or {mesh.allowEmpty})");
+        throw EmptyMeshError(input + ": no voxel has a value >= iso " + iso.str() +
+            "; nothing to mesh (lower {prepare.iso}, or {mesh.allowEmpty})");
     }
     if (params.mesh.order == 2) {
         progress.start(Stage::ORDER_2);

@@ -24,18 +24,22 @@ struct Field
 
 /// @brief The scan at `path` as the field to mesh: a .vdb as it is, a NIfTI file slice by slice
 /// where nothing needs the whole image, anything else through prepareImage().
-Field readField(const std::string& path, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+Field readField(const std::string& path, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result);
 
 /// @brief ROI, resampling, smoothing, labels, clean-up and morphology on a dense image, in
 /// DESIGN order, then its sparse grid; each step applied is recorded in `result`.
-Field prepareImage(DenseImage image, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+Field prepareImage(DenseImage image, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result);
 
 /// @brief The mesher and its improvements, the labels on the elements, RAS, order 2.
 /// @throw EmptyMeshError naming the input when nothing is inside (unless allowEmpty).
-void meshField(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+void meshField(const Field& field, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result);
 
 /// @brief Node sets, surfaces, materials and the load case of result.mesh.
-void buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result);
+void buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result);
 
 /// @brief The components of the mesh (refused with a load case when there are several) and
 /// the quality summary.

@@ -33,10 +33,11 @@ bool
 streamsInput(const std::string& path, const PipelineParams& params)
 {
     const auto& p = params.prepare;
-    return params.read.streaming && params.output.gridsPath.empty() && !p.roiIndex && !p.roiMm && !p.voxelSizeMm &&
-           p.smoothSigmaMm <= 0 && p.labelsFile.empty() && std::isnan(p.hysteresisLow) && p.closeVoxels <= 0 &&
-           p.openVoxels <= 0 && !params.fe.boneMaterials && params.read.series.empty() && !params.read.resampleSlices &&
-           canStreamScan(path);
+    return params.read.streaming && params.output.gridsPath.empty() && !p.roiIndex && !p.roiMm &&
+        !p.voxelSizeMm && p.smoothSigmaMm <= 0 && p.labelsFile.empty() &&
+        std::isnan(p.hysteresisLow) && p.closeVoxels <= 0 && p.openVoxels <= 0 &&
+        !params.fe.boneMaterials && params.read.series.empty() && !params.read.resampleSlices &&
+        canStreamScan(path);
 }
 
 void
@@ -62,12 +63,15 @@ chooseLabels(const std::vector<std::int32_t>& gridLabels, const PipelineParams::
     if (chosen.empty()) {
         for (const auto& [l, n] : present) chosen.push_back(l);
     }
-    if (chosen.empty()) throw InputError(prepare.labelsFile + ": no nonzero label inside the scan's region");
+    if (chosen.empty())
+        throw InputError(prepare.labelsFile + ": no nonzero label inside the scan's region");
     for (auto l : chosen) {
         if (!present.count(l)) {
             std::string list;
-            for (const auto& [p, n] : present) list += (list.empty() ? "" : ",") + std::to_string(p);
-            throw InputError(prepare.labelsFile + ": label " + std::to_string(l) + " does not occur in the scan's region (present: " + list + ")");
+            for (const auto& [p, n] : present)
+                list += (list.empty() ? "" : ",") + std::to_string(p);
+            throw InputError(prepare.labelsFile + ": label " + std::to_string(l) +
+                " does not occur in the scan's region (present: " + list + ")");
         }
     }
     return chosen;
@@ -76,7 +80,8 @@ chooseLabels(const std::vector<std::int32_t>& gridLabels, const PipelineParams::
 }  // namespace
 
 Field
-readField(const std::string& path, const PipelineParams& params, const Progress& progress, PipelineResult& result)
+readField(const std::string& path, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result)
 {
     const auto& prepare = params.prepare;
     progress.start(Stage::READ);
@@ -88,9 +93,13 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
     Field field;
     if (isVdbPath(path)) {
         if (prepare.keepLargest || prepare.fillCavities || !prepare.seeds.empty()) {
-            throw ParameterError("prepare.keepLargest", "", "{prepare.keepLargest}, {prepare.seeds} and {prepare.fillCavities} are not available for .vdb input yet");
+            throw ParameterError("prepare.keepLargest", "",
+                "{prepare.keepLargest}, {prepare.seeds} and {prepare.fillCavities} are not "
+                "available for .vdb input yet");
         }
-        if (params.fe.boneMaterials) throw ParameterError("fe.boneMaterials", "", "{fe.boneMaterials} needs a scan image (not .vdb)");
+        if (params.fe.boneMaterials)
+            throw ParameterError(
+                "fe.boneMaterials", "", "{fe.boneMaterials} needs a scan image (not .vdb)");
         field.scan = loadScan(path, load, &result.inputDescription);
     } else if (streamsInput(path, params)) {
         // Slice by slice into the grid, cleaned up there: the same mesh without the dense image.
@@ -109,7 +118,8 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
 }
 
 Field
-prepareImage(DenseImage image, const PipelineParams& params, const Progress& progress, PipelineResult& result)
+prepareImage(DenseImage image, const PipelineParams& params, const Progress& progress,
+    PipelineResult& result)
 {
     const auto& prepare = params.prepare;
     Field field;
@@ -134,7 +144,8 @@ prepareImage(DenseImage image, const PipelineParams& params, const Progress& pro
         image = resampleImage(image, *prepare.voxelSizeMm);
         result.resampledDims = image.dims;
     }
-    if (params.fe.boneMaterials) field.ctImage = image;   // HU for materials, before smoothing and masks
+    if (params.fe.boneMaterials)
+        field.ctImage = image;  // HU for materials, before smoothing and masks
     if (prepare.smoothSigmaMm > 0) {
         progress.start(Stage::SMOOTH);
         image = smoothImage(image, prepare.smoothSigmaMm);
@@ -148,7 +159,8 @@ prepareImage(DenseImage image, const PipelineParams& params, const Progress& pro
         result.chosenLabels = chooseLabels(field.gridLabels, prepare, result.labelNames);
         std::vector<std::uint8_t> mask(field.gridLabels.size());
         for (std::size_t i = 0; i < mask.size(); ++i) {
-            mask[i] = std::find(result.chosenLabels.begin(), result.chosenLabels.end(), field.gridLabels[i]) != result.chosenLabels.end();
+            mask[i] = std::find(result.chosenLabels.begin(), result.chosenLabels.end(),
+                          field.gridLabels[i]) != result.chosenLabels.end();
         }
         field.labelGrid = image;
         field.labelGrid.values.clear();

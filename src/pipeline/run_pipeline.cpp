@@ -23,7 +23,8 @@ runStages(const PipelineParams& params, const Progress& progress, ReadField&& re
 {
     PipelineResult result;
     result.threads = params.threads > 0 ? params.threads : tbb::info::default_concurrency();
-    if (!params.prepare.labelNamesFile.empty()) result.labelNames = readLabelNames(params.prepare.labelNamesFile);
+    if (!params.prepare.labelNamesFile.empty())
+        result.labelNames = readLabelNames(params.prepare.labelNamesFile);
     tbb::task_arena arena(result.threads);
     arena.execute([&] {
         const detail::Field field = read(result);
@@ -43,14 +44,17 @@ meshFile(const std::string& path, const PipelineParams& params, const Progress& 
     // The provenance hash reads the whole input once more, on its own thread. SHA-256 is
     // serial and takes a core for 0.6 s a GB, longer than the streamed read of the same scan,
     // so it is waited for only when the heading is written: the stages run beside it meanwhile.
-    std::shared_future<std::string> digest = std::async(std::launch::async, [path] { return sha256File(path); }).share();
-    PipelineResult result = runStages(params, progress, [&](PipelineResult& r) { return detail::readField(path, params, progress, r); });
+    std::shared_future<std::string> digest =
+        std::async(std::launch::async, [path] { return sha256File(path); }).share();
+    PipelineResult result = runStages(params, progress,
+        [&](PipelineResult& r) { return detail::readField(path, params, progress, r); });
     result.inputDigest = std::move(digest);
     return result;
 }
 
 PipelineResult
-meshImage(DenseImage image, const std::string& name, const PipelineParams& params, const Progress& progress)
+meshImage(DenseImage image, const std::string& name, const PipelineParams& params,
+    const Progress& progress)
 {
     checkParams(params);
     return runStages(params, progress, [&](PipelineResult& r) {
@@ -61,15 +65,16 @@ meshImage(DenseImage image, const std::string& name, const PipelineParams& param
 }
 
 std::vector<SweepRow>
-sweepFile(const std::string& path, const PipelineParams& params, const std::vector<double>& sdfs, const Progress& progress,
-    std::string* description)
+sweepFile(const std::string& path, const PipelineParams& params, const std::vector<double>& sdfs,
+    const Progress& progress, std::string* description)
 {
     checkParams(params);
     std::vector<SweepRow> rows;
     tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::info::default_concurrency());
     arena.execute([&] {
         PipelineResult result;
-        if (!params.prepare.labelNamesFile.empty()) result.labelNames = readLabelNames(params.prepare.labelNamesFile);
+        if (!params.prepare.labelNamesFile.empty())
+            result.labelNames = readLabelNames(params.prepare.labelNamesFile);
         const detail::Field field = detail::readField(path, params, progress, result);
         if (description) *description = result.inputDescription;
         MeshParams mesher = mesherParams(params, result.meshedIso);

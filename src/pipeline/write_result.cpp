@@ -33,7 +33,8 @@ std::string
 seedText(const std::vector<std::array<double, 3>>& seeds)
 {
     std::string s;
-    for (const auto& p : seeds) s += " seed=" + formatNumber(p[0]) + "," + formatNumber(p[1]) + "," + formatNumber(p[2]);
+    for (const auto& p : seeds)
+        s += " seed=" + formatNumber(p[0]) + "," + formatNumber(p[1]) + "," + formatNumber(p[2]);
     return s;
 }
 
@@ -46,19 +47,27 @@ headingLines(const PipelineResult& result, const PipelineParams& params, const s
     const int relax = params.improve.passes(params.mesh.mode);
     return {
         "vdbmesh " VDBMESH_VERSION,
-        "input: " + result.inputPath + " (" + result.inputDescription + ")" + (digest.empty() ? "" : " sha256 " + digest),
+        "input: " + result.inputPath + " (" + result.inputDescription + ")" +
+            (digest.empty() ? "" : " sha256 " + digest),
         "options: iso=" + formatNumber(prepare.iso) + " sdf=" + formatNumber(params.mesh.sdf) +
-            (params.improve.warpAlpha > 0 ? " warp=" + formatNumber(params.improve.warpAlpha) : "") +
-            (relax > 0 ? " relax=" + std::to_string(relax) + " relax-shift=" + formatNumber(params.improve.relaxShift) : "") +
-            " mode=" + elementModeName(params.mesh.mode) + (params.mesh.order == 2 ? " order=2" : "") +
-            " dialect=" + inpDialectName(params.output.dialect) + " space=" + (params.output.ras ? "RAS" : "LPS") +
-            " largest=" + (prepare.keepLargest ? "yes" : "no") + " min-volume=" + formatNumber(prepare.minVolumeMm3) +
-            " fill-cavities=" + (prepare.fillCavities ? "yes" : "no") + seedText(prepare.seeds) + labelText(prepare),
+            (params.improve.warpAlpha > 0 ? " warp=" + formatNumber(params.improve.warpAlpha)
+                                          : "") +
+            (relax > 0 ? " relax=" + std::to_string(relax) +
+                        " relax-shift=" + formatNumber(params.improve.relaxShift)
+                       : "") +
+            " mode=" + elementModeName(params.mesh.mode) +
+            (params.mesh.order == 2 ? " order=2" : "") +
+            " dialect=" + inpDialectName(params.output.dialect) +
+            " space=" + (params.output.ras ? "RAS" : "LPS") +
+            " largest=" + (prepare.keepLargest ? "yes" : "no") +
+            " min-volume=" + formatNumber(prepare.minVolumeMm3) + " fill-cavities=" +
+            (prepare.fillCavities ? "yes" : "no") + seedText(prepare.seeds) + labelText(prepare),
     };
 }
 
 void
-writeResult(const std::string& path, PipelineResult& result, const PipelineParams& params, const Progress& progress)
+writeResult(const std::string& path, PipelineResult& result, const PipelineParams& params,
+    const Progress& progress)
 {
     // .inp and .vtu keep the heading whole: their digest is written into it last, so that what
     // is left of the hash overlaps the write. Other formats wait for it here.
@@ -74,11 +83,12 @@ writeResult(const std::string& path, PipelineResult& result, const PipelineParam
     file.dialect = params.output.dialect;
     file.compress = params.output.compress;
     file.model = &result.model;
-    for (const auto& [label, name] : result.labelNames) file.labelSetNames[label] = abaqusSetName(name);
+    for (const auto& [label, name] : result.labelNames)
+        file.labelSetNames[label] = abaqusSetName(name);
     file.heading = headingLines(result, params, digestLast ? kLateTextPlaceholder : digest);
     if (digestLast) {
         file.lateText = [&] {
-            progress.start(Stage::INPUT_HASH);   // the wait, and the rename after it
+            progress.start(Stage::INPUT_HASH);  // the wait, and the rename after it
             return result.inputDigest.get();
         };
     }

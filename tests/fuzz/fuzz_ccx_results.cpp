@@ -13,11 +13,13 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size == 0) return 0;
     const bool frd = data[0] & 1;
-    const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, frd ? ".frd" : ".dat");
+    const std::string path =
+        vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, frd ? ".frd" : ".dat");
     try {
-        if (frd) (void)vdbmesh::readFrdNodalResults(path);
-        else (void)vdbmesh::readCcxDat(path);
-    } catch (const vdbmesh::InputError&) {
-    }
+        if (frd)
+            (void)vdbmesh::readFrdNodalResults(path);
+        else
+            (void)vdbmesh::readCcxDat(path);
+    } catch (const vdbmesh::InputError&) {}
     return 0;
 }

@@ -22,7 +22,7 @@ writeFuzzFile(const std::uint8_t* data, std::size_t size, const std::string& ext
     std::FILE* f = std::fopen(path.c_str(), "wb");
     if (!f || (size && std::fwrite(data, 1, size, f) != size) || std::fclose(f) != 0) {
         std::perror(path.c_str());
-        std::abort();   // the harness itself failed, not the code under test
+        std::abort();  // the harness itself failed, not the code under test
     }
     return path;
 }

@@ -16,14 +16,14 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size == 0) return 0;
     const bool vtu = data[0] & 1;
-    const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, vtu ? ".vtu" : ".inp");
+    const std::string path =
+        vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, vtu ? ".vtu" : ".inp");
     try {
-        const vdbmesh::CornerMesh mesh = vtu ? vdbmesh::readVtuCorners(path)
-                                             : vdbmesh::cornerMeshOf(vdbmesh::readInpDeck(path));
+        const vdbmesh::CornerMesh mesh =
+            vtu ? vdbmesh::readVtuCorners(path) : vdbmesh::cornerMeshOf(vdbmesh::readInpDeck(path));
         const vdbmesh::MeshQuality q = vdbmesh::measureMeshQuality(mesh);
         if (q.elements != mesh.shapes.size()) __builtin_trap();
         (void)vdbmesh::qualityTable(q);
-    } catch (const vdbmesh::InputError&) {
-    }
+    } catch (const vdbmesh::InputError&) {}
     return 0;
 }

@@ -1,10 +1,10 @@
 /// @file fuzz_mesher.cpp
 /// @brief libFuzzer target: the mesher on small arbitrary volumes with arbitrary isovalue, SDF,
-/// mode, spacing, orientation and corner warp. Every mesh must satisfy DESIGN.md §6, checked by the tests'
-/// independent checker: positive volumes, no duplicate or unused node, conformity (transition
-/// faces only in hex-tet), a closed 2-manifold boundary made of edge nodes, volume equal to the
-/// enclosed volume; the same arrays with one thread as with two; and the .inp written and
-/// read back judged free of error elements by the quality pass.
+/// mode, spacing, orientation and corner warp. Every mesh must satisfy DESIGN.md §6, checked by
+/// the tests' independent checker: positive volumes, no duplicate or unused node, conformity
+/// (transition faces only in hex-tet), a closed 2-manifold boundary made of edge nodes, volume
+/// equal to the enclosed volume; the same arrays with one thread as with two; and the .inp
+/// written and read back judged free of error elements by the quality pass.
 ///
 /// Input layout: [mode/flags] [sdf] [iso] [nx] [ny] [nz] then voxel bytes (repeated to fill;
 /// values are bytes, so many equal the isovalue exactly, as in integer CT).
@@ -44,14 +44,17 @@ checkInvariants(const VolumeMesh& mesh, ElementMode mode)
 {
     test::CheckMesh check = test::toCheckMesh(mesh);
     check.surfaceNode.assign(check.nodes.size(), false);
-    for (std::uint64_t n = mesh.cornerNodes; n < mesh.cornerNodes + mesh.edgeNodes; ++n) check.surfaceNode[n] = true;
+    for (std::uint64_t n = mesh.cornerNodes; n < mesh.cornerNodes + mesh.edgeNodes; ++n)
+        check.surfaceNode[n] = true;
     if (mode == ElementMode::VOXEL) check.surfaceNode.assign(check.nodes.size(), true);
     const test::InvariantReport r = test::checkMeshInvariants(check, mode == ElementMode::HEX_TET);
-    if (r.nonPositiveElements || r.duplicateNodes || r.unusedNodes || r.duplicateElements) fail("element/node", r.firstProblem);
+    if (r.nonPositiveElements || r.duplicateNodes || r.unusedNodes || r.duplicateElements)
+        fail("element/node", r.firstProblem);
     if (mode == ElementMode::VOXEL) return;
     if (!r.ok()) fail("conformity/boundary", r.firstProblem);
     if (r.transitionFaces != mesh.transitionFaces) fail("transition face count", "");
-    if (!(std::abs(r.volume - r.boundaryVolume) <= 1e-9 * (1 + std::abs(r.volume)))) fail("volume != enclosed volume", "");
+    if (!(std::abs(r.volume - r.boundaryVolume) <= 1e-9 * (1 + std::abs(r.volume))))
+        fail("volume != enclosed volume", "");
 }
 
 }  // namespace
@@ -64,13 +67,14 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     MeshParams params;
     params.mode = ElementMode(flags % 4);
     params.sdf = data[1] / 255.0;
-    params.iso = data[2] + 0.5 * ((flags >> 2) & 1);   // on or between the byte values
+    params.iso = data[2] + 0.5 * ((flags >> 2) & 1);  // on or between the byte values
     DenseImage image;
     for (int a = 0; a < 3; ++a) image.dims[a] = 1 + data[3 + a] % 7;
-    if (flags & 8) image.geometry.spacing = {0.664, 0.664, 1.0};   // the paper's scan
-    if (flags & 16) image.geometry.direction = {-1, 0, 0, 0, 1, 0, 0, 0, 1};   // mirrors space
-    if (flags & 32) image.geometry.origin = {-120.5, 33.25, -800.0};   // far from 0, as CT is
-    if (params.mode != ElementMode::VOXEL && (flags & 192)) params.warpAlpha = (flags & 128) ? kMaxWarpAlpha : 0.25;
+    if (flags & 8) image.geometry.spacing = {0.664, 0.664, 1.0};              // the paper's scan
+    if (flags & 16) image.geometry.direction = {-1, 0, 0, 0, 1, 0, 0, 0, 1};  // mirrors space
+    if (flags & 32) image.geometry.origin = {-120.5, 33.25, -800.0};  // far from 0, as CT is
+    if (params.mode != ElementMode::VOXEL && (flags & 192))
+        params.warpAlpha = (flags & 128) ? kMaxWarpAlpha : 0.25;
     // Relaxation (with its hex split) when the first voxel byte is odd.
     params.relaxPasses = params.mode != ElementMode::VOXEL && (data[6] & 1) ? 3 : 0;
     const std::uint8_t* voxels = data + 6;
@@ -84,12 +88,13 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
         mesh = meshScan(scan, params);
     } catch (const EmptyMeshError&) {
         // documented: the background (the image minimum) is inside
-        if (params.iso > *std::min_element(image.values.begin(), image.values.end())) fail("refused a valid isovalue", "");
+        if (params.iso > *std::min_element(image.values.begin(), image.values.end()))
+            fail("refused a valid isovalue", "");
         return 0;
     }
     checkInvariants(mesh, params.mode);
 
-    {   // thread count must not change a bit
+    {  // thread count must not change a bit
         tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
         const VolumeMesh serial = meshScan(scan, params);
         if (serial.nodes != mesh.nodes || serial.hexes != mesh.hexes || serial.tets != mesh.tets ||
@@ -98,7 +103,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
         }
     }
 
-    if (mesh.elementCount() > 0 && (flags & 64)) {   // written, read back, judged
+    if (mesh.elementCount() > 0 && (flags & 64)) {  // written, read back, judged
         const std::string path = fuzz::writeFuzzFile(nullptr, 0, ".inp");
         MeshFileOptions options;
         options.heading = {"fuzz"};

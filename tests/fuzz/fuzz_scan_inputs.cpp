@@ -21,37 +21,36 @@ extern "C" int
 LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size == 0) return 0;
-    vdbmesh::silenceReaderWarnings();   // as the CLI does
+    vdbmesh::silenceReaderWarnings();  // as the CLI does
     const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
     try {
         switch (data[0] % 4) {
-        case 0: {
-            const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".nii");
-            vdbmesh::detail::checkNiftiRaw(path);
-            const vdbmesh::DenseImage image = vdbmesh::loadImage(path, {});
-            if (image.values.size() != image.voxelCount()) __builtin_trap();
-            break;
-        }
-        case 1: {
-            const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".txt");
-            const auto names = vdbmesh::readLabelNames(path);
-            for (const auto& [label, name] : names) (void)vdbmesh::abaqusSetName(name);
-            if (!names.empty()) (void)vdbmesh::parseLabel(names.begin()->second, names);
-            break;
-        }
-        case 2:
-            (void)vdbmesh::parseLabel(text, {});
-            break;
-        case 3: {
-            for (double s : vdbmesh::parseSdfList(text)) {
-                if (!(s >= 0 && s <= 1)) __builtin_trap();   // the parser promises [0,1]
+            case 0: {
+                const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".nii");
+                vdbmesh::detail::checkNiftiRaw(path);
+                const vdbmesh::DenseImage image = vdbmesh::loadImage(path, {});
+                if (image.values.size() != image.voxelCount()) __builtin_trap();
+                break;
             }
-            (void)vdbmesh::parseElementMode(text);
-            break;
-        }
+            case 1: {
+                const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".txt");
+                const auto names = vdbmesh::readLabelNames(path);
+                for (const auto& [label, name] : names) (void)vdbmesh::abaqusSetName(name);
+                if (!names.empty()) (void)vdbmesh::parseLabel(names.begin()->second, names);
+                break;
+            }
+            case 2:
+                (void)vdbmesh::parseLabel(text, {});
+                break;
+            case 3: {
+                for (double s : vdbmesh::parseSdfList(text)) {
+                    if (!(s >= 0 && s <= 1)) __builtin_trap();  // the parser promises [0,1]
+                }
+                (void)vdbmesh::parseElementMode(text);
+                break;
+            }
         }
     } catch (const vdbmesh::InputError&) {
-    } catch (const vdbmesh::UsageError&) {
-    }
+    } catch (const vdbmesh::UsageError&) {}
     return 0;
 }

@@ -47,8 +47,8 @@ meshBlock(const LatticeBlock& block, double iso, double sdf, BlockMode mode)
             const double flo = block.at(lo[0], lo[1], lo[2]);
             const double fhi = block.at(hi[0], hi[1], hi[2]);
             const bool loInside = flo >= iso;
-            const double t = loInside ? edgeParameter(flo, fhi, iso, sdf)
-                                      : edgeParameter(fhi, flo, iso, sdf);
+            const double t =
+                loInside ? edgeParameter(flo, fhi, iso, sdf) : edgeParameter(fhi, flo, iso, sdf);
             Point3 p{double(i), double(j), double(k)};
             p[axis] += loInside ? t : 1.0 - t;
             mesh.nodes.push_back(p);
@@ -72,7 +72,8 @@ meshBlock(const LatticeBlock& block, double iso, double sdf, BlockMode mode)
                         return cornerNode(i + o[0], j + o[1], k + o[2]);
                     }
                     if (v == kCentreVertex) {
-                        auto [it, added] = centreIds.emplace(idx.point(i, j, k), int(mesh.nodes.size()));
+                        auto [it, added] =
+                            centreIds.emplace(idx.point(i, j, k), int(mesh.nodes.size()));
                         if (added) {
                             mesh.nodes.push_back({i + 0.5, j + 0.5, k + 0.5});
                             mesh.surfaceNode.push_back(false);
@@ -98,8 +99,8 @@ meshBlock(const LatticeBlock& block, double iso, double sdf, BlockMode mode)
                     continue;
                 }
                 const CellTableMode tableMode = mode == BlockMode::HEX_PYRAMID_TET
-                                                    ? CellTableMode::HEX_PYRAMID_TET
-                                                    : CellTableMode::HEX_TET;
+                    ? CellTableMode::HEX_PYRAMID_TET
+                    : CellTableMode::HEX_TET;
                 const CellCaseElements entry = cellCaseElements(tableMode, caseIndex);
                 for (const auto& t : entry.tets) {
                     CheckElement el{ElementKind::TET, {}};

@@ -17,7 +17,7 @@ enum class BlockMode { HEX_TET, HEX_PYRAMID_TET, TET };
 struct LatticeBlock
 {
     int nx = 0, ny = 0, nz = 0;
-    std::vector<double> values;   // x fastest
+    std::vector<double> values;  // x fastest
     double outside = -1e9;
     double at(int i, int j, int k) const
     {

@@ -21,16 +21,17 @@ void writeValidationCylinder(const TempDir& dir, double voxel = 1.0);
 
 struct SolvedDeck
 {
-    nlohmann::json report;   ///< fe-run's --report
+    nlohmann::json report;  ///< fe-run's --report
     InpDeck deck;
     CcxDat dat;
-    double zmin = 0, zmax = 0;   ///< the mesh's extent along the axis
+    double zmin = 0, zmax = 0;  ///< the mesh's extent along the axis
     double length() const { return zmax - zmin; }
 };
 
 /// @brief `vdbmesh mesh cyl.nii.gz <meshOptions> -o <name>.inp`, then `vdbmesh fe-run`.
 /// Fails the calling test (gtest assertions) when either command fails.
-void solveCylinder(const TempDir& dir, const std::string& name, const std::string& meshOptions, SolvedDeck& out);
+void solveCylinder(
+    const TempDir& dir, const std::string& name, const std::string& meshOptions, SolvedDeck& out);
 
 /// @brief Surface elements (SURFACE_ELEMENTS) with centroids in the middle half of the length:
 /// how many there are, and how many have an element-mean integration-point shear stress
@@ -40,6 +41,7 @@ struct ShearCheck
     std::size_t elements = 0, within = 0;
     double fraction() const { return elements ? double(within) / double(elements) : 0.0; }
 };
-ShearCheck checkSurfaceShear(const SolvedDeck& solved, double shearModulus, double angle, double tolerance);
+ShearCheck checkSurfaceShear(
+    const SolvedDeck& solved, double shearModulus, double angle, double tolerance);
 
 }  // namespace vdbmesh::test

@@ -85,7 +85,7 @@ readInp(const std::string& path)
     bool generate = false;
     struct FileElement
     {
-        std::array<long, 8> nodes;   // node ids as in the file
+        std::array<long, 8> nodes;  // node ids as in the file
         int count = 0;
         ElementKind kind = ElementKind::TET;
     };
@@ -104,7 +104,8 @@ readInp(const std::string& path)
                 const auto at = key.find("TYPE=");
                 type = key.substr(at + 5, key.find_first_of(", ", at + 5) - at - 5);
             }
-            if (section == "*NSET" && key.find("NSET=SURFACE") == std::string::npos) section = "*OTHERNSET";
+            if (section == "*NSET" && key.find("NSET=SURFACE") == std::string::npos)
+                section = "*OTHERNSET";
             if (section == "*ELSET") {
                 const auto at = key.find("ELSET=");
                 elset = key.substr(at + 6, key.find_first_of(", ", at + 6) - at - 6);
@@ -116,20 +117,23 @@ readInp(const std::string& path)
         } else if (section == "*NODE") {
             splitCommas(line, f);
             nodeIds.push_back(toLong(f.at(0), path));
-            out.mesh.nodes.push_back({toDouble(f.at(1), path), toDouble(f.at(2), path), toDouble(f.at(3), path)});
+            out.mesh.nodes.push_back(
+                {toDouble(f.at(1), path), toDouble(f.at(2), path), toDouble(f.at(3), path)});
         } else if (section == "*ELEMENT") {
             splitCommas(line, f);
-            toLong(f.at(0), path);   // the element's id: a number, not otherwise used
+            toLong(f.at(0), path);  // the element's id: a number, not otherwise used
             FileElement e;
             for (std::size_t i = 1; i < f.size(); ++i) {
                 if (f[i].empty()) continue;
-                if (e.count == 8) throw std::runtime_error(path + ": more than 8 nodes in an element");
+                if (e.count == 8)
+                    throw std::runtime_error(path + ": more than 8 nodes in an element");
                 e.nodes[std::size_t(e.count++)] = toLong(f[i], path);
             }
             const auto& n = e.nodes;
             if (type == "C3D8") {
                 if (e.count != 8) throw std::runtime_error(path + ": a C3D8 without 8 nodes");
-                e.kind = n[4] == n[5] && n[5] == n[6] && n[6] == n[7] ? ElementKind::PYRAMID : ElementKind::HEX;
+                e.kind = n[4] == n[5] && n[5] == n[6] && n[6] == n[7] ? ElementKind::PYRAMID
+                                                                      : ElementKind::HEX;
                 if (e.kind == ElementKind::PYRAMID) e.count = 5;
             } else if (type == "C3D5") {
                 e.kind = ElementKind::PYRAMID;
@@ -141,7 +145,7 @@ readInp(const std::string& path)
             splitCommas(line, f);
             for (const auto item : f) {
                 if (item.empty()) continue;
-                if (!std::isdigit(static_cast<unsigned char>(item[0]))) break;   // a set of sets
+                if (!std::isdigit(static_cast<unsigned char>(item[0]))) break;  // a set of sets
                 out.elementSets[elset].push_back(int(toLong(item, path) - 1));
             }
         } else if (section == "*NSET") {
@@ -149,7 +153,8 @@ readInp(const std::string& path)
             if (generate) {
                 const long step = f.size() > 2 ? toLong(f[2], path) : 1;
                 const long last = toLong(f.at(1), path);
-                for (long id = toLong(f.at(0), path); id <= last; id += step) surfaceIds.push_back(id);
+                for (long id = toLong(f.at(0), path); id <= last; id += step)
+                    surfaceIds.push_back(id);
             } else {
                 for (const auto field : f) {
                     if (!field.empty()) surfaceIds.push_back(toLong(field, path));
@@ -159,7 +164,8 @@ readInp(const std::string& path)
     }
     // vdbmesh numbers nodes 1..N in order; insist on it rather than remapping.
     for (std::size_t i = 0; i < nodeIds.size(); ++i) {
-        if (nodeIds[i] != long(i) + 1) throw std::runtime_error(path + ": node ids are not 1..N in order");
+        if (nodeIds[i] != long(i) + 1)
+            throw std::runtime_error(path + ": node ids are not 1..N in order");
     }
     out.mesh.elements.reserve(elements.size());
     for (const FileElement& e : elements) {
@@ -167,7 +173,8 @@ readInp(const std::string& path)
         el.kind = e.kind;
         for (std::size_t i = 0; i < std::size_t(e.count); ++i) {
             const long n = e.nodes[i];
-            if (n < 1 || n > long(nodeIds.size())) throw std::runtime_error(path + ": element references a missing node");
+            if (n < 1 || n > long(nodeIds.size()))
+                throw std::runtime_error(path + ": element references a missing node");
             el.nodes[i] = int(n - 1);
         }
         out.mesh.elements.push_back(el);
@@ -212,7 +219,8 @@ readVtu(const std::string& path)
     // Integer arrays as their tag declares them (vdbmesh writes UInt32 where ids fit).
     auto integerReader = [&](const std::string& marker, const std::string& array) {
         const std::string type = attr(bytes.rfind("<DataArray", bytes.find(marker)), "type");
-        if (type != "Int64" && type != "UInt32") throw std::runtime_error(path + ": " + marker + " has type " + type);
+        if (type != "Int64" && type != "UInt32")
+            throw std::runtime_error(path + ": " + marker + " has type " + type);
         const std::size_t width = type == "Int64" ? 8 : 4;
         return [&array, width](std::int64_t i) {
             if (width == 8) {

@@ -14,9 +14,9 @@ namespace vdbmesh::test {
 
 struct ParsedMesh
 {
-    CheckMesh mesh;                       ///< 0-based node ids; surfaceNode from NSET=SURFACE
-    std::vector<std::string> heading;     ///< .inp *HEADING lines
-    std::vector<int> surfaceNodes;        ///< 0-based, from *NSET, NSET=SURFACE
+    CheckMesh mesh;                    ///< 0-based node ids; surfaceNode from NSET=SURFACE
+    std::vector<std::string> heading;  ///< .inp *HEADING lines
+    std::vector<int> surfaceNodes;     ///< 0-based, from *NSET, NSET=SURFACE
     /// Element sets listed by element id (0-based), e.g. "LABEL_22"; sets of set names are skipped.
     std::map<std::string, std::vector<int>> elementSets;
     std::size_t hexes = 0, tets = 0, pyramids = 0;

@@ -12,7 +12,7 @@ namespace vdbmesh::test {
 
 namespace {
 
-using Face = std::vector<int>;   // oriented outward from its element, 3 or 4 nodes
+using Face = std::vector<int>;  // oriented outward from its element, 3 or 4 nodes
 
 /// A face without a heap allocation, for the per-element passes over millions of faces.
 struct SmallFace
@@ -31,17 +31,21 @@ outwardFaces(const CheckElement& e, std::array<SmallFace, 6>& out)
         for (int v : nodes) out[i].n[out[i].size++] = v;
     };
     switch (e.kind) {
-    case ElementKind::TET:
-        set(0, {n[0], n[2], n[1]}), set(1, {n[0], n[1], n[3]}), set(2, {n[1], n[2], n[3]}), set(3, {n[0], n[3], n[2]});
-        return 4;
-    case ElementKind::PYRAMID:
-        set(0, {n[0], n[3], n[2], n[1]}), set(1, {n[0], n[1], n[4]}), set(2, {n[1], n[2], n[4]});
-        set(3, {n[2], n[3], n[4]}), set(4, {n[3], n[0], n[4]});
-        return 5;
-    case ElementKind::HEX:   // ABAQUS C3D8 faces S1-S6
-        set(0, {n[0], n[3], n[2], n[1]}), set(1, {n[4], n[5], n[6], n[7]}), set(2, {n[0], n[1], n[5], n[4]});
-        set(3, {n[1], n[2], n[6], n[5]}), set(4, {n[2], n[3], n[7], n[6]}), set(5, {n[3], n[0], n[4], n[7]});
-        return 6;
+        case ElementKind::TET:
+            set(0, {n[0], n[2], n[1]}), set(1, {n[0], n[1], n[3]}), set(2, {n[1], n[2], n[3]}),
+                set(3, {n[0], n[3], n[2]});
+            return 4;
+        case ElementKind::PYRAMID:
+            set(0, {n[0], n[3], n[2], n[1]}), set(1, {n[0], n[1], n[4]}),
+                set(2, {n[1], n[2], n[4]});
+            set(3, {n[2], n[3], n[4]}), set(4, {n[3], n[0], n[4]});
+            return 5;
+        case ElementKind::HEX:  // ABAQUS C3D8 faces S1-S6
+            set(0, {n[0], n[3], n[2], n[1]}), set(1, {n[4], n[5], n[6], n[7]}),
+                set(2, {n[0], n[1], n[5], n[4]});
+            set(3, {n[1], n[2], n[6], n[5]}), set(4, {n[2], n[3], n[7], n[6]}),
+                set(5, {n[3], n[0], n[4], n[7]});
+            return 6;
     }
     return 0;
 }
@@ -59,7 +63,8 @@ normalised(Face f)
 void
 normalise(SmallFace& f)
 {
-    std::rotate(f.n.begin(), std::min_element(f.n.begin(), f.n.begin() + f.size), f.n.begin() + f.size);
+    std::rotate(
+        f.n.begin(), std::min_element(f.n.begin(), f.n.begin() + f.size), f.n.begin() + f.size);
 }
 
 Point3
@@ -72,7 +77,7 @@ double
 triple(const Point3& u, const Point3& v, const Point3& w)
 {
     return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-           u[2] * (v[0] * w[1] - v[1] * w[0]);
+        u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
 // Volume, and the smallest of the element's corner Jacobians (a hex is positive when the
@@ -94,17 +99,18 @@ elementVolume(const CheckMesh& m, const CheckElement& e)
         return {a + b, std::min({a, b, c, d})};
     }
     // Hex corners: each node with its three neighbours in C3D8 order, right-handed.
-    static const int nb[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0},
-        {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+    static const int nb[8][3] = {
+        {1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
     double minJ = 1e300;
     for (int i = 0; i < 8; ++i) {
-        minJ = std::min(minJ, triple(sub(p[n[nb[i][0]]], p[n[i]]), sub(p[n[nb[i][1]]], p[n[i]]),
-                                  sub(p[n[nb[i][2]]], p[n[i]])));
+        minJ = std::min(minJ,
+            triple(sub(p[n[nb[i][0]]], p[n[i]]), sub(p[n[nb[i][1]]], p[n[i]]),
+                sub(p[n[nb[i][2]]], p[n[i]])));
     }
     // Volume: five tets of the hex (exact for the planar faces of lattice hexes).
-    const int c[8] = {n[0], n[1], n[3], n[2], n[4], n[5], n[7], n[6]};   // back to corner order
-    const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 5, 1, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 4, 5, 7},
-        {0, 6, 4, 7}};
+    const int c[8] = {n[0], n[1], n[3], n[2], n[4], n[5], n[7], n[6]};  // back to corner order
+    const int kuhn[6][4] = {
+        {0, 1, 3, 7}, {0, 5, 1, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 6, 4, 7}};
     double v = 0;
     for (const auto& k : kuhn) v += tetVolume(p[c[k[0]]], p[c[k[1]]], p[c[k[2]]], p[c[k[3]]]);
     return {v, minJ};
@@ -143,7 +149,8 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     if (r.unusedNodes) note(r, r.unusedNodes, " unused nodes");
     std::vector<Point3> sortedNodes = mesh.nodes;
     std::sort(sortedNodes.begin(), sortedNodes.end());
-    r.duplicateNodes = std::size_t(sortedNodes.end() - std::unique(sortedNodes.begin(), sortedNodes.end()));
+    r.duplicateNodes =
+        std::size_t(sortedNodes.end() - std::unique(sortedNodes.begin(), sortedNodes.end()));
     if (r.duplicateNodes) note(r, r.duplicateNodes, " duplicate nodes");
 
     // Elements: positive, not repeated (a repeat is an element whose sorted nodes equal those
@@ -180,12 +187,17 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     // nodes packed in two words, compared as two integers rather than four.)
     struct FaceRecord
     {
-        std::uint64_t key[2];       // sorted nodes, -1 padded, two to a word
-        std::array<int, 4> face;    // normalised orientation, -1 padded
+        std::uint64_t key[2];     // sorted nodes, -1 padded, two to a word
+        std::array<int, 4> face;  // normalised orientation, -1 padded
         int size;
-        bool sameNodes(const FaceRecord& o) const { return key[0] == o.key[0] && key[1] == o.key[1]; }
+        bool sameNodes(const FaceRecord& o) const
+        {
+            return key[0] == o.key[0] && key[1] == o.key[1];
+        }
     };
-    const auto pack = [](int a, int b) { return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b); };
+    const auto pack = [](int a, int b) {
+        return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b);
+    };
     std::vector<FaceRecord> records;
     records.reserve(mesh.elements.size() * 5);
     std::array<SmallFace, 6> faces;
@@ -194,17 +206,19 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
         for (int k = 0; k < count; ++k) {
             SmallFace& f = faces[k];
             normalise(f);
-            std::array<int, 4> sorted = f.n;   // insertion sort: 3 or 4 nodes
+            std::array<int, 4> sorted = f.n;  // insertion sort: 3 or 4 nodes
             for (std::size_t a = 1; a < std::size_t(f.size); ++a) {
-                for (std::size_t b = a; b > 0 && sorted[b - 1] > sorted[b]; --b) std::swap(sorted[b - 1], sorted[b]);
+                for (std::size_t b = a; b > 0 && sorted[b - 1] > sorted[b]; --b)
+                    std::swap(sorted[b - 1], sorted[b]);
             }
-            records.push_back({{pack(sorted[0], sorted[1]), pack(sorted[2], sorted[3])}, f.n, f.size});
+            records.push_back(
+                {{pack(sorted[0], sorted[1]), pack(sorted[2], sorted[3])}, f.n, f.size});
         }
     }
     std::sort(records.begin(), records.end(), [](const FaceRecord& a, const FaceRecord& b) {
         return a.key[0] != b.key[0] ? a.key[0] < b.key[0] : a.key[1] < b.key[1];
     });
-    std::map<Face, int> unmatched;   // oriented face -> count
+    std::map<Face, int> unmatched;  // oriented face -> count
     // Both normalised to start at their smallest node, [a, x1 .. xs-1] and [a, xs-1 .. x1] are
     // one face seen from its two sides (compared in place: most faces are such pairs).
     const auto opposite = [](const FaceRecord& f, const FaceRecord& g) {
@@ -257,8 +271,8 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     // What is left is the boundary: triangles of surface nodes forming a closed 2-manifold.
     // Its directed edges and vertex links as sorted vectors, not maps: random volumes have
     // hundreds of thousands of boundary triangles.
-    std::vector<std::uint64_t> directedEdges;   // a << 32 | b, once per triangle using a -> b
-    std::vector<std::array<int, 3>> links;      // {v, b, c}: the link edge b -> c around v
+    std::vector<std::uint64_t> directedEdges;  // a << 32 | b, once per triangle using a -> b
+    std::vector<std::array<int, 3>> links;     // {v, b, c}: the link edge b -> c around v
     directedEdges.reserve(3 * unmatched.size());
     links.reserve(3 * unmatched.size());
     for (const auto& [f, n] : unmatched) {
@@ -312,12 +326,13 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     for (auto group = links.begin(); group != links.end();) {
         const int v = (*group)[0];
         const auto end = std::find_if(group, links.end(), [v](const auto& l) { return l[0] != v; });
-        const auto next = [&](int b) {   // c of the link edge leaving b, or -1
+        const auto next = [&](int b) {  // c of the link edge leaving b, or -1
             const auto it = std::lower_bound(group, end, std::array<int, 3>{v, b, -1});
             return it != end && (*it)[1] == b ? (*it)[2] : -1;
         };
         bool ok = true;
-        for (auto l = group + 1; l < end; ++l) ok = ok && (*l)[1] != (*(l - 1))[1];   // one edge leaves each b
+        for (auto l = group + 1; l < end; ++l)
+            ok = ok && (*l)[1] != (*(l - 1))[1];  // one edge leaves each b
         const std::size_t size = std::size_t(end - group);
         std::size_t steps = 0;
         if (ok) {

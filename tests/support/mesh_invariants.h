@@ -21,7 +21,10 @@ struct CheckElement
 {
     ElementKind kind = ElementKind::TET;
     std::array<int, 8> nodes{};
-    int nodeCount() const { return kind == ElementKind::TET ? 4 : kind == ElementKind::PYRAMID ? 5 : 8; }
+    int nodeCount() const
+    {
+        return kind == ElementKind::TET ? 4 : kind == ElementKind::PYRAMID ? 5 : 8;
+    }
 };
 
 struct CheckMesh
@@ -38,25 +41,25 @@ struct InvariantReport
     std::size_t unusedNodes = 0;
     std::size_t duplicateNodes = 0;
     std::size_t duplicateElements = 0;
-    std::size_t overusedFaces = 0;        ///< faces in more than two elements or same-side pairs
-    std::size_t cracks = 0;               ///< unmatched faces that are neither boundary nor transition
-    std::size_t transitionFaces = 0;      ///< hex quads covered by two unmatched tet triangles
+    std::size_t overusedFaces = 0;    ///< faces in more than two elements or same-side pairs
+    std::size_t cracks = 0;           ///< unmatched faces that are neither boundary nor transition
+    std::size_t transitionFaces = 0;  ///< hex quads covered by two unmatched tet triangles
     std::size_t boundaryTriangles = 0;
-    std::size_t nonManifoldEdges = 0;     ///< boundary edges not in exactly two opposite triangles
-    std::size_t nonDiscVertices = 0;      ///< boundary vertices whose link is not one cycle
+    std::size_t nonManifoldEdges = 0;  ///< boundary edges not in exactly two opposite triangles
+    std::size_t nonDiscVertices = 0;   ///< boundary vertices whose link is not one cycle
     std::size_t nonSurfaceBoundaryNodes = 0;
-    std::size_t boundaryShells = 0;       ///< connected pieces of the boundary surface
+    std::size_t boundaryShells = 0;  ///< connected pieces of the boundary surface
     double minVolume = 0;
-    double volume = 0;                    ///< sum of element volumes
-    double boundaryVolume = 0;            ///< volume enclosed by the boundary (divergence theorem)
+    double volume = 0;          ///< sum of element volumes
+    double boundaryVolume = 0;  ///< volume enclosed by the boundary (divergence theorem)
     std::string firstProblem;
 
     /// True when every invariant of a conforming mesh (plus transition faces, if allowed) holds.
     bool ok() const
     {
         return nonPositiveElements == 0 && unusedNodes == 0 && duplicateNodes == 0 &&
-               duplicateElements == 0 && overusedFaces == 0 && cracks == 0 &&
-               nonManifoldEdges == 0 && nonDiscVertices == 0 && nonSurfaceBoundaryNodes == 0;
+            duplicateElements == 0 && overusedFaces == 0 && cracks == 0 && nonManifoldEdges == 0 &&
+            nonDiscVertices == 0 && nonSurfaceBoundaryNodes == 0;
     }
 };
 

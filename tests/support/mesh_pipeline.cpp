@@ -8,7 +8,8 @@ CheckMesh
 toCheckMesh(const VolumeMesh& mesh)
 {
     CheckMesh check;
-    for (std::size_t n = 0; n < mesh.nodeCount(); ++n) check.nodes.push_back({mesh.nodes[3 * n], mesh.nodes[3 * n + 1], mesh.nodes[3 * n + 2]});
+    for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
+        check.nodes.push_back({mesh.nodes[3 * n], mesh.nodes[3 * n + 1], mesh.nodes[3 * n + 2]});
     auto add = [&](const std::vector<std::uint32_t>& conn, int n, ElementKind kind) {
         for (std::size_t e = 0; e < conn.size(); e += std::size_t(n)) {
             CheckElement el;
@@ -24,8 +25,8 @@ toCheckMesh(const VolumeMesh& mesh)
 }
 
 WrittenMesh
-meshAndReadBack(const DenseImage& image, const MeshParams& params, const std::string& stem,
-    InpDialect dialect)
+meshAndReadBack(
+    const DenseImage& image, const MeshParams& params, const std::string& stem, InpDialect dialect)
 {
     WrittenMesh out;
     const Scan scan = denseToScan(image);

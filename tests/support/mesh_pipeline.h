@@ -14,7 +14,7 @@ namespace vdbmesh::test {
 
 struct WrittenMesh
 {
-    VolumeMesh mesh;       ///< in memory, for counts only; checks use the parsed files
+    VolumeMesh mesh;  ///< in memory, for counts only; checks use the parsed files
     ParsedMesh inp, vtu;
 };
 

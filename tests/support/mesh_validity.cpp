@@ -24,7 +24,6 @@ warningsOf(const VolumeMesh& mesh)
     return q.warnings;
 }
 
-
 // Every invariant DESIGN.md §6 asks of `mode`, on both parsed files.
 void
 expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what)
@@ -58,20 +57,24 @@ expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what)
 }
 
 void
-expectSameBytesForAnyThreadCount(const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what)
+expectSameBytesForAnyThreadCount(
+    const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what)
 {
     std::string first;
     for (int threads : {1, 2, 8}) {
         VolumeMesh m;
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        tbb::global_control limit(
+            tbb::global_control::max_allowed_parallelism, std::size_t(threads));
         tbb::task_arena arena(threads);
         arena.execute([&] { m = meshScan(scan, params); });
         const std::string path = dir + "/threads" + std::to_string(threads) + ".inp";
         MeshFileOptions options;
         options.heading = {"threads must not show"};
         writeMesh(path, m, options);
-        if (threads == 1) first = readBytes(path);
-        else EXPECT_TRUE(readBytes(path) == first) << what << ": " << threads << " threads";
+        if (threads == 1)
+            first = readBytes(path);
+        else
+            EXPECT_TRUE(readBytes(path) == first) << what << ": " << threads << " threads";
     }
 }
 

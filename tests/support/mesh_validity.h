@@ -18,6 +18,7 @@ std::uint64_t warningsOf(const VolumeMesh& mesh);
 
 /// @brief Meshes `scan` with 1, 2 and 8 threads, writes each as .inp under `dir`, and expects
 /// the same bytes every time (reported with `what`).
-void expectSameBytesForAnyThreadCount(const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what);
+void expectSameBytesForAnyThreadCount(
+    const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what);
 
 }  // namespace vdbmesh::test

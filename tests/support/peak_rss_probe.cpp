@@ -23,7 +23,8 @@ main(int argc, char** argv)
         _exit(127);
     }
     int status = 0;
-    struct rusage usage {};
+    struct rusage usage
+    {};
     if (pid < 0 || wait4(pid, &status, 0, &usage) != pid) return 126;
     if (std::FILE* out = std::fopen(argv[1], "w")) {
         std::fprintf(out, "%ld\n", usage.ru_maxrss);

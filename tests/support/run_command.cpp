@@ -27,14 +27,17 @@ void
 expectLabelsAllow(const std::string& command)
 {
     const char* env = std::getenv("VDBMESH_TEST_LABELS");
-    if (!env) return;   // run outside ctest
+    if (!env) return;  // run outside ctest
     const std::string labels = env;
-    const bool solver = command.rfind("ccx ", 0) == 0 || command.find(" fe-run ") != std::string::npos;
+    const bool solver =
+        command.rfind("ccx ", 0) == 0 || command.find(" fe-run ") != std::string::npos;
     const bool cli = command.find(cliPath()) != std::string::npos;
     if (solver && !hasLabel(labels, "fe"))
-        ADD_FAILURE() << "this case runs CalculiX but its labels are '" << labels << "': add it to fe in tests/test_labels.cmake";
+        ADD_FAILURE() << "this case runs CalculiX but its labels are '" << labels
+                      << "': add it to fe in tests/test_labels.cmake";
     else if (cli && !hasLabel(labels, "cli") && !hasLabel(labels, "fe"))
-        ADD_FAILURE() << "this case runs the CLI but its labels are '" << labels << "': add it to cli in tests/test_labels.cmake";
+        ADD_FAILURE() << "this case runs the CLI but its labels are '" << labels
+                      << "': add it to cli in tests/test_labels.cmake";
 }
 
 }  // namespace
@@ -43,15 +46,18 @@ CommandResult
 runCommand(const std::string& command, const std::string& workDir)
 {
     expectLabelsAllow(command);
-    const std::string out = workDir + "/.stdout", err = workDir + "/.stderr", rss = workDir + "/.peak_rss";
-    const std::string full = "cd '" + workDir + "' && (" + command + ") </dev/null >'" + out + "' 2>'" + err + "'";
+    const std::string out = workDir + "/.stdout", err = workDir + "/.stderr",
+                      rss = workDir + "/.peak_rss";
+    const std::string full =
+        "cd '" + workDir + "' && (" + command + ") </dev/null >'" + out + "' 2>'" + err + "'";
     // Through the probe, so that this one command's peak memory is known (peak_rss_probe.cpp
     // says why not wait4 here).
     CommandResult r;
-    std::remove(rss.c_str());   // no figure from an earlier command in the same folder
+    std::remove(rss.c_str());  // no figure from an earlier command in the same folder
     const pid_t pid = fork();
     if (pid == 0) {
-        execl(VDBMESH_RSS_PROBE, "peak_rss_probe", rss.c_str(), "/bin/sh", "-c", full.c_str(), static_cast<char*>(nullptr));
+        execl(VDBMESH_RSS_PROBE, "peak_rss_probe", rss.c_str(), "/bin/sh", "-c", full.c_str(),
+            static_cast<char*>(nullptr));
         _exit(127);
     }
     int status = 0;

@@ -10,9 +10,10 @@ namespace vdbmesh::test {
 struct CommandResult
 {
     int exitCode = -1;
-    std::string out;   ///< stdout
-    std::string err;   ///< stderr
-    long maxRssKb = 0; ///< peak resident memory of the command (and what it waited for), KiB; 0 if unknown
+    std::string out;  ///< stdout
+    std::string err;  ///< stderr
+    long maxRssKb =
+        0;  ///< peak resident memory of the command (and what it waited for), KiB; 0 if unknown
 };
 
 /// @brief Runs `command` with /bin/sh in `workDir`, stdin from /dev/null.

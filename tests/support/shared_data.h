@@ -15,7 +15,8 @@ sharedData(const std::string& relative)
 {
     namespace fs = std::filesystem;
     const char* env = std::getenv("VDBMESH_SHARED_DATA");
-    const fs::path root = env ? fs::path(env) : fs::path(VDBMESH_SOURCE_DIR) / ".." / "shared" / "data";
+    const fs::path root =
+        env ? fs::path(env) : fs::path(VDBMESH_SOURCE_DIR) / ".." / "shared" / "data";
     const fs::path p = root / relative;
     std::error_code ec;
     return fs::exists(p, ec) ? p.string() : std::string();
@@ -24,8 +25,9 @@ sharedData(const std::string& relative)
 }  // namespace vdbmesh::test
 
 /// Skips the test with a message when a shared sample is missing.
-#define VDBMESH_REQUIRE_SHARED(var, relative)                                                    \
-    const std::string var = ::vdbmesh::test::sharedData(relative);                               \
-    if (var.empty())                                                                             \
-    GTEST_SKIP() << "shared sample " << (relative)                                               \
-                 << " not found (set VDBMESH_SHARED_DATA or place ../shared/data beside the checkout)"
+#define VDBMESH_REQUIRE_SHARED(var, relative)                                                      \
+    const std::string var = ::vdbmesh::test::sharedData(relative);                                 \
+    if (var.empty())                                                                               \
+    GTEST_SKIP()                                                                                   \
+        << "shared sample " << (relative)                                                          \
+        << " not found (set VDBMESH_SHARED_DATA or place ../shared/data beside the checkout)"

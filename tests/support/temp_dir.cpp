@@ -9,7 +9,7 @@ TempDir::TempDir()
 {
     static std::atomic<int> counter{0};
     mPath = std::filesystem::temp_directory_path() /
-            ("vdbmesh-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+        ("vdbmesh-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::filesystem::remove_all(mPath);
     std::filesystem::create_directories(mPath);
 }

@@ -29,8 +29,8 @@ ExactPoint exactVertexPosition(unsigned caseIndex, int v, unsigned farBits);
 Point3 vertexPosition(unsigned caseIndex, int v, const double* t);
 
 /// @brief Six times the signed volume of (a, b, c, d): det(b - a, c - a, d - a).
-std::int64_t orient3dExact(const ExactPoint& a, const ExactPoint& b, const ExactPoint& c,
-    const ExactPoint& d);
+std::int64_t orient3dExact(
+    const ExactPoint& a, const ExactPoint& b, const ExactPoint& c, const ExactPoint& d);
 double orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 
 /// @brief True when tetrahedron (v0, v1, v2, v3) has positive volume for every edge parameter
