@@ -14,6 +14,7 @@ packages=(
     python3-meshio python3-openvdb   # tests: independent readers of the .msh, .stl, .ply and .vdb outputs
     clang libclang-rt-14-dev    # scripts/fuzz.sh: libFuzzer and its sanitizer runtimes
     clang-tidy                  # scripts/tidy_cli.sh: the CLI's function sizes
+    clang-format                # scripts/format_check.sh: the layout of every C++ file
     dpkg-dev                    # scripts/tsan_tbb.sh: apt-get source unpacks with dpkg-source
     "$@"
 )

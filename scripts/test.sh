@@ -7,6 +7,7 @@
 #   fuzz    each libFuzzer target for 20 s, built in the asan tree (scripts/fuzz.sh)
 #   tsan    build-tsan/ against oneTBB built with TSan: the cases of the parallel stages
 #   tidy    clang-tidy over cli/: no function longer than 120 lines (scripts/tidy_cli.sh)
+#   format  clang-format --dry-run -Werror over every C++ file (scripts/format_check.sh)
 # Every phase runs to its end whatever failed before it; then one line per phase and
 # "N passed, M failed" over all of them; the exit status is non-zero if anything failed.
 # Under CI (CI set) a skipped case counts as failed: CI has ../shared and every tool.
@@ -102,6 +103,10 @@ else
     start=$(date +%s)
     echo "== tidy: no CLI function longer than 120 lines (cli/.clang-tidy) =="
     if bash scripts/tidy_cli.sh; then record tidy 1 0 "$start"; else record tidy 0 1 "$start"; fi
+
+    start=$(date +%s)
+    echo "== format: every C++ file as .clang-format lays it out =="
+    if bash scripts/format_check.sh; then record format 1 0 "$start"; else record format 0 1 "$start"; fi
 
     if [ -z "${VDBMESH_SKIP_SANITIZE:-}" ]; then
         start=$(date +%s)
