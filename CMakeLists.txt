@@ -65,7 +65,10 @@ endforeach()
 set(CMAKE_FIND_PACKAGE_PREFER_CONFIG ON)
 find_package(OpenVDB 10 REQUIRED COMPONENTS openvdb)   # note: sets BUILD_SHARED_LIBS ON
 find_package(TBB REQUIRED COMPONENTS tbb)
-find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM ITKDistanceMap ITKSmoothing ITKBinaryMathematicalMorphology)
+# The ITK modules the library uses; the installed package asks for the same (cmake/vdbmeshConfig.cmake.in).
+set(VDBMESH_ITK_COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM ITKDistanceMap
+  ITKSmoothing ITKBinaryMathematicalMorphology)
+find_package(ITK REQUIRED COMPONENTS ${VDBMESH_ITK_COMPONENTS})
 include(${ITK_USE_FILE})
 find_package(OpenSSL REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -144,7 +147,8 @@ add_library(vdbmesh_core STATIC
   src/cell_table/front_search.cpp
   src/cell_table/render_cell_tables.cpp
 )
-target_include_directories(vdbmesh_core PUBLIC include PRIVATE src)
+target_include_directories(vdbmesh_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include> PRIVATE src)
 if(VDBMESH_SANITIZE)
   # ITK 5.2's neighborhood iterators (itkConstNeighborhoodIterator.hxx, instantiated here by the
   # distance map and morphology filters) offset a null pointer, which UBSan's pointer-overflow
@@ -215,6 +219,24 @@ set_target_properties(vdbmesh PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
 add_executable(mesh_file examples/mesh_file.cpp)
 target_link_libraries(mesh_file PRIVATE vdbmesh_core)
 target_compile_options(mesh_file PRIVATE -Wall -Wextra -Wpedantic)
+
+# ---- install: the library as a CMake package (find_package(vdbmesh)), its headers, the CLI -----
+# A C++ program links vdbmesh::vdbmesh and includes "vdbmesh/vdbmesh.h"; examples/CMakeLists.txt
+# is such a program, and tests/installed_package.sh builds it against an installed copy.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(vdbmesh_core PROPERTIES EXPORT_NAME vdbmesh)
+install(TARGETS vdbmesh_core EXPORT vdbmeshTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS vdbmesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/vdbmesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(VDBMESH_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vdbmesh)
+install(EXPORT vdbmeshTargets NAMESPACE vdbmesh:: DESTINATION ${VDBMESH_PACKAGE_DIR})
+configure_package_config_file(cmake/vdbmeshConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/vdbmeshConfig.cmake INSTALL_DESTINATION ${VDBMESH_PACKAGE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/vdbmeshConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/vdbmeshConfig.cmake ${PROJECT_BINARY_DIR}/vdbmeshConfigVersion.cmake
+  DESTINATION ${VDBMESH_PACKAGE_DIR})
 
 # ---- tests ------------------------------------------------------------------------------------
 if(VDBMESH_BUILD_TESTS)

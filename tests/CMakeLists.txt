@@ -50,6 +50,13 @@ target_compile_definitions(vdbmesh_tests PRIVATE
   VDBMESH_CLI="$<TARGET_FILE:vdbmesh>"
   VDBMESH_RSS_PROBE="$<TARGET_FILE:peak_rss_probe>"
   VDBMESH_MESH_FILE="$<TARGET_FILE:mesh_file>")
+# The installed package, built against by examples/ out of tree: in the normal tree only, whose
+# archive is what users install (a sanitizer tree's would need its runtime at the example's link).
+if(NOT (VDBMESH_SANITIZE OR VDBMESH_TSAN))
+  add_test(NAME InstalledPackage.ExampleBuildsAgainstIt
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_package.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(InstalledPackage.ExampleBuildsAgainstIt PROPERTIES LABELS cli COST 30)
+endif()
 if(VDBMESH_CLI_USES_JEMALLOC)
   target_compile_definitions(vdbmesh_tests PRIVATE VDBMESH_CLI_JEMALLOC=1)
 endif()
