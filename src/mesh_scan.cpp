@@ -301,6 +301,7 @@ public:
         mParams.progress.start(Stage::EMIT);
         mMirrored = mScan.geometry.determinant() < 0;
         tbb::parallel_for(cells.leafRange(), [&](const auto& range) {
+            noteThread();
             FloatAccessor acc(tree);
             IdAccessor cornerAcc(cornerIds), edgeAcc(firstEdgeIds);
             auto halo = std::make_unique<LeafHalo>();
