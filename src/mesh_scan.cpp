@@ -1,8 +1,9 @@
 // The mesher's passes over the sparse grid. Shape of every pass (OPENVDB.md §4): a
 // LeafManager range, one accessor per task, writes only to this leaf's slots. Per leaf, the
 // 10^3 voxel values from its origin (its own 8^3 plus the upper neighbours' layers) are copied
-// once into a halo block, so each cell reads plain arrays; the 9^3 cell cases of the halo let
-// a cell see its +x/+y/+z neighbour's case (transition faces).
+// into a halo block at the start of each pass over it (three times in all: the passes keep no
+// per-leaf state between them), so each cell reads plain arrays; the 9^3 cell cases of the halo
+// let a cell see its +x/+y/+z neighbour's case (transition faces).
 #include "vdbmesh/mesh_scan.h"
 
 #include "hex_split.h"
