@@ -56,7 +56,7 @@ else()
   add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
 endif()
 
-# Debian's FindOpenVDB.cmake lives outside CMake's default module path (OPENVDB.md §1).
+# Debian's FindOpenVDB.cmake lives outside CMake's default module path.
 foreach(dir "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB" "/usr/local/lib/cmake/OpenVDB")
   if(EXISTS "${dir}/FindOpenVDB.cmake")
     list(APPEND CMAKE_MODULE_PATH "${dir}")

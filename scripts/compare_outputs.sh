@@ -5,7 +5,7 @@
 #
 # Usage: scripts/compare_outputs.sh OLD_BINARY NEW_BINARY [WORK_DIR]
 #   WORK_DIR (default: a temporary folder, removed at the end) keeps old/ and new/ for a look.
-#   The real CT samples come from $VDBMESH_SHARED_DATA, else ../shared/data beside the checkout;
+#   The real CT samples come from $VDBMESH_SHARED_DATA, else the data folder beside the checkout;
 #   cases whose sample is missing are listed as not run.
 #
 # Ignored, and only these: the report's "timings_s", "profile", "peak_rss_mb" and "allocator"

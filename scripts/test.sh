@@ -10,7 +10,7 @@
 #   format  clang-format --dry-run -Werror over every C++ file (scripts/format_check.sh)
 # Every phase runs to its end whatever failed before it; then one line per phase and
 # "N passed, M failed" over all of them; the exit status is non-zero if anything failed.
-# Under CI (CI set) a skipped case counts as failed: CI has ../shared and every tool.
+# Under CI (CI set) a skipped case counts as failed: CI has the CT samples and every tool.
 # Usage: scripts/test.sh           everything (what CI runs)
 #        scripts/test.sh --quick   the edit loop: build/ built incrementally, the `unit` cases
 #                                  minus `exhaustive` and `slow` (under 3 minutes after a touch)

@@ -16,7 +16,7 @@ openvdb::MaskTree::Ptr
 buildInsideMask(const openvdb::FloatTree& tree, double iso, const openvdb::CoordBBox& scanBox)
 {
     using MaskLeaf = openvdb::MaskTree::LeafNodeType;
-    // Per-leaf slots filled in parallel, inserted serially in leaf order (OPENVDB.md §4.2).
+    // Per-leaf slots filled in parallel, inserted serially in leaf order (docs/design.md §4).
     openvdb::tree::LeafManager<const openvdb::FloatTree> leaves(tree);
     std::vector<std::unique_ptr<MaskLeaf>> slots(leaves.leafCount());
     tbb::parallel_for(leaves.leafRange(), [&](const auto& range) {

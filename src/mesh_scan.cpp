@@ -1,4 +1,4 @@
-// The mesher's passes over the sparse grid. Shape of every pass (OPENVDB.md §4): a
+// The mesher's passes over the sparse grid. Shape of every pass (docs/design.md §4): a
 // LeafManager range, one accessor per task, writes only to this leaf's slots. Per leaf, the
 // 10^3 voxel values from its origin (its own 8^3 plus the upper neighbours' layers) are copied
 // into a halo block at the start of each pass over it (three times in all: the passes keep no

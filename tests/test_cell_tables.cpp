@@ -1,5 +1,5 @@
 // Proof of the cut-cell tables, for every case of both modes and every edge parameter in
-// [tau, 1 - tau] (DESIGN.md §3 rule 5). Everything here is computed independently of the
+// [tau, 1 - tau] (docs/design.md §3 rule 5). Everything here is computed independently of the
 // generator: positions, the face polygons (by angle, not by walking), the fan order and the
 // inside test (winding number).
 #include "vdbmesh/cell_table_generator.h"

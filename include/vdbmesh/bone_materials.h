@@ -1,6 +1,6 @@
 /// @file bone_materials.h
 /// @brief Elastic materials per element: homogeneous, per label, or heterogeneous bone from
-/// the scan's HU at each element's centroid (DESIGN.md §7).
+/// the scan's HU at each element's centroid (docs/design.md §7).
 #pragma once
 
 #include "vdbmesh/dense_image.h"

@@ -1,5 +1,5 @@
 /// @file cell_table_generator.h
-/// @brief Derives the element tables of cut cells from the rules of DESIGN.md §3.
+/// @brief Derives the element tables of cut cells from the rules of docs/design.md §3.
 ///
 /// The generator runs in the CLI (`vdbmesh tables --write FILE`, which writes the checked-in
 /// src/cell_table/cell_tables.inc) and in the tests (which regenerate the tables in memory and

@@ -1,6 +1,6 @@
 /// @file components.h
 /// @brief Connected components of a binary mask, with the mesh's own connectivity
-/// (DESIGN.md §2): inside voxels 18-connected (faces and edges), outside voxels 6-connected.
+/// (docs/design.md §2): inside voxels 18-connected (faces and edges), outside voxels 6-connected.
 /// The mask is held as runs along x, row by row, so that a scan streamed in slices can be
 /// labelled without ever being dense (and a dense mask costs a few runs a row, not its voxels).
 #pragma once

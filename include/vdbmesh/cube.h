@@ -78,7 +78,7 @@ constexpr std::array<std::array<int, 4>, kCubeFaces> kFaceCorners = {{
 
 /// @brief The Kuhn (Freudenthal) split of a full cell into six positive tetrahedra around the
 /// diagonal from corner 0 to corner 7 (tet mode). Each face is cut on the diagonal from its
-/// lowest to its highest corner, the diagonal rule 2 of DESIGN.md §3 gives full faces of cut
+/// lowest to its highest corner, the diagonal rule 2 of docs/design.md §3 gives full faces of cut
 /// cells, so the split conforms with the cut-cell tables.
 constexpr std::array<std::array<int, 4>, 6> kKuhnTets = {{
     {0, 1, 3, 7},

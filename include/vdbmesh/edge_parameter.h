@@ -17,7 +17,7 @@ constexpr double kEdgeTau = 1e-3;
 /// @param outsideValue field value at the outside corner (< iso)
 /// @param iso          isovalue
 /// @param sdf          smooth-distortion factor in [0,1]: 0 midpoint, 1 linear interpolation
-/// @note t = (f(a) - iso) / (f(a) - f(b)), t' = 0.5 + sdf (t - 0.5), clamped (DESIGN.md §2).
+/// @note t = (f(a) - iso) / (f(a) - f(b)), t' = 0.5 + sdf (t - 0.5), clamped (docs/design.md §2).
 inline double
 edgeParameter(double insideValue, double outsideValue, double iso, double sdf)
 {

@@ -1,5 +1,5 @@
 /// @file fe_model.h
-/// @brief What turns a mesh into an FE model (DESIGN.md §7): node sets at the ends along an
+/// @brief What turns a mesh into an FE model (docs/design.md §7): node sets at the ends along an
 /// axis, element faces of the boundary, materials per element, and an optional load case.
 /// Written after the mesh in the .inp by writeMesh().
 #pragma once

@@ -1,5 +1,5 @@
 /// @file fe_sets.h
-/// @brief The FE model's sets (DESIGN.md §7): the end node sets along an axis and the boundary
+/// @brief The FE model's sets (docs/design.md §7): the end node sets along an axis and the boundary
 /// faces.
 #pragma once
 

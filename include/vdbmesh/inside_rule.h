@@ -1,5 +1,5 @@
 /// @file inside_rule.h
-/// @brief The one classification rule (DESIGN.md §2): a corner is inside when value >= iso.
+/// @brief The one classification rule (docs/design.md §2): a corner is inside when value >= iso.
 #pragma once
 
 namespace vdbmesh {

@@ -1,5 +1,5 @@
 /// @file mesh_scan.h
-/// @brief The mesher: a sparse scan and an isovalue to a volume mesh (DESIGN.md §1-§5).
+/// @brief The mesher: a sparse scan and an isovalue to a volume mesh (docs/design.md §1-§5).
 ///
 /// Stages, each a TBB-parallel pass over the leaves of the cell mask (the inside voxels
 /// dilated by one): classify every cell and count what it owns; an exclusive scan of the

@@ -7,7 +7,7 @@
 
 namespace vdbmesh {
 
-/// @brief How cells become elements (DESIGN.md §3.6).
+/// @brief How cells become elements (docs/design.md §3).
 enum class ElementMode : std::uint8_t {
     HEX_TET,          ///< the paper's: hexes inside, table tets in cut cells
     HEX_PYRAMID_TET,  ///< conforming: full faces of cut cells kept as pyramid bases

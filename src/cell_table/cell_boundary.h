@@ -1,5 +1,5 @@
 /// @file cell_boundary.h
-/// @brief The boundary of the inside part of one cell, derived from DESIGN.md §3 rules 1-3:
+/// @brief The boundary of the inside part of one cell, derived from docs/design.md §3 rules 1-3:
 /// face polygons, their fan triangulation, surface loops and inside components.
 #pragma once
 

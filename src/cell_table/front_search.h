@@ -1,6 +1,6 @@
 /// @file front_search.h
 /// @brief Steiner-free tetrahedralization of a small cell polyhedron by an advancing front
-/// with backtracking, for the components no vertex can cone (DESIGN.md §3 rule 4).
+/// with backtracking, for the components no vertex can cone (docs/design.md §3 rule 4).
 #pragma once
 
 #include "cell_boundary.h"

@@ -1,6 +1,6 @@
 /// @file fuzz_mesher.cpp
 /// @brief libFuzzer target: the mesher on small arbitrary volumes with arbitrary isovalue, SDF,
-/// mode, spacing, orientation and corner warp. Every mesh must satisfy DESIGN.md §6, checked by
+/// mode, spacing, orientation and corner warp. Every mesh must satisfy docs/design.md §6, checked by
 /// the tests' independent checker: positive volumes, no duplicate or unused node, conformity
 /// (transition faces only in hex-tet), a closed 2-manifold boundary made of edge nodes, volume
 /// equal to the enclosed volume; the same arrays with one thread as with two; and the .inp

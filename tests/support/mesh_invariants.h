@@ -1,5 +1,5 @@
 /// @file mesh_invariants.h
-/// @brief An independent checker of the mesh invariants of DESIGN.md §6, for tests: element
+/// @brief An independent checker of the mesh invariants of docs/design.md §6, for tests: element
 /// orientation, face matching (conformity), transition faces, and a closed 2-manifold boundary.
 #pragma once
 

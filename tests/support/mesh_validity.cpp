@@ -24,7 +24,7 @@ warningsOf(const VolumeMesh& mesh)
     return q.warnings;
 }
 
-// Every invariant DESIGN.md §6 asks of `mode`, on both parsed files.
+// Every invariant docs/design.md §6 asks of `mode`, on both parsed files.
 void
 expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what)
 {

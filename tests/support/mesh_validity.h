@@ -1,5 +1,5 @@
 /// @file mesh_validity.h
-/// @brief The GoogleTest expectations of DESIGN.md §6 on a written mesh (kept apart from
+/// @brief The GoogleTest expectations of docs/design.md §6 on a written mesh (kept apart from
 /// mesh_pipeline.h, which the fuzz targets link without GoogleTest).
 #pragma once
 
@@ -9,7 +9,7 @@
 
 namespace vdbmesh::test {
 
-/// @brief Every invariant DESIGN.md §6 asks of `mode`, on both parsed files, as gtest
+/// @brief Every invariant docs/design.md §6 asks of `mode`, on both parsed files, as gtest
 /// expectations reported with `what`.
 void expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what);
 

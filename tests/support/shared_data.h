@@ -1,5 +1,5 @@
 /// @file shared_data.h
-/// @brief Where the real CT samples are: $VDBMESH_SHARED_DATA, else ../shared/data beside the
+/// @brief Where the real CT samples are: $VDBMESH_SHARED_DATA, else the data folder beside the
 /// checkout. Tests that need them skip, saying why, when they are absent.
 #pragma once
 
