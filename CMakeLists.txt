@@ -78,46 +78,61 @@ find_package(CLI11 REQUIRED)
 # ---- library: everything but option parsing ------------------------------------------------
 add_library(vdbmesh_core STATIC
   # First: the longest files (vdb_trees.h), so that they do not end the build alone.
-  src/vdb_trees/float_tree.cpp
-  src/vdb_trees/mask_tree.cpp
-  src/vdb_trees/uint32_tree.cpp
-  src/atomic_file.cpp
-  src/bone_materials.cpp
-  src/boundary_faces.cpp
-  src/ccx_results.cpp
-  src/classification_grids.cpp
-  src/components.cpp
-  src/dicom_series.cpp
-  src/errors.cpp
-  src/element_quality.cpp
-  src/fe_sets.cpp
-  src/file_hash.cpp
-  src/image_filters.cpp
-  src/image_io.cpp
-  src/image_stats.cpp
-  src/inp_deck.cpp
-  src/interruption.cpp
-  src/inside_mask.cpp
-  src/label_map.cpp
-  src/label_names.cpp
-  src/load_case.cpp
-  src/load_result.cpp
-  src/load_scan.cpp
-  src/memory_budget.cpp
-  src/nifti_raw_check.cpp
-  src/nifti_slices.cpp
-  src/mesh_components.cpp
-  src/mesh_memory.cpp
-  src/mesh_quality.cpp
-  src/corner_warp.cpp
-  src/surface_index.cpp
-  src/warp_merge.cpp
-  src/mesh_elements.cpp
-  src/interior_relax.cpp
-  src/hex_split.cpp
-  src/mesh_scan.cpp
-  src/mesh_voxels.cpp
-  src/phantom.cpp
+  src/util/vdb_trees/float_tree.cpp
+  src/util/vdb_trees/mask_tree.cpp
+  src/util/vdb_trees/uint32_tree.cpp
+  src/util/atomic_file.cpp
+  src/util/errors.cpp
+  src/util/file_hash.cpp
+  src/util/interruption.cpp
+  src/util/memory_guard.cpp
+  src/util/whole_file.cpp
+  src/read/dicom_series.cpp
+  src/read/image_io.cpp
+  src/read/image_stats.cpp
+  src/read/nifti_raw_check.cpp
+  src/read/nifti_slices.cpp
+  src/read/phantom.cpp
+  src/read/read_scan.cpp
+  src/read/scan.cpp
+  src/read/stream_scan.cpp
+  src/prepare/image_filters.cpp
+  src/prepare/label_map.cpp
+  src/prepare/label_names.cpp
+  src/prepare/prepare_field.cpp
+  src/prepare/voxel_components.cpp
+  src/mesher/cell_tables.cpp
+  src/mesher/classification_grids.cpp
+  src/mesher/inside_mask.cpp
+  src/mesher/mesh_memory_guard.cpp
+  src/mesher/mesh_scan.cpp
+  src/mesher/mesh_voxels.cpp
+  src/mesh/boundary_faces.cpp
+  src/mesh/mesh_components.cpp
+  src/mesh/mesh_elements.cpp
+  src/improve/corner_warp.cpp
+  src/improve/hex_split.cpp
+  src/improve/node_relax.cpp
+  src/improve/surface_index.cpp
+  src/improve/warp_merge.cpp
+  src/fe/bone_materials.cpp
+  src/fe/fe_sets.cpp
+  src/fe/load_case.cpp
+  src/fe/quadratic_mesh.cpp
+  src/quality/element_quality.cpp
+  src/quality/mesh_quality.cpp
+  src/quality/sdf_sweep.cpp
+  src/write/vdb_file.cpp
+  src/write/vtu_compression.cpp
+  src/write/write_fe_model.cpp
+  src/write/write_gmsh.cpp
+  src/write/write_mesh.cpp
+  src/write/write_results.cpp
+  src/write/write_surface.cpp
+  src/readback/ccx_results.cpp
+  src/readback/inp_deck.cpp
+  src/readback/load_case_result.cpp
+  src/readback/vtu_mesh.cpp
   src/pipeline/check_params.cpp
   src/pipeline/fe_stage.cpp
   src/pipeline/mesh_field.cpp
@@ -126,26 +141,6 @@ add_library(vdbmesh_core STATIC
   src/pipeline/read_field.cpp
   src/pipeline/run_pipeline.cpp
   src/pipeline/write_result.cpp
-  src/prepare_field.cpp
-  src/quadratic_mesh.cpp
-  src/scan.cpp
-  src/sdf_sweep.cpp
-  src/stream_scan.cpp
-  src/write_fe_model.cpp
-  src/write_gmsh.cpp
-  src/write_mesh.cpp
-  src/write_results.cpp
-  src/write_surface.cpp
-  src/vtu_compression.cpp
-  src/vdb_file.cpp
-  src/vtu_mesh.cpp
-  src/whole_file.cpp
-  src/cell_table/cell_boundary.cpp
-  src/cell_table/cell_table_generator.cpp
-  src/cell_table/cell_tables.cpp
-  src/cell_table/exact_cell_geometry.cpp
-  src/cell_table/front_search.cpp
-  src/cell_table/render_cell_tables.cpp
 )
 target_include_directories(vdbmesh_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include> PRIVATE src)
@@ -153,7 +148,7 @@ if(VDBMESH_SANITIZE)
   # ITK 5.2's neighborhood iterators (itkConstNeighborhoodIterator.hxx, instantiated here by the
   # distance map and morphology filters) offset a null pointer, which UBSan's pointer-overflow
   # check aborts on. That is ITK's header code, not ours: only this check, only these files.
-  set_source_files_properties(src/label_map.cpp src/image_filters.cpp
+  set_source_files_properties(src/prepare/label_map.cpp src/prepare/image_filters.cpp
     PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
 endif()
 # With UBSan's object-size check, clang 14 finds even std::array's subscript and vec3.h's sub()
@@ -164,16 +159,30 @@ endif()
 if(VDBMESH_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(VDBMESH_KERNEL_INLINING -mllvm -inline-threshold=2000)
   set_source_files_properties(
-    src/boundary_faces.cpp src/components.cpp src/corner_warp.cpp src/element_quality.cpp
-    src/fe_sets.cpp src/hex_split.cpp src/interior_relax.cpp src/mesh_components.cpp
-    src/mesh_elements.cpp src/quadratic_mesh.cpp src/surface_index.cpp src/warp_merge.cpp
-    src/cell_table/cell_boundary.cpp src/cell_table/cell_table_generator.cpp
-    src/cell_table/exact_cell_geometry.cpp src/cell_table/front_search.cpp
+    src/mesh/boundary_faces.cpp src/prepare/voxel_components.cpp src/improve/corner_warp.cpp src/quality/element_quality.cpp
+    src/fe/fe_sets.cpp src/improve/hex_split.cpp src/improve/node_relax.cpp src/mesh/mesh_components.cpp
+    src/mesh/mesh_elements.cpp src/fe/quadratic_mesh.cpp src/improve/surface_index.cpp src/improve/warp_merge.cpp
+    src/tables/cell_boundary.cpp src/tables/cell_table_generator.cpp
+    src/tables/exact_cell_geometry.cpp src/tables/front_search.cpp
     PROPERTIES COMPILE_OPTIONS "${VDBMESH_KERNEL_INLINING}")
 endif()
 target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic ${VDBMESH_FUZZ_COVERAGE})
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)
+
+# ---- the cell-table generator: derives the tables of src/mesher/cell_tables.inc from their rules
+# (docs/design.md §3). `vdbmesh tables` and the tests link it; the library does not: it reads the
+# checked-in tables, which a test compares with the generator's output.
+add_library(vdbmesh_tables STATIC
+  src/tables/cell_boundary.cpp
+  src/tables/cell_table_generator.cpp
+  src/tables/exact_cell_geometry.cpp
+  src/tables/front_search.cpp
+  src/tables/render_cell_tables.cpp
+)
+target_include_directories(vdbmesh_tables
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE src)
+target_compile_options(vdbmesh_tables PRIVATE -Wall -Wextra -Wpedantic ${VDBMESH_FUZZ_COVERAGE})
 
 # ---- the one CLI binary -----------------------------------------------------------------------
 add_executable(vdbmesh
@@ -193,14 +202,14 @@ add_executable(vdbmesh
   cli/sweep_command.cpp
   cli/tables_command.cpp
 )
-target_link_libraries(vdbmesh PRIVATE vdbmesh_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vdbmesh PRIVATE vdbmesh_core vdbmesh_tables CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The sanitizers bring their own malloc, so those builds keep glibc's.
 if(VDBMESH_JEMALLOC AND NOT (VDBMESH_SANITIZE OR VDBMESH_TSAN))
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
   target_link_libraries(vdbmesh PRIVATE PkgConfig::JEMALLOC)
   target_compile_definitions(vdbmesh PRIVATE VDBMESH_WITH_JEMALLOC=1)
-  set(VDBMESH_CLI_USES_JEMALLOC ON)   # tests/test_profile.cpp checks the report says so
+  set(VDBMESH_CLI_USES_JEMALLOC ON)   # tests/cli/test_profile.cpp checks the report says so
 endif()
 target_compile_options(vdbmesh PRIVATE -Wall -Wextra -Wpedantic)
 # The CLI's files are compiled in batches (CMake's unity build): each batch parses CLI11, the
@@ -228,7 +237,8 @@ include(CMakePackageConfigHelpers)
 set_target_properties(vdbmesh_core PROPERTIES EXPORT_NAME vdbmesh)
 install(TARGETS vdbmesh_core EXPORT vdbmeshTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS vdbmesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/vdbmesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/vdbmesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN tables EXCLUDE)   # the generator's headers: its library is not installed
 set(VDBMESH_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vdbmesh)
 install(EXPORT vdbmeshTargets NAMESPACE vdbmesh:: DESTINATION ${VDBMESH_PACKAGE_DIR})
 configure_package_config_file(cmake/vdbmeshConfig.cmake.in

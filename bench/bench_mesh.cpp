@@ -1,8 +1,8 @@
 // Google Benchmark of the mesher alone (no file I/O) on the phantoms of docs/benchmarks.md.
 // Built only with -DVDBMESH_BENCH=ON; run by scripts/bench.sh, never by the tests.
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/phantom.h"
-#include "vdbmesh/scan.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/read/phantom.h"
+#include "vdbmesh/read/scan.h"
 #include "vdbmesh/vdbmesh.h"
 
 #include <benchmark/benchmark.h>

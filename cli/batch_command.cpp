@@ -5,9 +5,9 @@
 #include "output_files.h"
 #include "stage_timer.h"
 
-#include "vdbmesh/atomic_file.h"
-#include "vdbmesh/errors.h"
-#include "vdbmesh/memory_budget.h"
+#include "vdbmesh/util/atomic_file.h"
+#include "vdbmesh/util/errors.h"
+#include "vdbmesh/util/memory_guard.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

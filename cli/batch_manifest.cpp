@@ -1,7 +1,7 @@
 #include "batch_manifest.h"
 
-#include "vdbmesh/errors.h"
-#include "vdbmesh/whole_file.h"
+#include "vdbmesh/util/errors.h"
+#include "vdbmesh/util/whole_file.h"
 
 #include <nlohmann/json.hpp>
 

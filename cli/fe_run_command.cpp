@@ -3,12 +3,12 @@
 #include "output_files.h"
 #include "stage_timer.h"
 
-#include "vdbmesh/atomic_file.h"
-#include "vdbmesh/ccx_results.h"
-#include "vdbmesh/errors.h"
-#include "vdbmesh/inp_deck.h"
-#include "vdbmesh/load_result.h"
-#include "vdbmesh/write_results.h"
+#include "vdbmesh/readback/ccx_results.h"
+#include "vdbmesh/readback/inp_deck.h"
+#include "vdbmesh/readback/load_case_result.h"
+#include "vdbmesh/util/atomic_file.h"
+#include "vdbmesh/util/errors.h"
+#include "vdbmesh/write/write_results.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -107,7 +107,7 @@ runFeRun(const FeRunOptions& opt)
 
     timer.start("results");
     const CcxDat printed = readCcxDat(dat);
-    const LoadResult result = loadResult(deck, printed, dat);
+    const LoadCaseResult result = loadCaseResult(deck, printed, dat);
     writeResultsVtu(vtu, deck, readFrdNodalResults(frd));
     timer.stop();
 

@@ -1,8 +1,8 @@
 #include "info_command.h"
 
-#include "vdbmesh/dicom_series.h"
-#include "vdbmesh/image_stats.h"
-#include "vdbmesh/load_scan.h"
+#include "vdbmesh/read/dicom_series.h"
+#include "vdbmesh/read/image_stats.h"
+#include "vdbmesh/read/read_scan.h"
 
 #include <CLI/CLI.hpp>
 
@@ -61,11 +61,11 @@ runInfo(const InfoOptions& opt)
         }
         return;
     }
-    LoadOptions load;
+    ReadOptions load;
     load.seriesUid = opt.series;
     std::string what;
     if (isVdbPath(opt.input)) {
-        const Scan scan = loadScan(opt.input, load, &what);
+        const Scan scan = readScan(opt.input, load, &what);
         const auto d = scan.indexBox.dim();
         DenseImage shape;
         shape.dims = {d.x(), d.y(), d.z()};
@@ -82,7 +82,7 @@ runInfo(const InfoOptions& opt)
                   << scan.grid->background() << ")\n";
         return;
     }
-    const DenseImage image = loadImage(opt.input, load, &what);
+    const DenseImage image = readInputImage(opt.input, load, &what);
     std::cout << opt.input << " (" << what << ")\n";
     printGeometry(image);
     const ImageStats stats = computeImageStats(image);

@@ -10,11 +10,11 @@
 #include "sweep_command.h"
 #include "tables_command.h"
 
-#include "vdbmesh/errors.h"
+#include "vdbmesh/util/errors.h"
 
-#include "vdbmesh/image_io.h"
-#include "vdbmesh/interruption.h"
-#include "vdbmesh/mesh_memory.h"
+#include "vdbmesh/mesher/mesh_memory_guard.h"
+#include "vdbmesh/read/image_io.h"
+#include "vdbmesh/util/interruption.h"
 
 #include <CLI/CLI.hpp>
 
@@ -38,7 +38,7 @@ main(int argc, char** argv)
     vdbmesh::cli::addQualityCommand(app);
     vdbmesh::cli::addSweepCommand(app);
     vdbmesh::cli::addTablesCommand(app);
-    // One line on stderr and a documented exit code (include/vdbmesh/errors.h).
+    // One line on stderr and a documented exit code (include/vdbmesh/util/errors.h).
     auto fail = [](const std::exception& e, int code) {
         std::cerr << "vdbmesh: " << vdbmesh::cli::commandLineMessage(e) << "\n";
         return code;

@@ -6,13 +6,13 @@
 #include "output_files.h"
 #include "stage_timer.h"
 
-#include "vdbmesh/atomic_file.h"
-#include "vdbmesh/errors.h"
-#include "vdbmesh/load_scan.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/pipeline_report.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/pipeline/pipeline_report.h"
+#include "vdbmesh/read/read_scan.h"
+#include "vdbmesh/util/atomic_file.h"
+#include "vdbmesh/util/errors.h"
 #include "vdbmesh/vdbmesh.h"
-#include "vdbmesh/write_mesh.h"
+#include "vdbmesh/write/write_mesh.h"
 
 #include <CLI/CLI.hpp>
 

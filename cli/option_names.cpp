@@ -1,6 +1,6 @@
 #include "option_names.h"
 
-#include "vdbmesh/errors.h"
+#include "vdbmesh/util/errors.h"
 
 #include <array>
 #include <utility>

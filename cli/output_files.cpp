@@ -1,7 +1,7 @@
 #include "output_files.h"
 
-#include "vdbmesh/atomic_file.h"
-#include "vdbmesh/errors.h"
+#include "vdbmesh/util/atomic_file.h"
+#include "vdbmesh/util/errors.h"
 
 #include <fstream>
 

@@ -1,8 +1,8 @@
 #include "phantom_command.h"
 
-#include "vdbmesh/image_io.h"
-#include "vdbmesh/load_scan.h"
-#include "vdbmesh/phantom.h"
+#include "vdbmesh/read/image_io.h"
+#include "vdbmesh/read/phantom.h"
+#include "vdbmesh/read/read_scan.h"
 
 #include <CLI/CLI.hpp>
 

@@ -2,11 +2,11 @@
 
 #include "output_files.h"
 
-#include "vdbmesh/atomic_file.h"
-#include "vdbmesh/errors.h"
-#include "vdbmesh/inp_deck.h"
-#include "vdbmesh/mesh_quality.h"
-#include "vdbmesh/vtu_mesh.h"
+#include "vdbmesh/quality/mesh_quality.h"
+#include "vdbmesh/readback/inp_deck.h"
+#include "vdbmesh/readback/vtu_mesh.h"
+#include "vdbmesh/util/atomic_file.h"
+#include "vdbmesh/util/errors.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

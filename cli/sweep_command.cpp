@@ -3,10 +3,10 @@
 #include "output_files.h"
 #include "stage_timer.h"
 
-#include "vdbmesh/atomic_file.h"
-#include "vdbmesh/errors.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/sdf_sweep.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/quality/sdf_sweep.h"
+#include "vdbmesh/util/atomic_file.h"
+#include "vdbmesh/util/errors.h"
 #include "vdbmesh/vdbmesh.h"
 
 #include <CLI/CLI.hpp>

@@ -1,7 +1,7 @@
 #include "tables_command.h"
 
-#include "vdbmesh/cell_table_generator.h"
-#include "vdbmesh/whole_file.h"
+#include "vdbmesh/tables/cell_table_generator.h"
+#include "vdbmesh/util/whole_file.h"
 
 #include <CLI/CLI.hpp>
 
@@ -85,7 +85,7 @@ addTablesCommand(CLI::App& app)
     cmd->add_option("--write", opt->writePath, "Write the tables as C++ source to FILE")
         ->type_name("FILE");
     cmd->add_option("--check", opt->checkPath,
-           "Fail unless FILE equals the generated tables (e.g. src/cell_table/cell_tables.inc)")
+           "Fail unless FILE equals the generated tables (e.g. src/mesher/cell_tables.inc)")
         ->type_name("FILE");
     cmd->callback([opt]() {
         const int rc = runTables(*opt);

@@ -1,7 +1,7 @@
 // The library in one call: `mesh_file INPUT OUTPUT [ISO]` meshes a scan with the defaults of
 // `vdbmesh mesh` and writes the mesh in the format of OUTPUT's extension, the same bytes as
 // `vdbmesh mesh INPUT -o OUTPUT --iso ISO`.
-#include "vdbmesh/errors.h"
+#include "vdbmesh/util/errors.h"
 #include "vdbmesh/vdbmesh.h"
 
 #include <cstdlib>

@@ -12,38 +12,38 @@ add_executable(vdbmesh_tests
   support/random_bumps.cpp
   support/run_command.cpp
   support/temp_dir.cpp
-  test_cube.cpp
-  test_cell_tables.cpp
-  test_cell_assembly.cpp
-  test_batch.cpp
-  test_calculix.cpp
-  test_cli.cpp
-  test_corner_warp.cpp
-  test_interior_relax.cpp
-  test_edge_parameter.cpp
-  test_exchange_formats.cpp
-  test_element_quality.cpp
-  test_faults.cpp
-  test_fe_deck.cpp
-  test_fe_results.cpp
-  test_fe_study.cpp
-  test_fe_torsion.cpp
-  test_label_maps.cpp
-  test_mesh_invariants.cpp
-  test_mesh_quality.cpp
-  test_mesh_scan.cpp
-  test_pipeline.cpp
-  test_prepare_field.cpp
-  test_profile.cpp
-  test_quadratic_mesh.cpp
-  test_scan_input.cpp
-  test_sdf_sweep.cpp
-  test_stream_scan.cpp
-  test_errors.cpp
+  mesher/test_cube.cpp
+  mesher/test_cell_tables.cpp
+  mesher/test_cell_assembly.cpp
+  cli/test_batch.cpp
+  fe/test_calculix.cpp
+  cli/test_cli.cpp
+  improve/test_corner_warp.cpp
+  improve/test_node_relax.cpp
+  mesher/test_edge_parameter.cpp
+  write/test_exchange_formats.cpp
+  quality/test_element_quality.cpp
+  cli/test_faults.cpp
+  fe/test_fe_deck.cpp
+  fe/test_fe_results.cpp
+  fe/test_fe_study.cpp
+  fe/test_fe_torsion.cpp
+  prepare/test_label_map.cpp
+  mesher/test_mesh_invariants.cpp
+  quality/test_mesh_quality.cpp
+  mesher/test_mesh_scan.cpp
+  pipeline/test_pipeline.cpp
+  prepare/test_prepare_field.cpp
+  cli/test_profile.cpp
+  fe/test_quadratic_mesh.cpp
+  read/test_scan_input.cpp
+  quality/test_sdf_sweep.cpp
+  read/test_stream_scan.cpp
+  util/test_errors.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core ${ITK_LIBRARIES} nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
+target_link_libraries(vdbmesh_tests PRIVATE vdbmesh_core vdbmesh_tables ${ITK_LIBRARIES} nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_options(vdbmesh_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(vdbmesh_tests PRIVATE
   VDBMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

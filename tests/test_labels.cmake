@@ -21,14 +21,14 @@ set(vdbmesh_fe_cases
 set(vdbmesh_cli_cases
   "^Batch\\." "^BatchManifest\\." "^Cli\\." "^Faults\\." "^Profile\\." "^QualityCommand\\."
   "^ClassificationGrids\\." "^CompressedVtu\\." "^ExchangeFormatsOrder\\." "^Modes/ExchangeFormats\\."
-  "^LabelMaps\\." "^CornerWarp\\.CommandLineOption$" "^InteriorRelax\\.CommandLineOption$"
+  "^LabelMaps\\." "^CornerWarp\\.CommandLineOption$" "^NodeRelax\\.CommandLineOption$"
   "^FeModel\\.IslandsAreRefusedForADeck$" "^PrepareField\\.SharedL3ScanBecomesOneSolid$"
   "^ScanInput\\.(BrokenInputFailsClearlyWithBoundedMemory|DicomSeriesLandsWhereItsHeadersSay|PermutedNiftiLandsWhereItsAffineSays)$"
   "^SdfSweep\\.CommandWritesCsvAndPlot$" "^Pipeline\\.ExampleEqualsTheCliByteForByte$" "^StreamScan\\.MeshCommandWritesTheSameFileStreamedOrNot$")
 set(vdbmesh_exhaustive_cases "^CellTables\\." "^CellAssembly\\.EveryPairOfFaceAdjacentCells$")
 set(vdbmesh_slow_cases
   "^MeshScan\\.(RandomIntegerVolumesWithTies|OutputIsByteIdenticalForAnyThreadCount|AnalyticShapesInEveryModeAndSdf)$"
-  "^CellAssembly\\.RandomBlocksOfEightCells$" "^InteriorRelax\\.RandomVolumesStayValidWithTheirBoundary$"
+  "^CellAssembly\\.RandomBlocksOfEightCells$" "^NodeRelax\\.RandomVolumesStayValidWithTheirBoundary$"
   "^CornerWarp\\.RandomVolumesStayValid$")
 
 include("${CMAKE_CURRENT_LIST_DIR}/test_costs.cmake")

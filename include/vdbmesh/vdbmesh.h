@@ -9,16 +9,16 @@
 ///     vdbmesh::writeResult("L3.inp", r, params);
 #pragma once
 
-#include "vdbmesh/corner_warp.h"
-#include "vdbmesh/dense_image.h"
-#include "vdbmesh/fe_model.h"
-#include "vdbmesh/inp_dialect.h"
-#include "vdbmesh/interior_relax.h"
-#include "vdbmesh/mesh_quality.h"
-#include "vdbmesh/pipeline_stage.h"
-#include "vdbmesh/prepare_report.h"
-#include "vdbmesh/scan_geometry.h"
-#include "vdbmesh/volume_mesh.h"
+#include "vdbmesh/fe/fe_model.h"
+#include "vdbmesh/improve/corner_warp.h"
+#include "vdbmesh/improve/node_relax.h"
+#include "vdbmesh/mesh/volume_mesh.h"
+#include "vdbmesh/pipeline/pipeline_stage.h"
+#include "vdbmesh/prepare/prepare_report.h"
+#include "vdbmesh/quality/mesh_quality.h"
+#include "vdbmesh/read/dense_image.h"
+#include "vdbmesh/read/scan_geometry.h"
+#include "vdbmesh/write/inp_dialect.h"
 
 #include <array>
 #include <cstdint>
@@ -67,7 +67,7 @@ constexpr double kDefaultRelaxShift = 0.09;
 
 struct PipelineParams
 {
-    /// Reading the scan (load_scan.h, stream_scan.h).
+    /// Reading the scan (read_scan.h, stream_scan.h).
     struct Read
     {
         /// DICOM: the series to read, UID or number in `info`'s list; empty: the largest.
@@ -133,7 +133,7 @@ struct PipelineParams
         bool allowEmpty = false;
     } mesh;
 
-    /// What improves the mesh after the mesher (corner_warp.h, interior_relax.h).
+    /// What improves the mesh after the mesher (corner_warp.h, node_relax.h).
     struct Improve
     {
         /// Corner warp distance as a fraction of an edge, in [0, kMaxWarpAlpha]; 0: off.
@@ -231,7 +231,7 @@ struct PipelineResult
     VolumeMesh mesh;
     FeModel model;
     CornerWarpReport warp;
-    InteriorRelaxReport relax;
+    NodeRelaxReport relax;
     /// Elements per connected component, largest first.
     std::vector<std::uint64_t> components;
     std::optional<MeshQuality> quality;

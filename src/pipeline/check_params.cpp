@@ -2,8 +2,8 @@
 // The mesher's, the warp's and the relaxation's ranges are theirs (checkMeshParams).
 #include "vdbmesh/vdbmesh.h"
 
-#include "vdbmesh/errors.h"
-#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/util/errors.h"
 
 namespace vdbmesh {
 

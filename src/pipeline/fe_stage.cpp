@@ -1,13 +1,13 @@
 // The FE stage of vdbmesh.h: sets and surfaces always, materials and a load case when asked;
 // then the checks the model needs (one component under a load) and the quality summary.
-#include "pipeline_stages.h"
+#include "pipeline/pipeline_stages.h"
 
-#include "vdbmesh/bone_materials.h"
-#include "vdbmesh/errors.h"
-#include "vdbmesh/fe_sets.h"
-#include "vdbmesh/label_names.h"
-#include "vdbmesh/load_case.h"
-#include "vdbmesh/mesh_components.h"
+#include "vdbmesh/fe/bone_materials.h"
+#include "vdbmesh/fe/fe_sets.h"
+#include "vdbmesh/fe/load_case.h"
+#include "vdbmesh/mesh/mesh_components.h"
+#include "vdbmesh/prepare/label_names.h"
+#include "vdbmesh/util/errors.h"
 
 #include <cmath>
 #include <map>

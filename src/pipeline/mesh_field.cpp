@@ -1,13 +1,13 @@
 // The mesh stage of vdbmesh.h: the mesher with its improvements, then what the elements carry.
-#include "pipeline_stages.h"
+#include "pipeline/pipeline_stages.h"
 
-#include "vdbmesh/classification_grids.h"
-#include "vdbmesh/errors.h"
-#include "vdbmesh/label_map.h"
-#include "vdbmesh/memory_budget.h"
-#include "vdbmesh/mesh_memory.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/quadratic_mesh.h"
+#include "vdbmesh/fe/quadratic_mesh.h"
+#include "vdbmesh/mesher/classification_grids.h"
+#include "vdbmesh/mesher/mesh_memory_guard.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/prepare/label_map.h"
+#include "vdbmesh/util/errors.h"
+#include "vdbmesh/util/memory_guard.h"
 
 #include <sstream>
 

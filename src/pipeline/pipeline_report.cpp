@@ -1,6 +1,6 @@
-#include "vdbmesh/pipeline_report.h"
+#include "vdbmesh/pipeline/pipeline_report.h"
 
-#include "vdbmesh/mesh_scan.h"
+#include "vdbmesh/mesher/mesh_scan.h"
 
 #include <cmath>
 #include <map>

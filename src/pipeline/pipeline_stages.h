@@ -2,7 +2,7 @@
 /// @brief The stages vdbmesh.h's entry points run, one function each, in the order they run.
 #pragma once
 
-#include "vdbmesh/scan.h"
+#include "vdbmesh/read/scan.h"
 #include "vdbmesh/vdbmesh.h"
 
 #include <cstdint>

@@ -1,6 +1,6 @@
-#include "vdbmesh/pipeline_stage.h"
+#include "vdbmesh/pipeline/pipeline_stage.h"
 
-#include "vdbmesh/errors.h"
+#include "vdbmesh/util/errors.h"
 
 namespace vdbmesh {
 

@@ -1,14 +1,14 @@
 // Reading the scan and preparing the field the mesher meshes (vdbmesh.h's read and prepare
 // stages).
-#include "pipeline_stages.h"
+#include "pipeline/pipeline_stages.h"
 
-#include "vdbmesh/errors.h"
-#include "vdbmesh/image_filters.h"
-#include "vdbmesh/image_io.h"
-#include "vdbmesh/label_map.h"
-#include "vdbmesh/label_names.h"
-#include "vdbmesh/load_scan.h"
-#include "vdbmesh/stream_scan.h"
+#include "vdbmesh/prepare/image_filters.h"
+#include "vdbmesh/prepare/label_map.h"
+#include "vdbmesh/prepare/label_names.h"
+#include "vdbmesh/read/image_io.h"
+#include "vdbmesh/read/read_scan.h"
+#include "vdbmesh/read/stream_scan.h"
+#include "vdbmesh/util/errors.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,7 +85,7 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
 {
     const auto& prepare = params.prepare;
     progress.start(Stage::READ);
-    LoadOptions load;
+    ReadOptions load;
     load.seriesUid = params.read.series;
     load.resampleSlices = params.read.resampleSlices;
     result.inputPath = path;
@@ -100,7 +100,7 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
         if (params.fe.boneMaterials)
             throw ParameterError(
                 "fe.boneMaterials", "", "{fe.boneMaterials} needs a scan image (not .vdb)");
-        field.scan = loadScan(path, load, &result.inputDescription);
+        field.scan = readScan(path, load, &result.inputDescription);
     } else if (streamsInput(path, params)) {
         // Slice by slice into the grid, cleaned up there: the same mesh without the dense image.
         StreamedScan streamed = streamScan(path, cleanUpParams(prepare, prepare.iso), progress);
@@ -110,7 +110,7 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
         result.preparedIso = prepare.iso;
         result.inputDescription = "image file";
     } else {
-        DenseImage image = loadImage(path, load, &result.inputDescription);
+        DenseImage image = readInputImage(path, load, &result.inputDescription);
         return prepareImage(std::move(image), params, progress, result);
     }
     noteScan(field.scan, result);

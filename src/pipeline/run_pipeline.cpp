@@ -1,10 +1,10 @@
 // vdbmesh.h's entry points: the pipeline's stages in the order they run.
-#include "pipeline_stages.h"
+#include "pipeline/pipeline_stages.h"
 
-#include "vdbmesh/file_hash.h"
-#include "vdbmesh/label_names.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/sdf_sweep.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/prepare/label_names.h"
+#include "vdbmesh/quality/sdf_sweep.h"
+#include "vdbmesh/util/file_hash.h"
 
 #include <tbb/info.h>
 #include <tbb/task_arena.h>

@@ -2,9 +2,9 @@
 // and the input's digest, which may still be running when the write starts.
 #include "vdbmesh/vdbmesh.h"
 
-#include "vdbmesh/label_names.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/write_mesh.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/prepare/label_names.h"
+#include "vdbmesh/write/write_mesh.h"
 
 #include <sstream>
 

@@ -5,8 +5,8 @@
 
 #include "fuzz_file.h"
 
-#include "vdbmesh/ccx_results.h"
-#include "vdbmesh/errors.h"
+#include "vdbmesh/readback/ccx_results.h"
+#include "vdbmesh/util/errors.h"
 
 extern "C" int
 LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

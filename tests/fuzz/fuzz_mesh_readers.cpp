@@ -6,10 +6,10 @@
 
 #include "fuzz_file.h"
 
-#include "vdbmesh/errors.h"
-#include "vdbmesh/inp_deck.h"
-#include "vdbmesh/mesh_quality.h"
-#include "vdbmesh/vtu_mesh.h"
+#include "vdbmesh/quality/mesh_quality.h"
+#include "vdbmesh/readback/inp_deck.h"
+#include "vdbmesh/readback/vtu_mesh.h"
+#include "vdbmesh/util/errors.h"
 
 extern "C" int
 LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

@@ -14,12 +14,12 @@
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
 
-#include "vdbmesh/errors.h"
-#include "vdbmesh/inp_deck.h"
-#include "vdbmesh/mesh_quality.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/scan.h"
-#include "vdbmesh/write_mesh.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/quality/mesh_quality.h"
+#include "vdbmesh/read/scan.h"
+#include "vdbmesh/readback/inp_deck.h"
+#include "vdbmesh/util/errors.h"
+#include "vdbmesh/write/write_mesh.h"
 
 #include <tbb/global_control.h>
 

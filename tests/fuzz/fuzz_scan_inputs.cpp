@@ -6,14 +6,14 @@
 /// chooses the path.
 
 #include "fuzz_file.h"
-#include "nifti_raw_check.h"
+#include "read/nifti_raw_check.h"
 
-#include "vdbmesh/errors.h"
-#include "vdbmesh/image_io.h"
-#include "vdbmesh/label_names.h"
-#include "vdbmesh/load_scan.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/sdf_sweep.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/prepare/label_names.h"
+#include "vdbmesh/quality/sdf_sweep.h"
+#include "vdbmesh/read/image_io.h"
+#include "vdbmesh/read/read_scan.h"
+#include "vdbmesh/util/errors.h"
 
 #include <cmath>
 
@@ -28,7 +28,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
             case 0: {
                 const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".nii");
                 vdbmesh::detail::checkNiftiRaw(path);
-                const vdbmesh::DenseImage image = vdbmesh::loadImage(path, {});
+                const vdbmesh::DenseImage image = vdbmesh::readInputImage(path, {});
                 if (image.values.size() != image.voxelCount()) __builtin_trap();
                 break;
             }

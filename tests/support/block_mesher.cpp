@@ -1,8 +1,8 @@
 #include "support/block_mesher.h"
 
-#include "vdbmesh/cell_tables.h"
-#include "vdbmesh/cube.h"
-#include "vdbmesh/edge_parameter.h"
+#include "vdbmesh/mesher/cell_tables.h"
+#include "vdbmesh/mesher/cube.h"
+#include "vdbmesh/mesher/edge_parameter.h"
 
 #include <unordered_map>
 

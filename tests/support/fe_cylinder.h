@@ -5,8 +5,8 @@
 
 #include "support/temp_dir.h"
 
-#include "vdbmesh/ccx_results.h"
-#include "vdbmesh/inp_deck.h"
+#include "vdbmesh/readback/ccx_results.h"
+#include "vdbmesh/readback/inp_deck.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
 #include "support/mesh_files.h"
 
-#include "vdbmesh/whole_file.h"
+#include "vdbmesh/util/whole_file.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,6 +1,6 @@
 #include "support/mesh_pipeline.h"
 
-#include "vdbmesh/scan.h"
+#include "vdbmesh/read/scan.h"
 
 namespace vdbmesh::test {
 

@@ -4,9 +4,9 @@
 
 #include "support/mesh_files.h"
 
-#include "vdbmesh/dense_image.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/write_mesh.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/read/dense_image.h"
+#include "vdbmesh/write/write_mesh.h"
 
 #include <string>
 

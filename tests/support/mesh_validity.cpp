@@ -3,9 +3,9 @@
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 
-#include "vdbmesh/mesh_quality.h"
-#include "vdbmesh/mesh_scan.h"
-#include "vdbmesh/write_mesh.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/quality/mesh_quality.h"
+#include "vdbmesh/write/write_mesh.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>

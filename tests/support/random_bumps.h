@@ -3,7 +3,7 @@
 /// fields of a few bumps, whose surfaces cross the lattice near its points again and again.
 #pragma once
 
-#include "vdbmesh/dense_image.h"
+#include "vdbmesh/read/dense_image.h"
 
 #include <random>
 

@@ -1,0 +1,73 @@
+/// @file mesh_quality.h
+/// @brief The quality summary of a whole mesh (`vdbmesh quality`, and after every `mesh`):
+/// counts per element type, volume, the range and a histogram of each measure, error and
+/// warning elements, and face conformity.
+#pragma once
+
+#include "vdbmesh/mesh/volume_mesh.h"
+#include "vdbmesh/quality/element_quality.h"
+#include "vdbmesh/readback/inp_deck.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vdbmesh {
+
+/// @brief Any mesh as corner lists: quadratic elements by their corners (their mid-edge nodes
+/// do not change these measures when they sit at the midpoints, as vdbmesh writes them).
+struct CornerMesh
+{
+    std::vector<double> nodes;  ///< x, y, z
+    std::vector<ElementShape> shapes;
+    std::vector<std::array<std::uint32_t, 8>> corners;  ///< 4, 5 or 8 used
+    std::vector<std::uint8_t> typeOf;                   ///< per element: its index in typeNames
+    std::vector<std::string> typeNames;                 ///< the element types: C3D4, C3D10, ...
+
+    /// @brief Appends an element of type `typeName` (at most 256 types in all).
+    void add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners,
+        const std::string& typeName);
+};
+
+CornerMesh cornerMeshOf(const VolumeMesh& mesh);
+/// @brief A C3D8 or C3D20 whose top face is one node is read as a pyramid (CalculiX's form).
+CornerMesh cornerMeshOf(const InpDeck& deck);
+
+struct MeasureRange
+{
+    double min = 0, max = 0, mean = 0;
+    std::vector<std::uint64_t> histogram;  ///< equal bins over [lo, hi]; the ends take the rest
+    double lo = 0, hi = 1;
+};
+
+struct TypeQuality
+{
+    std::string type;
+    std::uint64_t elements = 0, errors = 0, warnings = 0, strictWarnings = 0;
+    double volume = 0;
+    MeasureRange scaledJacobian, minDihedral, maxDihedral, minFaceAngle, maxFaceAngle, edgeRatio,
+        radiusRatio, shapeFactor;
+};
+
+struct MeshQuality
+{
+    std::vector<TypeQuality> types;  ///< by type name, ascending
+    std::uint64_t elements = 0, errors = 0, warnings = 0, strictWarnings = 0;
+    double volume = 0;
+    /// Conformity: faces of one element (boundary), of two (interior), of more (never valid),
+    /// and hex faces that meet two triangles instead of a face (hex-tet transition faces).
+    std::uint64_t boundaryFaces = 0, interiorFaces = 0, oversharedFaces = 0, transitionFaces = 0;
+    QualityCriteria criteria;
+};
+
+MeshQuality measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria = {});
+
+nlohmann::json qualityJson(const MeshQuality& q);
+
+/// @brief A fixed-width table for a terminal, one row per element type and a total.
+std::string qualityTable(const MeshQuality& q);
+
+}  // namespace vdbmesh

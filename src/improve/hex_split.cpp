@@ -1,0 +1,166 @@
+#include "improve/hex_split.h"
+
+#include "mesh/mesh_elements.h"
+#include "vdbmesh/util/vec3.h"
+
+#include "vdbmesh/mesh/element_faces.h"
+#include "vdbmesh/mesher/cube.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace vdbmesh::detail {
+
+namespace {
+
+std::array<double, 3>
+nodeAt(const VolumeMesh& mesh, std::uint32_t v)
+{
+    return {mesh.nodes[3 * std::size_t(v)], mesh.nodes[3 * std::size_t(v) + 1],
+        mesh.nodes[3 * std::size_t(v) + 2]};
+}
+
+// The hex's nodes in cell corner order (cube.h), from their lattice positions: the mesher's
+// C3D8 order depends on whether the scan's axes are mirrored, the lattice does not.
+std::array<std::uint32_t, 8>
+cellCorners(const VolumeMesh& mesh, const std::uint32_t* hex, const ScanGeometry& geometry)
+{
+    std::array<std::array<long long, 3>, 8> index;
+    std::array<long long, 3> lowest{};
+    for (int i = 0; i < 8; ++i) {
+        const auto q = geometry.worldToIndex(nodeAt(mesh, hex[i]));
+        for (int a = 0; a < 3; ++a) {
+            index[std::size_t(i)][std::size_t(a)] = std::llround(q[std::size_t(a)]);
+            lowest[std::size_t(a)] = i == 0
+                ? index[0][std::size_t(a)]
+                : std::min(lowest[std::size_t(a)], index[std::size_t(i)][std::size_t(a)]);
+        }
+    }
+    std::array<std::uint32_t, 8> cell{};
+    for (int i = 0; i < 8; ++i) {
+        const auto& p = index[std::size_t(i)];
+        const long long c = (p[0] - lowest[0]) + 2 * (p[1] - lowest[1]) + 4 * (p[2] - lowest[2]);
+        cell[std::size_t(c)] = hex[i];
+    }
+    return cell;
+}
+
+}  // namespace
+
+void
+splitHexesIntoKuhnTets(
+    VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry)
+{
+    const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
+    std::int64_t transitions = std::int64_t(mesh.transitionFaces);
+    {
+        // A face toward a hex becomes a transition unless that hex is split too; one toward a
+        // cut cell was a transition. The hex across a face holds its four nodes.
+        const MeshElements elements(mesh);
+        const NodeElements stars(elements);
+        for (std::uint64_t h = 0; h < hexes; ++h) {
+            if (!split[h]) continue;
+            const std::uint32_t* n = &mesh.hexes[8 * h];
+            for (const auto& f : kHexFaceNodes) {
+                const std::uint32_t a = n[f[0]], b = n[f[1]], c = n[f[2]], d = n[f[3]];
+                std::uint64_t other = hexes;
+                for (std::uint64_t j = stars.first[a]; j < stars.first[a + 1]; ++j) {
+                    const std::uint64_t e = stars.elements[j];
+                    if (e >= hexes || e == h) continue;
+                    const std::uint32_t* m = &mesh.hexes[8 * e];
+                    const auto holds = [m](std::uint32_t v) {
+                        return std::find(m, m + 8, v) != m + 8;
+                    };
+                    if (holds(b) && holds(c) && holds(d)) other = e;
+                }
+                if (other == hexes)
+                    --transitions;  // toward a cut cell: no longer a transition
+                else if (!split[other])
+                    ++transitions;  // toward a hex that stays
+            }
+        }
+    }
+
+    const bool labelled = !mesh.elementLabel.empty();
+    std::vector<std::int32_t> newTetLabels;
+    std::vector<std::uint32_t> keptHexes;
+    std::vector<std::uint8_t> keptHexCase;
+    std::vector<std::int32_t> keptHexLabels;
+    for (std::uint64_t h = 0; h < hexes; ++h) {
+        const std::uint32_t* n = &mesh.hexes[8 * h];
+        if (!split[h]) {
+            keptHexes.insert(keptHexes.end(), n, n + 8);
+            keptHexCase.push_back(mesh.hexCase[h]);
+            if (labelled) keptHexLabels.push_back(mesh.elementLabel[h]);
+            continue;
+        }
+        const auto cell = cellCorners(mesh, n, geometry);
+        for (const auto& k : kKuhnTets) {
+            std::array<std::uint32_t, 4> t{cell[std::size_t(k[0])], cell[std::size_t(k[1])],
+                cell[std::size_t(k[2])], cell[std::size_t(k[3])]};
+            if (detail::sixTetVolume(nodeAt(mesh, t[0]), nodeAt(mesh, t[1]), nodeAt(mesh, t[2]),
+                    nodeAt(mesh, t[3])) < 0)
+                std::swap(t[2], t[3]);  // mirrored axes
+            mesh.tets.insert(mesh.tets.end(), t.begin(), t.end());
+            mesh.tetCase.push_back(255);
+            if (labelled) newTetLabels.push_back(mesh.elementLabel[h]);
+        }
+    }
+    if (labelled) {
+        std::vector<std::int32_t> labels = std::move(keptHexLabels);
+        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes),
+            mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets));
+        labels.insert(labels.end(), newTetLabels.begin(), newTetLabels.end());
+        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets),
+            mesh.elementLabel.end());
+        mesh.elementLabel = std::move(labels);
+    }
+    mesh.hexes = std::move(keptHexes);
+    mesh.hexCase = std::move(keptHexCase);
+    mesh.transitionFaces = std::uint64_t(transitions);
+}
+
+std::uint64_t
+splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry)
+{
+    if (mesh.hexCount() == 0) return 0;
+    std::vector<bool> split(mesh.hexCount(), false);
+    {
+        const MeshElements elements(mesh);
+        const NodeElements stars(elements);
+        const std::uint64_t hexes = mesh.hexCount();
+        std::vector<std::uint8_t> warningTet(mesh.tetCount());
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()),
+            [&](const tbb::blocked_range<std::uint64_t>& r) {
+                for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
+                    warningTet[t] = isWarningElement(
+                        ElementShape::TET, elements.tetQualityOf(elements.nodes(hexes + t)));
+                }
+            });
+        for (std::uint32_t v = 0; v < mesh.cornerNodes; ++v) {
+            bool warning = false, hex = false, pyramid = false;
+            for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
+                const std::uint64_t e = stars.elements[j];
+                if (elements.isTet(e))
+                    warning = warning || warningTet[e - hexes];
+                else if (e < hexes)
+                    hex = true;
+                else
+                    pyramid = true;
+            }
+            if (!warning || !hex || pyramid) continue;
+            for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
+                if (stars.elements[j] < mesh.hexCount()) split[stars.elements[j]] = true;
+            }
+        }
+    }
+    const auto count = std::uint64_t(std::count(split.begin(), split.end(), true));
+    if (count > 0) splitHexesIntoKuhnTets(mesh, split, geometry);
+    return count;
+}
+
+}  // namespace vdbmesh::detail

@@ -1,0 +1,389 @@
+// Interior-node relaxation (node_relax.h): which nodes may move, how a star is scored,
+// and the local search for a better position.
+#include "vdbmesh/improve/node_relax.h"
+
+#include "improve/hex_split.h"
+#include "improve/surface_index.h"
+#include "mesh/face_key.h"
+#include "mesh/mesh_elements.h"
+#include "vdbmesh/util/vec3.h"
+
+#include "vdbmesh/improve/corner_warp.h"
+#include "vdbmesh/quality/element_quality.h"
+#include "vdbmesh/util/errors.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace vdbmesh {
+
+namespace {
+
+using detail::MeshElements;
+using detail::NodeElements;
+
+struct StarScore
+{
+    bool valid = true;
+    std::uint64_t warnings = 0;
+    double margin = std::numeric_limits<double>::infinity();
+
+    bool betterThan(const StarScore& o) const
+    {
+        if (!valid) return false;
+        return warnings < o.warnings || (warnings == o.warnings && margin > o.margin);
+    }
+};
+
+// The tets around one node, each with the slot the node takes in it. Their order decides only
+// how soon a scoring gives up (scoreAt): its result does not depend on it, since warnings add
+// up and the margin is a minimum.
+struct Star
+{
+    std::vector<std::uint64_t> tets;
+    std::vector<int> slot;
+
+    // Tet k first, the others in their order.
+    void toFront(std::size_t k)
+    {
+        std::rotate(
+            tets.begin(), tets.begin() + std::ptrdiff_t(k), tets.begin() + std::ptrdiff_t(k) + 1);
+        std::rotate(
+            slot.begin(), slot.begin() + std::ptrdiff_t(k), slot.begin() + std::ptrdiff_t(k) + 1);
+    }
+    // The tets by rising margin[k] (ties in their order): the worst first.
+    void sortBy(const std::vector<double>& margin)
+    {
+        order.clear();
+        for (std::size_t k = 0; k < tets.size(); ++k) order.emplace_back(margin[k], k);
+        std::sort(order.begin(), order.end());
+        sortedTets.clear();
+        sortedSlot.clear();
+        for (const auto& o : order) {
+            sortedTets.push_back(tets[o.second]);
+            sortedSlot.push_back(slot[o.second]);
+        }
+        tets.swap(sortedTets);
+        slot.swap(sortedSlot);
+    }
+
+private:
+    std::vector<std::pair<double, std::size_t>> order;
+    std::vector<std::uint64_t> sortedTets;
+    std::vector<int> sortedSlot;
+};
+
+// What a scoring saw: the tet that ended it early, or every tet's margin when it ran through.
+struct ScoreTrace
+{
+    std::size_t endedAt = 0;
+    std::vector<double> margins;
+};
+
+// The star of v when v may move: every element at v a tet, every face at v shared by two
+// tets or, with `fan`, a boundary face (all three nodes surface nodes), collected in `fan`.
+// Without `fan` a boundary face makes v immovable.
+bool
+movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32_t v, Star& star,
+    std::vector<detail::SurfaceTriangle>* fan = nullptr)
+{
+    star.tets.clear();
+    star.slot.clear();
+    if (fan) fan->clear();
+    std::vector<std::pair<detail::FaceKey, detail::SurfaceTriangle>> faces;
+    for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
+        const std::uint64_t e = stars.elements[j];
+        if (!elements.isTet(e)) return false;
+        const std::uint32_t* n = elements.nodes(e);
+        const int at = int(std::find(n, n + 4, v) - n);
+        star.tets.push_back(e);
+        star.slot.push_back(at);
+        for (int skip = 0; skip < 4; ++skip) {
+            if (skip == at) continue;  // the face opposite v is not at v
+            detail::SurfaceTriangle t{};
+            for (int i = 0, k = 0; i < 4; ++i) {
+                if (i != skip) t[std::size_t(k++)] = n[i];
+            }
+            faces.emplace_back(detail::FaceKey::of({t[0], t[1], t[2], 0}, 3), t);
+        }
+    }
+    if (star.tets.empty()) return false;
+    std::sort(
+        faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 0; i < faces.size();) {
+        std::size_t j = i + 1;
+        while (j < faces.size() && faces[j].first == faces[i].first) ++j;
+        if (j - i > 2) return false;  // a face of three tets
+        if (j - i == 1) {
+            const auto& t = faces[i].second;
+            if (!fan || !elements.surfaceNode(t[0]) || !elements.surfaceNode(t[1]) ||
+                !elements.surfaceNode(t[2]))
+                return false;
+            fan->push_back(t);
+        }
+        i = j;
+    }
+    return true;
+}
+
+// The star scored with v at p; `strict` (a new position) also demands a scaled Jacobian above
+// kMinWarpedJacobian everywhere. With `toBeat`, scoring stops (invalid) as soon as the star
+// cannot be better than it: warnings only add up and the margin only falls.
+StarScore
+scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict,
+    const StarScore* toBeat, ScoreTrace& trace)
+{
+    StarScore s;
+    trace.margins.clear();
+    const auto endAt = [&](std::size_t k) {
+        s.valid = false;
+        trace.endedAt = k;
+        return s;
+    };
+    for (std::size_t k = 0; k < star.tets.size(); ++k) {
+        const std::uint32_t* n = elements.nodes(star.tets[k]);
+        std::array<Point3, 4> corners;
+        for (int i = 0; i < 4; ++i)
+            corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
+        if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0))
+            return endAt(k);  // the cheap test first
+        const ElementQuality q = tetQuality(corners, TetMeasures::WARNING_CRITERIA);
+        if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian)))
+            return endAt(k);
+        const double margin = warningMargin(ElementShape::TET, q);
+        trace.margins.push_back(margin);
+        s.warnings += isWarningElement(ElementShape::TET, q);
+        s.margin = std::min(s.margin, margin);
+        if (toBeat &&
+            (s.warnings > toBeat->warnings ||
+                (s.warnings == toBeat->warnings && s.margin <= toBeat->margin)))
+            return endAt(k);
+    }
+    return s;
+}
+
+Point3
+along(const Point3& from, const Point3& to, double t)
+{
+    return {from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]),
+        from[2] + t * (to[2] - from[2])};
+}
+
+// Where a node may go: anywhere (interior nodes), or within `radius` of `anchor` (boundary
+// nodes, held near the SDF-1 surface).
+struct Leash
+{
+    Point3 anchor{};
+    double radius = std::numeric_limits<double>::infinity();
+
+    bool holds(const Point3& p) const
+    {
+        return std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]) <= radius;
+    }
+    Point3 clamp(const Point3& p) const
+    {
+        const double d = std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]);
+        return d <= radius ? p : along(anchor, p, radius / d);
+    }
+};
+
+// Compass steps start at this fraction of the node's mean edge (or of the leash) and halve
+// this many times.
+constexpr double kFirstCompassStep = 0.25;
+constexpr double kFirstLeashStep = 0.5;
+constexpr int kCompassHalvings = 4;
+constexpr int kCompassMoves = 12;
+
+// The best position found for v within `leash`, when it is better than v's own.
+std::optional<Point3>
+betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const Leash& leash)
+{
+    const Point3 start = elements.position(v);
+    ScoreTrace trace;
+    StarScore best = scoreAt(elements, star, start, false, nullptr, trace);
+    if (best.warnings == 0) return std::nullopt;
+    // The worst tets first, so that scoring a poor position stops early; the centroid below
+    // sums in this order.
+    star.sortBy(trace.margins);
+
+    Point3 centroid{0, 0, 0};
+    double meanEdge = 0;
+    std::size_t neighbours = 0;
+    for (std::size_t k = 0; k < star.tets.size(); ++k) {
+        const std::uint32_t* n = elements.nodes(star.tets[k]);
+        for (int i = 0; i < 4; ++i) {
+            if (i == star.slot[k]) continue;
+            const Point3 q = elements.position(n[i]);
+            for (int a = 0; a < 3; ++a) centroid[std::size_t(a)] += q[std::size_t(a)];
+            meanEdge += std::hypot(q[0] - start[0], q[1] - start[1], q[2] - start[2]);
+            ++neighbours;
+        }
+    }
+    for (double& c : centroid) c /= double(neighbours);
+    meanEdge /= double(neighbours);
+
+    // A candidate scored: taken (valid) or not. Its worst tets go first for the next one, which
+    // is usually next to it: all of them by margin when it was taken, else the tet that ended it.
+    const auto scoreCandidate = [&](const Point3& p) {
+        const StarScore s = scoreAt(elements, star, p, true, &best, trace);
+        if (s.valid) {
+            star.sortBy(trace.margins);
+        } else if (trace.endedAt > 0) {
+            star.toFront(trace.endedAt);
+        }
+        return s;
+    };
+    Point3 at = start;
+    for (const double t : {1.0, 0.5, 0.25}) {
+        const Point3 p = leash.clamp(along(start, centroid, t));
+        const StarScore s = scoreCandidate(p);
+        if (s.betterThan(best)) {
+            best = s;
+            at = p;
+        }
+    }
+    double step =
+        std::isfinite(leash.radius) ? kFirstLeashStep * leash.radius : kFirstCompassStep * meanEdge;
+    // Where the last compass move came from: scored, and worse than every later best, so
+    // stepping back there cannot be better.
+    std::optional<Point3> cameFrom;
+    for (int halvings = 0, moves = 0;
+         halvings <= kCompassHalvings && moves < kCompassMoves && best.warnings > 0;) {
+        Point3 bestHere = at;
+        bool found = false;
+        for (int axis = 0; axis < 3; ++axis) {
+            for (const double sign : {1.0, -1.0}) {
+                Point3 p = at;
+                p[std::size_t(axis)] += sign * step;
+                if (!leash.holds(p) || p == cameFrom) continue;
+                const StarScore s = scoreCandidate(p);
+                if (s.betterThan(best)) {
+                    best = s;
+                    bestHere = p;
+                    found = true;
+                }
+            }
+        }
+        if (found) {
+            cameFrom = at;
+            at = bestHere;
+            ++moves;
+        } else {
+            step *= 0.5;
+            ++halvings;
+        }
+    }
+    if (at == start) return std::nullopt;
+    return at;
+}
+
+}  // namespace
+
+void
+checkRelaxPasses(int passes)
+{
+    if (passes < 0 || passes > kMaxRelaxPasses) {
+        throw ParameterError("improve.relaxPasses", std::to_string(passes),
+            "{improve.relaxPasses} must be in [0, 10]");
+    }
+}
+
+void
+checkRelaxShift(double shiftVoxels)
+{
+    if (!(shiftVoxels >= 0.0 && shiftVoxels <= kMaxRelaxShift)) {
+        throw ParameterError("improve.relaxShift", parameterValue(shiftVoxels),
+            "{improve.relaxShift} must be in [0, 0.25]");
+    }
+}
+
+NodeRelaxReport
+relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params)
+{
+    checkRelaxPasses(params.passes);
+    checkRelaxShift(params.boundaryShift);
+    if (mesh.quadratic()) throw std::invalid_argument("cannot relax a quadratic mesh");
+    NodeRelaxReport report;
+    if (params.passes == 0) return report;
+    if (params.splitHexes)
+        report.splitHexes = detail::splitHexesAtWarningCorners(mesh, params.geometry);
+    const MeshElements elements(mesh);
+    const NodeElements stars(elements);
+    // Which tets are warning elements, kept up to date as nodes move: most nodes have none
+    // around them and are passed over without building their star.
+    std::vector<std::uint8_t> warning(mesh.tetCount());
+    const std::uint64_t hexes = mesh.hexCount();
+    auto flag = [&](std::uint64_t e) {
+        warning[e - hexes] =
+            isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(e)));
+    };
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(hexes, hexes + mesh.tetCount()),
+        [&](const tbb::blocked_range<std::uint64_t>& r) {
+            for (std::uint64_t e = r.begin(); e != r.end(); ++e) flag(e);
+        });
+    // Boundary nodes move only with a leash, and only where their new triangles meet no other
+    // part of the boundary (surface_index.h): the anchors are where they start.
+    const bool boundary = params.boundaryShift > 0.0;
+    const std::uint64_t firstEdge = mesh.cornerNodes, lastEdge = mesh.cornerNodes + mesh.edgeNodes;
+    std::optional<detail::SurfaceIndex> surface;
+    std::vector<Point3> anchors;
+    double radius = 0.0;
+    if (boundary) {
+        surface.emplace(mesh, params.geometry);
+        for (std::uint64_t v = firstEdge; v < lastEdge; ++v)
+            anchors.push_back(elements.position(std::uint32_t(v)));
+        const auto& h = params.geometry.spacing;
+        radius = params.boundaryShift * std::cbrt(std::abs(h[0] * h[1] * h[2]));
+    }
+    Star star;
+    std::vector<detail::SurfaceTriangle> fan;
+    for (int pass = 0; pass < params.passes; ++pass) {
+        params.progress.checkCancel();
+        ++report.passes;
+        std::uint64_t moves = 0;
+        const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;
+        for (std::uint64_t node = 0; node < last; ++node) {
+            const auto v = std::uint32_t(node);
+            bool near = false;
+            for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1] && !near; ++j) {
+                near = elements.isTet(stars.elements[j]) && warning[stars.elements[j] - hexes];
+            }
+            const bool onBoundary = node >= firstEdge;
+            if (!near || !movableStar(elements, stars, v, star, onBoundary ? &fan : nullptr))
+                continue;
+            ++report.candidates;
+            const Leash leash = onBoundary ? Leash{anchors[node - firstEdge], radius} : Leash{};
+            const std::optional<Point3> to = betterPosition(elements, star, v, leash);
+            if (!to) continue;
+            if (onBoundary) {
+                const Point3 from = elements.position(v);
+                elements.setPosition(v, *to);
+                const auto holdsV = [v](const detail::SurfaceTriangle& t) {
+                    return t[0] == v || t[1] == v || t[2] == v;
+                };
+                if (surface->crosses(fan, holdsV)) {
+                    elements.setPosition(v, from);
+                    continue;
+                }
+                for (const auto& t : fan) surface->add(t);  // indexed where they are now
+                ++report.boundaryMoves;
+            } else {
+                elements.setPosition(v, *to);
+            }
+            ++moves;
+            for (std::uint64_t e : star.tets) flag(e);
+        }
+        report.moves += moves;
+        if (moves == 0) break;
+    }
+    return report;
+}
+
+}  // namespace vdbmesh

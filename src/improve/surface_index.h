@@ -1,0 +1,55 @@
+// The mesh's boundary triangles, bucketed by lattice cell, so that a warp (corner_warp.cpp)
+// can check that the triangles it creates meet no other part of the surface. With every
+// element positive, an embedded boundary surface is what rules out elements overlapping
+// elsewhere (the mesh's covering number is the winding number of its boundary).
+#pragma once
+
+#include "vdbmesh/mesh/volume_mesh.h"
+#include "vdbmesh/read/scan_geometry.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+namespace vdbmesh::detail {
+
+using SurfaceTriangle = std::array<std::uint32_t, 3>;
+
+class SurfaceIndex
+{
+public:
+    /// Indexes the boundary triangles of `mesh` (faces of one tet whose nodes are all edge nodes).
+    SurfaceIndex(const VolumeMesh& mesh, const ScanGeometry& geometry);
+
+    /// Registers a triangle created by a warp.
+    void add(const SurfaceTriangle& t);
+
+    /// Whether some triangle of `fan` meets a registered triangle, or another triangle of
+    /// `fan`, anywhere but at the vertices and edges they share. Registered triangles for which
+    /// `stale` is true (they hold a node that a warp removed or moved) are skipped.
+    bool crosses(const std::vector<SurfaceTriangle>& fan,
+        const std::function<bool(const SurfaceTriangle&)>& stale) const;
+
+private:
+    std::array<double, 3> position(std::uint32_t v) const;
+    template<typename Fn>
+    void forEachCell(const SurfaceTriangle& t, Fn&& fn) const;
+
+    const VolumeMesh& mMesh;
+    ScanGeometry mGeometry;
+    std::vector<SurfaceTriangle> mTriangles;
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>>
+        mCells;                                // lattice cell -> triangles
+    mutable std::vector<std::uint32_t> mSeen;  // per triangle: the last query that tested it
+    mutable std::uint32_t mVisit = 0;
+};
+
+/// @brief Whether triangles `a` and `b` (node ids, positions from `at`) meet anywhere but at
+/// the vertices they share. Conservative: touching counts as meeting. Triangles sharing two
+/// vertices are taken as meeting only when they fold onto each other.
+bool trianglesMeet(const SurfaceTriangle& a, const SurfaceTriangle& b,
+    const std::function<std::array<double, 3>(std::uint32_t)>& at);
+
+}  // namespace vdbmesh::detail

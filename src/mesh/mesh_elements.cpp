@@ -1,0 +1,18 @@
+#include "mesh/mesh_elements.h"
+
+namespace vdbmesh::detail {
+
+NodeElements::NodeElements(const MeshElements& mesh) : first(mesh.mesh().nodeCount() + 1, 0)
+{
+    for (std::uint64_t e = 0; e < mesh.count(); ++e) {
+        for (int i = 0; i < mesh.size(e); ++i) ++first[mesh.nodes(e)[i] + 1];
+    }
+    for (std::size_t v = 0; v + 1 < first.size(); ++v) first[v + 1] += first[v];
+    elements.resize(first.back());
+    std::vector<std::uint64_t> fill(first.begin(), first.end() - 1);
+    for (std::uint64_t e = 0; e < mesh.count(); ++e) {
+        for (int i = 0; i < mesh.size(e); ++i) elements[fill[mesh.nodes(e)[i]]++] = e;
+    }
+}
+
+}  // namespace vdbmesh::detail

@@ -1,0 +1,544 @@
+#include "vdbmesh/quality/mesh_quality.h"
+
+#include "mesh/face_key.h"
+
+#include <nlohmann/json.hpp>
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <numeric>
+
+namespace vdbmesh {
+
+namespace {
+
+struct Histogram
+{
+    double lo, hi;
+    int bins;
+};
+
+// The ranges the histograms cover (values outside land in the end bins).
+constexpr Histogram kJacobian{-1, 1, 20}, kAngle{0, 180, 18}, kEdgeRatio{1, 11, 10},
+    kRadiusRatio{1, 6, 10}, kShape{0, 1, 10};
+
+MeasureRange
+startRange(const Histogram& h)
+{
+    MeasureRange r;
+    r.min = INFINITY;
+    r.max = -INFINITY;
+    r.lo = h.lo;
+    r.hi = h.hi;
+    r.histogram.assign(std::size_t(h.bins), 0);
+    return r;
+}
+
+void
+add(MeasureRange& r, double v)
+{
+    r.min = std::min(r.min, v);
+    r.max = std::max(r.max, v);
+    r.mean += v;
+    const int bins = int(r.histogram.size());
+    const double t = (v - r.lo) / (r.hi - r.lo) * bins;
+    // Clamped as a double: a huge finite t does not fit an int (fuzz finding).
+    const int b = std::isfinite(t) ? int(std::clamp(std::floor(t), 0.0, double(bins - 1)))
+                                   : (t > 0 ? bins - 1 : 0);
+    ++r.histogram[std::size_t(b)];
+}
+
+nlohmann::json
+rangeJson(const MeasureRange& r)
+{
+    auto finite = [](double v) {
+        return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    };
+    return {{"min", finite(r.min)}, {"max", finite(r.max)}, {"mean", finite(r.mean)},
+        {"histogram", r.histogram}, {"histogram_range", {r.lo, r.hi}}};
+}
+
+// Faces of each shape as corner positions (ABAQUS order).
+const std::vector<std::vector<int>>&
+facesOf(ElementShape s)
+{
+    static const std::vector<std::vector<int>> tet = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+    static const std::vector<std::vector<int>> pyramid = {
+        {0, 1, 2, 3}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+    static const std::vector<std::vector<int>> hex = {
+        {0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+    return s == ElementShape::TET ? tet : s == ElementShape::PYRAMID ? pyramid : hex;
+}
+
+using Corners = std::array<std::uint32_t, 4>;
+
+std::size_t
+cornerCount(ElementShape s)
+{
+    return s == ElementShape::TET ? 4 : s == ElementShape::PYRAMID ? 5 : 8;
+}
+
+// Face `f` (of facesOf) of element `e`, its corners in the face's cyclic order; a triangle's
+// fourth is ~0u.
+Corners
+faceCorners(const CornerMesh& mesh, std::size_t e, const std::vector<int>& f)
+{
+    Corners c{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu};
+    for (std::size_t i = 0; i < f.size(); ++i) c[i] = mesh.corners[e][std::size_t(f[i])];
+    return c;
+}
+
+// Every element's faces as keys, in the order one sort of them all would give, without that
+// sort (20 M keys for a 4 M-element mesh): counted into buckets by their smallest corner, a
+// key's leading 32 bits, then each bucket sorted on its own, in parallel. A bucket's keys are
+// sorted values, so where the threads put them within it does not matter.
+std::vector<detail::FaceKey>
+sortedFaceKeys(const CornerMesh& mesh)
+{
+    using Key = detail::FaceKey;
+    const std::size_t n = mesh.shapes.size();
+    struct Extent
+    {
+        std::uint64_t faces = 0;
+        std::uint32_t largestCorner = 0;
+    };
+    const Extent extent = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n), Extent{},
+        [&](const tbb::blocked_range<std::size_t>& r, Extent x) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                x.faces += facesOf(mesh.shapes[e]).size();
+                for (std::size_t i = 0; i < cornerCount(mesh.shapes[e]); ++i)
+                    x.largestCorner = std::max(x.largestCorner, mesh.corners[e][i]);
+            }
+            return x;
+        },
+        [](Extent a, const Extent& b) {
+            a.faces += b.faces;
+            a.largestCorner = std::max(a.largestCorner, b.largestCorner);
+            return a;
+        });
+    auto smallestCorner = [&](std::size_t e, const std::vector<int>& f) {
+        std::uint32_t m = mesh.corners[e][std::size_t(f[0])];
+        for (std::size_t i = 1; i < f.size(); ++i)
+            m = std::min(m, mesh.corners[e][std::size_t(f[i])]);
+        return m;
+    };
+    // next[b]: where bucket b's next key goes (first its count, then its start).
+    std::vector<std::atomic<std::uint64_t>> next(std::size_t(extent.largestCorner) + 2);
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                for (const auto& f : facesOf(mesh.shapes[e]))
+                    next[smallestCorner(e, f) + 1].fetch_add(1, std::memory_order_relaxed);
+            }
+        });
+    std::vector<std::uint64_t> start(next.size());
+    for (std::size_t b = 1; b < next.size(); ++b) {
+        start[b] = start[b - 1] + next[b].load(std::memory_order_relaxed);
+        next[b].store(start[b], std::memory_order_relaxed);
+    }
+    next[0].store(0, std::memory_order_relaxed);
+    std::vector<Key> keys(extent.faces);
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                for (const auto& f : facesOf(mesh.shapes[e])) {
+                    keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] =
+                        Key::of(faceCorners(mesh, e, f), int(f.size()));
+                }
+            }
+        });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, start.size() - 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t b = r.begin(); b < r.end(); ++b)
+                std::sort(keys.begin() + std::ptrdiff_t(start[b]),
+                    keys.begin() + std::ptrdiff_t(start[b + 1]));
+        });
+    return keys;
+}
+
+void
+countFaces(const CornerMesh& mesh, MeshQuality& q)
+{
+    using Key = detail::FaceKey;
+    const std::vector<Key> faces = sortedFaceKeys(mesh);
+    // Runs of equal keys, counted on the threads in chunks that begin where a run begins; each
+    // chunk keeps its single keys in order, so that joined in chunk order they stay sorted.
+    constexpr std::size_t kChunk = 1 << 16;
+    auto runBegin = [&](std::size_t i) {
+        i = std::min(i, faces.size());
+        while (i > 0 && i < faces.size() && faces[i] == faces[i - 1]) ++i;
+        return i;
+    };
+    struct Part
+    {
+        std::uint64_t boundary = 0, interior = 0, overshared = 0;
+        std::vector<Key> single;
+    };
+    std::vector<Part> parts((faces.size() + kChunk - 1) / kChunk);
+    tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t c) {
+        Part& part = parts[c];
+        const std::size_t end = runBegin((c + 1) * kChunk);
+        for (std::size_t i = runBegin(c * kChunk); i < end;) {
+            std::size_t j = i + 1;
+            while (j < faces.size() && faces[j] == faces[i]) ++j;
+            if (j - i == 1) {
+                ++part.boundary;
+                part.single.push_back(faces[i]);
+            } else if (j - i == 2) {
+                ++part.interior;
+            } else {
+                ++part.overshared;
+            }
+            i = j;
+        }
+    });
+    std::vector<Key> single;
+    for (const Part& part : parts) {
+        q.boundaryFaces += part.boundary;
+        q.interiorFaces += part.interior;
+        q.oversharedFaces += part.overshared;
+        single.insert(single.end(), part.single.begin(), part.single.end());
+    }
+    // A quad met by the two triangles of a diagonal split is a transition face, not boundary.
+    auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        return Key::of({a, b, c, 0}, 3);
+    };
+    auto unmatched = [&](const Key& k) {
+        return std::binary_search(single.begin(), single.end(), k);
+    };
+    const std::uint64_t transitions = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.shapes.size()), std::uint64_t(0),
+        [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t n) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                for (const auto& f : facesOf(mesh.shapes[e])) {
+                    if (f.size() != 4) continue;
+                    const Corners c = faceCorners(mesh, e, f);
+                    if (!unmatched(Key::of(c, 4))) continue;
+                    const bool split02 =
+                        unmatched(tri(c[0], c[1], c[2])) && unmatched(tri(c[0], c[2], c[3]));
+                    const bool split13 =
+                        unmatched(tri(c[1], c[2], c[3])) && unmatched(tri(c[1], c[3], c[0]));
+                    n += split02 || split13;
+                }
+            }
+            return n;
+        },
+        std::plus<>());
+    q.transitionFaces += transitions;
+    q.boundaryFaces -= 3 * transitions;  // each quad and its two triangles were counted as boundary
+}
+
+}  // namespace
+
+void
+CornerMesh::add(ElementShape shape, const std::array<std::uint32_t, 8>& elementCorners,
+    const std::string& typeName)
+{
+    // Elements come in runs of one type: the last type is the usual answer.
+    std::size_t t = typeOf.empty() ? 0 : typeOf.back();
+    if (t >= typeNames.size() || typeNames[t] != typeName) {
+        t = std::size_t(
+            std::find(typeNames.begin(), typeNames.end(), typeName) - typeNames.begin());
+        if (t == typeNames.size()) {
+            if (t == 256) throw std::invalid_argument("more than 256 element types");
+            typeNames.push_back(typeName);
+        }
+    }
+    shapes.push_back(shape);
+    corners.push_back(elementCorners);
+    typeOf.push_back(std::uint8_t(t));
+}
+
+CornerMesh
+cornerMeshOf(const VolumeMesh& mesh)
+{
+    // What add() would give element by element, filled on the threads block by block: each
+    // block is one element type, named in the order the blocks come.
+    CornerMesh c;
+    c.nodes = mesh.nodes;
+    const bool q = mesh.quadratic();
+    struct Block
+    {
+        const std::vector<std::uint32_t>& connectivity;
+        std::size_t count;
+        ElementShape shape;
+        const char* type;
+    };
+    const Block blocks[] = {{mesh.hexes, 8, ElementShape::HEX, q ? "C3D20R" : "C3D8"},
+        {mesh.tets, 4, ElementShape::TET, q ? "C3D10" : "C3D4"},
+        {mesh.pyramids, 5, ElementShape::PYRAMID, q ? "C3D20R (pyramid)" : "C3D5"}};
+    std::size_t n = 0;
+    for (const Block& b : blocks) n += b.connectivity.size() / b.count;
+    c.shapes.resize(n);
+    c.corners.resize(n);
+    c.typeOf.resize(n);
+    std::size_t first = 0;
+    for (const Block& b : blocks) {
+        const std::size_t elements = b.connectivity.size() / b.count;
+        if (elements == 0) continue;
+        const auto type = std::uint8_t(c.typeNames.size());
+        c.typeNames.push_back(b.type);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, elements),
+            [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                    c.shapes[first + e] = b.shape;
+                    std::copy_n(
+                        &b.connectivity[e * b.count], b.count, c.corners[first + e].begin());
+                    c.typeOf[first + e] = type;
+                }
+            });
+        first += elements;
+    }
+    return c;
+}
+
+CornerMesh
+cornerMeshOf(const InpDeck& deck)
+{
+    CornerMesh c;
+    c.nodes = deck.nodes;
+    for (const auto& block : deck.elements) {
+        const int n = block.type->nodes;
+        for (std::size_t e = 0; e < block.ids.size(); ++e) {
+            const std::uint32_t* k = &block.connectivity[e * std::size_t(n)];
+            std::array<std::uint32_t, 8> corners{};
+            ElementShape shape;
+            std::string name = block.type->name;
+            if (n == 4 || n == 10) {
+                shape = ElementShape::TET;
+                std::copy(k, k + 4, corners.begin());
+            } else if (n == 5) {
+                shape = ElementShape::PYRAMID;
+                std::copy(k, k + 5, corners.begin());
+            } else if (k[4] == k[5] && k[4] == k[6] && k[4] == k[7]) {
+                shape = ElementShape::PYRAMID;  // collapsed brick: judged by the pyramid's own map
+                std::copy(k, k + 5, corners.begin());
+                name += " (pyramid)";
+            } else {
+                shape = ElementShape::HEX;
+                std::copy(k, k + 8, corners.begin());
+            }
+            c.add(shape, corners, name);
+        }
+    }
+    return c;
+}
+
+namespace {
+
+std::vector<TypeQuality>
+startTypes(const CornerMesh& mesh)
+{
+    std::vector<TypeQuality> types(mesh.typeNames.size());
+    for (std::size_t i = 0; i < types.size(); ++i) {
+        TypeQuality& t = types[i];
+        t.type = mesh.typeNames[i];
+        t.scaledJacobian = startRange(kJacobian);
+        t.minDihedral = t.maxDihedral = t.minFaceAngle = t.maxFaceAngle = startRange(kAngle);
+        t.edgeRatio = startRange(kEdgeRatio);
+        t.radiusRatio = startRange(kRadiusRatio);
+        t.shapeFactor = startRange(kShape);
+    }
+    return types;
+}
+
+void
+merge(MeasureRange& into, const MeasureRange& part)
+{
+    into.min = std::min(into.min, part.min);
+    into.max = std::max(into.max, part.max);
+    into.mean += part.mean;  // a sum until measureMeshQuality divides
+    for (std::size_t b = 0; b < into.histogram.size(); ++b) into.histogram[b] += part.histogram[b];
+}
+
+void
+merge(TypeQuality& into, const TypeQuality& part)
+{
+    into.elements += part.elements;
+    into.errors += part.errors;
+    into.warnings += part.warnings;
+    into.strictWarnings += part.strictWarnings;
+    into.volume += part.volume;
+    for (auto [a, b] : {std::pair{&into.scaledJacobian, &part.scaledJacobian},
+             {&into.minDihedral, &part.minDihedral}, {&into.maxDihedral, &part.maxDihedral},
+             {&into.minFaceAngle, &part.minFaceAngle}, {&into.maxFaceAngle, &part.maxFaceAngle},
+             {&into.edgeRatio, &part.edgeRatio}, {&into.radiusRatio, &part.radiusRatio},
+             {&into.shapeFactor, &part.shapeFactor}}) {
+        merge(*a, *b);
+    }
+}
+
+}  // namespace
+
+MeshQuality
+measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
+{
+    // Fixed chunks, each summed in element order and merged in chunk order: the sums, and so
+    // the report, never depend on the threads, and no per-element record is kept.
+    constexpr std::size_t kChunk = 1 << 15;
+    const std::size_t n = mesh.shapes.size(), chunks = (n + kChunk - 1) / kChunk;
+    std::vector<std::vector<TypeQuality>> partial(chunks);
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        std::vector<TypeQuality> types = startTypes(mesh);
+        for (std::size_t e = c * kChunk; e < std::min(n, (c + 1) * kChunk); ++e) {
+            auto at = [&](int i) {
+                const std::size_t v = mesh.corners[e][std::size_t(i)];
+                return Point3{mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
+            };
+            ElementQuality m;
+            switch (mesh.shapes[e]) {
+                case ElementShape::TET:
+                    m = tetQuality({at(0), at(1), at(2), at(3)});
+                    break;
+                case ElementShape::PYRAMID:
+                    m = pyramidQuality({at(0), at(1), at(2), at(3), at(4)});
+                    break;
+                case ElementShape::HEX:
+                    m = hexQuality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)});
+                    break;
+            }
+            TypeQuality& t = types[mesh.typeOf[e]];
+            ++t.elements;
+            t.volume += m.volume;
+            const bool error = isErrorElement(m);
+            t.errors += error;
+            t.warnings += !error && isWarningElement(mesh.shapes[e], m, criteria);
+            t.strictWarnings += !error && isStrictWarningElement(mesh.shapes[e], m, criteria);
+            add(t.scaledJacobian, m.scaledJacobian);
+            add(t.minDihedral, m.minDihedral);
+            add(t.maxDihedral, m.maxDihedral);
+            add(t.minFaceAngle, m.minFaceAngle);
+            add(t.maxFaceAngle, m.maxFaceAngle);
+            add(t.edgeRatio, m.edgeRatio);
+            if (mesh.shapes[e] == ElementShape::TET) {
+                add(t.radiusRatio, m.radiusRatio);
+                add(t.shapeFactor, m.shapeFactor);
+            }
+        }
+        partial[c] = std::move(types);
+    });
+    MeshQuality q;
+    q.criteria = criteria;
+    std::vector<TypeQuality> byType = startTypes(mesh);
+    for (const auto& types : partial) {
+        for (std::size_t i = 0; i < types.size(); ++i) merge(byType[i], types[i]);
+    }
+    std::sort(byType.begin(), byType.end(),
+        [](const TypeQuality& a, const TypeQuality& b) { return a.type < b.type; });
+    for (auto& t : byType) {
+        for (MeasureRange* r : {&t.scaledJacobian, &t.minDihedral, &t.maxDihedral, &t.minFaceAngle,
+                 &t.maxFaceAngle, &t.edgeRatio}) {
+            r->mean /= double(t.elements);
+        }
+        const std::uint64_t tets = std::accumulate(
+            t.radiusRatio.histogram.begin(), t.radiusRatio.histogram.end(), std::uint64_t(0));
+        if (tets) {
+            t.radiusRatio.mean /= double(tets);
+            t.shapeFactor.mean /= double(tets);
+        }
+        q.elements += t.elements;
+        q.errors += t.errors;
+        q.warnings += t.warnings;
+        q.strictWarnings += t.strictWarnings;
+        q.volume += t.volume;
+        q.types.push_back(t);
+    }
+    countFaces(mesh, q);
+    return q;
+}
+
+nlohmann::json
+qualityJson(const MeshQuality& q)
+{
+    auto percent = [](std::uint64_t part, std::uint64_t whole) {
+        return whole ? 100.0 * double(part) / double(whole) : 0.0;
+    };
+    nlohmann::json types = nlohmann::json::array();
+    for (const auto& t : q.types) {
+        nlohmann::json row = {{"type", t.type}, {"elements", t.elements}, {"volume_mm3", t.volume},
+            {"errors", t.errors}, {"warnings", t.warnings},
+            {"warnings_percent", percent(t.warnings, t.elements)},
+            {"strict_warnings", t.strictWarnings}, {"scaled_jacobian", rangeJson(t.scaledJacobian)},
+            {"min_dihedral_deg", rangeJson(t.minDihedral)},
+            {"max_dihedral_deg", rangeJson(t.maxDihedral)},
+            {"min_face_angle_deg", rangeJson(t.minFaceAngle)},
+            {"max_face_angle_deg", rangeJson(t.maxFaceAngle)},
+            {"edge_ratio", rangeJson(t.edgeRatio)}};
+        if (t.type.rfind("C3D4", 0) == 0 || t.type.rfind("C3D10", 0) == 0) {
+            row["radius_ratio"] = rangeJson(t.radiusRatio);
+            row["shape_factor"] = rangeJson(t.shapeFactor);
+        }
+        types.push_back(row);
+    }
+    const QualityCriteria& c = q.criteria;
+    return {{"elements", q.elements}, {"volume_mm3", q.volume}, {"errors", q.errors},
+        {"warnings", q.warnings}, {"warnings_percent", percent(q.warnings, q.elements)},
+        {"strict_warnings", q.strictWarnings},
+        {"strict_warnings_percent", percent(q.strictWarnings, q.elements)}, {"types", types},
+        {"faces",
+            {{"boundary", q.boundaryFaces}, {"interior", q.interiorFaces},
+                {"overshared", q.oversharedFaces}, {"transition", q.transitionFaces}}},
+        {"criteria",
+            {{"error", "volume <= 0 or scaled Jacobian <= 0"},
+                {"warning_tet",
+                    {{"shape_factor_below", c.tetShapeFactorMin},
+                        {"face_angle_outside_deg", {c.tetFaceAngleMin, c.tetFaceAngleMax}},
+                        {"edge_ratio_above", c.edgeRatioMax}}},
+                {"warning_hex",
+                    {{"face_angle_outside_deg", {c.hexFaceAngleMin, c.hexFaceAngleMax}},
+                        {"edge_ratio_above", c.edgeRatioMax}}},
+                {"warning_pyramid",
+                    {{"face_angle_outside_deg", {c.tetFaceAngleMin, c.tetFaceAngleMax}},
+                        {"edge_ratio_above", c.edgeRatioMax}}},
+                {"strict",
+                    {{"dihedral_outside_deg", {c.strictDihedralMin, c.strictDihedralMax}},
+                        {"radius_ratio_above", c.strictRadiusRatioMax},
+                        {"scaled_jacobian_below", c.strictScaledJacobianMin}}}}}};
+}
+
+std::string
+qualityTable(const MeshQuality& q)
+{
+    std::string out;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-18s %10s %12s %8s %8s %8s %8s %9s %9s\n", "type",
+        "elements", "volume mm3", "min SJ", "min dih", "max dih", "errors", "warn %", "strict %");
+    out += line;
+    auto row = [&](const std::string& name, std::uint64_t n, double volume, double sj, double lo,
+                   double hi, std::uint64_t errors, std::uint64_t warnings, std::uint64_t strict) {
+        const double w = n ? 100.0 * double(warnings) / double(n) : 0,
+                     s = n ? 100.0 * double(strict) / double(n) : 0;
+        std::snprintf(line, sizeof line,
+            "%-18s %10llu %12.6g %8.3f %8.2f %8.2f %8llu %9.3f %9.3f\n", name.c_str(),
+            static_cast<unsigned long long>(n), volume, sj, lo, hi,
+            static_cast<unsigned long long>(errors), w, s);
+        out += line;
+    };
+    double sj = INFINITY, lo = INFINITY, hi = -INFINITY;
+    for (const auto& t : q.types) {
+        row(t.type, t.elements, t.volume, t.scaledJacobian.min, t.minDihedral.min,
+            t.maxDihedral.max, t.errors, t.warnings, t.strictWarnings);
+        sj = std::min(sj, t.scaledJacobian.min);
+        lo = std::min(lo, t.minDihedral.min);
+        hi = std::max(hi, t.maxDihedral.max);
+    }
+    row("all", q.elements, q.volume, sj, lo, hi, q.errors, q.warnings, q.strictWarnings);
+    std::snprintf(line, sizeof line,
+        "faces: %llu boundary, %llu interior, %llu transition, %llu shared by more than two\n",
+        static_cast<unsigned long long>(q.boundaryFaces),
+        static_cast<unsigned long long>(q.interiorFaces),
+        static_cast<unsigned long long>(q.transitionFaces),
+        static_cast<unsigned long long>(q.oversharedFaces));
+    out += line;
+    return out;
+}
+
+}  // namespace vdbmesh

@@ -1,0 +1,234 @@
+// ITK is kept to this file and dicom_series.cpp: its headers are heavy and its exceptions are
+// translated here into one-line errors that name the file.
+#include "vdbmesh/read/image_io.h"
+
+#include "read/itk_image.h"
+#include "read/nifti_raw_check.h"
+
+#include "vdbmesh/util/errors.h"
+#include "vdbmesh/util/memory_guard.h"
+
+#include <itkImage.h>
+#include <itkImageFileReader.h>
+#include <itkImageFileWriter.h>
+#include <itkImageIOFactory.h>
+#include <itkImportImageFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <unistd.h>
+
+namespace vdbmesh {
+
+namespace {
+
+using FloatImage = itk::Image<float, 3>;
+namespace fs = std::filesystem;
+
+// One line of ITK's multi-line exception text: the description.
+std::string
+itkReason(const itk::ExceptionObject& e)
+{
+    std::string d = e.GetDescription();
+    while (!d.empty() && (d.back() == '\n' || d.back() == ' ')) d.pop_back();
+    const auto nl = d.find('\n');
+    return nl == std::string::npos ? d : d.substr(0, nl);
+}
+
+std::string
+dimsText(const std::vector<std::size_t>& dims)
+{
+    std::string s;
+    for (std::size_t i = 0; i < dims.size(); ++i) s += (i ? "x" : "") + std::to_string(dims[i]);
+    return s;
+}
+
+// Reads the header only and refuses what vdbmesh cannot mesh, before any voxel is allocated.
+// `heldSlices`: 0 when the whole image is read, else how many slices' worth of memory
+// (kBytesPerScanVoxel a voxel) a slice-by-slice read holds at once.
+itk::ImageIOBase::Pointer
+checkHeader(const std::string& path, std::size_t heldSlices = 0)
+{
+    auto io = itk::ImageIOFactory::CreateImageIO(
+        path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+    if (!io) throw InputError(path + ": unknown or unreadable image format");
+    io->SetFileName(path);
+    try {
+        io->ReadImageInformation();
+    } catch (const itk::ExceptionObject& e) {
+        throw InputError(path + ": cannot read the image header (" + itkReason(e) + ")");
+    }
+    std::vector<std::size_t> dims;
+    std::size_t voxels = 1;
+    for (unsigned d = 0; d < io->GetNumberOfDimensions(); ++d) {
+        dims.push_back(io->GetDimensions(d));
+        voxels *= io->GetDimensions(d);
+    }
+    if (dims.size() < 3) {
+        throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" +
+            dimsText(dims) + "); vdbmesh needs a 3D volume");
+    }
+    for (std::size_t d = 3; d < dims.size(); ++d) {
+        if (dims[d] != 1) {
+            throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" +
+                dimsText(dims) + "); vdbmesh needs one 3D volume: extract it first");
+        }
+    }
+    if (io->GetNumberOfComponents() != 1) {
+        throw InputError(path + ": has " + std::to_string(io->GetNumberOfComponents()) +
+            " components per voxel; vdbmesh needs a scalar image");
+    }
+    for (int a = 0; a < 3; ++a) {
+        const double s = io->GetSpacing(unsigned(a));
+        if (!(s > 0) || !std::isfinite(s)) {
+            std::ostringstream m;
+            m << path << ": voxel spacing along axis " << a << " is " << s
+              << "; it must be positive";
+            throw InputError(m.str());
+        }
+    }
+    if (voxels == 0) throw InputError(path + ": has no voxels (" + dimsText(dims) + ")");
+    requireMemoryFor(path, heldSlices ? std::min(voxels, dims[0] * dims[1] * heldSlices) : voxels);
+    return io;
+}
+
+void
+checkFileHeader(const std::string& path)
+{
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+    if (fs::is_directory(path, ec))
+        throw InputError(path + ": is a directory, expected an image file");
+    // niftilib (inside ITK) looks for x.nii before x.nii.gz whatever it is given, so x.nii.gz
+    // beside an x.nii would silently be read from the other file.
+    if (path.size() > 7 && path.compare(path.size() - 7, 7, ".nii.gz") == 0) {
+        const std::string twin = path.substr(0, path.size() - 3);
+        if (fs::exists(twin, ec)) {
+            throw InputError(path + ": " + fs::path(twin).filename().string() +
+                " lies beside it and ITK's NIfTI reader would read that file instead; move or "
+                "rename one of them");
+        }
+    }
+    if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
+}
+
+}  // namespace
+
+void
+silenceReaderWarnings()
+{
+    itk::Object::GlobalWarningDisplayOff();
+}
+
+void
+checkFiniteValues(const std::string& what, const DenseImage& image)
+{
+    std::size_t bad = 0, first = 0;
+    for (std::size_t i = 0; i < image.values.size(); ++i) {
+        if (!std::isfinite(image.values[i])) {
+            if (bad++ == 0) first = i;
+        }
+    }
+    if (bad) {
+        const std::size_t nx = std::size_t(image.dims[0]), ny = std::size_t(image.dims[1]);
+        std::ostringstream s;
+        s << what << ": " << bad << " voxel value(s) are NaN or infinite (the first at index "
+          << first % nx << "," << (first / nx) % ny << "," << first / (nx * ny) << ")";
+        throw InputError(s.str());
+    }
+}
+
+DenseImage
+readImage(const std::string& path)
+{
+    checkFileHeader(path);
+    checkHeader(path);
+    if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
+
+    auto reader = itk::ImageFileReader<FloatImage>::New();
+    reader->SetFileName(path);
+    try {
+        reader->Update();
+    } catch (const itk::ExceptionObject& e) {
+        throw InputError(path + ": cannot read voxel data (" + itkReason(e) + ")");
+    }
+    DenseImage image = detail::fromItkImage(*reader->GetOutput());
+    checkFiniteValues(path, image);
+    return image;
+}
+
+ImageHeader
+readImageHeader(const std::string& path, std::size_t heldSlices)
+{
+    checkFileHeader(path);
+    const auto io = checkHeader(path, heldSlices);
+    // As itk::ImageFileReader::GenerateOutputInformation fills the image's geometry.
+    ImageHeader header;
+    for (unsigned a = 0; a < 3; ++a) {
+        header.dims[a] = int(io->GetDimensions(a));
+        header.geometry.origin[a] = io->GetOrigin(a);
+        header.geometry.spacing[a] = io->GetSpacing(a);
+        const std::vector<double> axis = io->GetDirection(a);
+        for (unsigned r = 0; r < 3; ++r) header.geometry.direction[3 * r + a] = axis[r];
+    }
+    return header;
+}
+
+void
+writeImage(const std::string& path, const DenseImage& image)
+{
+    auto importer = itk::ImportImageFilter<float, 3>::New();
+    itk::ImportImageFilter<float, 3>::SizeType size;
+    itk::ImportImageFilter<float, 3>::IndexType start;
+    double origin[3], spacing[3];
+    FloatImage::DirectionType direction;
+    for (int a = 0; a < 3; ++a) {
+        size[a] = itk::SizeValueType(image.dims[a]);
+        start[a] = 0;
+        origin[a] = image.geometry.origin[a];
+        spacing[a] = image.geometry.spacing[a];
+        for (int b = 0; b < 3; ++b) direction[a][b] = image.geometry.direction[3 * a + b];
+    }
+    itk::ImportImageFilter<float, 3>::RegionType region;
+    region.SetSize(size);
+    region.SetIndex(start);
+    importer->SetRegion(region);
+    importer->SetOrigin(origin);
+    importer->SetSpacing(spacing);
+    importer->SetDirection(direction);
+    importer->SetImportPointer(const_cast<float*>(image.values.data()), image.values.size(), false);
+
+    // Two-file formats (.mhd + .raw, .nhdr + .raw) name their data file in the header, so the
+    // files are written under their final names into a temporary folder beside the target and
+    // moved out when complete.
+    const fs::path target(path);
+    const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    const fs::path staging = folder /
+        (".vdbmesh-partial-" + std::to_string(::getpid()) + "-" + target.filename().string());
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    if (!fs::create_directory(staging, ec))
+        throw OutputError(
+            path + ": cannot write in " + folder.string() + " (" + ec.message() + ")");
+    auto writer = itk::ImageFileWriter<FloatImage>::New();
+    writer->SetFileName((staging / target.filename()).string());
+    writer->SetInput(importer->GetOutput());
+    writer->SetUseCompression(true);
+    try {
+        writer->Update();
+        for (const auto& f : fs::directory_iterator(staging))
+            fs::rename(f.path(), folder / f.path().filename());
+    } catch (const itk::ExceptionObject& e) {
+        fs::remove_all(staging, ec);
+        throw OutputError(path + ": cannot write image (" + itkReason(e) + ")");
+    } catch (const fs::filesystem_error& e) {
+        fs::remove_all(staging, ec);
+        throw OutputError(
+            path + ": cannot move the written image into place (" + e.code().message() + ")");
+    }
+    fs::remove_all(staging, ec);
+}
+
+}  // namespace vdbmesh

@@ -1,0 +1,47 @@
+/// @file nifti_slices.h
+/// @brief A NIfTI-1 file's voxels, one z-slice at a time, as the floats ITK's reader would
+/// give. Why not ITK: ITK 5.2's NiftiImageIO cannot stream (CanStreamRead() is false), so any
+/// region read holds the whole image. This reads through zlib, sequentially, .nii and .nii.gz
+/// alike, and makes the data checks of nifti_raw_check.h on the way.
+#pragma once
+
+#include "read/nifti_raw_check.h"
+
+#include <zlib.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vdbmesh::detail {
+
+class NiftiSliceReader
+{
+public:
+    /// @brief Opens `path` and checks its header as checkNiftiHeader() does.
+    /// @throw InputError naming the file.
+    explicit NiftiSliceReader(const std::string& path);
+
+    /// @brief False for a voxel type or scaling this does not convert bit for bit as ITK
+    /// does (complex, RGB, 64-bit integers; scaled 32-bit integers): read the image whole then.
+    bool convertible() const { return convertible_; }
+    const std::array<int, 3>& dims() const { return layout_.dims; }
+
+    /// @brief The next slice, nx * ny values, x fastest. Values are not checked for NaN or
+    /// infinity here: the caller's own pass over every voxel does that (stream_scan.cpp), on
+    /// the threads, rather than this serial reader a second time.
+    /// @throw InputError naming the file: data truncated.
+    void readSlice(float* out);
+
+private:
+    std::string path_;
+    std::unique_ptr<gzFile_s, int (*)(gzFile)> file_;
+    NiftiLayout layout_;
+    bool convertible_ = false;
+    bool rescale_ = false;
+    int nextSlice_ = 0;
+    std::vector<unsigned char> raw_;
+};
+
+}  // namespace vdbmesh::detail

@@ -1,0 +1,27 @@
+/// @file exchange_writers.h
+/// @brief The exchange formats writeMesh() dispatches to besides .inp and .vtu: Gmsh .msh 4.1
+/// binary (write_gmsh.cpp), and the boundary surface as binary STL and PLY
+/// (write_surface.cpp). All little-endian, as the formats require (and as the hosts we build
+/// for are).
+#pragma once
+
+#include "util/text_output.h"
+
+#include "vdbmesh/mesh/volume_mesh.h"
+#include "vdbmesh/write/write_mesh.h"
+
+namespace vdbmesh::detail {
+
+void writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
+void writeStl(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
+void writePly(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
+
+/// @brief The bytes of `value` as they are in memory.
+template<typename T>
+void
+putRaw(TextOutput& out, const T& value)
+{
+    out.put(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+}  // namespace vdbmesh::detail

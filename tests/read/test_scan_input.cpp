@@ -1,0 +1,434 @@
+// Scans in: every format reads the same values at the same world points, DICOM and the shared
+// NIfTI land where their headers say (checked by code independent of the reader), and broken
+// input fails with one line, a documented exit code and no output.
+#include "support/mesh_files.h"
+#include "support/run_command.h"
+#include "support/shared_data.h"
+#include "support/temp_dir.h"
+
+#include "vdbmesh/read/image_io.h"
+#include "vdbmesh/read/phantom.h"
+#include "vdbmesh/read/read_scan.h"
+#include "vdbmesh/util/errors.h"
+
+#include <gtest/gtest.h>
+#include <itkGDCMImageIO.h>
+#include <itkGDCMSeriesFileNames.h>
+#include <itkImage.h>
+#include <itkImageFileReader.h>
+#include <itkImageFileWriter.h>
+#include <sys/resource.h>
+#include <zlib.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace vdbmesh::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+DenseImage
+formatPhantom()
+{
+    PhantomParams p;
+    p.shape = PhantomShape::SPHERE;
+    p.dims = {20, 18, 16};
+    p.spacing = {{0.75, 0.5, 1.25}};  // exact in float32 headers (NIfTI)
+    p.radius = 5.0;
+    p.origin = {{-10.5, 20.25, -800.0}};
+    p.direction = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
+    return makePhantom(p);
+}
+
+TEST(ScanInput, EveryFormatReadsTheSameValuesAtTheSameWorldPoints)
+{
+    TempDir dir;
+    const DenseImage truth = formatPhantom();
+    for (const char* ext : {".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".vdb"}) {
+        // Not phantom.nii.gz beside phantom.nii: that pair is refused (ITK would read the .nii).
+        const std::string path = dir.file(
+            std::string(std::strcmp(ext, ".nii.gz") == 0 ? "phantom-gz" : "phantom") + ext);
+        if (isVdbPath(path)) {
+            writeVdb(path, denseToScan(truth));
+        } else {
+            writeImage(path, truth);
+        }
+        const Scan scan = readScan(path, {});
+        ASSERT_EQ(scan.indexBox, openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(19, 17, 15)))
+            << ext;
+        auto acc = scan.grid->getConstAccessor();
+        for (int k = 0; k < 16; ++k)
+            for (int j = 0; j < 18; ++j)
+                for (int i = 0; i < 20; ++i) {
+                    ASSERT_EQ(
+                        acc.getValue(openvdb::Coord(i, j, k)), truth.values[truth.index(i, j, k)])
+                        << ext;
+                }
+        for (auto c : {std::array<double, 3>{0, 0, 0}, {19, 17, 15}, {3.5, 2.25, 7}}) {
+            const auto a = scan.geometry.indexToWorld(c[0], c[1], c[2]);
+            const auto b = truth.geometry.indexToWorld(c[0], c[1], c[2]);
+            for (int x = 0; x < 3; ++x) EXPECT_NEAR(a[x], b[x], 1e-9) << ext;
+        }
+    }
+}
+
+TEST(ScanInput, IntegerVoxelTypesAreRead)
+{
+    TempDir dir;
+    using ShortImage = itk::Image<short, 3>;
+    auto image = ShortImage::New();
+    ShortImage::SizeType size;
+    size[0] = 6, size[1] = 5, size[2] = 4;
+    image->SetRegions(size);
+    image->Allocate();
+    short v = -1024;
+    for (itk::ImageRegionIterator<ShortImage> it(image, image->GetLargestPossibleRegion());
+         !it.IsAtEnd(); ++it)
+        it.Set(v += 7);
+    auto writer = itk::ImageFileWriter<ShortImage>::New();
+    writer->SetFileName(dir.file("int16.nii.gz"));
+    writer->SetInput(image);
+    writer->Update();
+    const DenseImage read = readImage(dir.file("int16.nii.gz"));
+    ASSERT_EQ(read.voxelCount(), 120u);
+    EXPECT_EQ(read.values.front(), -1017.0f);
+    EXPECT_EQ(read.values.back(), float(-1024 + 7 * 120));
+}
+
+// ---- geometry against headers read by independent code --------------------------------------
+
+struct Box
+{
+    std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    void add(const std::array<double, 3>& p)
+    {
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], p[a]);
+            hi[a] = std::max(hi[a], p[a]);
+        }
+    }
+};
+
+Box
+meshBox(const std::string& inp)
+{
+    Box b;
+    for (const auto& n : readInp(inp).mesh.nodes) b.add(n);
+    return b;
+}
+
+void
+expectBoxesWithin(const Box& mesh, const Box& voxels, const std::array<double, 3>& tolerance,
+    const std::string& what)
+{
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(mesh.lo[a], voxels.lo[a], tolerance[a]) << what << " axis " << a;
+        EXPECT_NEAR(mesh.hi[a], voxels.hi[a], tolerance[a]) << what << " axis " << a;
+    }
+}
+
+std::vector<double>
+numbers(const std::string& s)
+{
+    std::vector<double> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, '\\')) out.push_back(std::stod(item));
+    return out;
+}
+
+TEST(ScanInput, DicomSeriesLandsWhereItsHeadersSay)
+{
+    VDBMESH_REQUIRE_SHARED(dicom, "totalseg-ct-dicom/dicom");
+    TempDir dir;
+    const auto info = runCommand(cliPath() + " info '" + dicom + "'", dir.path().string());
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_NE(info.out.find("20 slices of 512 x 512"), std::string::npos) << info.out;
+    const double iso = 400;
+    const auto run =
+        runCommand(cliPath() + " mesh '" + dicom + "' --iso 400 --min-volume 0 -o m.inp -q",
+            dir.path().string());
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+
+    // Independent: physical points from ImagePositionPatient, ImageOrientationPatient and
+    // PixelSpacing of every slice; voxel values through GDCM's decoder, in HU.
+    Box voxels;
+    std::array<double, 3> spacing{};
+    for (const auto& e : fs::directory_iterator(dicom)) {
+        auto io = itk::GDCMImageIO::New();
+        using Slice = itk::Image<float, 2>;
+        auto reader = itk::ImageFileReader<Slice>::New();
+        reader->SetImageIO(io);
+        reader->SetFileName(e.path().string());
+        reader->Update();
+        std::string ipp, iop, ps;
+        ASSERT_TRUE(io->GetValueFromTag("0020|0032", ipp) &&
+            io->GetValueFromTag("0020|0037", iop) && io->GetValueFromTag("0028|0030", ps));
+        const auto p = numbers(ipp), o = numbers(iop), s = numbers(ps);
+        spacing = {s[1], s[0], 2.0};
+        const Slice* img = reader->GetOutput();
+        const auto size = img->GetLargestPossibleRegion().GetSize();
+        const float* v = img->GetBufferPointer();
+        for (std::size_t r = 0; r < size[1]; ++r) {
+            for (std::size_t c = 0; c < size[0]; ++c) {
+                if (v[r * size[0] + c] < iso) continue;
+                // DICOM: column index steps along the row direction by the column spacing.
+                voxels.add({p[0] + c * s[1] * o[0] + r * s[0] * o[3],
+                    p[1] + c * s[1] * o[1] + r * s[0] * o[4],
+                    p[2] + c * s[1] * o[2] + r * s[0] * o[5]});
+            }
+        }
+    }
+    expectBoxesWithin(meshBox(dir.file("m.inp")), voxels, spacing, "DICOM");
+}
+
+// Reads a .nii.gz with zlib: header fields, the sform, and int16 voxels.
+struct RawNifti
+{
+    int dims[3];
+    float srow[3][4];
+    std::vector<std::int16_t> voxels;
+};
+
+RawNifti
+readNiftiInt16(const std::string& path)
+{
+    gzFile f = gzopen(path.c_str(), "rb");
+    std::vector<char> header(352);
+    gzread(f, header.data(), 352);
+    RawNifti n;
+    std::int16_t dim[8], datatype;
+    float voxOffset;
+    std::memcpy(dim, header.data() + 40, 16);
+    std::memcpy(&datatype, header.data() + 70, 2);
+    std::memcpy(&voxOffset, header.data() + 108, 4);
+    std::memcpy(n.srow, header.data() + 280, 48);
+    EXPECT_EQ(datatype, 4) << "expected int16";
+    for (int a = 0; a < 3; ++a) n.dims[a] = dim[a + 1];
+    gzseek(f, long(voxOffset), SEEK_SET);
+    n.voxels.resize(std::size_t(n.dims[0]) * n.dims[1] * n.dims[2]);
+    gzread(f, n.voxels.data(), unsigned(n.voxels.size() * 2));
+    gzclose(f);
+    return n;
+}
+
+TEST(ScanInput, PermutedNiftiLandsWhereItsAffineSays)
+{
+    VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
+    TempDir dir;
+    const auto info = runCommand(cliPath() + " info '" + ct + "'", dir.path().string());
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_NE(info.out.find("P-I-R"), std::string::npos) << info.out;
+    ASSERT_EQ(runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 -o lps.inp -q",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    ASSERT_EQ(
+        runCommand(cliPath() + " mesh '" + ct + "' --iso 250 --min-volume 0 --ras -o ras.inp -q",
+            dir.path().string())
+            .exitCode,
+        0);
+
+    const RawNifti n = readNiftiInt16(ct);
+    Box ras, lps;
+    for (int k = 0; k < n.dims[2]; ++k)
+        for (int j = 0; j < n.dims[1]; ++j)
+            for (int i = 0; i < n.dims[0]; ++i) {
+                if (n.voxels[std::size_t(i) +
+                        std::size_t(n.dims[0]) * (j + std::size_t(n.dims[1]) * k)] < 250)
+                    continue;
+                std::array<double, 3> p;
+                for (int r = 0; r < 3; ++r)
+                    p[r] = n.srow[r][0] * i + n.srow[r][1] * j + n.srow[r][2] * k + n.srow[r][3];
+                ras.add(p);
+                lps.add({-p[0], -p[1], p[2]});  // NIfTI's world is RAS; ITK's is LPS
+            }
+    expectBoxesWithin(meshBox(dir.file("lps.inp")), lps, {1.5, 1.5, 1.5}, "LPS");
+    expectBoxesWithin(meshBox(dir.file("ras.inp")), ras, {1.5, 1.5, 1.5}, "RAS");
+}
+
+// ---- broken input --------------------------------------------------------------------------
+
+std::size_t
+visibleFiles(const TempDir& dir, const std::string& keep)
+{
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir.path())) {
+        const std::string name = e.path().filename().string();
+        if (!isCommandCapture(name) && name.rfind(keep, 0) != 0) ++n;
+    }
+    return n;
+}
+
+void
+patchFile(const std::string& path, std::size_t offset, const void* bytes, std::size_t n)
+{
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(std::streamoff(offset));
+    f.write(static_cast<const char*>(bytes), std::streamsize(n));
+}
+
+struct BrokenCase
+{
+    std::string name;  // input file or directory, made inside "in_" names
+    std::string args;  // extra arguments
+    int exitCode;
+    std::string message;  // a phrase the error must contain
+};
+
+TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
+{
+    TempDir dir;
+    DenseImage good = formatPhantom();
+    writeImage(dir.file("in_good.nii"), good);
+    const auto size = fs::file_size(dir.file("in_good.nii"));
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_truncated.nii"));
+    fs::resize_file(dir.file("in_truncated.nii"), size / 2);
+    // NIfTI-1 header: dim[1..3] at byte 42, pixdim[1] at byte 80.
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_huge.nii"));
+    const std::int16_t huge[3] = {32000, 32000, 32000};
+    patchFile(dir.file("in_huge.nii"), 42, huge, sizeof huge);
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_zero_spacing.nii"));
+    const float zero = 0.0f, nan = std::nanf("");
+    patchFile(dir.file("in_zero_spacing.nii"), 80, &zero, 4);
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_nan_spacing.nii"));
+    patchFile(dir.file("in_nan_spacing.nii"), 80, &nan, 4);
+    // vox_offset (byte 108) far beyond any file: once allocated as a skip buffer (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_far_offset.nii"));
+    const float farOffset = 1e30f;
+    patchFile(dir.file("in_far_offset.nii"), 108, &farOffset, 4);
+    // Float data (datatype 16) with bitpix (byte 72) 1 and dims that fit in memory but not in
+    // the file: sized by bitpix (0 bytes a voxel) the data looked present, and ITK allocated by
+    // the datatype before finding it short (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_bitpix_lies.nii"));
+    const std::int16_t big[3] = {1000, 1000, 100}, bitpix1 = 1;
+    patchFile(dir.file("in_bitpix_lies.nii"), 42, big, sizeof big);
+    patchFile(dir.file("in_bitpix_lies.nii"), 72, &bitpix1, 2);
+    // A negative dimension, which niftilib reads as 1, beside two large ones (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_negative_dim.nii"));
+    const std::int16_t negativeDim[3] = {20483, -1, 11375};
+    patchFile(dir.file("in_negative_dim.nii"), 42, negativeDim, sizeof negativeDim);
+    // A NaN in the sform (srow_x[0], byte 280): ITK's reader aborted the process (fuzz finding).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_nan_sform.nii"));
+    patchFile(dir.file("in_nan_sform.nii"), 280, &nan, 4);
+    // The same with a wrong sizeof_hdr, which niftilib accepts: the checks must still run.
+    fs::copy_file(dir.file("in_nan_sform.nii"), dir.file("in_nan_sform_bad_size.nii"));
+    const std::int32_t badSize = 0x0300015c;
+    patchFile(dir.file("in_nan_sform_bad_size.nii"), 0, &badSize, 4);
+    {
+        std::ofstream(dir.file("in_negative_spacing.mha"))
+            << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementSpacing = -1 1 1\n"
+               "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"
+            << std::string(32, '\0');
+        std::ofstream(dir.file("in_unknown.xyz")) << "not an image";
+    }
+    // x.nii.gz beside x.nii: ITK's reader reads x.nii, whichever name it is given.
+    writeImage(dir.file("in_twin.nii.gz"), good);
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_twin.nii"));
+    DenseImage withNan = good;
+    withNan.values[123] = std::nanf("");
+    writeImage(dir.file("in_nan_values.nii.gz"), withNan);
+    {
+        auto img2 = itk::Image<float, 2>::New();
+        itk::Image<float, 2>::SizeType s2;
+        s2[0] = 8, s2[1] = 8;
+        img2->SetRegions(s2);
+        img2->Allocate(true);
+        auto w2 = itk::ImageFileWriter<itk::Image<float, 2>>::New();
+        w2->SetFileName(dir.file("in_2d.nii"));
+        w2->SetInput(img2);
+        w2->Update();
+        auto img4 = itk::Image<float, 4>::New();
+        itk::Image<float, 4>::SizeType s4;
+        s4[0] = 4, s4[1] = 4, s4[2] = 4, s4[3] = 3;
+        img4->SetRegions(s4);
+        img4->Allocate(true);
+        auto w4 = itk::ImageFileWriter<itk::Image<float, 4>>::New();
+        w4->SetFileName(dir.file("in_4d.nii"));
+        w4->SetInput(img4);
+        w4->Update();
+    }
+    fs::create_directory(dir.file("in_empty_dir"));
+
+    std::vector<BrokenCase> cases = {
+        {"in_missing.nii.gz", "", EXIT_INPUT, "no such file"},
+        {"in_unknown.xyz", "", EXIT_INPUT, "unknown"},
+        {"in_truncated.nii", "", EXIT_INPUT, "in_truncated.nii"},
+        {"in_huge.nii", "", EXIT_INPUT, "GiB"},
+        {"in_zero_spacing.nii", "", EXIT_INPUT, "spacing"},
+        {"in_nan_spacing.nii", "", EXIT_INPUT, "spacing"},
+        {"in_far_offset.nii", "", EXIT_INPUT, "impossibly large"},
+        {"in_nan_sform.nii", "", EXIT_INPUT, "orientation"},
+        {"in_nan_sform_bad_size.nii", "", EXIT_INPUT, "orientation"},
+        {"in_bitpix_lies.nii", "", EXIT_INPUT, "truncated"},
+        {"in_negative_dim.nii", "", EXIT_INPUT, "truncated"},
+        {"in_negative_spacing.mha", "", EXIT_INPUT, "spacing"},
+        {"in_nan_values.nii.gz", "", EXIT_INPUT, "NaN"},
+        {"in_twin.nii.gz", "", EXIT_INPUT, "in_twin.nii lies beside it"},
+        {"in_2d.nii", "", EXIT_INPUT, "2D"},
+        {"in_4d.nii", "", EXIT_INPUT, "4D"},
+        {"in_empty_dir", "", EXIT_INPUT, "empty"},
+        {"in_good.nii", "--iso 99999", EXIT_EMPTY_MESH, "nothing to mesh"},
+        {"in_good.nii", "--iso -99999", EXIT_EMPTY_MESH, "minimum"},
+        {"in_good.nii", "--sdf 3", EXIT_USAGE, "sdf"},
+    };
+    if (const std::string dicom = sharedData("totalseg-ct-dicom/dicom"); !dicom.empty()) {
+        fs::create_directory(dir.file("in_gap"));
+        std::vector<fs::path> slices;
+        for (const auto& e : fs::directory_iterator(dicom)) slices.push_back(e.path());
+        std::sort(slices.begin(), slices.end());
+        for (std::size_t i = 0; i < slices.size(); ++i) {
+            if (i != 9) fs::copy_file(slices[i], dir.path() / "in_gap" / slices[i].filename());
+        }
+        cases.push_back({"in_gap", "", EXIT_INPUT, "missing"});
+    }
+    for (const auto& c : cases) {
+        const auto r = runCommand(
+            cliPath() + " mesh " + c.name + " " + c.args + " -o out.inp --report out.json",
+            dir.path().string());
+        if (std::getenv("VDBMESH_SHOW_ERRORS")) std::cout << r.exitCode << " " << r.err;
+        EXPECT_EQ(r.exitCode, c.exitCode) << c.name << " " << c.args << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": " << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
+        if (c.exitCode == EXIT_INPUT) {
+            EXPECT_NE(r.err.find(c.name), std::string::npos) << c.name << ": " << r.err;
+        }
+        EXPECT_EQ(visibleFiles(dir, "in_"), 0u) << c.name << " left output behind";
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory alone exceeds the bound
+        EXPECT_LT(r.maxRssKb / 1024, 200) << c.name << ": peak RSS, MiB";
+#endif
+    }
+
+    // --allow-empty turns the empty mesh into success.
+    const auto empty =
+        runCommand(cliPath() + " mesh in_good.nii --iso 99999 --allow-empty -o out.inp -q",
+            dir.path().string());
+    EXPECT_EQ(empty.exitCode, 0) << empty.err;
+    EXPECT_TRUE(fs::exists(dir.file("out.inp")));
+    // An output path that cannot be written fails before any work.
+    const auto unwritable = runCommand(
+        cliPath() + " mesh in_good.nii --iso 500 -o /nonexistent-dir/out.inp", dir.path().string());
+    EXPECT_EQ(unwritable.exitCode, EXIT_OUTPUT) << unwritable.err;
+    EXPECT_NE(unwritable.err.find("/nonexistent-dir/out.inp"), std::string::npos) << unwritable.err;
+    if (fs::exists(dir.file("in_gap"))) {
+        // --resample fills the gap by interpolation: 20 uniform slices at 2 mm again.
+        const auto r = runCommand(
+            cliPath() + " mesh in_gap --resample --iso 400 -o gap.inp --report gap.json -q",
+            dir.path().string());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        std::ifstream in(dir.file("gap.json"));
+        std::stringstream json;
+        json << in.rdbuf();
+        EXPECT_NE(json.str().find("resampled"), std::string::npos);
+        EXPECT_NE(json.str().find("20\n"), std::string::npos) << json.str().substr(0, 400);
+        fs::remove(dir.file("gap.inp"));
+        fs::remove(dir.file("gap.json"));
+    }
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
