@@ -13,8 +13,6 @@ namespace vdbmesh {
 
 namespace {
 
-using detail::Vec3;
-
 Vec3
 nodeAt(const VolumeMesh& mesh, std::uint32_t v)
 {

@@ -137,7 +137,7 @@ movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32
 // kMinWarpedJacobian everywhere. With `toBeat`, scoring stops (invalid) as soon as the star
 // cannot be better than it: warnings only add up and the margin only falls.
 StarScore
-scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool strict,
+scoreAt(const MeshElements& elements, const Star& star, const Vec3& p, bool strict,
     const StarScore* toBeat, ScoreTrace& trace)
 {
     StarScore s;
@@ -149,7 +149,7 @@ scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool st
     };
     for (std::size_t k = 0; k < star.tets.size(); ++k) {
         const std::uint32_t* n = elements.nodes(star.tets[k]);
-        std::array<Point3, 4> corners;
+        std::array<Vec3, 4> corners;
         for (int i = 0; i < 4; ++i)
             corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
         if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0))
@@ -169,8 +169,8 @@ scoreAt(const MeshElements& elements, const Star& star, const Point3& p, bool st
     return s;
 }
 
-Point3
-along(const Point3& from, const Point3& to, double t)
+Vec3
+along(const Vec3& from, const Vec3& to, double t)
 {
     return {from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]),
         from[2] + t * (to[2] - from[2])};
@@ -180,14 +180,14 @@ along(const Point3& from, const Point3& to, double t)
 // nodes, held near the SDF-1 surface).
 struct Leash
 {
-    Point3 anchor{};
+    Vec3 anchor{};
     double radius = std::numeric_limits<double>::infinity();
 
-    bool holds(const Point3& p) const
+    bool holds(const Vec3& p) const
     {
         return std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]) <= radius;
     }
-    Point3 clamp(const Point3& p) const
+    Vec3 clamp(const Vec3& p) const
     {
         const double d = std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]);
         return d <= radius ? p : along(anchor, p, radius / d);
@@ -202,10 +202,10 @@ constexpr int kCompassHalvings = 4;
 constexpr int kCompassMoves = 12;
 
 // The best position found for v within `leash`, when it is better than v's own.
-std::optional<Point3>
+std::optional<Vec3>
 betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const Leash& leash)
 {
-    const Point3 start = elements.position(v);
+    const Vec3 start = elements.position(v);
     ScoreTrace trace;
     StarScore best = scoreAt(elements, star, start, false, nullptr, trace);
     if (best.warnings == 0) return std::nullopt;
@@ -213,14 +213,14 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
     // sums in this order.
     star.sortBy(trace.margins);
 
-    Point3 centroid{0, 0, 0};
+    Vec3 centroid{0, 0, 0};
     double meanEdge = 0;
     std::size_t neighbours = 0;
     for (std::size_t k = 0; k < star.tets.size(); ++k) {
         const std::uint32_t* n = elements.nodes(star.tets[k]);
         for (int i = 0; i < 4; ++i) {
             if (i == star.slot[k]) continue;
-            const Point3 q = elements.position(n[i]);
+            const Vec3 q = elements.position(n[i]);
             for (int a = 0; a < 3; ++a) centroid[std::size_t(a)] += q[std::size_t(a)];
             meanEdge += std::hypot(q[0] - start[0], q[1] - start[1], q[2] - start[2]);
             ++neighbours;
@@ -231,7 +231,7 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
 
     // A candidate scored: taken (valid) or not. Its worst tets go first for the next one, which
     // is usually next to it: all of them by margin when it was taken, else the tet that ended it.
-    const auto scoreCandidate = [&](const Point3& p) {
+    const auto scoreCandidate = [&](const Vec3& p) {
         const StarScore s = scoreAt(elements, star, p, true, &best, trace);
         if (s.valid) {
             star.sortBy(trace.margins);
@@ -240,9 +240,9 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
         }
         return s;
     };
-    Point3 at = start;
+    Vec3 at = start;
     for (const double t : {1.0, 0.5, 0.25}) {
-        const Point3 p = leash.clamp(along(start, centroid, t));
+        const Vec3 p = leash.clamp(along(start, centroid, t));
         const StarScore s = scoreCandidate(p);
         if (s.betterThan(best)) {
             best = s;
@@ -253,14 +253,14 @@ betterPosition(const MeshElements& elements, Star& star, std::uint32_t v, const 
         std::isfinite(leash.radius) ? kFirstLeashStep * leash.radius : kFirstCompassStep * meanEdge;
     // Where the last compass move came from: scored, and worse than every later best, so
     // stepping back there cannot be better.
-    std::optional<Point3> cameFrom;
+    std::optional<Vec3> cameFrom;
     for (int halvings = 0, moves = 0;
          halvings <= kCompassHalvings && moves < kCompassMoves && best.warnings > 0;) {
-        Point3 bestHere = at;
+        Vec3 bestHere = at;
         bool found = false;
         for (int axis = 0; axis < 3; ++axis) {
             for (const double sign : {1.0, -1.0}) {
-                Point3 p = at;
+                Vec3 p = at;
                 p[std::size_t(axis)] += sign * step;
                 if (!leash.holds(p) || p == cameFrom) continue;
                 const StarScore s = scoreCandidate(p);
@@ -333,7 +333,7 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params)
     const bool boundary = params.boundaryShift > 0.0;
     const std::uint64_t firstEdge = mesh.cornerNodes, lastEdge = mesh.cornerNodes + mesh.edgeNodes;
     std::optional<detail::SurfaceIndex> surface;
-    std::vector<Point3> anchors;
+    std::vector<Vec3> anchors;
     double radius = 0.0;
     if (boundary) {
         surface.emplace(mesh, params.geometry);
@@ -360,10 +360,10 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params)
                 continue;
             ++report.candidates;
             const Leash leash = onBoundary ? Leash{anchors[node - firstEdge], radius} : Leash{};
-            const std::optional<Point3> to = betterPosition(elements, star, v, leash);
+            const std::optional<Vec3> to = betterPosition(elements, star, v, leash);
             if (!to) continue;
             if (onBoundary) {
-                const Point3 from = elements.position(v);
+                const Vec3 from = elements.position(v);
                 elements.setPosition(v, *to);
                 const auto holdsV = [v](const detail::SurfaceTriangle& t) {
                     return t[0] == v || t[1] == v || t[2] == v;

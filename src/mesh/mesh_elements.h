@@ -36,11 +36,11 @@ public:
         if (e < h + t) return &mMesh.tets[4 * (e - h)];
         return &mMesh.pyramids[5 * (e - h - t)];
     }
-    Point3 position(std::uint32_t v) const
+    Vec3 position(std::uint32_t v) const
     {
         return {mMesh.nodes[3 * v], mMesh.nodes[3 * v + 1], mMesh.nodes[3 * v + 2]};
     }
-    void setPosition(std::uint32_t v, const Point3& p) const
+    void setPosition(std::uint32_t v, const Vec3& p) const
     {
         std::copy(p.begin(), p.end(), &mMesh.nodes[3 * std::size_t(v)]);
     }

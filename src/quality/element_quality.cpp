@@ -18,7 +18,7 @@ using detail::norm;
 using detail::sub;
 
 double
-det(const Point3& a, const Point3& b, const Point3& c)
+det(const Vec3& a, const Vec3& b, const Vec3& c)
 {
     return dot(a, cross(b, c));
 }
@@ -59,9 +59,9 @@ struct AngleCosines
 // Cosine of the angle at vertex `at` between the directions to p and q (1, an angle of 0, if
 // an edge is degenerate).
 double
-cosineAt(const Point3& at, const Point3& p, const Point3& q)
+cosineAt(const Vec3& at, const Vec3& p, const Vec3& q)
 {
-    const Point3 u = sub(p, at), v = sub(q, at);
+    const Vec3 u = sub(p, at), v = sub(q, at);
     const double nu = norm(u), nv = norm(v);
     if (!(nu > 0 && nv > 0)) return 1;
     return std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0);
@@ -70,12 +70,12 @@ cosineAt(const Point3& at, const Point3& p, const Point3& q)
 // Cosine of the dihedral angle along edge (a, b) between the faces through p and through q:
 // the angle between p - a and q - a, both projected perpendicular to the edge.
 double
-dihedralCosine(const Point3& a, const Point3& b, const Point3& p, const Point3& q)
+dihedralCosine(const Vec3& a, const Vec3& b, const Vec3& p, const Vec3& q)
 {
-    const Point3 e = sub(b, a);
+    const Vec3 e = sub(b, a);
     const double ee = dot(e, e);
     if (!(ee > 0)) return 1;
-    Point3 u = sub(p, a), v = sub(q, a);
+    Vec3 u = sub(p, a), v = sub(q, a);
     const double fu = dot(u, e) / ee, fv = dot(v, e) / ee;
     for (int k = 0; k < 3; ++k) {
         u[k] -= fu * e[k];
@@ -88,7 +88,7 @@ dihedralCosine(const Point3& a, const Point3& b, const Point3& p, const Point3& 
 
 // det / product of lengths; 0 if an edge is degenerate.
 double
-cornerJacobian(const Point3& e1, const Point3& e2, const Point3& e3)
+cornerJacobian(const Vec3& e1, const Vec3& e2, const Vec3& e3)
 {
     const double l = norm(e1) * norm(e2) * norm(e3);
     return l > 0 ? det(e1, e2, e3) / l : 0.0;
@@ -96,7 +96,7 @@ cornerJacobian(const Point3& e1, const Point3& e2, const Point3& e3)
 
 template<std::size_t N>
 void
-faceAngles(AngleCosines& a, const std::array<Point3, N>& polygon)
+faceAngles(AngleCosines& a, const std::array<Vec3, N>& polygon)
 {
     for (std::size_t i = 0; i < N; ++i)
         a.face(cosineAt(polygon[i], polygon[(i + 1) % N], polygon[(i + N - 1) % N]));
@@ -104,7 +104,7 @@ faceAngles(AngleCosines& a, const std::array<Point3, N>& polygon)
 
 template<std::size_t N, std::size_t E>
 double
-edgeRatio(const std::array<Point3, N>& p, const int (&edges)[E][2])
+edgeRatio(const std::array<Vec3, N>& p, const int (&edges)[E][2])
 {
     double lo = 1e300, hi = 0;
     for (const auto& e : edges) {
@@ -116,7 +116,7 @@ edgeRatio(const std::array<Point3, N>& p, const int (&edges)[E][2])
 }
 
 double
-tetVolume(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
+tetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
     return det(sub(b, a), sub(c, a), sub(d, a)) / 6.0;
 }
@@ -128,7 +128,7 @@ struct TetEdgeLengths
 {
     double l[4][4];
 
-    explicit TetEdgeLengths(const std::array<Point3, 4>& p)
+    explicit TetEdgeLengths(const std::array<Vec3, 4>& p)
     {
         for (int i = 0; i < 4; ++i) {
             l[i][i] = 0;
@@ -139,7 +139,7 @@ struct TetEdgeLengths
 
 // cosineAt with the lengths of (at, p) and (at, q) given.
 double
-cosineAt(const Point3& at, const Point3& p, const Point3& q, double nu, double nv)
+cosineAt(const Vec3& at, const Vec3& p, const Vec3& q, double nu, double nv)
 {
     if (!(nu > 0 && nv > 0)) return 1;
     return std::clamp(dot(sub(p, at), sub(q, at)) / (nu * nv), -1.0, 1.0);
@@ -148,13 +148,13 @@ cosineAt(const Point3& at, const Point3& p, const Point3& q, double nu, double n
 }  // namespace
 
 ElementQuality
-tetQuality(const std::array<Point3, 4>& p, TetMeasures measures)
+tetQuality(const std::array<Vec3, 4>& p, TetMeasures measures)
 {
     const bool all = measures == TetMeasures::ALL;
     ElementQuality q;
     AngleCosines angles;
     const TetEdgeLengths edge(p);
-    const Point3 a = sub(p[1], p[0]), b = sub(p[2], p[0]), c = sub(p[3], p[0]);
+    const Vec3 a = sub(p[1], p[0]), b = sub(p[2], p[0]), c = sub(p[3], p[0]);
     const double d = det(a, b, c);
     q.volume = d / 6.0;
     // Corners with their edges in the order that makes det positive for a positive tet.
@@ -170,7 +170,7 @@ tetQuality(const std::array<Point3, 4>& p, TetMeasures measures)
     // The faces, all wound the same way, so the angle between two faces along their common edge
     // is 180 degrees minus the angle between their normals: six dihedrals from four normals.
     const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
-    std::array<Point3, 4> normal;
+    std::array<Vec3, 4> normal;
     std::array<double, 4> length;
     double area = 0;
     for (int i = 0; i < 4; ++i) {
@@ -198,8 +198,8 @@ tetQuality(const std::array<Point3, 4>& p, TetMeasures measures)
     }
     q.edgeRatio = shortest > 0 ? longest / shortest : INFINITY;
     // Circumradius from the edges at p0; inradius 3V / area.
-    Point3 num{0, 0, 0};
-    const Point3 bc = cross(b, c), ca = cross(c, a), ab = cross(a, b);
+    Vec3 num{0, 0, 0};
+    const Vec3 bc = cross(b, c), ca = cross(c, a), ab = cross(a, b);
     for (int k = 0; k < 3; ++k) num[k] = dot(a, a) * bc[k] + dot(b, b) * ca[k] + dot(c, c) * ab[k];
     if (d != 0 && area > 0) {
         const double R = norm(num) / (2.0 * std::abs(d));
@@ -217,20 +217,20 @@ tetQuality(const std::array<Point3, 4>& p, TetMeasures measures)
 }
 
 ElementQuality
-pyramidQuality(const std::array<Point3, 5>& p)
+pyramidQuality(const std::array<Vec3, 5>& p)
 {
     ElementQuality q;
     AngleCosines angles;
-    const Point3& apex = p[4];
+    const Vec3& apex = p[4];
     q.volume = tetVolume(p[0], p[1], p[2], apex) + tetVolume(p[0], p[2], p[3], apex);
     q.scaledJacobian = 1e300;
     for (int i = 0; i < 4; ++i) {
-        const Point3& b = p[i];
+        const Vec3& b = p[i];
         q.scaledJacobian = std::min(q.scaledJacobian,
             std::sqrt(2.0) *
                 cornerJacobian(sub(p[(i + 1) % 4], b), sub(p[(i + 3) % 4], b), sub(apex, b)));
     }
-    Point3 u, v, w;
+    Vec3 u, v, w;
     for (int k = 0; k < 3; ++k) {
         u[k] = 0.5 * (p[1][k] + p[2][k] - p[0][k] - p[3][k]);
         v[k] = 0.5 * (p[2][k] + p[3][k] - p[0][k] - p[1][k]);
@@ -251,7 +251,7 @@ pyramidQuality(const std::array<Point3, 5>& p)
 }
 
 ElementQuality
-hexQuality(const std::array<Point3, 8>& p)
+hexQuality(const std::array<Vec3, 8>& p)
 {
     ElementQuality q;
     AngleCosines angles;
@@ -268,8 +268,8 @@ hexQuality(const std::array<Point3, 8>& p)
     }
     q.scaledJacobian = 1e300;
     for (const auto& k : corner) {
-        const Point3 e1 = sub(p[k[1]], p[k[0]]), e2 = sub(p[k[2]], p[k[0]]),
-                     e3 = sub(p[k[3]], p[k[0]]);
+        const Vec3 e1 = sub(p[k[1]], p[k[0]]), e2 = sub(p[k[2]], p[k[0]]),
+                   e3 = sub(p[k[3]], p[k[0]]);
         q.scaledJacobian = std::min(q.scaledJacobian, cornerJacobian(e1, e2, e3));
         // Dihedrals along the corner's three edges, between the faces through the other two.
         angles.dihedral(dihedralCosine(p[k[0]], p[k[1]], p[k[2]], p[k[3]]));

@@ -391,7 +391,7 @@ measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
         for (std::size_t e = c * kChunk; e < std::min(n, (c + 1) * kChunk); ++e) {
             auto at = [&](int i) {
                 const std::size_t v = mesh.corners[e][std::size_t(i)];
-                return Point3{mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
+                return Vec3{mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
             };
             ElementQuality m;
             switch (mesh.shapes[e]) {

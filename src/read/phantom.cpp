@@ -2,6 +2,7 @@
 // centres. Composite shapes (vertebra) take the minimum of their parts' distances: not an exact
 // distance inside the unions, but exact enough for a ramp two voxels wide.
 #include "vdbmesh/read/phantom.h"
+#include "vdbmesh/util/vec3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,6 @@
 namespace vdbmesh {
 
 namespace {
-
-using Vec3 = std::array<double, 3>;
 
 double
 length2(double x, double y)

@@ -41,7 +41,7 @@ exactVertexPosition(unsigned caseIndex, int v, unsigned farBits)
     return p;
 }
 
-Point3
+Vec3
 vertexPosition(unsigned caseIndex, int v, const double* t)
 {
     if (v == kCentreVertex) return {0.5, 0.5, 0.5};
@@ -53,7 +53,7 @@ vertexPosition(unsigned caseIndex, int v, const double* t)
     const auto [in, out] = insideOutsideCorners(caseIndex, e);
     const auto a = cornerOffset(in);
     const auto b = cornerOffset(out);
-    Point3 p{};
+    Vec3 p{};
     for (int i = 0; i < 3; ++i) p[i] = a[i] + t[e] * (b[i] - a[i]);
     return p;
 }
@@ -69,7 +69,7 @@ orient3dExact(const ExactPoint& a, const ExactPoint& b, const ExactPoint& c, con
 }
 
 double
-orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
+orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
     const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
     const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];

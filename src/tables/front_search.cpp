@@ -36,7 +36,7 @@ outwardFaces(const Tet& t)
     return {{{t[0], t[2], t[1]}, {t[0], t[1], t[3]}, {t[1], t[2], t[3]}, {t[0], t[3], t[2]}}};
 }
 
-using Vec = Point3;
+using Vec = Vec3;
 
 Vec
 sub(const Vec& a, const Vec& b)

@@ -1,5 +1,6 @@
 // The FE model part of an .inp: only keywords documented in both the ABAQUS and the CalculiX
 // manuals (README lists them). Where the dialects differ (rigid bodies) both forms are here.
+#include "vdbmesh/util/vec3.h"
 #include "write/inp_model_writer.h"
 
 #include <algorithm>
@@ -9,8 +10,6 @@
 namespace vdbmesh::detail {
 
 namespace {
-
-using Vec3 = std::array<double, 3>;
 
 void
 putFaces(TextOutput& out, const char* name, const std::vector<ElementFace>& faces)

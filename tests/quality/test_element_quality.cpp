@@ -47,7 +47,7 @@ TEST(ElementQuality, RightTetByHand)
 
 TEST(ElementQuality, CubeAndShearedHexJacobians)
 {
-    const std::array<Point3, 8> cube{
+    const std::array<Vec3, 8> cube{
         {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
     ElementQuality q = hexQuality(cube);
     EXPECT_NEAR(q.volume, 1.0, 1e-15);
@@ -58,7 +58,7 @@ TEST(ElementQuality, CubeAndShearedHexJacobians)
     EXPECT_FALSE(isWarningElement(ElementShape::HEX, q) ||
         isStrictWarningElement(ElementShape::HEX, q) || isErrorElement(q));
     // The top face shifted by 1 along x: every corner's third edge is (1, 0, 1) / sqrt 2.
-    std::array<Point3, 8> sheared = cube;
+    std::array<Vec3, 8> sheared = cube;
     for (int i = 4; i < 8; ++i) sheared[i][0] += 1;
     q = hexQuality(sheared);
     EXPECT_NEAR(q.volume, 1.0, 1e-15);
@@ -106,7 +106,7 @@ TEST(ElementQuality, FlagsAnInvertedElementAndASliver)
     EXPECT_FALSE(isWarningElement(ElementShape::TET, good));
     EXPECT_FALSE(isStrictWarningElement(ElementShape::TET, good));
     // A hex with one corner pushed through the opposite face: a negative corner Jacobian.
-    std::array<Point3, 8> bad{
+    std::array<Vec3, 8> bad{
         {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
     bad[6] = {0.2, 0.2, -0.5};
     EXPECT_TRUE(isErrorElement(hexQuality(bad)));
@@ -130,7 +130,7 @@ TEST(ElementQuality, WarningMarginIsBelowOneExactlyForWarnings)
     };
     int warnings = 0;
     for (int n = 0; n < 20000; ++n) {
-        std::array<Point3, 4> p;
+        std::array<Vec3, 4> p;
         const double squash = n % 3 == 0 ? 0.01 : 1.0;  // many flat ones
         for (auto& c : p) c = {next(), next(), squash * next()};
         const ElementQuality q = tetQuality(p);
@@ -155,7 +155,7 @@ TEST(ElementQuality, WarningCriteriaMeasuresAreTheSameBitsAsAll)
     const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
     int degenerate = 0;
     for (int n = 0; n < 50000; ++n) {
-        std::array<Point3, 4> p;
+        std::array<Vec3, 4> p;
         const double squash = n % 3 == 0 ? 1e-9 : 1.0;
         for (auto& c : p) c = {next(), next(), squash * next()};
         if (n % 7 == 0) p[3] = p[1];

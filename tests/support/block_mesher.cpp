@@ -49,7 +49,7 @@ meshBlock(const LatticeBlock& block, double iso, double sdf, BlockMode mode)
             const bool loInside = flo >= iso;
             const double t =
                 loInside ? edgeParameter(flo, fhi, iso, sdf) : edgeParameter(fhi, flo, iso, sdf);
-            Point3 p{double(i), double(j), double(k)};
+            Vec3 p{double(i), double(j), double(k)};
             p[axis] += loInside ? t : 1.0 - t;
             mesh.nodes.push_back(p);
             mesh.surfaceNode.push_back(true);

@@ -243,7 +243,7 @@ readVtu(const std::string& path)
     out.mesh.nodes.reserve(std::size_t(points));
     out.mesh.elements.reserve(std::size_t(cells));
     for (long i = 0; i < points; ++i) {
-        Point3 p;
+        Vec3 p;
         std::memcpy(p.data(), pts.data() + 24 * i, 24);
         out.mesh.nodes.push_back(p);
     }

@@ -67,14 +67,14 @@ normalise(SmallFace& f)
         f.n.begin(), std::min_element(f.n.begin(), f.n.begin() + f.size), f.n.begin() + f.size);
 }
 
-Point3
-sub(const Point3& a, const Point3& b)
+Vec3
+sub(const Vec3& a, const Vec3& b)
 {
     return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
 
 double
-triple(const Point3& u, const Point3& v, const Point3& w)
+triple(const Vec3& u, const Vec3& v, const Vec3& w)
 {
     return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
         u[2] * (v[0] * w[1] - v[1] * w[0]);
@@ -129,7 +129,7 @@ note(InvariantReport& r, Args&&... args)
 }  // namespace
 
 double
-tetVolume(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
+tetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
     return triple(sub(b, a), sub(c, a), sub(d, a)) / 6.0;
 }
@@ -147,7 +147,7 @@ checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions)
     }
     r.unusedNodes = std::size_t(std::count(used.begin(), used.end(), false));
     if (r.unusedNodes) note(r, r.unusedNodes, " unused nodes");
-    std::vector<Point3> sortedNodes = mesh.nodes;
+    std::vector<Vec3> sortedNodes = mesh.nodes;
     std::sort(sortedNodes.begin(), sortedNodes.end());
     r.duplicateNodes =
         std::size_t(sortedNodes.end() - std::unique(sortedNodes.begin(), sortedNodes.end()));

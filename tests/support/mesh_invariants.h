@@ -3,6 +3,8 @@
 /// orientation, face matching (conformity), transition faces, and a closed 2-manifold boundary.
 #pragma once
 
+#include "vdbmesh/util/vec3.h"
+
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -10,8 +12,6 @@
 #include <vector>
 
 namespace vdbmesh::test {
-
-using Point3 = std::array<double, 3>;
 
 enum class ElementKind { TET, PYRAMID, HEX };
 
@@ -29,7 +29,7 @@ struct CheckElement
 
 struct CheckMesh
 {
-    std::vector<Point3> nodes;
+    std::vector<Vec3> nodes;
     std::vector<CheckElement> elements;
     /// Nodes allowed on the boundary (edge nodes); all nodes when empty.
     std::vector<bool> surfaceNode;
@@ -67,6 +67,6 @@ struct InvariantReport
 InvariantReport checkMeshInvariants(const CheckMesh& mesh, bool allowTransitions);
 
 /// @brief Signed volume of tetrahedron (a, b, c, d).
-double tetVolume(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+double tetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 }  // namespace vdbmesh::test

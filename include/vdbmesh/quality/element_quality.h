@@ -21,12 +21,12 @@
 ///   degenerate corners of a collapsed C3D8.
 #pragma once
 
+#include "vdbmesh/util/vec3.h"
+
 #include <array>
 #include <cstdint>
 
 namespace vdbmesh {
-
-using Point3 = std::array<double, 3>;
 
 enum class ElementShape : std::uint8_t { TET, PYRAMID, HEX };
 
@@ -49,9 +49,9 @@ enum class TetMeasures : std::uint8_t { ALL, WARNING_CRITERIA };
 
 /// @brief Corners in ABAQUS order: tet 4, pyramid 5 (base counter-clockwise seen from the
 /// apex, apex last), hex 8.
-ElementQuality tetQuality(const std::array<Point3, 4>& p, TetMeasures measures = TetMeasures::ALL);
-ElementQuality pyramidQuality(const std::array<Point3, 5>& p);
-ElementQuality hexQuality(const std::array<Point3, 8>& p);
+ElementQuality tetQuality(const std::array<Vec3, 4>& p, TetMeasures measures = TetMeasures::ALL);
+ElementQuality pyramidQuality(const std::array<Vec3, 5>& p);
+ElementQuality hexQuality(const std::array<Vec3, 8>& p);
 
 /// @brief The criteria (defaults modelled on ABAQUS/CAE's Verify Mesh defaults; the strict tier
 /// is Verdict's usual acceptable ranges).

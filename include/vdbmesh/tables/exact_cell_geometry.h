@@ -8,6 +8,8 @@
 /// that holds at every corner of the box holds on the whole box.
 #pragma once
 
+#include "vdbmesh/util/vec3.h"
+
 #include <array>
 #include <cstdint>
 
@@ -17,7 +19,6 @@ namespace vdbmesh::detail {
 constexpr std::int64_t kExactScale = 1000;
 
 using ExactPoint = std::array<std::int64_t, 3>;
-using Point3 = std::array<double, 3>;
 
 /// @brief Exact position of cell vertex v (0-20, see cube.h) in case `caseIndex` when each
 /// edge e's parameter is tau (bit e of `farBits` clear) or 1 - tau (bit set), measured from the
@@ -26,12 +27,12 @@ ExactPoint exactVertexPosition(unsigned caseIndex, int v, unsigned farBits);
 
 /// @brief Position of cell vertex v in unit-cell coordinates for edge parameters t[e]
 /// (measured from the inside corner of edge e).
-Point3 vertexPosition(unsigned caseIndex, int v, const double* t);
+Vec3 vertexPosition(unsigned caseIndex, int v, const double* t);
 
 /// @brief Six times the signed volume of (a, b, c, d): det(b - a, c - a, d - a).
 std::int64_t orient3dExact(
     const ExactPoint& a, const ExactPoint& b, const ExactPoint& c, const ExactPoint& d);
-double orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 /// @brief True when tetrahedron (v0, v1, v2, v3) has positive volume for every edge parameter
 /// in [tau, 1 - tau]: checked exactly at every corner of the box of its edge nodes.

@@ -1,13 +1,18 @@
 /// @file vec3.h
-/// @brief The few 3-vector operations the FE and quality code need, on std::array.
+/// @brief The one 3-vector type of vdbmesh (points and directions, in mm or index units), and
+/// the few operations the improvement, FE and quality code need on it.
 #pragma once
 
 #include <array>
 #include <cmath>
 
-namespace vdbmesh::detail {
+namespace vdbmesh {
 
 using Vec3 = std::array<double, 3>;
+
+}  // namespace vdbmesh
+
+namespace vdbmesh::detail {
 
 inline Vec3
 sub(const Vec3& a, const Vec3& b)
