@@ -106,11 +106,13 @@ add_library(vdbmesh_core STATIC
   src/mesher/inside_mask.cpp
   src/mesher/mesh_memory_guard.cpp
   src/mesher/mesh_scan.cpp
+  src/mesher/mesher_kernels.cpp
   src/mesher/mesh_voxels.cpp
   src/mesh/boundary_faces.cpp
   src/mesh/mesh_components.cpp
   src/mesh/mesh_elements.cpp
   src/improve/corner_warp.cpp
+  src/improve/improve_mesh.cpp
   src/improve/hex_split.cpp
   src/improve/node_relax.cpp
   src/improve/surface_index.cpp

@@ -1,5 +1,6 @@
 // Google Benchmark of the mesher alone (no file I/O) on the phantoms of docs/benchmarks.md.
 // Built only with -DVDBMESH_BENCH=ON; run by scripts/bench.sh, never by the tests.
+#include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/read/phantom.h"
 #include "vdbmesh/read/scan.h"
@@ -50,11 +51,15 @@ meshBenchmark(benchmark::State& state, PhantomShape shape, ElementMode mode, int
     MeshParams params;
     params.iso = 150;
     params.mode = mode;
-    params.relaxPasses = relaxPasses;
+    ImproveParams improve;
+    improve.relaxPasses = relaxPasses;
     std::uint64_t elements = 0;
     for (auto _ : state) {
         VolumeMesh m;
-        arena.execute([&] { m = meshScan(scan, params); });
+        arena.execute([&] {
+            m = meshScan(scan, params);
+            if (relaxPasses > 0) improveMesh(m, scan.geometry, mode, improve);
+        });
         elements = m.elementCount();
         benchmark::DoNotOptimize(m.nodes.data());
     }

@@ -2,7 +2,7 @@
 // corners at its centre +- half a spacing. Nodes sit on the dual lattice: node d is the point
 // d - (0.5, 0.5, 0.5) in index space, shared by the voxels d - {0,1}^3. Same pass shape as the
 // cell mesher: count per leaf, exclusive scan, write in place.
-#include "vdbmesh/mesher/mesh_scan.h"
+#include "mesher/mesher_kernels.h"
 
 #include "vdbmesh/mesher/cube.h"
 #include "vdbmesh/mesher/inside_mask.h"
@@ -16,7 +16,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace vdbmesh {
+namespace vdbmesh::detail {
 
 VolumeMesh
 meshVoxels(const Scan& scan, const MeshParams& params)
@@ -113,4 +113,4 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     return mesh;
 }
 
-}  // namespace vdbmesh
+}  // namespace vdbmesh::detail

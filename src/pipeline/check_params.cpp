@@ -1,7 +1,9 @@
 // Every parameter's range, checked once before any work, so that a bad value costs no read.
-// The mesher's, the warp's and the relaxation's ranges are theirs (checkMeshParams).
+// The mesher's, the warp's and the relaxation's ranges are theirs (checkMeshParams,
+// checkImproveParams).
 #include "vdbmesh/vdbmesh.h"
 
+#include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/util/errors.h"
 
@@ -15,6 +17,7 @@ checkParams(const PipelineParams& params)
             "threads", std::to_string(params.threads), "{threads} must be >= 1 (0: all cores)");
     }
     checkMeshParams(mesherParams(params, params.prepare.iso));
+    checkImproveParams(params.improve, params.mesh.mode);
     const auto& mesh = params.mesh;
     if (mesh.order != 1 && mesh.order != 2)
         throw ParameterError(

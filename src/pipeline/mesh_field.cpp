@@ -2,6 +2,7 @@
 #include "pipeline/pipeline_stages.h"
 
 #include "vdbmesh/fe/quadratic_mesh.h"
+#include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/classification_grids.h"
 #include "vdbmesh/mesher/mesh_memory_guard.h"
 #include "vdbmesh/mesher/mesh_scan.h"
@@ -20,9 +21,6 @@ mesherParams(const PipelineParams& params, double iso)
     mesher.iso = iso;
     mesher.sdf = params.mesh.sdf;
     mesher.mode = params.mesh.mode;
-    mesher.warpAlpha = params.improve.warpAlpha;
-    mesher.relaxPasses = params.improve.passes(params.mesh.mode);
-    mesher.relaxShift = params.improve.relaxShift;
     mesher.maxMemoryBytes =
         params.mesh.maxMemoryBytes ? *params.mesh.maxMemoryBytes : availableMemoryBytes();
     return mesher;
@@ -37,8 +35,6 @@ meshField(const Field& field, const PipelineParams& params, const Progress& prog
     PipelineResult& result)
 {
     MeshParams mesher = mesherParams(params, result.meshedIso);
-    mesher.warpReport = &result.warp;
-    mesher.relaxReport = &result.relax;
     mesher.progress = progress;
     if (!params.output.gridsPath.empty()) {
         // Before meshing: the grids help most when the mesh fails.
@@ -54,6 +50,10 @@ meshField(const Field& field, const PipelineParams& params, const Progress& prog
         throw MemoryLimitError(input + ": " + e.text(), e.estimatedBytes, e.limitBytes);
     }
     VolumeMesh& mesh = result.mesh;
+    const ImproveReport improved =
+        improveMesh(mesh, field.scan.geometry, params.mesh.mode, params.improve, progress);
+    result.warp = improved.warp;
+    result.relax = improved.relax;
     if (!params.prepare.labelsFile.empty())
         assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
     if (params.output.ras) convertToRas(mesh);

@@ -79,7 +79,7 @@ sweepFile(const std::string& path, const PipelineParams& params, const std::vect
         if (description) *description = result.inputDescription;
         MeshParams mesher = mesherParams(params, result.meshedIso);
         mesher.progress = progress;
-        rows = sweepSdf(field.scan, mesher, sdfs);
+        rows = sweepSdf(field.scan, mesher, params.improve, sdfs);
     });
     return rows;
 }

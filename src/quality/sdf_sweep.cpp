@@ -11,38 +11,44 @@
 namespace vdbmesh {
 
 std::vector<SweepRow>
-sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs,
-    const QualityCriteria& criteria)
+sweepSdf(const Scan& scan, MeshParams mesher, const ImproveParams& improve,
+    const std::vector<double>& sdfs, const QualityCriteria& criteria)
 {
-    // The reference is never warped nor relaxed: the SDF-1 surface is where its edge nodes are.
-    // Nodes pair up by their lattice edge, since the topology does not depend on the SDF, a
-    // warp only removes nodes and meshScan tells each node's edge from before relaxation.
-    MeshParams unwarped = params;
-    unwarped.sdf = 1.0;
-    unwarped.warpAlpha = 0.0;
-    unwarped.relaxPasses = 0;
-    const VolumeMesh reference = meshScan(scan, unwarped);
+    // The reference is never improved: the SDF-1 surface is where its edge nodes are. Nodes
+    // pair up by their lattice edge, since the topology does not depend on the SDF, a warp
+    // only removes nodes, and each node's edge is read after the warp, before the relaxation
+    // moves any (a moved node may sit nearer another edge's line).
+    MeshParams referenceParams = mesher;
+    referenceParams.sdf = 1.0;
+    const VolumeMesh reference = meshScan(scan, referenceParams);
     const double voxel = std::cbrt(
         std::abs(scan.geometry.spacing[0] * scan.geometry.spacing[1] * scan.geometry.spacing[2]));
     auto nodeAt = [](const VolumeMesh& m, std::uint64_t v) {
         return std::array<double, 3>{m.nodes[3 * v], m.nodes[3 * v + 1], m.nodes[3 * v + 2]};
     };
+    auto edgeNodeEdges = [&](const VolumeMesh& m) {  // each edge node's lattice edge, in order
+        std::vector<std::uint64_t> keys;
+        for (std::uint64_t v = m.cornerNodes; v < m.cornerNodes + m.edgeNodes; ++v)
+            keys.push_back(latticeEdgeOf(scan.geometry, nodeAt(m, v)).key());
+        return keys;
+    };
     std::vector<std::pair<std::uint64_t, std::uint64_t>> referenceEdges;  // lattice edge key, node
-    for (std::uint64_t v = reference.cornerNodes; v < reference.cornerNodes + reference.edgeNodes;
-         ++v) {
-        referenceEdges.emplace_back(latticeEdgeOf(scan.geometry, nodeAt(reference, v)).key(), v);
-    }
+    const std::vector<std::uint64_t> referenceKeys = edgeNodeEdges(reference);
+    for (std::uint64_t v = 0; v < referenceKeys.size(); ++v)
+        referenceEdges.emplace_back(referenceKeys[v], reference.cornerNodes + v);
     std::sort(referenceEdges.begin(), referenceEdges.end());
+    const bool improves = improve.warpAlpha > 0.0 || improve.passes(mesher.mode) > 0;
     std::vector<SweepRow> rows;
     for (const double sdf : sdfs) {
-        params.sdf = sdf;
-        std::vector<std::uint64_t> edges;  // each edge node's lattice edge, before relaxation
-        params.edgeNodeEdges = &edges;
-        const bool plain = sdf == 1.0 && params.warpAlpha == 0.0 && params.passes() == 0;
-        const VolumeMesh mesh = plain ? reference : meshScan(scan, params);
-        if (plain) {
-            for (std::uint64_t v = mesh.cornerNodes; v < mesh.cornerNodes + mesh.edgeNodes; ++v)
-                edges.push_back(latticeEdgeOf(scan.geometry, nodeAt(mesh, v)).key());
+        mesher.sdf = sdf;
+        const bool plain = sdf == 1.0 && !improves;
+        VolumeMesh mesh = plain ? reference : meshScan(scan, mesher);
+        std::vector<std::uint64_t> edges;
+        if (improves) {
+            improveMesh(mesh, scan.geometry, mesher.mode, improve, mesher.progress,
+                [&](const VolumeMesh& warped) { edges = edgeNodeEdges(warped); });
+        } else {
+            edges = edgeNodeEdges(mesh);
         }
         const CornerMesh corners = cornerMeshOf(mesh);
         const MeshQuality q = measureMeshQuality(corners, criteria);

@@ -28,7 +28,6 @@ TEST(CalculiX, StaticStepRunsOnASphereInEveryMode)
              ElementMode::VOXEL}) {
         const std::string name = std::string("mesh_") + elementModeName(mode);
         MeshParams params;
-        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const auto w = meshAndReadBack(image, params, dir.file(name), InpDialect::CALCULIX);

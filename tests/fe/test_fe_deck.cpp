@@ -49,7 +49,6 @@ TEST(FeModel, BoundaryFacesAreTheMarchingCubesSurface)
     for (auto mode : {ElementMode::HEX_TET, ElementMode::TET, ElementMode::HEX_PYRAMID_TET,
              ElementMode::VOXEL}) {
         MeshParams params;
-        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const VolumeMesh mesh = meshScan(scan, params);
@@ -82,7 +81,6 @@ TEST(FeModel, BoneMaterialsFollowTheCalibration)
                     (i >= 2 && i <= 9 && j >= 2 && j <= 9 && k >= 2 && k <= 9) ? float(100 * i)
                                                                                : -1000.0f;
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     const VolumeMesh mesh = meshScan(denseToScan(image), params);
     const auto hu = centroidValues(mesh, image);

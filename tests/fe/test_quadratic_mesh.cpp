@@ -29,7 +29,6 @@ sphereMesh(ElementMode mode)
     p.spacing = {{1, 1, 1}};
     p.radius = 5.3;
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 500;
     params.mode = mode;
     return meshScan(denseToScan(makePhantom(p)), params);

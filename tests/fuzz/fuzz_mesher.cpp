@@ -14,6 +14,7 @@
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
 
+#include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/quality/mesh_quality.h"
 #include "vdbmesh/read/scan.h"
@@ -73,10 +74,16 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     if (flags & 8) image.geometry.spacing = {0.664, 0.664, 1.0};              // the paper's scan
     if (flags & 16) image.geometry.direction = {-1, 0, 0, 0, 1, 0, 0, 0, 1};  // mirrors space
     if (flags & 32) image.geometry.origin = {-120.5, 33.25, -800.0};  // far from 0, as CT is
+    ImproveParams improve;
     if (params.mode != ElementMode::VOXEL && (flags & 192))
-        params.warpAlpha = (flags & 128) ? kMaxWarpAlpha : 0.25;
+        improve.warpAlpha = (flags & 128) ? kMaxWarpAlpha : 0.25;
     // Relaxation (with its hex split) when the first voxel byte is odd.
-    params.relaxPasses = params.mode != ElementMode::VOXEL && (data[6] & 1) ? 3 : 0;
+    improve.relaxPasses = params.mode != ElementMode::VOXEL && (data[6] & 1) ? 3 : 0;
+    auto meshAndImprove = [&](const Scan& scan) {
+        VolumeMesh m = meshScan(scan, params);
+        improveMesh(m, scan.geometry, params.mode, improve);
+        return m;
+    };
     const std::uint8_t* voxels = data + 6;
     const std::size_t voxelBytes = size - 6;
     image.values.resize(image.voxelCount());
@@ -85,7 +92,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     const Scan scan = denseToScan(image);
     VolumeMesh mesh;
     try {
-        mesh = meshScan(scan, params);
+        mesh = meshAndImprove(scan);
     } catch (const EmptyMeshError&) {
         // documented: the background (the image minimum) is inside
         if (params.iso > *std::min_element(image.values.begin(), image.values.end()))
@@ -96,7 +103,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 
     {  // thread count must not change a bit
         tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-        const VolumeMesh serial = meshScan(scan, params);
+        const VolumeMesh serial = meshAndImprove(scan);
         if (serial.nodes != mesh.nodes || serial.hexes != mesh.hexes || serial.tets != mesh.tets ||
             serial.pyramids != mesh.pyramids) {
             fail("output depends on the thread count", "");

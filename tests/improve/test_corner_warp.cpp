@@ -31,6 +31,16 @@ namespace {
 constexpr ElementMode kWarpModes[3] = {
     ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET};
 
+// The warp alone: no relaxation after it.
+ImproveParams
+warpOnly(double alpha)
+{
+    ImproveParams improve;
+    improve.warpAlpha = alpha;
+    improve.relaxPasses = 0;
+    return improve;
+}
+
 TEST(CornerWarp, RandomVolumesStayValid)
 {
     // VDBMESH_RANDOM_VOLUMES lowers the count for slow (sanitizer) builds; default 200.
@@ -44,19 +54,15 @@ TEST(CornerWarp, RandomVolumesStayValid)
         const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
         for (ElementMode mode : kWarpModes) {
             MeshParams params;
-            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = 0.0;
             params.sdf = n % 3 == 0 ? 0.7 : 1.0;
             params.mode = mode;
-            params.warpAlpha = n % 4 == 0 ? kMaxWarpAlpha : 0.25;
-            const auto w = meshAndReadBack(image, params, dir.file("warped"));
+            const auto w = meshAndReadBack(image, params, dir.file("warped"), InpDialect::ABAQUS,
+                warpOnly(n % 4 == 0 ? kMaxWarpAlpha : 0.25));
             expectMeshValid(
                 w, mode, "random volume " + std::to_string(n) + " " + elementModeName(mode));
             if (HasFailure()) return;
-            MeshParams plain = params;
-            plain.warpAlpha = 0.0;
-            const Scan scan = denseToScan(image);
-            const VolumeMesh unwarped = meshScan(scan, plain);
+            const VolumeMesh unwarped = meshScan(denseToScan(image), params);
             moves += unwarped.nodeCount() - w.mesh.nodeCount();
         }
     }
@@ -74,17 +80,14 @@ TEST(CornerWarp, AnalyticShapesStayValidAndKeepTheirVolume)
         const DenseImage image = makePhantom(p);
         for (ElementMode mode : kWarpModes) {
             MeshParams params;
-            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = s == PhantomShape::VERTEBRA ? 150 : 500;
             params.mode = mode;
-            params.warpAlpha = 0.25;
-            const auto w = meshAndReadBack(image, params, dir.file("shape"));
+            const auto w = meshAndReadBack(
+                image, params, dir.file("shape"), InpDialect::ABAQUS, warpOnly(0.25));
             const std::string what =
                 "shape " + std::to_string(int(s)) + " " + elementModeName(mode);
             expectMeshValid(w, mode, what);
-            MeshParams plain = params;
-            plain.warpAlpha = 0.0;
-            const VolumeMesh unwarped = meshScan(denseToScan(image), plain);
+            const VolumeMesh unwarped = meshScan(denseToScan(image), params);
             const InvariantReport before =
                 checkMeshInvariants(toCheckMesh(unwarped), mode == ElementMode::HEX_TET);
             const InvariantReport after =
@@ -103,12 +106,10 @@ TEST(CornerWarp, BoundaryNodesStayWhereSdfOnePutThem)
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     params.mode = ElementMode::TET;
     const VolumeMesh unwarped = meshScan(scan, params);
-    params.warpAlpha = 0.25;
-    const VolumeMesh warped = meshScan(scan, params);
+    const VolumeMesh warped = meshAndImprove(scan, params, warpOnly(0.25));
     ASSERT_LT(warped.edgeNodes, unwarped.edgeNodes);
     std::vector<std::array<double, 3>> surface;
     for (std::uint64_t v = unwarped.cornerNodes; v < unwarped.cornerNodes + unwarped.edgeNodes;
@@ -146,12 +147,10 @@ TEST(CornerWarp, FewerWarningsAtFullSmoothness)
     const Scan scan = denseToScan(makePhantom(p));
     for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
         MeshParams params;
-        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 150;
         params.mode = mode;
         const std::uint64_t before = warningsOf(meshScan(scan, params));
-        params.warpAlpha = 0.25;
-        const VolumeMesh warped = meshScan(scan, params);
+        const VolumeMesh warped = meshAndImprove(scan, params, warpOnly(0.25));
         const std::uint64_t after = warningsOf(warped);
         ASSERT_GT(before, 50u) << elementModeName(mode);
         // Measured: tet 5x fewer or better; hex-tet, whose hex corners never move, 1.3x.
@@ -169,11 +168,9 @@ TEST(CornerWarp, OutputIsByteIdenticalForAnyThreadCount)
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     params.mode = ElementMode::TET;
-    params.warpAlpha = 0.25;
-    expectSameBytesForAnyThreadCount(scan, params, dir.path().string(), "warp");
+    expectSameBytesForAnyThreadCount(scan, params, warpOnly(0.25), dir.path().string(), "warp");
 }
 
 TEST(CornerWarp, CommandLineOption)

@@ -67,13 +67,15 @@ TEST(NodeRelax, RandomVolumesStayValidWithTheirBoundary)
             params.iso = 0.0;
             params.sdf = n % 3 == 0 ? 0.7 : 1.0;
             params.mode = mode;
-            params.warpAlpha = n % 4 == 1 ? 0.25 : 0.0;
-            params.relaxPasses = n % 5 == 0 ? kMaxRelaxPasses : 3;
+            ImproveParams improve;
+            improve.warpAlpha = n % 4 == 1 ? 0.25 : 0.0;
+            improve.relaxPasses = n % 5 == 0 ? kMaxRelaxPasses : 3;
             // The boundary stays, moves by the default, or by the most allowed.
-            params.relaxShift = n % 3 == 2 ? 0.0 : n % 2 ? kMaxRelaxShift : kDefaultRelaxShift;
-            NodeRelaxReport report;
-            params.relaxReport = &report;
-            const auto w = meshAndReadBack(image, params, dir.file("relaxed"));
+            improve.relaxShift = n % 3 == 2 ? 0.0 : n % 2 ? kMaxRelaxShift : kDefaultRelaxShift;
+            ImproveReport improved;
+            const auto w = meshAndReadBack(
+                image, params, dir.file("relaxed"), InpDialect::ABAQUS, improve, &improved);
+            const NodeRelaxReport& report = improved.relax;
             const std::string what =
                 "random volume " + std::to_string(n) + " " + elementModeName(mode);
             expectMeshValid(w, mode, what);
@@ -83,13 +85,11 @@ TEST(NodeRelax, RandomVolumesStayValidWithTheirBoundary)
             split += report.splitHexes;
             // Without the warp the nodes are the plain mesh's: boundary nodes moved at most
             // relaxShift, and with a fixed boundary the volume is the same.
-            if (params.warpAlpha == 0.0) {
-                MeshParams plain = params;
-                plain.relaxPasses = 0;
-                const VolumeMesh unrelaxed = meshScan(scan, plain);
+            if (improve.warpAlpha == 0.0) {
+                const VolumeMesh unrelaxed = meshScan(scan, params);
                 const double shift =
                     largestBoundaryShift(unrelaxed, w.mesh, image.geometry.spacing);
-                EXPECT_LE(shift, params.relaxShift * (1 + 1e-9)) << what;
+                EXPECT_LE(shift, improve.relaxShift * (1 + 1e-9)) << what;
                 const double before =
                     checkMeshInvariants(toCheckMesh(unrelaxed), mode == ElementMode::HEX_TET)
                         .volume;
@@ -97,7 +97,7 @@ TEST(NodeRelax, RandomVolumesStayValidWithTheirBoundary)
                     checkMeshInvariants(w.inp.mesh, mode == ElementMode::HEX_TET).volume;
                 // A moved boundary changes the volume by at most its area times the shift;
                 // these small volumes have about one voxel of area per 3-5 of volume.
-                EXPECT_NEAR(after, before, (1e-9 + 0.3 * params.relaxShift) * before) << what;
+                EXPECT_NEAR(after, before, (1e-9 + 0.3 * improve.relaxShift) * before) << what;
             }
         }
     }
@@ -157,21 +157,17 @@ TEST(NodeRelax, ThinGapsStayOpen)
             MeshParams params;
             params.iso = 0.0;
             params.mode = mode;
-            params.relaxPasses = kMaxRelaxPasses;
-            params.relaxShift = kMaxRelaxShift;
-            NodeRelaxReport report;
-            params.relaxReport = &report;
-            const VolumeMesh plain = [&] {
-                MeshParams p = params;
-                p.relaxPasses = 0;
-                return meshScan(scan, p);
-            }();
+            ImproveParams improve;
+            improve.relaxPasses = kMaxRelaxPasses;
+            improve.relaxShift = kMaxRelaxShift;
+            ImproveReport report;
+            const VolumeMesh plain = meshScan(scan, params);
             ASSERT_EQ(selfIntersections(plain, scan.geometry), 0u)
                 << "the test volume itself is wrong";
-            const VolumeMesh relaxed = meshScan(scan, params);
+            const VolumeMesh relaxed = meshAndImprove(scan, params, improve, &report);
             EXPECT_EQ(selfIntersections(relaxed, scan.geometry), 0u)
                 << "volume " << n << " " << elementModeName(mode);
-            boundaryMoves += report.boundaryMoves;
+            boundaryMoves += report.relax.boundaryMoves;
         }
     }
     EXPECT_GT(boundaryMoves, 100u);
@@ -196,11 +192,13 @@ TEST(NodeRelax, MirroredObliqueScanStaysValid)
         MeshParams params;
         params.iso = 150;
         params.mode = mode;
-        params.warpAlpha = 0.25;
-        params.relaxPasses = 3;
-        NodeRelaxReport report;
-        params.relaxReport = &report;
-        const auto w = meshAndReadBack(image, params, dir.file("oblique"));
+        ImproveParams improve;
+        improve.warpAlpha = 0.25;
+        improve.relaxPasses = 3;
+        ImproveReport improved;
+        const auto w = meshAndReadBack(
+            image, params, dir.file("oblique"), InpDialect::ABAQUS, improve, &improved);
+        const NodeRelaxReport& report = improved.relax;
         expectMeshValid(w, mode, std::string("oblique ") + elementModeName(mode));
         // In hex-pyramid-tet mode the corners near the surface hold pyramids, which never move.
         if (mode != ElementMode::HEX_PYRAMID_TET) {
@@ -224,11 +222,12 @@ TEST(NodeRelax, FewerWarningsAtFullSmoothness)
         MeshParams params;
         params.iso = 150;
         params.mode = mode;
-        params.warpAlpha = 0.25;
-        params.relaxPasses = 0;
-        const std::uint64_t warped = warningsOf(meshScan(scan, params));
-        params.relaxPasses = 3;
-        const std::uint64_t relaxed = warningsOf(meshScan(scan, params));
+        ImproveParams improve;
+        improve.warpAlpha = 0.25;
+        improve.relaxPasses = 0;
+        const std::uint64_t warped = warningsOf(meshAndImprove(scan, params, improve));
+        improve.relaxPasses = 3;
+        const std::uint64_t relaxed = warningsOf(meshAndImprove(scan, params, improve));
         ASSERT_GT(warped, 10u) << elementModeName(mode);
         // Measured on the paper-size phantom: tet 0.07% -> 0%, hex-tet 1.73% -> 0%.
         EXPECT_LT(double(relaxed), 0.2 * double(warped))
@@ -248,9 +247,11 @@ TEST(NodeRelax, OutputIsByteIdenticalForAnyThreadCount)
         MeshParams params;
         params.iso = 150;
         params.mode = mode;
-        params.warpAlpha = 0.25;
-        params.relaxPasses = 3;
-        expectSameBytesForAnyThreadCount(scan, params, dir.path().string(), elementModeName(mode));
+        ImproveParams improve;
+        improve.warpAlpha = 0.25;
+        improve.relaxPasses = 3;
+        expectSameBytesForAnyThreadCount(
+            scan, params, improve, dir.path().string(), elementModeName(mode));
     }
 }
 

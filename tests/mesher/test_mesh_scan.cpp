@@ -7,6 +7,8 @@
 #include "support/mesh_validity.h"
 #include "support/temp_dir.h"
 
+#include "mesher/mesher_kernels.h"
+
 #include "vdbmesh/fe/quadratic_mesh.h"
 #include "vdbmesh/read/image_io.h"
 #include "vdbmesh/read/phantom.h"
@@ -49,7 +51,6 @@ TEST(MeshScan, OneInsideVoxelGivesEightCornerTets)
     image.values[image.index(4, 4, 4)] = 10.0f;
     const Scan scan = denseToScan(image);
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 5.0;
     const VolumeMesh m = meshScan(scan, params);
     EXPECT_EQ(m.cornerNodes, 1u);
@@ -78,7 +79,6 @@ TEST(MeshScan, ActiveTilesAreMeshed)
     ASSERT_GT(scan.grid->tree().activeTileCount(), 0u);
     for (ElementMode mode : kModes) {
         MeshParams params;
-        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const VolumeMesh m = meshScan(scan, params);
@@ -105,7 +105,6 @@ TEST(MeshScan, AnalyticShapesInEveryModeAndSdf)
         for (ElementMode mode : kModes) {
             for (double sdf : kSdfs) {
                 MeshParams params;
-                params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
                 params.iso = bone ? 150 : 500;
                 params.sdf = sdf;
                 params.mode = mode;
@@ -137,7 +136,6 @@ TEST(MeshScan, RandomIntegerVolumesWithTies)
         for (auto& v : image.values) v = float(int(rng() % (2 * spread + 1)) - spread);
         for (ElementMode mode : kModes) {
             MeshParams params;
-            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = 0.0;
             params.sdf = kSdfs[n % 4];
             params.mode = mode;
@@ -178,7 +176,6 @@ TEST(MeshScan, ObliqueMirroredScanNodesAreItkPhysicalPoints)
 
     for (ElementMode mode : kModes) {
         MeshParams params;
-        params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         params.iso = 500;
         params.mode = mode;
         const auto w = meshAndReadBack(image, params, dir.file("oblique"));
@@ -210,7 +207,6 @@ sphereErrors(double spacing, int dims, double radius, const TempDir& dir)
     p.spacing = {{spacing, spacing, spacing}};
     p.radius = radius;
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 500;
     params.sdf = 1.0;
     const auto w = meshAndReadBack(makePhantom(p), params, dir.file("sphere"));
@@ -250,16 +246,19 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
         for (int threads : {1, 2, 8}) {
             std::atomic<std::uint64_t> seen{0};
             MeshParams params;
-            params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
             params.iso = 150;
             params.mode = mode;
-            params.threadSlotsSeen = &seen;
             VolumeMesh m;
             // The global limit defaults to the core count; raise it so 8 threads can run here.
             tbb::global_control limit(
                 tbb::global_control::max_allowed_parallelism, std::size_t(threads));
             tbb::task_arena arena(threads);
-            arena.execute([&] { m = meshScan(scan, params); });
+            // The mesher as meshScan runs it, with the hook that sees its threads.
+            auto mesh = [&] {
+                return mode == ElementMode::VOXEL ? meshScan(scan, params)
+                                                  : detail::meshCells(scan, params, &seen);
+            };
+            arena.execute([&] { m = mesh(); });
             MeshFileOptions options;
             options.heading = {"threads must not show"};
             const std::string stem = dir.file("t" + std::to_string(threads));
@@ -284,7 +283,7 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
                 // give the others a chance (the bytes are checked above, once).
                 for (int again = 0; again < 10 && std::bitset<64>(seen.load()).count() <= 1;
                      ++again) {
-                    arena.execute([&] { meshScan(scan, params); });
+                    arena.execute([&] { mesh(); });
                 }
                 EXPECT_GT(std::bitset<64>(seen.load()).count(), 1u) << "only one thread took part";
             }
@@ -298,7 +297,6 @@ TEST(WriteMesh, LateTextGivesTheBytesOfTheTextGivenAtOnce)
 {
     TempDir dir;
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
     const VolumeMesh m =
         meshScan(denseToScan(makePhantom(shape(PhantomShape::VERTEBRA, 32))), params);

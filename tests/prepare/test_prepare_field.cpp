@@ -49,7 +49,6 @@ std::size_t
 meshComponents(const DenseImage& image, double iso, std::size_t* shells = nullptr)
 {
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = iso;
     params.mode = ElementMode::TET;
     const VolumeMesh mesh = meshScan(denseToScan(image), params);
@@ -279,7 +278,6 @@ TEST(PrepareSteps, ResamplingKeepsTheObject)
     for (int x = 0; x < 3; ++x) EXPECT_NEAR(a[x], b[x], 1e-12);
     EXPECT_FLOAT_EQ(coarse.values[coarse.index(3, 4, 5)], fine.values[fine.index(6, 8, 10)]);
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 500;
     const double exact = 4.0 / 3.0 * M_PI * 343.0;
     for (const DenseImage* image : {&fine, &coarse}) {
@@ -346,7 +344,6 @@ TEST(PrepareSteps, ClosingJoinsAndOpeningCuts)
     EXPECT_EQ(count(closeOrOpenMask(image, mask, -1)), 2u);
     // Meshed through its signed distance, the closed mask is one valid solid.
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 0.0;
     params.mode = ElementMode::TET;
     const VolumeMesh m = meshScan(denseToScan(signedDistanceOfMask(image, closed)), params);

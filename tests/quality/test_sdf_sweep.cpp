@@ -39,9 +39,10 @@ TEST(SdfSweep, ShiftsShrinkToZeroAtSdfOne)
     p.noise = 40;
     p.spacing = {{1.0, 1.0, 1.5}};
     MeshParams params;
-    params.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
     params.iso = 150;
-    const auto rows = sweepSdf(denseToScan(makePhantom(p)), params, {0.0, 0.5, 1.0});
+    ImproveParams unimproved;  // the mesher's own nodes, unrelaxed
+    unimproved.relaxPasses = 0;
+    const auto rows = sweepSdf(denseToScan(makePhantom(p)), params, unimproved, {0.0, 0.5, 1.0});
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_EQ(rows[2].meanShift, 0.0);
     EXPECT_EQ(rows[2].maxShift, 0.0);

@@ -157,7 +157,6 @@ expectStreamMatchesDense(
 
     for (ElementMode mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET}) {
         MeshParams mp;
-        mp.relaxPasses = 0;  // the mesher's own nodes, unrelaxed
         mp.iso = params.iso;
         mp.mode = mode;
         const VolumeMesh a = meshScan(streamed.scan, mp), b = meshScan(dense, mp);

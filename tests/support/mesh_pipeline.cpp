@@ -24,13 +24,23 @@ toCheckMesh(const VolumeMesh& mesh)
     return check;
 }
 
+VolumeMesh
+meshAndImprove(
+    const Scan& scan, const MeshParams& params, const ImproveParams& improve, ImproveReport* report)
+{
+    VolumeMesh mesh = meshScan(scan, params);
+    const ImproveReport r = improveMesh(mesh, scan.geometry, params.mode, improve);
+    if (report) *report = r;
+    return mesh;
+}
+
 WrittenMesh
-meshAndReadBack(
-    const DenseImage& image, const MeshParams& params, const std::string& stem, InpDialect dialect)
+meshAndReadBack(const DenseImage& image, const MeshParams& params, const std::string& stem,
+    InpDialect dialect, const std::optional<ImproveParams>& improve, ImproveReport* report)
 {
     WrittenMesh out;
     const Scan scan = denseToScan(image);
-    out.mesh = meshScan(scan, params);
+    out.mesh = improve ? meshAndImprove(scan, params, *improve, report) : meshScan(scan, params);
     MeshFileOptions options;
     options.dialect = dialect;
     options.heading = {"test mesh"};

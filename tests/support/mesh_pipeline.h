@@ -4,10 +4,12 @@
 
 #include "support/mesh_files.h"
 
+#include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/read/dense_image.h"
 #include "vdbmesh/write/write_mesh.h"
 
+#include <optional>
 #include <string>
 
 namespace vdbmesh::test {
@@ -21,8 +23,14 @@ struct WrittenMesh
 /// @brief The in-memory mesh as the checker's input (for stage tests that write no file).
 CheckMesh toCheckMesh(const VolumeMesh& mesh);
 
-/// @brief Meshes `image`, writes `stem`.inp and `stem`.vtu and parses both back.
+/// @brief Meshes `image` (and improves the mesh with `improve`, if given, telling what it did in
+/// `report`), writes `stem`.inp and `stem`.vtu and parses both back.
 WrittenMesh meshAndReadBack(const DenseImage& image, const MeshParams& params,
-    const std::string& stem, InpDialect dialect = InpDialect::ABAQUS);
+    const std::string& stem, InpDialect dialect = InpDialect::ABAQUS,
+    const std::optional<ImproveParams>& improve = std::nullopt, ImproveReport* report = nullptr);
+
+/// @brief meshScan, then improveMesh in the mesher's mode.
+VolumeMesh meshAndImprove(const Scan& scan, const MeshParams& params, const ImproveParams& improve,
+    ImproveReport* report = nullptr);
 
 }  // namespace vdbmesh::test

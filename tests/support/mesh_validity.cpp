@@ -57,8 +57,8 @@ expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& what)
 }
 
 void
-expectSameBytesForAnyThreadCount(
-    const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what)
+expectSameBytesForAnyThreadCount(const Scan& scan, const MeshParams& params,
+    const ImproveParams& improve, const std::string& dir, const std::string& what)
 {
     std::string first;
     for (int threads : {1, 2, 8}) {
@@ -66,7 +66,7 @@ expectSameBytesForAnyThreadCount(
         tbb::global_control limit(
             tbb::global_control::max_allowed_parallelism, std::size_t(threads));
         tbb::task_arena arena(threads);
-        arena.execute([&] { m = meshScan(scan, params); });
+        arena.execute([&] { m = meshAndImprove(scan, params, improve); });
         const std::string path = dir + "/threads" + std::to_string(threads) + ".inp";
         MeshFileOptions options;
         options.heading = {"threads must not show"};

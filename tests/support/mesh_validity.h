@@ -16,9 +16,9 @@ void expectMeshValid(const WrittenMesh& w, ElementMode mode, const std::string& 
 /// @brief The warning elements of `mesh` (mesh_quality.h), expecting no error element.
 std::uint64_t warningsOf(const VolumeMesh& mesh);
 
-/// @brief Meshes `scan` with 1, 2 and 8 threads, writes each as .inp under `dir`, and expects
-/// the same bytes every time (reported with `what`).
-void expectSameBytesForAnyThreadCount(
-    const Scan& scan, const MeshParams& params, const std::string& dir, const std::string& what);
+/// @brief Meshes and improves `scan` with 1, 2 and 8 threads, writes each as .inp under `dir`,
+/// and expects the same bytes every time (reported with `what`).
+void expectSameBytesForAnyThreadCount(const Scan& scan, const MeshParams& params,
+    const ImproveParams& improve, const std::string& dir, const std::string& what);
 
 }  // namespace vdbmesh::test

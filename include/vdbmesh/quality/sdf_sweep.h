@@ -4,6 +4,7 @@
 /// from where SDF 1 puts them).
 #pragma once
 
+#include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/quality/mesh_quality.h"
 #include "vdbmesh/read/scan.h"
@@ -25,9 +26,10 @@ struct SweepRow
     double meanShift = 0, maxShift = 0;
 };
 
-/// @brief Meshes `scan` at each SDF (and at 1, the reference) with `params` otherwise.
-std::vector<SweepRow> sweepSdf(const Scan& scan, MeshParams params, const std::vector<double>& sdfs,
-    const QualityCriteria& criteria = {});
+/// @brief Meshes `scan` at each SDF (and at 1, the reference, never improved) with `mesher`
+/// otherwise, and improves each mesh with `improve`.
+std::vector<SweepRow> sweepSdf(const Scan& scan, MeshParams mesher, const ImproveParams& improve,
+    const std::vector<double>& sdfs, const QualityCriteria& criteria = {});
 
 /// A range a:b:step gives at most this many values (each one is a whole mesh).
 constexpr int kMaxSweepSdfs = 1000;

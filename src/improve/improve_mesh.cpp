@@ -1,0 +1,68 @@
+#include "vdbmesh/improve/improve_mesh.h"
+
+#include "improve/hex_split.h"
+
+#include "vdbmesh/util/errors.h"
+
+#include <string>
+
+namespace vdbmesh {
+
+void
+checkImproveParams(const ImproveParams& params, ElementMode mode)
+{
+    checkWarpAlpha(params.warpAlpha);
+    if (params.warpAlpha > 0.0 && mode == ElementMode::VOXEL) {
+        throw ParameterError("improve.warpAlpha", parameterValue(params.warpAlpha),
+            "{improve.warpAlpha} does not apply to voxel mode (its nodes are voxel corners, not a "
+            "surface)");
+    }
+    const int passes = params.passes(mode);
+    checkRelaxPasses(passes);
+    checkRelaxShift(params.relaxShift);
+    if (passes > 0 && mode == ElementMode::VOXEL) {
+        throw ParameterError("improve.relaxPasses", std::to_string(passes),
+            "{improve.relaxPasses} does not apply to voxel mode (its elements are the voxels "
+            "themselves)");
+    }
+}
+
+ImproveReport
+improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
+    const ImproveParams& params, const Progress& progress,
+    const std::function<void(const VolumeMesh&)>& beforeRelax)
+{
+    checkImproveParams(params, mode);
+    const int passes = params.passes(mode);
+    ImproveReport report;
+    // Hex corners never move: to relax a hex-tet mesh, the hexes at corners with a warning tet
+    // are split into Kuhn tets before the warp, so that the warp too can move those corners.
+    std::uint64_t splitHexes = 0;
+    if (mode == ElementMode::HEX_TET && passes > 0) {
+        progress.start(Stage::SPLIT);
+        splitHexes = detail::splitHexesAtWarningCorners(mesh, geometry);
+    }
+    if (params.warpAlpha > 0.0) {
+        progress.start(Stage::WARP);
+        CornerWarpParams warp;
+        warp.alpha = params.warpAlpha;
+        warp.geometry = geometry;
+        report.warp = warpCornersOntoSurface(mesh, warp);
+    }
+    if (beforeRelax) beforeRelax(mesh);
+    if (passes > 0) {
+        progress.start(Stage::RELAX);
+        NodeRelaxParams relax;
+        relax.passes = passes;
+        relax.splitHexes =
+            mode == ElementMode::HEX_TET && params.warpAlpha > 0.0;  // the warp's new warnings
+        relax.geometry = geometry;
+        relax.boundaryShift = params.relaxShift;
+        relax.progress.cancel = progress.cancel;
+        report.relax = relaxNodes(mesh, relax);
+        report.relax.splitHexes += splitHexes;
+    }
+    return report;
+}
+
+}  // namespace vdbmesh
