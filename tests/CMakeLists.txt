@@ -40,6 +40,7 @@ add_executable(vdbmesh_tests
   quality/test_sdf_sweep.cpp
   read/test_stream_scan.cpp
   util/test_errors.cpp
+  mesher/test_mesher_kernels.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
