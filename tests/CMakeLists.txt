@@ -21,26 +21,44 @@ add_executable(vdbmesh_tests
   improve/test_corner_warp.cpp
   improve/test_node_relax.cpp
   mesher/test_edge_parameter.cpp
-  write/test_exchange_formats.cpp
+  write/test_write_mesh.cpp
   quality/test_element_quality.cpp
   cli/test_faults.cpp
-  fe/test_fe_deck.cpp
-  fe/test_fe_results.cpp
+  fe/test_fe_model.cpp
+  readback/test_ccx_results.cpp
   fe/test_fe_study.cpp
   fe/test_fe_torsion.cpp
   prepare/test_label_map.cpp
   mesher/test_mesh_invariants.cpp
   quality/test_mesh_quality.cpp
   mesher/test_mesh_scan.cpp
-  pipeline/test_pipeline.cpp
+  pipeline/test_vdbmesh.cpp
   prepare/test_prepare_field.cpp
   cli/test_profile.cpp
   fe/test_quadratic_mesh.cpp
-  read/test_scan_input.cpp
+  read/test_read_scan.cpp
   quality/test_sdf_sweep.cpp
   read/test_stream_scan.cpp
   util/test_errors.cpp
   mesher/test_mesher_kernels.cpp
+  util/test_vec3.cpp
+  util/test_whole_file.cpp
+  util/test_atomic_file.cpp
+  mesher/test_inside_rule.cpp
+  mesher/test_lattice_edge.cpp
+  write/test_inp_dialect.cpp
+  util/test_file_hash.cpp
+  mesher/test_mesh_memory_guard.cpp
+  util/test_memory_guard.cpp
+  mesher/test_inside_mask.cpp
+  improve/test_improve_mesh.cpp
+  prepare/test_label_names.cpp
+  readback/test_vtu_mesh.cpp
+  read/test_scan_geometry.cpp
+  read/test_dense_image.cpp
+  mesh/test_mesh_components.cpp
+  mesh/test_element_faces.cpp
+  pipeline/test_pipeline_stage.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

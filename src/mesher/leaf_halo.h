@@ -27,8 +27,10 @@ using FloatAccessor = openvdb::tree::ValueAccessor<const openvdb::FloatTree>;
 
 struct LeafHalo
 {
-    static constexpr int H = 10;  // halo width: leaf voxels 0..7 plus 8, 9 from the upper neighbours
-    static constexpr int C = 9;   // cells whose case a leaf needs: its own 0..7 and the next one
+    // Halo width: leaf voxels 0..7 plus 8, 9 from the upper neighbours; the cells whose case a
+    // leaf needs: its own 0..7 and the next one.
+    static constexpr int H = 10;
+    static constexpr int C = 9;
 
     openvdb::Coord origin;
     float value[H * H * H];

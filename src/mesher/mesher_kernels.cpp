@@ -86,8 +86,8 @@ countLeaf(const LeafHalo& h, ElementMode mode, const CaseInfos& info)
 }
 
 void
-writeNode(const ScanGeometry& geometry, VolumeMesh& mesh, std::uint64_t id, double i, double j,
-    double k)
+writeNode(
+    const ScanGeometry& geometry, VolumeMesh& mesh, std::uint64_t id, double i, double j, double k)
 {
     const auto p = geometry.indexToWorld(i, j, k);
     mesh.nodes[3 * id] = p[0];
@@ -129,8 +129,8 @@ numberLeaf(const LeafHalo& h, double iso, double sdf, const CaseInfos& info, con
             const double t =
                 lowInside ? edgeParameter(f0, f1, iso, sdf) : edgeParameter(f1, f0, iso, sdf);
             const double s = lowInside ? t : 1.0 - t;  // from the lower corner
-            writeNode(geometry, mesh, edge++, gi + (a == 0) * s, gj + (a == 1) * s,
-                gk + (a == 2) * s);
+            writeNode(
+                geometry, mesh, edge++, gi + (a == 0) * s, gj + (a == 1) * s, gk + (a == 2) * s);
         }
         if (cs != 255 && info[cs].centre)
             writeNode(geometry, mesh, centre++, gi + 0.5, gj + 0.5, gk + 0.5);
@@ -359,7 +359,10 @@ emitElements(const LeafPassInput& in, ElementMode mode, const CaseInfos& cases,
         IdAccessor corners, firstEdges;
     };
     forEachLeafHalo(
-        in, [&] { return IdAccessors{IdAccessor(ids.corners), IdAccessor(ids.firstEdges)}; },
+        in,
+        [&] {
+            return IdAccessors{IdAccessor(ids.corners), IdAccessor(ids.firstEdges)};
+        },
         [&](const LeafHalo& halo, std::size_t leaf, IdAccessors& acc) {
             emitLeaf(halo, in.iso, mode, cases, mirrored, ranges.base[leaf], ranges.total,
                 acc.corners, acc.firstEdges, mesh);

@@ -58,8 +58,9 @@ expectedTotals(const std::function<bool(int, int, int)>& inside, const openvdb::
     ElementMode mode)
 {
     detail::LeafCounts n;
-    const CellTableMode table =
-        mode == ElementMode::HEX_PYRAMID_TET ? CellTableMode::HEX_PYRAMID_TET : CellTableMode::HEX_TET;
+    const CellTableMode table = mode == ElementMode::HEX_PYRAMID_TET
+        ? CellTableMode::HEX_PYRAMID_TET
+        : CellTableMode::HEX_TET;
     for (auto it = cellBox.begin(); it; ++it) {
         const Coord c = *it;
         unsigned cs = 0;
@@ -141,16 +142,16 @@ TEST(MesherKernels, OneInsideVoxel)
     EXPECT_EQ(run.ranges.base[7].edges, 3u);  // exclusive: the three single edges before it
     EXPECT_EQ(run.ranges.nodes(), 7u);
     // Node 0 the corner; 1-3 the edges from (-1,0,0), (0,-1,0), (0,0,-1); 4-6 the voxel's own.
-    const std::vector<double> nodes = {0, 0, 0, -0.75, 0, 0, 0, -0.75, 0, 0, 0, -0.75, 0.75, 0,
-        0, 0, 0.75, 0, 0, 0, 0.75};
+    const std::vector<double> nodes = {
+        0, 0, 0, -0.75, 0, 0, 0, -0.75, 0, 0, 0, -0.75, 0.75, 0, 0, 0, 0.75, 0, 0, 0, 0.75};
     EXPECT_EQ(run.mesh.nodes, nodes);
     // Tet l belongs to the cell of leaf l, whose corner (-cx) + 2 (-cy) + 4 (-cz) is the voxel.
     ASSERT_EQ(run.mesh.tets.size(), 32u);
     const std::set<std::uint32_t> tetNodes[8] = {{0, 1, 2, 3}, {0, 1, 2, 6}, {0, 1, 5, 3},
         {0, 1, 5, 6}, {0, 4, 2, 3}, {0, 4, 2, 6}, {0, 4, 5, 3}, {0, 4, 5, 6}};
     for (std::size_t l = 0; l < 8; ++l) {
-        const Coord c(origins[l].x() < 0 ? -1 : 0, origins[l].y() < 0 ? -1 : 0,
-            origins[l].z() < 0 ? -1 : 0);
+        const Coord c(
+            origins[l].x() < 0 ? -1 : 0, origins[l].y() < 0 ? -1 : 0, origins[l].z() < 0 ? -1 : 0);
         const unsigned corner = unsigned(-c.x() + 2 * -c.y() + 4 * -c.z());
         EXPECT_EQ(run.mesh.tetCase[l], 1u << corner) << l;
         const std::set<std::uint32_t> got(
@@ -169,7 +170,8 @@ TEST(MesherKernels, TwoVoxelsAcrossALeafBorder)
     const Scan scan =
         sparseScan({Coord(7, 0, 0), Coord(8, 0, 0)}, openvdb::CoordBBox(Coord(-4), Coord(20)));
     auto inside = [](int x, int y, int z) { return y == 0 && z == 0 && (x == 7 || x == 8); };
-    for (ElementMode mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}) {
+    for (ElementMode mode :
+        {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}) {
         const KernelRun run = runKernels(scan, 0.5, 1.0, mode);
         const detail::LeafCounts want =
             expectedTotals(inside, openvdb::CoordBBox(Coord(6, -1, -1), Coord(8, 0, 0)), mode);
@@ -213,7 +215,8 @@ inFullLeaf(int x, int y, int z)
 void
 expectFullLeafMesh(const Scan& scan, const char* what)
 {
-    for (ElementMode mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}) {
+    for (ElementMode mode :
+        {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}) {
         const KernelRun run = runKernels(scan, 0.5, 1.0, mode);
         const detail::LeafCounts want =
             expectedTotals(inFullLeaf, openvdb::CoordBBox(Coord(-1), Coord(7)), mode);

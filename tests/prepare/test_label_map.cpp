@@ -44,20 +44,6 @@ setVolume(const ParsedMesh& m, const std::vector<int>& elements)
     return v;
 }
 
-TEST(LabelNames, LabelIsANumberOrAName)
-{
-    const std::map<std::int32_t, std::string> names{{22, "L3"}, {49, "body"}};
-    EXPECT_EQ(parseLabel("22", names), 22);
-    EXPECT_EQ(parseLabel("-5", names), -5);
-    EXPECT_EQ(parseLabel("body", names), 49);
-    EXPECT_THROW(parseLabel("L4", names), UsageError);
-    // Fuzz findings: these escaped as std::invalid_argument / std::out_of_range (exit 1, an
-    // "internal error"), and 4294967318 read as 22 after truncation to 32 bits.
-    EXPECT_THROW(parseLabel("-", names), UsageError);
-    EXPECT_THROW(parseLabel("99999999999999999999", names), UsageError);
-    EXPECT_THROW(parseLabel("4294967318", names), UsageError);
-}
-
 TEST(LabelMaps, TouchingSubregionsAreBondedSetsOfTheRightVolume)
 {
     VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");

@@ -25,48 +25,6 @@ readJson(const std::string& path)
 const char* kNodes =
     "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0.5, 0.5, 0.5\n6, 0, 0, 1\n";
 
-TEST(VtuMesh, BadAppendedOffsetIsAnInputError)
-{
-    // Fuzz finding: a non-numeric offset escaped from std::stoull as std::invalid_argument.
-    TempDir dir;
-    for (const char* offset : {"x", "", "99999999999999999999999"}) {
-        std::ofstream(dir.file("bad.vtu"))
-            << "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece>"
-               "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" "
-               "offset=\""
-            << offset
-            << "\"/></Points></Piece></UnstructuredGrid><AppendedData "
-               "encoding=\"raw\">_</AppendedData></VTKFile>";
-        try {
-            readVtuCorners(dir.file("bad.vtu"));
-            ADD_FAILURE() << "offset '" << offset << "' was accepted";
-        } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("bad offset"), std::string::npos) << e.what();
-        }
-    }
-}
-
-TEST(VtuMesh, IndexOutOfRangeIsAnInputError)
-{
-    // Fuzz finding: an ASCII connectivity value of 7.8e45 was converted to int64 (undefined).
-    TempDir dir;
-    std::ofstream(dir.file("big.vtu"))
-        << "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece>"
-           "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 "
-           "0 0 0 1 0 0 0 1</DataArray></Points>"
-           "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 "
-           "7.8e45</DataArray>"
-           "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
-           "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray></Cells>"
-           "</Piece></UnstructuredGrid></VTKFile>";
-    try {
-        readVtuCorners(dir.file("big.vtu"));
-        FAIL() << "an index of 7.8e45 was accepted";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
-    }
-}
-
 TEST(QualityCommand, PyramidIsJudgedAlikeAsC3D5AndCollapsedC3D8)
 {
     TempDir dir;
