@@ -59,6 +59,7 @@ add_executable(vdbmesh_tests
   mesh/test_mesh_components.cpp
   mesh/test_element_faces.cpp
   pipeline/test_pipeline_stage.cpp
+  mesher/test_classification_grids.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

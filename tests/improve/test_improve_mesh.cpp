@@ -61,7 +61,8 @@ TEST(ImproveMesh, StepsRunInOrderWithThePipelineDefaults)
     EXPECT_EQ(seen.size(), relaxed.nodes.size());
     EXPECT_NE(seen, relaxed.nodes);
     // Defaults are the pipeline's: relaxation on, warp off, for every cell mode.
-    EXPECT_EQ(ImproveParams{}.passes(ElementMode::TET), PipelineParams{}.improve.passes(ElementMode::TET));
+    EXPECT_EQ(ImproveParams{}.passes(ElementMode::TET),
+        PipelineParams{}.improve.passes(ElementMode::TET));
     EXPECT_EQ(ImproveParams{}.warpAlpha, PipelineParams{}.improve.warpAlpha);
     EXPECT_EQ(ImproveParams{}.passes(ElementMode::VOXEL), 0);
 }

@@ -15,8 +15,8 @@ TEST(InsideMask, ByValueWithTilesClippedToTheScan)
 {
     openvdb::FloatTree tree(0.0f);
     tree.setValue(Coord(3, 4, 5), 300.0f);
-    tree.setValueOff(Coord(10, 4, 5), 900.0f);  // inactive bone is bone
-    tree.setValue(Coord(11, 4, 5), 199.0f);     // below the isovalue
+    tree.setValueOff(Coord(10, 4, 5), 900.0f);         // inactive bone is bone
+    tree.setValue(Coord(11, 4, 5), 199.0f);            // below the isovalue
     tree.addTile(2, Coord(128, 0, 0), 1000.0f, true);  // a 128^3 tile reaching past the scan
     const CoordBBox scan(Coord(0), Coord(131, 63, 63));
     const auto inside = buildInsideMask(tree, 200.0, scan);

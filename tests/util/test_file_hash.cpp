@@ -23,7 +23,10 @@ TEST(FileHash, KnownDigestsAndFolders)
     std::filesystem::create_directory(dir.file("series"));
     std::ofstream(dir.file("series/b.dcm"), std::ios::binary) << "2";
     std::ofstream(dir.file("series/a.dcm"), std::ios::binary) << "1";
-    std::ofstream(dir.file("joined"), std::ios::binary) << std::string("a.dcm\0" "1b.dcm\0" "2", 14);
+    std::ofstream(dir.file("joined"), std::ios::binary) << std::string("a.dcm\0"
+                                                                       "1b.dcm\0"
+                                                                       "2",
+        14);
     EXPECT_EQ(sha256File(dir.file("series")), sha256File(dir.file("joined")));
     EXPECT_THROW(sha256File(dir.file("missing")), InputError);
 }

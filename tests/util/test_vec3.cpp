@@ -27,8 +27,8 @@ TEST(Vec3, OperationsOnExactValues)
 TEST(Vec3, SixTetVolumeIsSignedAndScales)
 {
     const Vec3 o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
-    EXPECT_EQ(sixTetVolume(o, x, y, z), 1.0);   // positive: the mesher's orientation
-    EXPECT_EQ(sixTetVolume(o, y, x, z), -1.0);  // one swap inverts it
+    EXPECT_EQ(sixTetVolume(o, x, y, z), 1.0);              // positive: the mesher's orientation
+    EXPECT_EQ(sixTetVolume(o, y, x, z), -1.0);             // one swap inverts it
     EXPECT_EQ(sixTetVolume(o, x, y, Vec3{1, 1, 0}), 0.0);  // flat
     const Vec3 s{10, 20, 30};  // translation does not change it; scaling by 2 gives 8x
     EXPECT_EQ(sixTetVolume(s, Vec3{12, 20, 30}, Vec3{10, 22, 30}, Vec3{10, 20, 32}), 8.0);
