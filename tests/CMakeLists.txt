@@ -60,6 +60,12 @@ add_executable(vdbmesh_tests
   mesh/test_element_faces.cpp
   pipeline/test_pipeline_stage.cpp
   mesher/test_classification_grids.cpp
+  prepare/test_voxel_components.cpp
+  read/test_scan.cpp
+  mesh/test_volume_mesh.cpp
+  tables/test_exact_cell_geometry.cpp
+  mesh/test_boundary_faces.cpp
+  fe/test_bone_materials.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

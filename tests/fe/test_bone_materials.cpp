@@ -1,0 +1,49 @@
+// Heterogeneous bone materials (bone_materials.h): centroid HU and the calibration's binning.
+#include "vdbmesh/fe/bone_materials.h"
+#include "vdbmesh/fe/fe_model.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/read/scan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace vdbmesh::test {
+namespace {
+
+TEST(BoneMaterials, FollowTheCalibration)
+{
+    DenseImage image;
+    image.dims = {12, 12, 12};
+    image.values.resize(image.voxelCount());
+    for (int k = 0; k < 12; ++k)
+        for (int j = 0; j < 12; ++j)
+            for (int i = 0; i < 12; ++i)
+                image.values[image.index(i, j, k)] =
+                    (i >= 2 && i <= 9 && j >= 2 && j <= 9 && k >= 2 && k <= 9) ? float(100 * i)
+                                                                               : -1000.0f;
+    MeshParams params;
+    params.iso = 150;
+    const VolumeMesh mesh = meshScan(denseToScan(image), params);
+    const auto hu = centroidValues(mesh, image);
+    ASSERT_EQ(hu.size(), mesh.elementCount());
+    // A hex between x = 4 and 5 has its centroid at HU 450.
+    for (std::size_t e = 0; e < mesh.hexCount(); ++e) {
+        double cx = 0;
+        for (int i = 0; i < 8; ++i) cx += mesh.nodes[3 * mesh.hexes[8 * e + i]] / 8;
+        if (std::abs(cx - 4.5) < 1e-9) {
+            EXPECT_NEAR(hu[e], 450.0, 1e-9);
+        }
+    }
+    FeModel model;
+    BoneMaterialParams bone;
+    bone.bins = 4;
+    assignBoneMaterials(mesh, image, bone, model);
+    ASSERT_EQ(model.materials.size(), 4u);
+    EXPECT_LT(model.materials.front().youngsModulus, model.materials.back().youngsModulus);
+    // E = 4730 rho^1.56, rho = HU / 1000: no bin above E(900 HU).
+    EXPECT_LE(model.materials.back().youngsModulus, 4730.0 * std::pow(0.9, 1.56) + 1e-9);
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
