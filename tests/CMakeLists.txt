@@ -66,6 +66,8 @@ add_executable(vdbmesh_tests
   tables/test_exact_cell_geometry.cpp
   mesh/test_boundary_faces.cpp
   fe/test_bone_materials.cpp
+  tables/test_cell_table_generator.cpp
+  prepare/test_image_filters.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
