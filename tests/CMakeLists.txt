@@ -25,7 +25,7 @@ add_executable(vdbmesh_tests
   quality/test_element_quality.cpp
   cli/test_faults.cpp
   fe/test_fe_model.cpp
-  readback/test_ccx_results.cpp
+  readback/test_inp_deck.cpp
   fe/test_fe_study.cpp
   fe/test_fe_torsion.cpp
   prepare/test_label_map.cpp
@@ -68,6 +68,9 @@ add_executable(vdbmesh_tests
   fe/test_bone_materials.cpp
   tables/test_cell_table_generator.cpp
   prepare/test_image_filters.cpp
+  readback/test_ccx_results.cpp
+  readback/test_load_case_result.cpp
+  write/test_write_results.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
