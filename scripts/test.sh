@@ -146,7 +146,7 @@ else
         wait "$tsan_build_pid" || { tsan_built=0; tail -40 "$logs/tsan_build.log"; echo "tsan: build failed"; }
         if [ "$tbb_ok" -eq 1 ] && [ "$tsan_built" -eq 1 ]; then
             echo "== tsan: the parallel stages under ThreadSanitizer =="
-            # The cases that run the TBB passes (classify, number, emit, quality, quadratic
+            # The cases that run the TBB passes (classify, number, emit, each kernel alone, quality, quadratic
             # elevation, the sweep), the streamed read (a reading thread beside TBB), the CLI
             # with --threads and two pipeline calls side by side with a cancel, against the instrumented libtbb (libopenvdb.so loads it too).
             # die_after_fork=0: the cases fork+exec the CLI from a threaded process.
@@ -154,7 +154,7 @@ else
             TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
             VDBMESH_RANDOM_VOLUMES=12 \
                 run_ctest tsan build-tsan "$start" \
-                -R '^(MeshScan|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan|Pipeline)\.'
+                -R '^(MeshScan|MesherKernels|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan|Pipeline)\.'
         else
             record tsan 0 1 "$start"
         fi

@@ -71,6 +71,9 @@ add_executable(vdbmesh_tests
   readback/test_ccx_results.cpp
   readback/test_load_case_result.cpp
   write/test_write_results.cpp
+  read/test_image_stats.cpp
+  util/test_interruption.cpp
+  fe/test_fe_sets.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
