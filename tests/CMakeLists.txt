@@ -74,6 +74,8 @@ add_executable(vdbmesh_tests
   read/test_image_stats.cpp
   util/test_interruption.cpp
   fe/test_fe_sets.cpp
+  read/test_phantom.cpp
+  read/test_image_io.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
