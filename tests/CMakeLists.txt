@@ -76,6 +76,8 @@ add_executable(vdbmesh_tests
   fe/test_fe_sets.cpp
   read/test_phantom.cpp
   read/test_image_io.cpp
+  pipeline/test_pipeline_report.cpp
+  prepare/test_prepare_report.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
