@@ -78,6 +78,9 @@ add_executable(vdbmesh_tests
   read/test_image_io.cpp
   pipeline/test_pipeline_report.cpp
   prepare/test_prepare_report.cpp
+  read/test_dicom_series.cpp
+  util/test_vdb_trees.cpp
+  fe/test_load_case.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

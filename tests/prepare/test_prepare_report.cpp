@@ -18,9 +18,9 @@ TEST(PrepareReport, PartsLargestFirstInMillimetres)
             for (int j = 2; j < 6; ++j)
                 for (int i = x0; i < x1; ++i) image.values[image.index(i, j, k)] = v;
     };
-    fill(2, 4, 1000);    // 2 x 4 x 4 = 32 voxels
-    fill(8, 14, 1000);   // 96 voxels, the largest
-    image.values[image.index(10, 3, 3)] = 0;  // a cavity inside it
+    fill(2, 4, 1000);                            // 2 x 4 x 4 = 32 voxels
+    fill(8, 14, 1000);                           // 96 voxels, the largest
+    image.values[image.index(10, 3, 3)] = 0;     // a cavity inside it
     image.values[image.index(17, 9, 9)] = 1000;  // a one-voxel island
     PrepareParams params;
     params.iso = 500;
