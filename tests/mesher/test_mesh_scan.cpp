@@ -291,37 +291,5 @@ TEST(MeshScan, OutputIsByteIdenticalForAnyThreadCount)
     }
 }
 
-// MeshFileOptions::lateText: the file is the one the text given at once makes, and a late
-// text that fails leaves no file behind.
-TEST(WriteMesh, LateTextGivesTheBytesOfTheTextGivenAtOnce)
-{
-    TempDir dir;
-    MeshParams params;
-    params.iso = 150;
-    const VolumeMesh m =
-        meshScan(denseToScan(makePhantom(shape(PhantomShape::VERTEBRA, 32))), params);
-    const std::string text(64, 'c');
-    for (const char* ext : {".inp", ".vtu"}) {
-        MeshFileOptions atOnce;
-        atOnce.heading = {"tool", "input digest " + text, "options"};
-        writeMesh(dir.file(std::string("once") + ext), m, atOnce);
-        MeshFileOptions late;
-        late.heading = {"tool", "input digest " + kLateTextPlaceholder, "options"};
-        late.lateText = [&] { return text; };
-        writeMesh(dir.file(std::string("late") + ext), m, late);
-        EXPECT_TRUE(readBytes(dir.file(std::string("once") + ext)) ==
-            readBytes(dir.file(std::string("late") + ext)))
-            << ext;
-
-        late.lateText = []() -> std::string { throw InputError("the input went away"); };
-        EXPECT_THROW(writeMesh(dir.file(std::string("failed") + ext), m, late), InputError);
-        EXPECT_FALSE(std::filesystem::exists(dir.file(std::string("failed") + ext))) << ext;
-    }
-    std::size_t files = 0;
-    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
-    EXPECT_EQ(files, 4u) << "a temporary was left behind";
-    EXPECT_FALSE(takesLateText("x.stl"));
-}
-
 }  // namespace
 }  // namespace vdbmesh::test

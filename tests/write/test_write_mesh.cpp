@@ -1,14 +1,21 @@
-// Gmsh .msh, STL and PLY, read back by an independent reader (Debian's meshio) and compared
-// with the .inp and .vtu of the same run: element and facet counts, bounding boxes, the volume
-// the surface encloses, and the quadratic node order.
+// Mesh files by extension (write_mesh.h): Gmsh .msh, STL and PLY read back by an independent
+// reader (Debian's meshio) and compared with the .inp and .vtu of the same run (element and
+// facet counts, bounding boxes, the volume the surface encloses, the quadratic node order);
+// compressed .vtu; a heading given late gives the bytes of one given at once.
 #include "support/mesh_files.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/read/phantom.h"
+#include "vdbmesh/read/scan.h"
+#include "vdbmesh/util/errors.h"
+#include "vdbmesh/write/write_mesh.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -190,6 +197,39 @@ TEST(CompressedVtu, HoldsWhatTheRawOneHolds)
     const auto notVtu =
         runCommand(cli + " mesh v.nii.gz --iso 150 -q -o x.inp --compress", dir.path().string());
     EXPECT_EQ(notVtu.exitCode, 2);
+}
+
+// MeshFileOptions::lateText: the file is the one the text given at once makes, and a late
+// text that fails leaves no file behind.
+TEST(WriteMesh, LateTextGivesTheBytesOfTheTextGivenAtOnce)
+{
+    TempDir dir;
+    PhantomParams vertebra32;
+    vertebra32.dims = {32, 32, 32};
+    MeshParams params;
+    params.iso = 150;
+    const VolumeMesh m = meshScan(denseToScan(makePhantom(vertebra32)), params);
+    const std::string text(64, 'c');
+    for (const char* ext : {".inp", ".vtu"}) {
+        MeshFileOptions atOnce;
+        atOnce.heading = {"tool", "input digest " + text, "options"};
+        writeMesh(dir.file(std::string("once") + ext), m, atOnce);
+        MeshFileOptions late;
+        late.heading = {"tool", "input digest " + kLateTextPlaceholder, "options"};
+        late.lateText = [&] { return text; };
+        writeMesh(dir.file(std::string("late") + ext), m, late);
+        EXPECT_TRUE(readBytes(dir.file(std::string("once") + ext)) ==
+            readBytes(dir.file(std::string("late") + ext)))
+            << ext;
+
+        late.lateText = []() -> std::string { throw InputError("the input went away"); };
+        EXPECT_THROW(writeMesh(dir.file(std::string("failed") + ext), m, late), InputError);
+        EXPECT_FALSE(std::filesystem::exists(dir.file(std::string("failed") + ext))) << ext;
+    }
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
+    EXPECT_EQ(files, 4u) << "a temporary was left behind";
+    EXPECT_FALSE(takesLateText("x.stl"));
 }
 
 }  // namespace
