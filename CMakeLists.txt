@@ -266,6 +266,7 @@ if(VDBMESH_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(vdbmesh_bench bench/bench_mesh.cpp)
   target_link_libraries(vdbmesh_bench PRIVATE vdbmesh_core benchmark::benchmark)
+  target_include_directories(vdbmesh_bench PRIVATE src)   # the mesher's kernels, timed alone
 endif()
 # VTK's clip pipeline, the comparison of docs/benchmarks.md; links nothing of vdbmesh.
 if(VDBMESH_BENCH_VTK)

@@ -1,6 +1,10 @@
-// Google Benchmark of the mesher alone (no file I/O) on the phantoms of docs/benchmarks.md.
+// Google Benchmark of the mesher alone (no file I/O) on the phantoms of docs/benchmarks.md,
+// and of each of its kernels alone (mesher_kernels.h).
 // Built only with -DVDBMESH_BENCH=ON; run by scripts/bench.sh, never by the tests.
+#include "mesher/mesher_kernels.h"
+
 #include "vdbmesh/improve/improve_mesh.h"
+#include "vdbmesh/mesher/inside_mask.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/read/phantom.h"
 #include "vdbmesh/read/scan.h"
@@ -109,6 +113,77 @@ BM_VertebraPipelineDefaults(benchmark::State& state)
     state.counters["elements"] = double(elements);
 }
 
+// Each kernel of the mesher alone, on the hex-tet vertebra at iso 150: what it takes of the
+// mesher's time. The kernels before the timed one run once, outside the timing; `kernel`:
+// 0 the inside and cell masks, 1 classify (with the id ranges), 2 number (into a mesh
+// allocated outside the timing), 3 emit.
+void
+kernelBenchmark(benchmark::State& state, int kernel)
+{
+    const Scan& scan = phantomScan(PhantomShape::VERTEBRA, int(state.range(0)));
+    tbb::task_arena arena(int(state.range(1)));
+    const double iso = 150, sdf = PipelineParams::Mesh{}.sdf;
+    const ElementMode mode = ElementMode::HEX_TET;
+    const openvdb::FloatTree& tree = scan.grid->tree();
+    arena.execute([&] {
+        auto inside = buildInsideMask(tree, iso, scan.indexBox);
+        const openvdb::MaskTree::Ptr cellMask = buildCellMask(*inside);
+        const detail::CellMaskManager cells(*cellMask);
+        const detail::LeafPassInput in{tree, cells, iso, Progress{}, nullptr};
+        const detail::CaseInfos cases = detail::caseInfos(mode);
+        const detail::IdRanges ranges = detail::idRanges(detail::classifyCells(in, mode, cases));
+        VolumeMesh mesh = detail::allocateMesh(ranges, 0);
+        const auto ids =
+            detail::numberNodes(in, *cellMask, sdf, cases, ranges, scan.geometry, mesh);
+        for (auto _ : state) {
+            switch (kernel) {
+                case 0:
+                    benchmark::DoNotOptimize(
+                        buildCellMask(*buildInsideMask(tree, iso, scan.indexBox)).get());
+                    break;
+                case 1:
+                    benchmark::DoNotOptimize(
+                        detail::idRanges(detail::classifyCells(in, mode, cases)).total.tets);
+                    break;
+                case 2: {
+                    state.PauseTiming();
+                    VolumeMesh fresh = detail::allocateMesh(ranges, 0);
+                    state.ResumeTiming();
+                    benchmark::DoNotOptimize(
+                        detail::numberNodes(in, *cellMask, sdf, cases, ranges, scan.geometry, fresh)
+                            .get());
+                    break;
+                }
+                default:
+                    detail::emitElements(in, mode, cases, ranges, *ids, false, mesh);
+                    benchmark::DoNotOptimize(mesh.tets.data());
+            }
+        }
+        state.counters["elements"] = double(mesh.elementCount());
+    });
+}
+
+void
+BM_KernelMasks(benchmark::State& s)
+{
+    kernelBenchmark(s, 0);
+}
+void
+BM_KernelClassify(benchmark::State& s)
+{
+    kernelBenchmark(s, 1);
+}
+void
+BM_KernelNumber(benchmark::State& s)
+{
+    kernelBenchmark(s, 2);
+}
+void
+BM_KernelEmit(benchmark::State& s)
+{
+    kernelBenchmark(s, 3);
+}
+
 BENCHMARK(BM_VertebraHexTet)
     ->Args({256, 1})
     ->Args({256, 2})
@@ -126,6 +201,27 @@ BENCHMARK(BM_VertebraHexTetRelaxed)
     ->UseRealTime();
 BENCHMARK(BM_VertebraTet)->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_VertebraPipelineDefaults)
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK(BM_KernelMasks)
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_KernelClassify)
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_KernelNumber)
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_KernelEmit)
     ->Args({256, 1})
     ->Args({256, 2})
     ->Unit(benchmark::kMillisecond)
