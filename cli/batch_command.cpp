@@ -109,20 +109,24 @@ readWhole(const std::string& path)
     return s.str();
 }
 
-// The job's one-line error: the last line it wrote to stderr, without the program's prefix.
+// The job's one-line error as the job printed it: its own "vdbmesh: " line (after any library
+// warnings), else the first line it wrote (a parse error's, before CLI11's "Run with --help"
+// hint), without the program's prefix.
 std::string
-lastErrorLine(const std::string& path, int exitCode)
+firstErrorLine(const std::string& path, int exitCode)
 {
     std::istringstream lines(readWhole(path));
-    std::string line, last;
-    while (std::getline(lines, line)) {
-        if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+    std::string line, first, own;
+    while (std::getline(lines, line) && own.empty()) {
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        if (line.rfind("vdbmesh: ", 0) == 0) own = line.substr(9);
+        if (first.empty()) first = line;
     }
-    if (last.rfind("vdbmesh: ", 0) == 0) last = last.substr(9);
-    if (last.empty())
-        last = exitCode >= 128 ? "killed by signal " + std::to_string(exitCode - 128)
-                               : "failed without a message";
-    return last + " (exit " + std::to_string(exitCode) + ")";
+    std::string error = own.empty() ? first : own;
+    if (error.empty())
+        error = exitCode >= 128 ? "killed by signal " + std::to_string(exitCode - 128)
+                                : "failed without a message";
+    return error + " (exit " + std::to_string(exitCode) + ")";
 }
 
 nlohmann::json
@@ -293,7 +297,8 @@ runBatch(const BatchOptions& opt)
         if (exitCode == 0) {
             r.counts = countsOfReport(scratch.file(std::to_string(r.job->number) + ".json"));
         } else {
-            r.error = lastErrorLine(scratch.file(std::to_string(r.job->number) + ".err"), exitCode);
+            r.error =
+                firstErrorLine(scratch.file(std::to_string(r.job->number) + ".err"), exitCode);
             ++failed;
         }
         ++done;

@@ -182,6 +182,23 @@ TEST_F(Batch, ShardsTogetherMakeTheUnshardedOutputs)
     EXPECT_EQ(filesUnder(dir->path() / "sharded"), *reference);
 }
 
+// A job's summary holds the error line the job printed, not the hint after it (CLI11 follows
+// a parse error with "Run with --help for more information.").
+TEST_F(Batch, AFailedJobKeepsItsFirstErrorLine)
+{
+    std::ofstream(dir->file("bogus.csv"))
+        << "input,output,options\ns1.nii.gz,bogus/s1.inp,--bogus-option\n";
+    const auto r = runCommand(cliPath() + " batch bogus.csv -q", dir->path().string());
+    EXPECT_EQ(r.exitCode, 8) << r.err;
+    const auto summary = readJson(dir->file("bogus.summary.json"));
+    ASSERT_EQ(summary["results"].size(), 1u);
+    const std::string error = summary["results"][0]["error"].get<std::string>();
+    EXPECT_NE(
+        error.find("The following argument was not expected: --bogus-option"), std::string::npos)
+        << error;
+    EXPECT_EQ(error.find("--help"), std::string::npos) << error;
+}
+
 TEST(BatchManifest, BadManifestsFailClearlyBeforeAnyJob)
 {
     TempDir dir;
