@@ -1,5 +1,6 @@
 #include "vdbmesh/fe/bone_materials.h"
 
+#include "vdbmesh/prepare/label_names.h"
 #include "vdbmesh/util/errors.h"
 
 #include <algorithm>
@@ -114,7 +115,8 @@ assignHomogeneousMaterial(
 
 void
 overrideLabelMaterials(const VolumeMesh& mesh,
-    const std::map<std::int32_t, std::pair<double, double>>& perLabel, FeModel& model)
+    const std::map<std::int32_t, std::pair<double, double>>& perLabel,
+    const std::map<std::int32_t, std::string>& setNames, FeModel& model)
 {
     if (perLabel.empty()) return;
     if (mesh.elementLabel.size() != mesh.elementCount())
@@ -123,7 +125,7 @@ overrideLabelMaterials(const VolumeMesh& mesh,
     for (const auto& [label, en] : perLabel) {
         const std::uint16_t index = std::uint16_t(model.materials.size());
         model.materials.push_back(
-            {"LABEL_" + std::to_string(label) + "_MATERIAL", en.first, en.second});
+            {labelSetName(label, setNames) + "_MATERIAL", en.first, en.second});
         for (std::size_t e = 0; e < mesh.elementLabel.size(); ++e) {
             if (mesh.elementLabel[e] == label) model.elementMaterial[e] = index;
         }

@@ -35,7 +35,7 @@ buildFeModel(const Field& field, const PipelineParams& params, const Progress& p
         std::map<std::int32_t, std::pair<double, double>> perLabel;
         for (const auto& [label, m] : fe.labelMaterials)
             perLabel[parseLabel(label, result.labelNames)] = {m[0], m[1]};
-        overrideLabelMaterials(mesh, perLabel, model);
+        overrideLabelMaterials(mesh, perLabel, labelSetNames(result.labelNames), model);
     }
     if (fe.loadCase != LoadCase::NONE) {
         LoadParams load;

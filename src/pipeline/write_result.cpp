@@ -83,8 +83,7 @@ writeResult(const std::string& path, PipelineResult& result, const PipelineParam
     file.dialect = params.output.dialect;
     file.compress = params.output.compress;
     file.model = &result.model;
-    for (const auto& [label, name] : result.labelNames)
-        file.labelSetNames[label] = abaqusSetName(name);
+    file.labelSetNames = labelSetNames(result.labelNames);
     file.heading = headingLines(result, params, digestLast ? kLateTextPlaceholder : digest);
     if (digestLast) {
         file.lateText = [&] {

@@ -43,6 +43,21 @@ abaqusSetName(const std::string& name)
     return out;
 }
 
+std::map<std::int32_t, std::string>
+labelSetNames(const std::map<std::int32_t, std::string>& names)
+{
+    std::map<std::int32_t, std::string> setNames;
+    for (const auto& [label, name] : names) setNames[label] = abaqusSetName(name);
+    return setNames;
+}
+
+std::string
+labelSetName(std::int32_t label, const std::map<std::int32_t, std::string>& setNames)
+{
+    const auto named = setNames.find(label);
+    return named != setNames.end() ? named->second : "LABEL_" + std::to_string(label);
+}
+
 std::int32_t
 parseLabel(const std::string& text, const std::map<std::int32_t, std::string>& names)
 {

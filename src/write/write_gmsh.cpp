@@ -3,6 +3,8 @@
 // FEniCS's gmshio or meshio see the labels as cell tags. Element tags are the .inp's ids.
 #include "write/exchange_writers.h"
 
+#include "vdbmesh/prepare/label_names.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <map>
@@ -63,10 +65,7 @@ writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& option
 
     out.put("$PhysicalNames\n" + std::to_string(labels.size()) + "\n");
     for (const auto l : labels) {
-        const auto named = options.labelSetNames.find(l);
-        const std::string name = !labelled         ? "ALL"
-            : named != options.labelSetNames.end() ? named->second
-                                                   : "LABEL_" + std::to_string(l);
+        const std::string name = labelled ? labelSetName(l, options.labelSetNames) : "ALL";
         out.put("3 " + std::to_string(l) + " \"" + name + "\"\n");
     }
     out.put("$EndPhysicalNames\n");

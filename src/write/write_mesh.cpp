@@ -6,6 +6,7 @@
 
 #include "vdbmesh/fe/quadratic_mesh.h"
 #include "vdbmesh/mesh/element_faces.h"
+#include "vdbmesh/prepare/label_names.h"
 #include "vdbmesh/util/atomic_file.h"
 #include "vdbmesh/util/errors.h"
 
@@ -216,11 +217,7 @@ writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
         std::sort(labels.begin(), labels.end());
         labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
         for (const std::int32_t label : labels) {
-            const auto named = options.labelSetNames.find(label);
-            out.put("*ELSET, ELSET=" +
-                (named != options.labelSetNames.end() ? named->second
-                                                      : "LABEL_" + std::to_string(label)) +
-                "\n");
+            out.put("*ELSET, ELSET=" + labelSetName(label, options.labelSetNames) + "\n");
             std::vector<std::uint32_t> members;
             for (std::size_t e = 0; e < mesh.elementLabel.size(); ++e) {
                 if (mesh.elementLabel[e] == label) members.push_back(std::uint32_t(e));

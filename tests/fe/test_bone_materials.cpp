@@ -1,8 +1,14 @@
-// Heterogeneous bone materials (bone_materials.h): centroid HU and the calibration's binning.
+// Materials per element (bone_materials.h): centroid HU and the calibration's binning; label
+// materials named after their label's element set, in the model and in the written deck.
+#include "support/mesh_files.h"
+#include "support/temp_dir.h"
+
 #include "vdbmesh/fe/bone_materials.h"
 #include "vdbmesh/fe/fe_model.h"
 #include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/prepare/label_names.h"
 #include "vdbmesh/read/scan.h"
+#include "vdbmesh/write/write_mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -43,6 +49,38 @@ TEST(BoneMaterials, FollowTheCalibration)
     EXPECT_LT(model.materials.front().youngsModulus, model.materials.back().youngsModulus);
     // E = 4730 rho^1.56, rho = HU / 1000: no bin above E(900 HU).
     EXPECT_LE(model.materials.back().youngsModulus, 4730.0 * std::pow(0.9, 1.56) + 1e-9);
+}
+
+// Issue 26, item 6: `--label-material L4=12000,0.3` with label names made LABEL_23_MATERIAL
+// beside an element set called L4.
+TEST(BoneMaterials, LabelMaterialsCarryTheLabelsSetName)
+{
+    VolumeMesh mesh;
+    mesh.nodes = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
+    mesh.edgeNodes = 5;
+    mesh.tets = {0, 1, 2, 3, 1, 2, 4, 3};
+    mesh.elementLabel = {22, 23};
+    const std::map<std::int32_t, std::string> names{{23, "L4"}};
+    FeModel model;
+    assignHomogeneousMaterial(mesh, 15000, 0.3, model);
+    overrideLabelMaterials(mesh, {{23, {12000, 0.3}}}, labelSetNames(names), model);
+    ASSERT_EQ(model.materials.size(), 2u);
+    EXPECT_EQ(model.materials[1].name, "L4_MATERIAL");
+    EXPECT_EQ(model.elementMaterial, (std::vector<std::uint16_t>{0, 1}));
+    FeModel unnamed;
+    assignHomogeneousMaterial(mesh, 15000, 0.3, unnamed);
+    overrideLabelMaterials(mesh, {{23, {12000, 0.3}}}, {}, unnamed);
+    EXPECT_EQ(unnamed.materials[1].name, "LABEL_23_MATERIAL");
+    // The deck names the element set and the material alike.
+    TempDir dir;
+    MeshFileOptions options;
+    options.model = &model;
+    options.labelSetNames = labelSetNames(names);
+    writeMesh(dir.file("m.inp"), mesh, options);
+    const std::string deck = readBytes(dir.file("m.inp"));
+    EXPECT_NE(deck.find("*ELSET, ELSET=L4\n"), std::string::npos);
+    EXPECT_NE(deck.find("*MATERIAL, NAME=L4_MATERIAL\n"), std::string::npos);
+    EXPECT_NE(deck.find("*ELSET, ELSET=LABEL_22\n"), std::string::npos);
 }
 
 }  // namespace

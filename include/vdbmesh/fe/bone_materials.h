@@ -24,8 +24,10 @@ void assignHomogeneousMaterial(
     const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model);
 
 /// @brief Elements of each listed label get that label's own material (e.g. PMMA disks),
-/// overriding what assignBone/HomogeneousMaterial gave them.
+/// overriding what assignBone/HomogeneousMaterial gave them. The material is named after the
+/// label's element set (labelSetName with `setNames`): L4_MATERIAL, or LABEL_23_MATERIAL.
 void overrideLabelMaterials(const VolumeMesh& mesh,
-    const std::map<std::int32_t, std::pair<double, double>>& perLabel, FeModel& model);
+    const std::map<std::int32_t, std::pair<double, double>>& perLabel,
+    const std::map<std::int32_t, std::string>& setNames, FeModel& model);
 
 }  // namespace vdbmesh
