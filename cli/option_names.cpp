@@ -11,7 +11,7 @@ namespace {
 
 // Each parameter a library message names (errors.cpp lists them) and the option setting it;
 // the suite checks that the two lists hold the same paths.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 38> kParameterOptions{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 40> kParameterOptions{{
     {"threads", "--threads"},
     {"read.series", "--series"},
     {"read.resampleSlices", "--resample"},
@@ -46,6 +46,8 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 38> kParamet
     {"fe.bone.bins", "--bins"},
     {"fe.labelMaterials", "--label-material"},
     {"fe.loadCase", "--deck"},
+    {"fe.displacementMm", "--displacement"},
+    {"fe.angleDeg", "--angle"},
     {"fe.solver", "--solver"},
     {"output.dialect", "--dialect"},
     {"output.gridsPath", "--grids"},

@@ -7,6 +7,8 @@
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/util/errors.h"
 
+#include <cmath>
+
 namespace vdbmesh {
 
 void
@@ -31,6 +33,17 @@ checkParams(const PipelineParams& params)
     if (fe.loadCase != LoadCase::NONE && !materials) {
         throw ParameterError("fe.loadCase", "",
             "{fe.loadCase} needs materials: {fe.material} E,nu or {fe.boneMaterials}");
+    }
+    // A deck without its magnitude would solve to a stiffness of 0 N/mm and look fine.
+    if (fe.loadCase == LoadCase::COMPRESSION &&
+        !(fe.displacementMm != 0 && std::isfinite(fe.displacementMm))) {
+        throw ParameterError("fe.displacementMm", parameterValue(fe.displacementMm),
+            "{fe.loadCase} compression needs {fe.displacementMm}: how far (mm) the superior end "
+            "moves");
+    }
+    if (fe.loadCase == LoadCase::TORSION && !(fe.angleDeg != 0 && std::isfinite(fe.angleDeg))) {
+        throw ParameterError("fe.angleDeg", parameterValue(fe.angleDeg),
+            "{fe.loadCase} torsion needs {fe.angleDeg}: how far (degrees) the superior end turns");
     }
     if (fe.loadCase != LoadCase::NONE && fe.solver != CcxSolver::DIRECT &&
         params.output.dialect != InpDialect::CALCULIX) {

@@ -11,6 +11,11 @@ loadCaseResult(const InpDeck& deck, const CcxDat& dat, const std::string& datPat
     if (load.loadCase.empty())
         throw InputError(datPath +
             ": its deck has no \"** vdbmesh load:\" line (write it with mesh {fe.loadCase})");
+    if (load.value == 0) {
+        throw InputError(datPath + ": its deck's " +
+            (load.loadCase == "torsion" ? "angle" : "displacement") +
+            " is 0, which carries no load");
+    }
     LoadCaseResult r;
     r.loadCase = load.loadCase;
     r.applied = load.value;
@@ -44,8 +49,12 @@ loadCaseResult(const InpDeck& deck, const CcxDat& dat, const std::string& datPat
             r.torque +=
                 m.values[3 * i] * a[0] + m.values[3 * i + 1] * a[1] + m.values[3 * i + 2] * a[2];
     }
-    if (r.applied != 0)
-        r.stiffness = r.loadCase == "torsion" ? r.torque / r.applied : -r.force / r.applied;
+    // A solve whose loaded end carries nothing is a broken model (no stiffness of 0 reported).
+    if ((r.loadCase == "torsion" ? r.torque : r.force) == 0) {
+        throw InputError(datPath + ": the reactions on set " + load.reactionSet +
+            " sum to zero; the solve carried no load");
+    }
+    r.stiffness = r.loadCase == "torsion" ? r.torque / r.applied : -r.force / r.applied;
     return r;
 }
 

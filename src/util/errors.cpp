@@ -45,6 +45,8 @@ const std::vector<std::string_view> kParameterPaths{
     "fe.bone.bins",
     "fe.labelMaterials",
     "fe.loadCase",
+    "fe.displacementMm",
+    "fe.angleDeg",
     "fe.solver",
     "output.dialect",
     "output.gridsPath",

@@ -140,6 +140,17 @@ TEST(Cli, BadOptionsFailClearly)
     auto r = runCommand(cli + " mesh s.nii.gz -o s.obj", dir.path().string());
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("s.obj"), std::string::npos) << r.err;
+    // A deck without its magnitude (issue 26, item 5): refused before any work, naming the
+    // option it needs, instead of a deck whose solve says "stiffness 0 N/mm".
+    for (const auto& [deck, needs] :
+        {std::pair<const char*, const char*>{"compression", "--displacement"},
+            {"torsion", "--angle"}}) {
+        r = runCommand(cli + " mesh s.nii.gz -o s.inp --material 15000,0.3 --deck " + deck,
+            dir.path().string());
+        EXPECT_EQ(r.exitCode, 2) << deck << ": " << r.err;
+        EXPECT_NE(r.err.find(needs), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir.file("s.inp")));
+    }
 }
 
 }  // namespace

@@ -188,8 +188,8 @@ TEST(FeModel, IslandsAreRefusedForADeck)
     image.values[image.index(9, 9, 9)] = 1000.0f;
     writeImage(dir.file("two.nii"), image);
     const auto r = runCommand(cliPath() +
-            " mesh two.nii --iso 500 --min-volume 0 --material 1000,0.3 --deck compression -o "
-            "d.inp",
+            " mesh two.nii --iso 500 --min-volume 0 --material 1000,0.3 --deck compression "
+            "--displacement 0.05 -o d.inp",
         dir.path().string());
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("components"), std::string::npos) << r.err;

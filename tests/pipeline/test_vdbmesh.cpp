@@ -209,9 +209,18 @@ TEST(Pipeline, ParametersAreCheckedBeforeAnyWork)
     refused([](PipelineParams& q) { q.improve.relaxShift = -1; });
     refused([](PipelineParams& q) { q.threads = -1; });
     refused([](PipelineParams& q) { q.fe.loadCase = LoadCase::COMPRESSION; });
+    refused([](PipelineParams& q) {  // issue 26, item 5: a deck without its magnitude
+        q.fe.material = {{10000, 0.3}};
+        q.fe.loadCase = LoadCase::COMPRESSION;
+    });
+    refused([](PipelineParams& q) {
+        q.fe.material = {{10000, 0.3}};
+        q.fe.loadCase = LoadCase::TORSION;
+    });
     refused([](PipelineParams& q) {  // an ABAQUS deck has no CalculiX solver line
         q.fe.material = {{10000, 0.3}};
         q.fe.loadCase = LoadCase::COMPRESSION;
+        q.fe.displacementMm = 0.1;
         q.fe.solver = CcxSolver::ITERATIVE_SCALING;
     });
     EXPECT_THROW(meshFile("/nonexistent/scan.nii.gz", p), InputError);

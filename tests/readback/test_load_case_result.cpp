@@ -50,6 +50,20 @@ TEST(LoadCaseResult, RefusesWhatCannotBeSummed)
     dat.forces["TOP"].nodes = {7, 8};
     dat.forces["TOP"].values = {0, 0, 1, 0, 0, 1};
     EXPECT_THROW(loadCaseResult(twoNodeDeck("", 0), dat, "r.dat"), InputError);  // no load line
+    // Issue 26, item 5: a deck without its magnitude, and a solve that carried nothing, used to
+    // give a stiffness of 0 and exit 0.
+    try {
+        loadCaseResult(twoNodeDeck("compression", 0), dat, "r.dat");
+        FAIL() << "a zero displacement was summed";
+    } catch (const InputError& e) {
+        EXPECT_EQ(
+            std::string(e.what()), "r.dat: its deck's displacement is 0, which carries no load");
+    }
+    CcxDat nothing;
+    nothing.forces["TOP"].nodes = {7, 9};
+    nothing.forces["TOP"].values = {0, 0, 0, 0, 0, 0};
+    EXPECT_THROW(loadCaseResult(twoNodeDeck("compression", -0.1), nothing, "r.dat"), InputError);
+    EXPECT_THROW(loadCaseResult(twoNodeDeck("torsion", 0.01), nothing, "r.dat"), InputError);
     EXPECT_THROW(loadCaseResult(twoNodeDeck("compression", -0.1), CcxDat{}, "r.dat"), InputError);
     try {
         loadCaseResult(twoNodeDeck("compression", -0.1), dat, "r.dat");

@@ -21,7 +21,8 @@ struct LoadCaseResult
 
 /// @brief Sums the reactions of the deck's reaction set (and moment set, for CalculiX's rigid
 /// bodies) about the deck's axis through its centre.
-/// @throw InputError if the deck has no vdbmesh load or the printout lacks the set.
+/// @throw InputError if the deck has no vdbmesh load, its load is 0, the printout lacks the set,
+/// or the reactions about the load's own axis sum to zero.
 LoadCaseResult loadCaseResult(const InpDeck& deck, const CcxDat& dat, const std::string& datPath);
 
 }  // namespace vdbmesh
