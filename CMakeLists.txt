@@ -89,6 +89,7 @@ add_library(vdbmesh_core STATIC
   src/util/whole_file.cpp
   src/read/dicom_series.cpp
   src/read/image_io.cpp
+  src/read/hounsfield.cpp
   src/read/image_stats.cpp
   src/read/nifti_raw_check.cpp
   src/read/nifti_slices.cpp
@@ -138,6 +139,8 @@ add_library(vdbmesh_core STATIC
   src/pipeline/check_params.cpp
   src/pipeline/fe_stage.cpp
   src/pipeline/mesh_field.cpp
+  src/pipeline/parameter_record.cpp
+  src/pipeline/parameter_rules.cpp
   src/pipeline/pipeline_report.cpp
   src/pipeline/progress.cpp
   src/pipeline/read_field.cpp

@@ -2,11 +2,14 @@
 
 #include "batch_manifest.h"
 #include "child_process.h"
+#include "mesh_command.h"
 #include "output_files.h"
 #include "stage_timer.h"
 
+#include "vdbmesh/pipeline/parameter_record.h"
 #include "vdbmesh/util/atomic_file.h"
 #include "vdbmesh/util/errors.h"
+#include "vdbmesh/util/file_hash.h"
 #include "vdbmesh/util/memory_guard.h"
 
 #include <CLI/CLI.hpp>
@@ -46,6 +49,8 @@ struct JobResult
     double seconds = 0;
     nlohmann::json counts;  // from the job's report (null if unknown)
     std::string error;
+    std::string redone;  // why an existing output was made again ("" if it was not there)
+    std::string report;  // the job's --report, kept beside the summary ("" if none)
 };
 
 // "I/N" -> (I, N), 1 <= I <= N.
@@ -76,6 +81,18 @@ defaultSummaryPath(const std::string& manifest, const std::pair<int, int>& shard
     if (shard.second > 1)
         stem += ".shard-" + std::to_string(shard.first) + "-of-" + std::to_string(shard.second);
     return stem + ".summary.json";
+}
+
+// "m.summary.json" -> "m.reports": where the jobs' reports are kept.
+std::string
+reportsFolderOf(const std::string& summaryPath)
+{
+    std::string stem = summaryPath.substr(0, summaryPath.rfind('.'));
+    const std::string suffix = ".summary";
+    if (stem.size() > suffix.size() &&
+        stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+        stem.resize(stem.size() - suffix.size());
+    return stem + ".reports";
 }
 
 // A temporary folder for the jobs' reports and error streams, removed with the object.
@@ -174,13 +191,15 @@ resultJson(const JobResult& r)
     return {{"job", r.job->number}, {"input", r.job->input}, {"output", r.job->output},
         {"status", r.status}, {"exit_code", r.exitCode}, {"seconds", r.seconds},
         {"counts", r.counts},
-        {"error", r.error.empty() ? nlohmann::json() : nlohmann::json(r.error)}};
+        {"error", r.error.empty() ? nlohmann::json() : nlohmann::json(r.error)},
+        {"redone", r.redone.empty() ? nlohmann::json() : nlohmann::json(r.redone)},
+        {"report", r.report.empty() ? nlohmann::json() : nlohmann::json(r.report)}};
 }
 
 std::string
 summaryCsv(const std::vector<JobResult>& results)
 {
-    std::string text = "job,input,output,status,exit_code,seconds,nodes,elements,error\n";
+    std::string text = "job,input,output,status,exit_code,seconds,nodes,elements,error,redone\n";
     for (const auto& r : results) {
         auto count = [&](const char* k) {
             return r.counts.is_null() ? std::string() : r.counts[k].dump();
@@ -188,7 +207,7 @@ summaryCsv(const std::vector<JobResult>& results)
         text += std::to_string(r.job->number) + "," + csvField(r.job->input) + "," +
             csvField(r.job->output) + "," + r.status + "," + std::to_string(r.exitCode) + "," +
             std::to_string(r.seconds) + "," + count("nodes") + "," + count("elements") + "," +
-            csvField(r.error) + "\n";
+            csvField(r.error) + "," + csvField(r.redone) + "\n";
     }
     return text;
 }
@@ -209,6 +228,41 @@ jobArguments(
     return args;
 }
 
+// Why the existing output of `job` is not the one its command line `args` makes now, or ""
+// when it records the same job: the same input bytes, parameters and tool version.
+std::string
+whyNotThisJob(const BatchJob& job, const std::vector<std::string>& args)
+{
+    const std::string recorded = recordedJobDigest(job.output);
+    if (recorded.empty()) return "the existing output records no job digest";
+    MeshJob parsed;
+    try {
+        parsed = parseMeshJob({args.begin() + 1, args.end()});
+        const std::string digest =
+            jobDigest(sha256File(parsed.input), meshParameterRecord(parsed.params));
+        if (digest == recorded) return "";
+    } catch (const std::exception&) {
+        return "its options or input no longer make a job";  // the run says what is wrong
+    }
+    return "its input, options or the tool's version changed since the output was made";
+}
+
+// Outputs are renamed into place when complete, so one that exists is whole: it is skipped
+// when it records this job (its digest), with the counts a previous summary recorded;
+// otherwise r.redone says why it is made again.
+bool
+skipIfDone(JobResult& r, const std::vector<std::string>& args,
+    const std::map<std::string, nlohmann::json>& carried)
+{
+    if (!fs::is_regular_file(r.job->output)) return false;
+    r.redone = whyNotThisJob(*r.job, args);
+    if (!r.redone.empty()) return false;
+    r.status = "skipped";
+    const auto c = carried.find(r.job->output);
+    if (c != carried.end()) r.counts = c->second;
+    return true;
+}
+
 // One line per job: its status, output, time and element count, or its error.
 void
 printResults(const std::vector<JobResult>& results)
@@ -220,6 +274,7 @@ printResults(const std::vector<JobResult>& results)
                       << (r.counts.is_null() ? std::string("?") : r.counts["elements"].dump())
                       << " elements";
         if (!r.error.empty()) std::cout << "  " << r.error;
+        if (!r.redone.empty()) std::cout << "  (redone: " << r.redone << ")";
         std::cout << "\n";
     }
 }
@@ -235,6 +290,8 @@ runBatch(const BatchOptions& opt)
         opt.summary.empty() ? defaultSummaryPath(opt.manifest, shard) : opt.summary;
     requireWritable(summaryPath);
     const auto carried = previousCounts(summaryPath);
+    const std::string reportsFolder = reportsFolderOf(summaryPath);
+    std::error_code ec;
 
     std::vector<JobResult> results;
     for (const auto& job : all) {
@@ -266,18 +323,13 @@ runBatch(const BatchOptions& opt)
             const std::size_t k = next++;
             JobResult& r = results[k];
             const BatchJob& job = *r.job;
-            if (!opt.force && fs::is_regular_file(job.output)) {
-                // Outputs are renamed into place when complete, so one that exists is whole.
-                r.status = "skipped";
-                const auto c = carried.find(job.output);
-                if (c != carried.end()) r.counts = c->second;
+            const auto args = jobArguments(job, perJob, memoryShare, scratch);
+            if (!opt.force && skipIfDone(r, args, carried)) {
                 ++done;
                 continue;
             }
-            std::error_code ec;
             const fs::path folder = fs::path(job.output).parent_path();
             if (!folder.empty()) fs::create_directories(folder, ec);
-            const auto args = jobArguments(job, perJob, memoryShare, scratch);
             running[startSelf(args, scratch.file(std::to_string(job.number) + ".err"))] = k;
             started[k] = std::chrono::steady_clock::now();
         }
@@ -295,7 +347,12 @@ runBatch(const BatchOptions& opt)
         r.exitCode = exitCode;
         r.status = exitCode == 0 ? "ok" : "failed";
         if (exitCode == 0) {
-            r.counts = countsOfReport(scratch.file(std::to_string(r.job->number) + ".json"));
+            const std::string report = scratch.file(std::to_string(r.job->number) + ".json");
+            r.counts = countsOfReport(report);
+            // Kept beside the summary: what `mesh --from-report` reruns the job from.
+            r.report = reportsFolder + "/" + std::to_string(r.job->number) + ".json";
+            fs::create_directories(reportsFolder, ec);
+            writeTextFile(r.report, readWhole(report));
         } else {
             r.error =
                 firstErrorLine(scratch.file(std::to_string(r.job->number) + ".err"), exitCode);

@@ -1,6 +1,7 @@
 #include "info_command.h"
 
 #include "vdbmesh/read/dicom_series.h"
+#include "vdbmesh/read/hounsfield.h"
 #include "vdbmesh/read/image_stats.h"
 #include "vdbmesh/read/read_scan.h"
 
@@ -96,6 +97,9 @@ runInfo(const InfoOptions& opt)
     }
     std::cout << "\nsuggested   --iso " << stats.suggestedBoneIso
               << " (Otsu over values above -200)\n";
+    const HounsfieldVerdict hu = classifyHounsfield(image.values);
+    std::cout << "units       " << (hu.hounsfield ? "HU: " : "not HU: ") << hu.reason
+              << (hu.hounsfield ? "" : " (--bone-materials needs --density)") << "\n";
 }
 
 }  // namespace

@@ -3,10 +3,13 @@
 #include "mesh_command.h"
 
 #include "allocator.h"
+#include "option_names.h"
 #include "output_files.h"
 #include "stage_timer.h"
 
 #include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/pipeline/parameter_record.h"
+#include "vdbmesh/pipeline/parameter_rules.h"
 #include "vdbmesh/pipeline/pipeline_report.h"
 #include "vdbmesh/read/read_scan.h"
 #include "vdbmesh/util/atomic_file.h"
@@ -26,15 +29,12 @@ namespace vdbmesh::cli {
 
 namespace {
 
-// The --solver names, in CcxSolver's order.
-constexpr const char* kSolverNames[] = {"direct", "iterative", "iterative-scaling"};
-
 // What the options hold: PipelineParams where an option maps onto a field as it is, the
 // option's own text where it is parsed first.
 struct MeshOptions
 {
     PipelineParams params;
-    std::string input, output, report;
+    std::string input, output, report, fromReport;
     std::string mode = elementModeName(PipelineParams{}.mesh.mode);
     std::string dialect = inpDialectName(PipelineParams{}.output.dialect);
     std::vector<std::vector<double>> seeds;
@@ -49,9 +49,10 @@ struct MeshOptions
     std::vector<double> modulus{
         PipelineParams{}.fe.bone.modulusCoefficient, PipelineParams{}.fe.bone.modulusExponent};
     std::vector<std::string> labelMaterials;
-    std::string deck, solver = kSolverNames[int(PipelineParams{}.fe.solver)];
+    std::string deck, solver = ccxSolverName(PipelineParams{}.fe.solver);
     std::string maxMemory;  // empty: the memory available now
     bool quiet = false, profile = false, noQuality = false, noStreaming = false;
+    bool densityGiven = false;  // --density: the values' own calibration, HU or not
 };
 
 // "8G", "512M", "100k", "123456" (bytes); 0 disables the limit.
@@ -111,10 +112,12 @@ parseDeck(const std::string& deck)
 CcxSolver
 parseSolver(const std::string& solver)
 {
-    for (int s = 0; s < 3; ++s) {
-        if (solver == kSolverNames[s]) return CcxSolver(s);
+    try {
+        return parseCcxSolver(solver);
+    } catch (const UsageError&) {
+        throw UsageError(
+            "--solver " + solver + ": expected direct, iterative or iterative-scaling");
     }
-    throw UsageError("--solver " + solver + ": expected direct, iterative or iterative-scaling");
 }
 
 // The options parsed first, into the fields they stand for.
@@ -143,6 +146,7 @@ pipelineParams(const MeshOptions& opt)
     p.fe.axis = {opt.axis[0], opt.axis[1], opt.axis[2]};
     if (!opt.material.empty())
         p.fe.material = std::array<double, 2>{opt.material.at(0), opt.material.at(1)};
+    p.fe.bone.calibrationGiven = opt.densityGiven;
     p.fe.bone.densityIntercept = opt.density.at(0);
     p.fe.bone.densitySlope = opt.density.at(1);
     p.fe.bone.modulusCoefficient = opt.modulus.at(0);
@@ -161,10 +165,6 @@ checkOutputs(const MeshOptions& opt)
     if (!isMeshFileExtension(opt.output)) {
         throw UsageError(
             opt.output + ": unknown mesh format (" + std::string(kMeshFormatsHint) + ")");
-    }
-    if (opt.params.output.compress &&
-        (opt.output.size() < 4 || opt.output.compare(opt.output.size() - 4, 4, ".vtu") != 0)) {
-        throw UsageError("--compress applies to .vtu output only");
     }
     requireWritable(opt.output);
     if (!opt.report.empty()) requireWritable(opt.report);
@@ -210,13 +210,50 @@ countStageItems(StageTimer& timer, const PipelineResult& r)
         timer.setItems(name, r.mesh.elementCount(), "elements");
 }
 
+// --from-report: the recorded job's parameters, input and output. The command line may add
+// only what never changes the mesh (threads, memory, what is reported), and the input must be
+// the recorded bytes.
+PipelineParams
+recordedParams(MeshOptions& opt, const PipelineParams& given, const CLI::App& cmd)
+{
+    const RecordedJob job = readRecordedJob(opt.fromReport);
+    for (const CLI::Option* option : cmd.get_options()) {
+        if (option->count() == 0) continue;
+        for (const auto& path : parametersOfOption(option->get_name())) {
+            const ParameterRule* rule = parameterRule(path);
+            if (rule && rule->effect == ParameterEffect::MESH)
+                throw UsageError(option->get_name() +
+                    " cannot be given with --from-report, which reruns the recorded job as it was");
+        }
+    }
+    PipelineParams params = job.params;
+    const nlohmann::json values = parameterValues(given);
+    nlohmann::json neutral = nlohmann::json::object();
+    for (const auto& rule : parameterRules()) {
+        const std::string path(rule.path);
+        if (rule.effect == ParameterEffect::NEUTRAL) neutral[path] = values.at(path);
+    }
+    setParameterValues(params, neutral);
+    if (opt.input.empty()) opt.input = job.input;
+    if (opt.output.empty()) opt.output = job.output;
+    checkRecordedInput(job, opt.input, opt.fromReport);
+    if (job.version != VDBMESH_VERSION && !opt.quiet)
+        std::cerr << "vdbmesh: note: " << opt.fromReport << " was made by vdbmesh " << job.version
+                  << ", this is " << VDBMESH_VERSION << ": the mesh may differ\n";
+    return params;
+}
+
 void
-runMesh(const MeshOptions& opt)
+runMesh(MeshOptions& opt, const CLI::App& cmd)
 {
     const double startupSeconds = secondsSinceProcessStart(), startupCpu = processCpuSeconds();
-    const PipelineParams params = pipelineParams(opt);
+    PipelineParams params = pipelineParams(opt);
+    if (!opt.fromReport.empty()) params = recordedParams(opt, params, cmd);
+    if (opt.input.empty()) throw UsageError("mesh needs an INPUT scan (or --from-report)");
+    if (opt.output.empty()) throw UsageError("mesh needs -o OUTPUT (or --from-report)");
     checkOutputs(opt);
     checkParams(params);
+    checkOutputParams(opt.output, params);
     StageTimer timer(progressWanted(opt.quiet));
     {
         // Loading the program and its libraries, before any stage: part of what a user waits for.
@@ -229,7 +266,18 @@ runMesh(const MeshOptions& opt)
     }
     Progress progress;
     progress.onStage = [&](Stage stage) { timer.start(stageName(stage)); };
-    PipelineResult result = meshFile(opt.input, params, progress);
+    PipelineResult result;
+    try {
+        result = meshFile(opt.input, params, progress);
+    } catch (const EmptyResultError& e) {
+        // The report says what was found and which step removed it; there is no mesh.
+        if (!opt.report.empty()) {
+            nlohmann::json report = pipelineReport(*e.partial, params, opt.output);
+            report["error"] = commandLineMessage(e);
+            writeJsonFile(opt.report, report);
+        }
+        throw;
+    }
     writeResult(opt.output, result, params, progress);
     timer.stop();
 
@@ -265,8 +313,12 @@ addInputOptions(CLI::App* cmd, MeshOptions& opt)
 {
     PipelineParams& p = opt.params;
     cmd->add_option("input", opt.input,
-           "Scan: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb, or a DICOM directory")
-        ->required();
+        "Scan: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb, or a DICOM directory (required "
+        "unless --from-report)");
+    cmd->add_option("--from-report", opt.fromReport,
+        "Rerun the job a --report recorded: its input (which must have the recorded SHA-256), "
+        "parameters and output, unless INPUT or -o are given; only options that never change the "
+        "mesh may be added");
     cmd->add_option("--series", p.read.series,
         "DICOM: the series to read, UID or number in `info`'s list (default: the largest)");
     cmd->add_flag("--resample", p.read.resampleSlices,
@@ -281,7 +333,14 @@ addInputOptions(CLI::App* cmd, MeshOptions& opt)
         ->expected(3)
         ->allow_extra_args(false);
     cmd->add_option("--min-volume", p.prepare.minVolumeMm3,
-           "Drop components smaller than this (mm^3); 0 keeps all")
+        "Drop components smaller than this (mm^3); 0 keeps all (default: the island rule, "
+        "--island-voxels and --island-fraction)");
+    cmd->add_option("--island-voxels", p.prepare.islandVoxels,
+           "Island rule: drop components of fewer voxels (unless --min-volume)")
+        ->capture_default_str();
+    cmd->add_option("--island-fraction", p.prepare.islandFraction,
+           "Island rule: drop components under this fraction of the largest one's voxels (unless "
+           "--min-volume)")
         ->capture_default_str();
     cmd->add_flag(
         "--fill-cavities", p.prepare.fillCavities, "Fill enclosed cavities (marrow spaces)");
@@ -318,9 +377,8 @@ addMesherOptions(CLI::App* cmd, MeshOptions& opt)
 {
     PipelineParams& p = opt.params;
     cmd->add_option("-o,--output", opt.output,
-           "Mesh file: .inp (ABAQUS/CalculiX), .vtu (VTK), .msh (Gmsh 4.1), or the boundary "
-           "surface as .stl / .ply")
-        ->required();
+        "Mesh file: .inp (ABAQUS/CalculiX), .vtu (VTK), .msh (Gmsh 4.1), or the boundary "
+        "surface as .stl / .ply (required unless --from-report)");
     cmd->add_option("--sdf", p.mesh.sdf,
            "Smooth-distortion factor in [0,1]: 1 linear edge points, 0 midpoints")
         ->capture_default_str();
@@ -387,17 +445,24 @@ addFeOptions(CLI::App* cmd, MeshOptions& opt)
         ->expected(2);
     cmd->add_flag("--bone-materials", p.fe.boneMaterials,
         "Materials from HU: density a + b HU, E = c rho^p, binned");
-    cmd->add_option(
-           "--density", opt.density, "HU -> apparent density (g/cm^3): a,b in rho = a + b HU")
+    cmd->add_option("--density", opt.density,
+           "HU -> apparent density (g/cm^3): a,b in rho = a + b HU; given, it is the values' own "
+           "calibration and they need not be HU")
         ->delimiter(',')
         ->expected(2)
-        ->capture_default_str();
+        ->capture_default_str()
+        ->each([&opt](const std::string&) { opt.densityGiven = true; });
     cmd->add_option("--modulus", opt.modulus,
            "Density -> E (MPa): c,p in E = c rho^p (Morgan et al. 2003, vertebra)")
         ->delimiter(',')
         ->expected(2)
         ->capture_default_str();
     cmd->add_option("--bins", p.fe.bone.bins, "Number of bone materials")->capture_default_str();
+    cmd->add_option("--min-modulus", p.fe.bone.minimumModulus,
+           "Bone materials: E (MPa) where the density is <= 0 (soft tissue, noise)")
+        ->capture_default_str();
+    cmd->add_option("--bone-poisson", p.fe.bone.poissonRatio, "Bone materials: Poisson's ratio")
+        ->capture_default_str();
     cmd->add_option(
         "--label-material", opt.labelMaterials, "Material of one label, N=E,nu (repeatable)");
     cmd->add_option("--deck", opt.deck, "Write a runnable load case: compression | torsion");
@@ -423,7 +488,25 @@ addMeshCommand(CLI::App& app)
     addInputOptions(cmd, *opt);
     addMesherOptions(cmd, *opt);
     addFeOptions(cmd, *opt);
-    cmd->callback([opt]() { runMesh(*opt); });
+    cmd->callback([opt, cmd]() { runMesh(*opt, *cmd); });
+}
+
+MeshJob
+parseMeshJob(const std::vector<std::string>& arguments)
+{
+    MeshOptions opt;
+    CLI::App cmd("mesh");
+    addInputOptions(&cmd, opt);
+    addMesherOptions(&cmd, opt);
+    addFeOptions(&cmd, opt);
+    std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());  // CLI11 pops
+    try {
+        cmd.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+        throw UsageError(e.what());
+    }
+    if (!opt.fromReport.empty()) throw UsageError("--from-report is not a batch job's option");
+    return {pipelineParams(opt), opt.input, opt.output};
 }
 
 }  // namespace vdbmesh::cli

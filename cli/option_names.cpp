@@ -11,7 +11,7 @@ namespace {
 
 // Each parameter a library message names (errors.cpp lists them) and the option setting it;
 // the suite checks that the two lists hold the same paths.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 40> kParameterOptions{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 53> kParameterOptions{{
     {"threads", "--threads"},
     {"read.series", "--series"},
     {"read.resampleSlices", "--resample"},
@@ -28,6 +28,8 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 40> kParamet
     {"prepare.keepLargest", "--largest"},
     {"prepare.seeds", "--seed"},
     {"prepare.minVolumeMm3", "--min-volume"},
+    {"prepare.islandVoxels", "--island-voxels"},
+    {"prepare.islandFraction", "--island-fraction"},
     {"prepare.fillCavities", "--fill-cavities"},
     {"prepare.closeVoxels", "--close"},
     {"prepare.openVoxels", "--open"},
@@ -43,13 +45,24 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 40> kParamet
     {"fe.bandMm", "--band"},
     {"fe.material", "--material"},
     {"fe.boneMaterials", "--bone-materials"},
+    {"fe.bone.densityIntercept", "--density"},
+    {"fe.bone.densitySlope", "--density"},
+    {"fe.bone.modulusCoefficient", "--modulus"},
+    {"fe.bone.modulusExponent", "--modulus"},
+    {"fe.bone.minimumModulus", "--min-modulus"},
+    {"fe.bone.poissonRatio", "--bone-poisson"},
     {"fe.bone.bins", "--bins"},
+    {"fe.bone.calibrationGiven", "--density"},
     {"fe.labelMaterials", "--label-material"},
     {"fe.loadCase", "--deck"},
     {"fe.displacementMm", "--displacement"},
     {"fe.angleDeg", "--angle"},
+    {"fe.plates", "--plates"},
     {"fe.solver", "--solver"},
+    {"quality.measure", "--no-quality"},
     {"output.dialect", "--dialect"},
+    {"output.ras", "--ras"},
+    {"output.compress", "--compress"},
     {"output.gridsPath", "--grids"},
     {"sweep.sdfs", "--sdf"},
 }};
@@ -63,6 +76,16 @@ optionName(std::string_view parameter)
         if (path == parameter) return std::string(option);
     }
     return std::nullopt;
+}
+
+std::vector<std::string>
+parametersOfOption(std::string_view option)
+{
+    std::vector<std::string> paths;
+    for (const auto& [path, name] : kParameterOptions) {
+        if (name == option && path != "sweep.sdfs") paths.emplace_back(path);
+    }
+    return paths;
 }
 
 std::string

@@ -96,9 +96,8 @@ addSweepCommand(CLI::App& app)
         ->required();
     cmd->add_option("--iso", p.prepare.iso, "Isovalue")->capture_default_str();
     cmd->add_option("--min-volume", p.prepare.minVolumeMm3,
-           "Drop components smaller than this (mm^3) before meshing, as mesh --min-volume; 0 keeps "
-           "all")
-        ->capture_default_str();
+        "Drop components smaller than this (mm^3) before meshing, as mesh --min-volume; 0 keeps "
+        "all (default: mesh's island rule)");
     cmd->add_flag("--largest", p.prepare.keepLargest,
         "Keep only the largest connected component, as mesh --largest");
     cmd->add_flag("--fill-cavities", p.prepare.fillCavities,

@@ -61,7 +61,7 @@ cases=(
     "vertebra_ply|mesh $in/vertebra.nii.gz --iso 150 -o vertebra.ply"
     "vertebra_calculix|mesh $in/vertebra.nii.gz --iso 150 --dialect calculix --mode hex-pyramid-tet -o vertebra_ccx.inp"
     "vertebra_grids|mesh $in/vertebra.nii.gz --iso 150 -o vertebra_g.inp --grids vertebra_grids.vdb"
-    "vertebra_bone|mesh $in/vertebra.nii.gz --iso 150 --bone-materials --deck compression --displacement 0.1 --largest -o vertebra_bone.inp --report vertebra_bone.json"
+    "vertebra_bone|mesh $in/vertebra.nii.gz --iso 150 --bone-materials --density 0,0.001 --deck compression --displacement 0.1 --largest -o vertebra_bone.inp --report vertebra_bone.json"
     "sphere_modes_hex_tet|mesh $in/sphere.nii.gz -o sphere_hex_tet.inp --mode hex-tet --report sphere_hex_tet.json"
     "sphere_modes_hex_pyramid_tet|mesh $in/sphere.nii.gz -o sphere_hpt.inp --mode hex-pyramid-tet --report sphere_hpt.json"
     "sphere_modes_tet|mesh $in/sphere.nii.gz -o sphere_tet.inp --mode tet --report sphere_tet.json"

@@ -115,9 +115,11 @@ else
             # The exhaustive proofs keep their full size; the random counts are lowered because
             # the sanitizers make each block ~10x slower. The quadratic torsion solves are left
             # to the normal phase: minutes of CalculiX (not instrumented) on code the linear
-            # solves and QuadraticMesh.* already take through the sanitizers.
+            # solves and QuadraticMesh.* already take through the sanitizers. So is the option
+            # walk: ~150 short CLI runs in a row that check the option table, not memory (each
+            # option's code runs under the sanitizers in its own suite's cases).
             VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 \
-                run_ctest asan build-asan "$start" -E 'CylinderTorsion.*order2'
+                run_ctest asan build-asan "$start" -E 'CylinderTorsion.*order2|OptionContract'
         else
             record asan 0 1 "$start"
         fi

@@ -81,6 +81,11 @@ add_executable(vdbmesh_tests
   read/test_dicom_series.cpp
   util/test_vdb_trees.cpp
   fe/test_load_case.cpp
+  cli/test_option_contract.cpp
+  pipeline/test_parameter_record.cpp
+  pipeline/test_parameter_rules.cpp
+  cli/test_mesh_records.cpp
+  read/test_hounsfield.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

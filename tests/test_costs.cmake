@@ -151,3 +151,7 @@ set("vdbmesh_cost_tsan_StreamScan.SeedsChooseTheSameComponents" 1)
 set("vdbmesh_cost_tsan_Modes/QuadraticMesh.DeckReadsBackWithTheSurfaceMidNodes/hex_pyramid_tet" 1)
 set("vdbmesh_cost_tsan_Modes/QuadraticMesh.DeckReadsBackWithTheSurfaceMidNodes/voxel" 1)
 set("vdbmesh_cost_tsan_Cli.MissingInputFailsWithOneLineAndNoOutput" 1)
+# The options issue's cases (session 18): normal measured, asan estimated until a CI run measures it.
+set("vdbmesh_cost_normal_OptionContract.EveryMeshOptionActsIsRefusedOrIsNeutral" 23)
+set("vdbmesh_cost_normal_MeshRecords.FromReportRerunsTheJobByteForByte" 2)
+set("vdbmesh_cost_asan_MeshRecords.FromReportRerunsTheJobByteForByte" 12)

@@ -18,6 +18,7 @@
 #include "vdbmesh/quality/mesh_quality.h"
 #include "vdbmesh/read/dense_image.h"
 #include "vdbmesh/read/scan_geometry.h"
+#include "vdbmesh/util/errors.h"
 #include "vdbmesh/write/inp_dialect.h"
 
 #include <array>
@@ -25,6 +26,7 @@
 #include <future>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,6 +50,9 @@ struct BoneMaterialParams
     double minimumModulus = 1.0;  ///< MPa, where density <= 0 (soft tissue, noise)
     double poissonRatio = 0.3;
     int bins = 10;  ///< materials, equal-width in E between min and max
+    /// The density calibration was given for these values, so they need not be HU
+    /// (hounsfield.h); the command line sets it with --density.
+    bool calibrationGiven = false;
 };
 
 /// @brief Passes of node relaxation unless given: later passes find little (the L3 CT: 3
@@ -109,8 +114,15 @@ struct PipelineParams
         bool keepLargest = false;
         /// Keep the components containing these world points (mm, LPS); empty: all.
         std::vector<std::array<double, 3>> seeds;
-        /// Drop components smaller than this (mm^3); 0 keeps all.
-        double minVolumeMm3 = 20.0;
+        /// Drop components smaller than this (mm^3); 0 keeps all; none: the island rule below.
+        std::optional<double> minVolumeMm3;
+        /// The island rule, the same at any voxel size: a component is dropped when it has
+        /// fewer than islandVoxels voxels or less than islandFraction of the largest one's.
+        /// Eight voxels are the smallest part that makes a hexahedron; a thousandth of the
+        /// largest keeps every part that holds 0.1% of the bone (docs/quality.md lists what it
+        /// removes on each shared scan).
+        int islandVoxels = 8;
+        double islandFraction = 0.001;
         /// Fill enclosed cavities (marrow spaces).
         bool fillCavities = false;
         /// Morphological closing and opening, ball radius in voxels; 0: off. Either meshes the
@@ -243,13 +255,23 @@ struct PipelineResult
     std::shared_future<std::string> inputDigest;
 };
 
+/// @brief The threshold found components but nothing was left to mesh (and allowEmpty is
+/// off): the message names the step that removed them, and `partial` holds what the run found
+/// until then (the input, the clean-up's components) for a report.
+struct EmptyResultError : EmptyMeshError
+{
+    EmptyResultError(const std::string& text, std::shared_ptr<PipelineResult> partial);
+    std::shared_ptr<PipelineResult> partial;
+};
+
 /// @brief Checks every parameter's range and their combinations, before any work.
 /// @throw UsageError naming the parameter's option and the allowed values.
 void checkParams(const PipelineParams& params);
 
 /// @brief Reads `path` (an image file, a DICOM directory or a .vdb) and runs every stage up to
 /// the quality summary, on params.threads threads of its own arena.
-/// @throw InputError, UsageError, EmptyMeshError, MemoryLimitError, CancelledError (the flag
+/// @throw InputError, UsageError, EmptyMeshError (EmptyResultError when the scan had voxels
+/// but nothing was left), MemoryLimitError, CancelledError (the flag
 /// of `progress` was raised); nothing is written but params.output.gridsPath.
 PipelineResult meshFile(
     const std::string& path, const PipelineParams& params, const Progress& progress = {});
@@ -274,10 +296,11 @@ std::vector<SweepRow> sweepFile(const std::string& path, const PipelineParams& p
     const std::vector<double>& sdfs, const Progress& progress = {},
     std::string* description = nullptr);
 
-/// @brief The heading lines of the mesh file: the tool, the input and its digest (or
-/// `digest` as given), the options that made the mesh.
-std::vector<std::string> headingLines(
-    const PipelineResult& result, const PipelineParams& params, const std::string& digest);
+/// @brief The heading lines of the mesh file: the tool and its version, the input and its
+/// SHA-256 `digest`, the record of the parameters that made the mesh (parameter_record.h) and
+/// the `job` digest; an empty digest or job leaves its part out.
+std::vector<std::string> headingLines(const PipelineResult& result, const PipelineParams& params,
+    const std::string& digest, const std::string& job);
 
 /// @brief Writes the mesh in the format of `path`'s extension with its FE model and heading;
 /// the file appears whole or not at all. Waits for the input digest (Stage::INPUT_HASH).

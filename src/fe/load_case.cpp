@@ -114,4 +114,40 @@ setLoadCase(const VolumeMesh& mesh, const LoadParams& params, FeModel& model)
     if (params.loadCase == LoadCase::COMPRESSION && !params.plates) choosePinsAndFrame(mesh, model);
 }
 
+namespace {
+constexpr const char* kLoadCaseNames[] = {"none", "compression", "torsion"};
+constexpr const char* kSolverNames[] = {"direct", "iterative", "iterative-scaling"};
+}  // namespace
+
+const char*
+loadCaseName(LoadCase loadCase)
+{
+    return kLoadCaseNames[int(loadCase)];
+}
+
+LoadCase
+parseLoadCase(const std::string& name)
+{
+    for (int c = 0; c < 3; ++c) {
+        if (name == kLoadCaseNames[c]) return LoadCase(c);
+    }
+    throw UsageError("unknown load case '" + name + "' (expected none, compression or torsion)");
+}
+
+const char*
+ccxSolverName(CcxSolver solver)
+{
+    return kSolverNames[int(solver)];
+}
+
+CcxSolver
+parseCcxSolver(const std::string& name)
+{
+    for (int s = 0; s < 3; ++s) {
+        if (name == kSolverNames[s]) return CcxSolver(s);
+    }
+    throw UsageError(
+        "unknown solver '" + name + "' (expected direct, iterative or iterative-scaling)");
+}
+
 }  // namespace vdbmesh

@@ -26,9 +26,45 @@ mesherParams(const PipelineParams& params, double iso)
     return mesher;
 }
 
+EmptyResultError::EmptyResultError(
+    const std::string& text, std::shared_ptr<PipelineResult> partialResult)
+    : EmptyMeshError(text), partial(std::move(partialResult))
+{}
+
 }  // namespace vdbmesh
 
 namespace vdbmesh::detail {
+
+namespace {
+
+// Why nothing is left to mesh: the step that removed what the threshold found, or the
+// threshold itself.
+std::string
+emptyMeshReason(const PipelineResult& result, const PipelineParams& params)
+{
+    const PrepareReport& found = result.preparation;
+    std::ostringstream s;
+    if (result.prepared && !found.components.empty() &&
+        found.removedComponents == found.components.size()) {
+        const PrepareReport::Part& largest = found.components.front();
+        s << "the clean-up removed all " << found.components.size() << " component(s) found at iso "
+          << result.preparedIso << " (the largest " << largest.voxels << " voxels, "
+          << largest.volumeMm3 << " mm^3) as islands: ";
+        if (params.prepare.minVolumeMm3)
+            s << "each is under {prepare.minVolumeMm3} " << *params.prepare.minVolumeMm3
+              << " mm^3 (lower it; 0 keeps every component)";
+        else
+            s << "each has fewer than " << found.islandMinimumVoxels
+              << " voxels, the island rule's minimum (lower {prepare.islandVoxels}, or give "
+                 "{prepare.minVolumeMm3})";
+        return s.str();
+    }
+    s << "no voxel" << (result.roiBox ? " of the region of interest" : "") << " has a value >= iso "
+      << result.meshedIso << "; nothing to mesh (lower {prepare.iso}, or {mesh.allowEmpty})";
+    return s.str();
+}
+
+}  // namespace
 
 void
 meshField(const Field& field, const PipelineParams& params, const Progress& progress,
@@ -58,10 +94,12 @@ meshField(const Field& field, const PipelineParams& params, const Progress& prog
         assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
     if (params.output.ras) convertToRas(mesh);
     if (mesh.elementCount() == 0 && !params.mesh.allowEmpty) {
-        std::ostringstream iso;
-        iso << result.meshedIso;
-        throw EmptyMeshError(input + ": no voxel has a value >= iso " + iso.str() +
-            "; nothing to mesh (lower {prepare.iso}, or {mesh.allowEmpty})");
+        // When the clean-up removed what the threshold found, the run's findings go with the
+        // error, for a report; with nothing at the threshold there is nothing to report.
+        const std::string message = input + ": " + emptyMeshReason(result, params);
+        if (result.prepared && !result.preparation.components.empty())
+            throw EmptyResultError(message, std::make_shared<PipelineResult>(result));
+        throw EmptyMeshError(message);
     }
     if (params.mesh.order == 2) {
         progress.start(Stage::ORDER_2);

@@ -1,7 +1,9 @@
 #include "vdbmesh/pipeline/pipeline_report.h"
 
 #include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/pipeline/parameter_record.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -20,10 +22,11 @@ partsJson(const std::vector<PrepareReport::Part>& parts, std::size_t most)
     return out;
 }
 
-const char*
-loadCaseName(LoadCase c)
+// The minimum volume given, or null: the island rule.
+nlohmann::json
+minVolume(const PipelineParams::Prepare& p)
 {
-    return c == LoadCase::COMPRESSION ? "compression" : c == LoadCase::TORSION ? "torsion" : "none";
+    return p.minVolumeMm3 ? nlohmann::json(*p.minVolumeMm3) : nlohmann::json();
 }
 
 // The steps that changed the field, in the order they ran.
@@ -47,7 +50,9 @@ preparationSteps(const PipelineResult& r, const PipelineParams& params)
                 std::isnan(p.hysteresisLow) ? nlohmann::json() : nlohmann::json(p.hysteresisLow)},
             {"grown_voxels", prepared.grownVoxels}});
         steps.push_back({{"step", "components"}, {"largest", p.keepLargest}, {"seeds", p.seeds},
-            {"min_volume_mm3", p.minVolumeMm3}, {"removed", prepared.removedComponents}});
+            {"min_volume_mm3", minVolume(p)}, {"island_voxels", p.islandVoxels},
+            {"island_fraction", p.islandFraction}, {"minimum_voxels", prepared.islandMinimumVoxels},
+            {"removed", prepared.removedComponents}});
         steps.push_back({{"step", "cavities"}, {"fill", p.fillCavities},
             {"found", prepared.cavities.size()}, {"filled", prepared.filledCavities}});
     }
@@ -109,6 +114,11 @@ pipelineReport(const PipelineResult& r, const PipelineParams& params, const std:
     report["tool"] = "vdbmesh";
     report["version"] = VDBMESH_VERSION;
     const std::string digest = r.inputDigest.valid() ? r.inputDigest.get() : std::string();
+    const nlohmann::json record = meshParameterRecord(params);
+    // What made the mesh, as `mesh --from-report` reads it back, and the job's identity.
+    report["parameters"] = record;
+    report["job_digest"] =
+        digest.empty() ? nlohmann::json() : nlohmann::json(jobDigest(digest, record));
     report["input"] = {{"path", r.inputPath}, {"what", r.inputDescription}, {"sha256", digest},
         {"dims", r.dims}, {"spacing_mm", r.geometry.spacing}, {"origin_mm", r.geometry.origin},
         {"direction", r.geometry.direction}, {"minimum", r.minimum}};
@@ -125,7 +135,14 @@ pipelineReport(const PipelineResult& r, const PipelineParams& params, const std:
     report["fe"] = feJson(r, params);
     if (r.prepared) {
         const auto& prepared = r.preparation;
-        report["prepare"] = {{"components", prepared.components.size()},
+        std::uint64_t inside = 0, largestIsland = 0;
+        for (const auto& c : prepared.components) {
+            inside += c.voxels;
+            if (c.voxels < prepared.islandMinimumVoxels)
+                largestIsland = std::max(largestIsland, c.voxels);
+        }
+        report["prepare"] = {{"components", prepared.components.size()}, {"inside_voxels", inside},
+            {"largest_island_voxels", largestIsland},
             {"largest_components", partsJson(prepared.components, 20)},
             {"removed_components", prepared.removedComponents},
             {"removed_voxels", prepared.removedVoxels}, {"cavities", prepared.cavities.size()},
@@ -133,7 +150,7 @@ pipelineReport(const PipelineResult& r, const PipelineParams& params, const std:
             {"filled_cavities", prepared.filledCavities}, {"filled_voxels", prepared.filledVoxels}};
     }
     report["options"] = {{"iso", p.iso}, {"largest", p.keepLargest},
-        {"min_volume_mm3", p.minVolumeMm3}, {"fill_cavities", p.fillCavities}, {"seeds", p.seeds},
+        {"min_volume_mm3", minVolume(p)}, {"fill_cavities", p.fillCavities}, {"seeds", p.seeds},
         {"sdf", params.mesh.sdf}, {"warp", params.improve.warpAlpha},
         {"relax", params.improve.passes(params.mesh.mode)},
         {"relax_shift", params.improve.relaxShift}, {"mode", elementModeName(params.mesh.mode)},

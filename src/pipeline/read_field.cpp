@@ -5,6 +5,7 @@
 #include "vdbmesh/prepare/image_filters.h"
 #include "vdbmesh/prepare/label_map.h"
 #include "vdbmesh/prepare/label_names.h"
+#include "vdbmesh/read/hounsfield.h"
 #include "vdbmesh/read/image_io.h"
 #include "vdbmesh/read/read_scan.h"
 #include "vdbmesh/read/stream_scan.h"
@@ -92,14 +93,7 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
     result.meshedIso = prepare.iso;
     Field field;
     if (isVdbPath(path)) {
-        if (prepare.keepLargest || prepare.fillCavities || !prepare.seeds.empty()) {
-            throw ParameterError("prepare.keepLargest", "",
-                "{prepare.keepLargest}, {prepare.seeds} and {prepare.fillCavities} are not "
-                "available for .vdb input yet");
-        }
-        if (params.fe.boneMaterials)
-            throw ParameterError(
-                "fe.boneMaterials", "", "{fe.boneMaterials} needs a scan image (not .vdb)");
+        // A grid is meshed as it is: checkInputParams() refused the preparation's parameters.
         field.scan = readScan(path, load, &result.inputDescription);
     } else if (streamsInput(path, params)) {
         // Slice by slice into the grid, cleaned up there: the same mesh without the dense image.
@@ -144,8 +138,18 @@ prepareImage(DenseImage image, const PipelineParams& params, const Progress& pro
         image = resampleImage(image, *prepare.voxelSizeMm);
         result.resampledDims = image.dims;
     }
-    if (params.fe.boneMaterials)
+    if (params.fe.boneMaterials) {
+        // The calibration is per HU: other values would give every element one material.
+        if (!params.fe.bone.calibrationGiven) {
+            const HounsfieldVerdict hu = classifyHounsfield(image.values);
+            if (!hu.hounsfield)
+                throw ParameterError("fe.boneMaterials", "",
+                    result.inputPath + ": {fe.boneMaterials} needs HU, and these values are " +
+                        hu.reason + " (give their density calibration with " +
+                        "{fe.bone.densityIntercept})");
+        }
         field.ctImage = image;  // HU for materials, before smoothing and masks
+    }
     if (prepare.smoothSigmaMm > 0) {
         progress.start(Stage::SMOOTH);
         image = smoothImage(image, prepare.smoothSigmaMm);

@@ -2,6 +2,7 @@
 #include "pipeline/pipeline_stages.h"
 
 #include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/pipeline/parameter_rules.h"
 #include "vdbmesh/prepare/label_names.h"
 #include "vdbmesh/quality/sdf_sweep.h"
 #include "vdbmesh/util/file_hash.h"
@@ -41,15 +42,21 @@ PipelineResult
 meshFile(const std::string& path, const PipelineParams& params, const Progress& progress)
 {
     checkParams(params);
+    checkInputParams(path, params);
     // The provenance hash reads the whole input once more, on its own thread. SHA-256 is
     // serial and takes a core for 0.6 s a GB, longer than the streamed read of the same scan,
     // so it is waited for only when the heading is written: the stages run beside it meanwhile.
     std::shared_future<std::string> digest =
         std::async(std::launch::async, [path] { return sha256File(path); }).share();
-    PipelineResult result = runStages(params, progress,
-        [&](PipelineResult& r) { return detail::readField(path, params, progress, r); });
-    result.inputDigest = std::move(digest);
-    return result;
+    try {
+        PipelineResult result = runStages(params, progress,
+            [&](PipelineResult& r) { return detail::readField(path, params, progress, r); });
+        result.inputDigest = std::move(digest);
+        return result;
+    } catch (EmptyResultError& e) {
+        e.partial->inputDigest = digest;
+        throw;
+    }
 }
 
 PipelineResult
@@ -69,6 +76,7 @@ sweepFile(const std::string& path, const PipelineParams& params, const std::vect
     const Progress& progress, std::string* description)
 {
     checkParams(params);
+    checkInputParams(path, params);
     std::vector<SweepRow> rows;
     tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::info::default_concurrency());
     arena.execute([&] {

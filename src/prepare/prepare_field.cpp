@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -61,6 +62,24 @@ forEachVoxel(const MaskRuns& runs, Apply apply)
 
 }  // namespace
 
+std::uint64_t
+islandMinimumVoxels(const PrepareParams& params, double voxelVolumeMm3, std::uint64_t largestVoxels)
+{
+    if (params.minVolumeMm3) {
+        // The smallest voxel count whose volume is not below the minimum (as the volume
+        // comparison would decide it, whatever the rounding of the quotient).
+        const double minimum = *params.minVolumeMm3;
+        const double quotient = std::floor(minimum / voxelVolumeMm3);
+        if (!(quotient < 9e18)) return std::numeric_limits<std::uint64_t>::max();
+        std::uint64_t n = quotient > 0 ? std::uint64_t(quotient) : 0;
+        while (n > 0 && double(n - 1) * voxelVolumeMm3 >= minimum) --n;
+        while (double(n) * voxelVolumeMm3 < minimum) ++n;
+        return n;
+    }
+    const double share = std::ceil(params.islandFraction * double(largestVoxels));
+    return std::max(std::uint64_t(std::max(params.islandVoxels, 0)), std::uint64_t(share));
+}
+
 PreparePlan
 planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const PrepareParams& params)
 {
@@ -104,8 +123,10 @@ planPreparation(const MaskRuns& inside, const ScanGeometry& geometry, const Prep
         }
         for (std::size_t c = 0; c < keep.size(); ++c) keep[c] = keep[c] && seeded[c];
     }
+    const std::uint64_t largest = order.empty() ? 0 : solid.sizes[order.front()];
+    report.islandMinimumVoxels = islandMinimumVoxels(params, voxelVolume, largest);
     for (std::size_t c = 0; c < keep.size(); ++c) {
-        if (keep[c] && double(solid.sizes[c]) * voxelVolume < params.minVolumeMm3) keep[c] = false;
+        if (keep[c] && solid.sizes[c] < report.islandMinimumVoxels) keep[c] = false;
         if (keep[c]) continue;
         ++report.removedComponents;
         report.removedVoxels += solid.sizes[c];

@@ -10,6 +10,7 @@ namespace vdbmesh {
 
 namespace {
 
+// Every field of PipelineParams by its path, in parameterRules()' order, and the sweep's SDFs.
 const std::vector<std::string_view> kParameterPaths{
     "threads",
     "read.series",
@@ -27,6 +28,8 @@ const std::vector<std::string_view> kParameterPaths{
     "prepare.keepLargest",
     "prepare.seeds",
     "prepare.minVolumeMm3",
+    "prepare.islandVoxels",
+    "prepare.islandFraction",
     "prepare.fillCavities",
     "prepare.closeVoxels",
     "prepare.openVoxels",
@@ -42,13 +45,24 @@ const std::vector<std::string_view> kParameterPaths{
     "fe.bandMm",
     "fe.material",
     "fe.boneMaterials",
+    "fe.bone.densityIntercept",
+    "fe.bone.densitySlope",
+    "fe.bone.modulusCoefficient",
+    "fe.bone.modulusExponent",
+    "fe.bone.minimumModulus",
+    "fe.bone.poissonRatio",
     "fe.bone.bins",
+    "fe.bone.calibrationGiven",
     "fe.labelMaterials",
     "fe.loadCase",
     "fe.displacementMm",
     "fe.angleDeg",
+    "fe.plates",
     "fe.solver",
+    "quality.measure",
     "output.dialect",
+    "output.ras",
+    "output.compress",
     "output.gridsPath",
     "sweep.sdfs",
 };

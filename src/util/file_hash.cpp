@@ -28,7 +28,29 @@ digestFile(EVP_MD_CTX* ctx, const std::string& path)
     if (in.bad()) throw InputError(path + ": read error");
 }
 
+std::string
+hexOf(const unsigned char* digest, unsigned int length)
+{
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (unsigned i = 0; i < length; ++i) {
+        out += hex[digest[i] >> 4];
+        out += hex[digest[i] & 15];
+    }
+    return out;
+}
+
 }  // namespace
+
+std::string
+sha256Text(const std::string& bytes)
+{
+    unsigned char digest[EVP_MAX_MD_SIZE];
+    unsigned int length = 0;
+    if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1)
+        throw std::runtime_error("SHA-256 is not available");
+    return hexOf(digest, length);
+}
 
 std::string
 sha256File(const std::string& path)
@@ -56,13 +78,7 @@ sha256File(const std::string& path)
     unsigned char digest[EVP_MAX_MD_SIZE];
     unsigned int length = 0;
     EVP_DigestFinal_ex(ctx.get(), digest, &length);
-    static const char* hex = "0123456789abcdef";
-    std::string out;
-    for (unsigned i = 0; i < length; ++i) {
-        out += hex[digest[i] >> 4];
-        out += hex[digest[i] & 15];
-    }
-    return out;
+    return hexOf(digest, length);
 }
 
 }  // namespace vdbmesh

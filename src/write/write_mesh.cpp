@@ -451,8 +451,9 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
     out.put("\n  </AppendedData>\n</VTKFile>\n");
 }
 
-// Replaces the heading's placeholder in the written file: its first occurrence, which is
-// the heading's, since the heading comes before any mesh data and nothing before it holds NULs.
+// Replaces the heading's placeholders in the written file, in order, by the late text's parts:
+// the first occurrences are the heading's, since the heading comes before any mesh data and
+// nothing before it holds NULs.
 void
 putLateText(const std::string& written, const std::string& shown, const MeshFileOptions& options)
 {
@@ -464,14 +465,18 @@ putLateText(const std::string& written, const std::string& shown, const MeshFile
     file.read(head.data(), std::streamsize(head.size()));
     head.resize(std::size_t(file.gcount()));
     file.clear();
-    const auto at = head.find(kLateTextPlaceholder);
-    if (at == std::string::npos)
-        throw std::logic_error("writeMesh: late text without its placeholder in the heading");
     const std::string text = options.lateText();
-    if (text.size() != kLateTextPlaceholder.size())
+    const std::size_t width = kLateTextPlaceholder.size();
+    if (text.empty() || text.size() % width != 0)
         throw std::logic_error("writeMesh: late text of the wrong length");
-    file.seekp(std::streamoff(at));
-    file.write(text.data(), std::streamsize(text.size()));
+    std::size_t at = 0;
+    for (std::size_t part = 0; part < text.size(); part += width, at += width) {
+        at = head.find(kLateTextPlaceholder, at);
+        if (at == std::string::npos)
+            throw std::logic_error("writeMesh: late text without its placeholder in the heading");
+        file.seekp(std::streamoff(at));
+        file.write(text.data() + part, std::streamsize(width));
+    }
     file.close();
     if (!file) throw OutputError(shown + ": write failed (disk full?)");
 }

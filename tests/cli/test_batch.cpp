@@ -227,5 +227,80 @@ TEST(BatchManifest, BadManifestsFailClearlyBeforeAnyJob)
     }
 }
 
+// Resume means "the same job is done", not "a file of that name exists": each output records
+// its job's digest (input bytes, parameters, version), and a rerun redoes the jobs whose
+// digest changed, saying so, and skips the others.
+TEST_F(Batch, ARerunRedoesChangedJobsAndSkipsTheSame)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom sphere --dims 24,24,24 --radius 8 -q -o a.nii && " + cli +
+                      " phantom sphere --dims 24,24,24 --radius 6 -q -o b.nii",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    auto manifest = [&](const std::string& secondIso) {
+        std::ofstream(dir.file("m.csv")) << "input,output,options\na.nii,out/a.inp,--iso 150\n"
+                                         << "b.nii,out/b.vtu,--iso " << secondIso << "\n"
+                                         << "a.nii,out/a.stl,--iso 150\n";
+    };
+    auto statuses = [&] {
+        std::ifstream in(dir.file("m.summary.json"));
+        const auto summary = nlohmann::json::parse(in);
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const auto& row : summary["results"])
+            out.emplace_back(row["status"].get<std::string>(),
+                row["redone"].is_null() ? "" : row["redone"].get<std::string>());
+        return out;
+    };
+    manifest("150");
+    auto r = runCommand(cli + " batch m.csv -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string firstA = readBytes(dir.file("out/a.inp"));
+    // Each job's report is kept beside the summary, and reruns the job byte for byte.
+    r = runCommand(
+        cli + " mesh --from-report m.reports/2.json -q -o again.vtu", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(readBytes(dir.file("again.vtu")) == readBytes(dir.file("out/b.vtu")));
+
+    // The second line changes: it alone is redone, as a fresh run of its new options makes it.
+    manifest("170");
+    r = runCommand(cli + " batch m.csv", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto s = statuses();
+    ASSERT_EQ(s.size(), 3u);
+    EXPECT_EQ(s[0].first, "skipped");
+    EXPECT_EQ(s[1].first, "ok");
+    EXPECT_NE(s[1].second.find("changed"), std::string::npos) << s[1].second;
+    EXPECT_NE(r.out.find("redone: "), std::string::npos) << r.out;
+    // An .stl cannot hold its job (80 bytes of header): it is always redone, and says why.
+    EXPECT_EQ(s[2].first, "ok");
+    EXPECT_NE(s[2].second.find("records no job"), std::string::npos) << s[2].second;
+    EXPECT_TRUE(readBytes(dir.file("out/a.inp")) == firstA);
+    r = runCommand(cli + " mesh b.nii --iso 170 -q -o fresh.vtu", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto afterHeading = [](const std::string& vtu) { return vtu.substr(vtu.find("-->")); };
+    EXPECT_TRUE(afterHeading(readBytes(dir.file("out/b.vtu"))) ==
+        afterHeading(readBytes(dir.file("fresh.vtu"))));
+
+    // New bytes under an input's name: its job is redone.
+    ASSERT_EQ(runCommand(cli + " phantom sphere --dims 24,24,24 --radius 7 -q -o a.nii",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    r = runCommand(cli + " batch m.csv -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    s = statuses();
+    EXPECT_EQ(s[0].first, "ok");
+    EXPECT_EQ(s[1].first, "skipped");
+    EXPECT_FALSE(readBytes(dir.file("out/a.inp")) == firstA);
+    // The same again: all that can be skipped is.
+    r = runCommand(cli + " batch m.csv -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    s = statuses();
+    EXPECT_EQ(s[0].first, "skipped");
+    EXPECT_EQ(s[1].first, "skipped");
+}
+
 }  // namespace
 }  // namespace vdbmesh::test

@@ -62,10 +62,14 @@ TEST(Cli, PhantomThenMeshWritesAValidMeshAndReport)
         while (std::getline(fields, field, ','))
             ASSERT_LE(field.size(), 21u) << line;  // 20 + the space after a comma
     }
-    // The heading names the tool, the input and its hash, and the options; not the threads.
-    ASSERT_GE(m.heading.size(), 3u);
+    // The heading names the tool, the input and its hash, the parameters and the job; not the
+    // threads.
+    ASSERT_GE(m.heading.size(), 4u);
     EXPECT_NE(m.heading[1].find("sha256"), std::string::npos);
-    EXPECT_NE(m.heading[2].find("iso=150"), std::string::npos);
+    std::string parameters;
+    for (const auto& h : m.heading) parameters += h.rfind("parameters: ", 0) == 0 ? h : "";
+    EXPECT_NE(parameters.find(" prepare.iso=150.0"), std::string::npos) << parameters;
+    EXPECT_EQ(m.heading.back(), "job: " + report["job_digest"].get<std::string>());
     for (const auto& h : m.heading) EXPECT_EQ(h.find("thread"), std::string::npos) << h;
 }
 

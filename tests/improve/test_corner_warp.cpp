@@ -188,7 +188,7 @@ TEST(CornerWarp, CommandLineOption)
     const ParsedMesh warped = readInp(dir.file("w.inp"));
     bool named = false;
     for (const auto& line : warped.heading)
-        named = named || line.find(" warp=0.25 ") != std::string::npos;
+        named = named || line.find(" improve.warpAlpha=0.25") != std::string::npos;
     EXPECT_TRUE(named) << "the heading must name the warp";
     const auto report = nlohmann::json::parse(readBytes(dir.file("w.json")));
     EXPECT_EQ(report["options"]["warp"].get<double>(), 0.25);

@@ -270,7 +270,7 @@ TEST(NodeRelax, CommandLineOption)
     const ParsedMesh relaxed = readInp(dir.file("r.inp"));
     bool named = false;
     for (const auto& line : relaxed.heading)
-        named = named || line.find(" relax=3 ") != std::string::npos;
+        named = named || line.find(" improve.relaxPasses=3") != std::string::npos;
     EXPECT_TRUE(named) << "the heading must name the relaxation";
     const auto report = nlohmann::json::parse(readBytes(dir.file("r.json")));
     EXPECT_EQ(report["options"]["relax"].get<int>(), 3);

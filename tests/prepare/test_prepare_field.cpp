@@ -1,5 +1,6 @@
-// Clean-up before meshing: components with the mesh's own connectivity, islands, cavities,
-// seeds, on synthetic volumes and on the shared L3 scan.
+// Clean-up before meshing: components with the mesh's own connectivity, islands (the rule in
+// voxels at any voxel size), cavities, seeds, on synthetic volumes, the shared micro-CT
+// octant and the shared L3 scan.
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
@@ -12,6 +13,7 @@
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/prepare/prepare_field.h"
 #include "vdbmesh/prepare/voxel_components.h"
+#include "vdbmesh/read/image_io.h"
 #include "vdbmesh/read/scan.h"
 
 #include <gtest/gtest.h>
@@ -115,6 +117,76 @@ TEST(PrepareField, SeedsKeepTheirComponents)
     EXPECT_EQ(meshComponents(image, 500), 1u);
     params.seeds = {image.geometry.indexToWorld(12, 12, 12)};  // in the cavity
     EXPECT_THROW(prepareField(image, params), std::invalid_argument);
+}
+
+// A 6^3 block, a 3^3 island and five single voxels, at `spacing` mm.
+DenseImage
+blockWithSingleVoxels(double spacing)
+{
+    DenseImage image;
+    image.dims = {20, 20, 20};
+    image.geometry.spacing = {spacing, spacing, spacing};
+    image.values.assign(image.voxelCount(), -1000.0f);
+    for (int k = 2; k < 8; ++k)
+        for (int j = 2; j < 8; ++j)
+            for (int i = 2; i < 8; ++i) image.values[image.index(i, j, k)] = 1000.0f;
+    for (int k = 12; k < 15; ++k)
+        for (int j = 12; j < 15; ++j)
+            for (int i = 12; i < 15; ++i) image.values[image.index(i, j, k)] = 1000.0f;
+    for (int n = 0; n < 5; ++n) image.values[image.index(17, 3 * n + 2, 17)] = 1000.0f;
+    return image;
+}
+
+TEST(PrepareField, IslandRuleIsTheSameAtAnyVoxelSize)
+{
+    // From micro-CT to clinical CT: the single voxels go, the 27-voxel island stays. A volume
+    // in mm^3 would keep single 3 mm voxels (27 mm^3 each) and drop everything at 20 micron.
+    for (double spacing : {0.0195, 1.0, 3.0}) {
+        DenseImage image = blockWithSingleVoxels(spacing);
+        PrepareParams params;
+        params.iso = 200;
+        const PrepareReport r = prepareField(image, params);
+        EXPECT_EQ(r.components.size(), 7u) << spacing;
+        EXPECT_EQ(r.removedComponents, 5u) << spacing;
+        EXPECT_EQ(r.removedVoxels, 5u) << spacing;
+        EXPECT_EQ(r.islandMinimumVoxels, 8u) << spacing;
+        EXPECT_EQ(image.values[image.index(17, 2, 17)], -1000.0f);
+        EXPECT_EQ(image.values[image.index(13, 13, 13)], 1000.0f);
+    }
+    // The fraction of the largest takes over on a big body; a volume given replaces the rule.
+    PrepareParams params;
+    params.iso = 200;
+    params.islandFraction = 0.2;  // of 216 voxels: 44 > 27
+    DenseImage image = blockWithSingleVoxels(1.0);
+    EXPECT_EQ(prepareField(image, params).removedComponents, 6u);
+    params.minVolumeMm3 = 0;
+    image = blockWithSingleVoxels(1.0);
+    EXPECT_EQ(prepareField(image, params).removedComponents, 0u);
+    EXPECT_EQ(islandMinimumVoxels(params, 1.0, 216), 0u);
+    params.minVolumeMm3 = 27;  // exactly the island: kept, as its volume is not below
+    EXPECT_EQ(islandMinimumVoxels(params, 1.0, 216), 27u);
+    EXPECT_EQ(islandMinimumVoxels(params, 0.1 * 0.1 * 0.1, 216), 27000u);
+}
+
+// The shared micro-CT octant (1.95 mm, 20 micron voxels): the default keeps its bone, and
+// drops no component holding 0.1% of it.
+TEST(PrepareField, MicroCtOctantKeepsItsBone)
+{
+    VDBMESH_REQUIRE_SHARED(octant, "lhdl-trabecular-octant/octant_derived.nii.gz");
+    DenseImage image = readImage(octant);
+    PrepareParams params;
+    params.iso = 63;
+    const PrepareReport r = prepareField(image, params);
+    std::uint64_t bone = 0;
+    for (const auto& c : r.components) bone += c.voxels;
+    ASSERT_GT(r.components.size(), 1u);
+    EXPECT_LT(r.removedComponents, r.components.size()) << "everything was removed";
+    for (const auto& c : r.components) {
+        if (c.voxels < r.islandMinimumVoxels) {
+            EXPECT_LT(double(c.voxels), 0.001 * double(bone));
+        }
+    }
+    EXPECT_LT(r.removedVoxels, bone / 500) << "the islands together hold 0.15% of the bone";
 }
 
 TEST(PrepareField, SharedL3ScanBecomesOneSolid)

@@ -1,5 +1,6 @@
 // `vdbmesh quality` and the summary after `mesh`: the same numbers from .inp and .vtu, a
 // pyramid judged alike in both its written forms, and error elements failing the command.
+#include "support/json_file.h"
 #include "support/mesh_files.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
@@ -14,13 +15,6 @@
 
 namespace vdbmesh::test {
 namespace {
-
-nlohmann::json
-readJson(const std::string& path)
-{
-    std::ifstream in(path);
-    return nlohmann::json::parse(in);
-}
 
 const char* kNodes =
     "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0.5, 0.5, 0.5\n6, 0, 0, 1\n";

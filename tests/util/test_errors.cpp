@@ -68,9 +68,12 @@ TEST(Errors, WhatNamesParametersByTheirPath)
         FAIL() << "a deck without materials was accepted";
     } catch (const ParameterError& e) {
         EXPECT_EQ(e.parameter, "fe.loadCase");
-        EXPECT_STREQ(e.what(), "fe.loadCase needs materials: fe.material E,nu or fe.boneMaterials");
+        EXPECT_STREQ(e.what(),
+            "fe.loadCase needs fe.material or fe.boneMaterials: the elements need a material first "
+            "(E,nu or HU materials)");
         EXPECT_EQ(cli::commandLineMessage(e),
-            "--deck needs materials: --material E,nu or --bone-materials");
+            "--deck needs --material or --bone-materials: the elements need a material first "
+            "(E,nu or HU materials)");
     }
     // What is not a library error keeps its own words.
     EXPECT_EQ(cli::commandLineMessage(std::runtime_error("{mesh.sdf}")), "{mesh.sdf}");

@@ -1,4 +1,4 @@
-// sha256File (file_hash.h): the standard test vector, a folder hashed as its files in name
+// sha256File and sha256Text (file_hash.h): the standard test vectors, a folder hashed as its files in name
 // order with their names, and the error for a missing file.
 #include "support/temp_dir.h"
 
@@ -28,6 +28,8 @@ TEST(FileHash, KnownDigestsAndFolders)
                                                                        "2",
         14);
     EXPECT_EQ(sha256File(dir.file("series")), sha256File(dir.file("joined")));
+    EXPECT_EQ(sha256Text("abc"), sha256File(dir.file("abc")));
+    EXPECT_EQ(sha256Text(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
     EXPECT_THROW(sha256File(dir.file("missing")), InputError);
 }
 

@@ -30,6 +30,11 @@ struct ElasticMaterial
 
 enum class LoadCase : std::uint8_t { NONE, COMPRESSION, TORSION };
 
+/// @brief "none", "compression", "torsion": the names reports and parameter records use.
+const char* loadCaseName(LoadCase loadCase);
+/// @throw UsageError for any other name.
+LoadCase parseLoadCase(const std::string& name);
+
 /// @brief The solver a CalculiX deck's *STATIC asks for. ccx's direct default (SPOOLES) is
 /// exact but slow on big models; the iterative ones stop at ccx's own residual tolerance.
 /// ITERATIVE CHOLESKY (incomplete-Cholesky preconditioner) takes fewer iterations, ITERATIVE
@@ -37,6 +42,11 @@ enum class LoadCase : std::uint8_t { NONE, COMPRESSION, TORSION };
 /// cylinders here it solved the linear decks 5x faster than SPOOLES and most quadratic ones
 /// faster than CHOLESKY (README, `--solver`).
 enum class CcxSolver : std::uint8_t { DIRECT, ITERATIVE_CHOLESKY, ITERATIVE_SCALING };
+
+/// @brief "direct", "iterative", "iterative-scaling" (the command line's --solver names).
+const char* ccxSolverName(CcxSolver solver);
+/// @throw UsageError for any other name.
+CcxSolver parseCcxSolver(const std::string& name);
 
 /// @brief The degrees of freedom a load case is written in. Along a coordinate axis the global
 /// dofs serve (no transform); along any other axis the end node sets get a rectangular

@@ -18,7 +18,7 @@
 namespace vdbmesh {
 
 /// The clean-up's parameters are the pipeline's (vdbmesh.h): it reads iso, hysteresisLow,
-/// keepLargest, seeds, minVolumeMm3 and fillCavities.
+/// keepLargest, seeds, minVolumeMm3 (or the island rule) and fillCavities.
 using PrepareParams = PipelineParams::Prepare;
 
 /// @brief The clean-up as runs, worked out once from the inside voxels and then applied to a
@@ -29,6 +29,11 @@ struct PreparePlan
     MaskRuns removed;  ///< inside voxels of the components dropped: they take the background
     MaskRuns filled;   ///< voxels of the cavities filled: they take max(value, iso)
 };
+
+/// @brief The fewest voxels a component keeps: those of params.minVolumeMm3 if given, else
+/// the island rule's max(islandVoxels, islandFraction of the largest component's voxels).
+std::uint64_t islandMinimumVoxels(
+    const PrepareParams& params, double voxelVolumeMm3, std::uint64_t largestVoxels);
 
 /// @brief The plan for an image of `inside.dims` with `geometry`, whose voxels >= iso are
 /// `inside` (hysteresis, which needs the values, is left to prepareField).

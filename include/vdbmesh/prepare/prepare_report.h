@@ -22,6 +22,8 @@ struct PrepareReport
     std::uint64_t removedComponents = 0, removedVoxels = 0;
     std::uint64_t filledCavities = 0, filledVoxels = 0;
     std::uint64_t grownVoxels = 0;  ///< voxels added by hysteresis
+    /// Components of fewer voxels were dropped as islands (minVolumeMm3 or the island rule).
+    std::uint64_t islandMinimumVoxels = 0;
 };
 
 }  // namespace vdbmesh

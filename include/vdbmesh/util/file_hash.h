@@ -1,5 +1,5 @@
 /// @file file_hash.h
-/// @brief SHA-256 of an input file, for provenance in mesh headers and reports.
+/// @brief SHA-256 of an input file, for provenance in mesh headers and reports, and of text.
 #pragma once
 
 #include <string>
@@ -10,5 +10,8 @@ namespace vdbmesh {
 /// series), of its regular files in name order, each as its name, a NUL, then its bytes.
 /// @throw InputError naming the file when it cannot be read.
 std::string sha256File(const std::string& path);
+
+/// @brief Lower-case hex SHA-256 of `bytes`.
+std::string sha256Text(const std::string& bytes);
 
 }  // namespace vdbmesh

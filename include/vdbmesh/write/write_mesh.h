@@ -32,9 +32,10 @@ struct MeshFileOptions
     /// sections, and the load step, written after the mesh.
     const FeModel* model = nullptr;
     /// .inp and .vtu, optional: text known only once the mesh is written. The heading then
-    /// holds kLateTextPlaceholder once, and writeMesh() puts what this returns (as long) in
-    /// its place before the file takes its name. The CLI's input digest comes this way, so
-    /// that the hash still running on its own thread overlaps the write.
+    /// holds kLateTextPlaceholder n times, and writeMesh() puts the n parts of what this
+    /// returns (n times as long) in their places, in order, before the file takes its name.
+    /// The input's and the job's digests come this way, so that the hash still running on its
+    /// own thread overlaps the write.
     std::function<std::string()> lateText;
 };
 
