@@ -22,9 +22,9 @@ needs(std::vector<std::string_view> others, std::string_view why, std::string_vi
 }
 
 Relation
-conflicts(std::vector<std::string_view> others, std::string_view why)
+conflicts(std::vector<std::string_view> others, std::string_view why, std::string_view value = {})
 {
-    return {Relation::CONFLICTS, std::move(others), {}, why};
+    return {Relation::CONFLICTS, std::move(others), value, why};
 }
 
 const std::vector<std::string_view> kInp{".inp"};
@@ -66,14 +66,18 @@ makeRules()
         {"prepare.fillCavities", {}, {}, image, {}},
         {"prepare.closeVoxels", {}, {}, image, {}},
         {"prepare.openVoxels", {}, {}, image, {}},
-        {"mesh.sdf", {}, {}, {}, {}},
+        {"mesh.sdf", {}, {conflicts({"mesh.mode"}, "voxel mode has no cut cells", "\"voxel\"")}, {},
+            {}},
         {"mesh.mode", {}, {}, {}, {}},
         {"mesh.order", {}, {}, {}, {".inp", ".vtu", ".msh"}},
         {"mesh.maxMemoryBytes", NEUTRAL, {}, {}, {}},
         {"mesh.allowEmpty", NEUTRAL, {}, {}, {}},
         {"improve.warpAlpha", {}, {}, {}, {}},
         {"improve.relaxPasses", {}, {}, {}, {}},
-        {"improve.relaxShift", {}, {}, {}, {}},
+        {"improve.relaxShift", {},
+            {conflicts({"improve.relaxPasses"}, "there is no relaxation to limit", "0"),
+                conflicts({"mesh.mode"}, "voxel mode is not relaxed", "\"voxel\"")},
+            {}, {}},
         {"fe.axis", {}, {}, {}, kInp},
         {"fe.bandMm", {}, {}, {}, kInp},
         {"fe.material", {},
@@ -169,24 +173,27 @@ checkParameterRelations(const PipelineParams& params)
         const std::string path(rule.path);
         for (const auto& relation : rule.relations) {
             const auto holds = [&](std::string_view other) {
-                if (relation.kind == Relation::CONFLICTS || relation.value.empty())
-                    return isSetIn(values, other);
+                if (relation.value.empty()) return isSetIn(values, other);
                 return values.at(std::string(other)).dump() == relation.value;
+            };
+            // "{path} calculix", "{path} 0": the other at the value the relation names.
+            const auto withValue = [&](const std::string& names) {
+                if (relation.value.empty()) return names;
+                const auto v = nlohmann::json::parse(relation.value);
+                return names + " " + (v.is_string() ? v.get<std::string>() : v.dump());
             };
             const bool any = std::any_of(relation.others.begin(), relation.others.end(), holds);
             if (relation.kind == Relation::NEEDS && !any) {
-                const std::string wanted = relation.value.empty() ? tokens(relation.others)
-                                                                  : tokens(relation.others) + " " +
-                        nlohmann::json::parse(relation.value).get<std::string>();
-                throw ParameterError(
-                    path, "", "{" + path + "} needs " + wanted + ": " + std::string(relation.why));
+                throw ParameterError(path, "",
+                    "{" + path + "} needs " + withValue(tokens(relation.others)) + ": " +
+                        std::string(relation.why));
             }
             if (relation.kind == Relation::CONFLICTS && any) {
                 std::vector<std::string_view> set;
                 std::copy_if(
                     relation.others.begin(), relation.others.end(), std::back_inserter(set), holds);
                 throw ParameterError(path, "",
-                    "{" + path + "} cannot be used with " + tokens(set) + ": " +
+                    "{" + path + "} cannot be used with " + withValue(tokens(set)) + ": " +
                         std::string(relation.why));
             }
         }

@@ -14,6 +14,7 @@
 #include "vdbmesh/read/image_io.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -311,9 +312,13 @@ TEST(OptionContract, EveryMeshOptionActsIsRefusedOrIsNeutral)
                 }
                 const auto otherCase = optionCases().find(first);
                 ASSERT_NE(otherCase, optionCases().end()) << first;
+                std::string otherValue = otherCase->second.value;
+                if (!relation.value.empty()) {
+                    const auto v = nlohmann::json::parse(relation.value);
+                    otherValue = v.is_string() ? v.get<std::string>() : v.dump();
+                }
                 const int code = runner.run(input,
-                    base + " " + optionText(option, c.value) + " " +
-                        optionText(first, otherCase->second.value),
+                    base + " " + optionText(option, c.value) + " " + optionText(first, otherValue),
                     c.output, nullptr, false, &err);
                 EXPECT_EQ(code, 2) << option << " with " << first << " was accepted";
                 EXPECT_NE(err.find(first), std::string::npos) << err;

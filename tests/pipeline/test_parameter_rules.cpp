@@ -69,6 +69,21 @@ TEST(ParameterRules, NeedsAndConflictsAreRefusedNamingTheOther)
     deck.fe.angleDeg = 2;
     EXPECT_EQ(refusal([&] { checkParameterRelations(deck); }),
         "fe.angleDeg needs fe.loadCase torsion: it is the torsion deck's");
+    // A value excluded: no SDF in voxel mode, no shift without passes.
+    PipelineParams voxel;
+    voxel.mesh.mode = ElementMode::VOXEL;
+    checkParameterRelations(voxel);
+    voxel.mesh.sdf = 0.5;
+    EXPECT_EQ(refusal([&] { checkParameterRelations(voxel); }),
+        "mesh.sdf cannot be used with mesh.mode voxel: voxel mode has no cut cells");
+    PipelineParams still;
+    still.improve.relaxPasses = 0;
+    still.improve.relaxShift = 0.05;
+    EXPECT_EQ(refusal([&] { checkParameterRelations(still); }),
+        "improve.relaxShift cannot be used with improve.relaxPasses 0: there is no relaxation to "
+        "limit");
+    still.improve.relaxPasses = 2;
+    checkParameterRelations(still);
     // One of several will do.
     PipelineParams bone;
     bone.fe.boneMaterials = true;

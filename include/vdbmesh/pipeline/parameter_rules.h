@@ -32,10 +32,11 @@ struct ParameterRelation
 {
     enum Kind : std::uint8_t {
         NEEDS,      ///< one of `others` must be set (to `value`, if given) for it to act
-        CONFLICTS,  ///< none of `others` may be set with it
+        CONFLICTS,  ///< none of `others` may be set with it (to `value`, if given)
     } kind = NEEDS;
     std::vector<std::string_view> others;
-    /// NEEDS: the value the other must have, as parameterValues() writes it ("\"calculix\"").
+    /// The value the other must have (NEEDS) or must not have (CONFLICTS), as
+    /// parameterValues() writes it ("\"calculix\"", "0"); empty: any but its default.
     std::string_view value;
     /// Why, completing "{path} needs {other}: " or "{path} cannot be used with {other}: ".
     std::string_view why;
