@@ -151,7 +151,10 @@ set("vdbmesh_cost_tsan_StreamScan.SeedsChooseTheSameComponents" 1)
 set("vdbmesh_cost_tsan_Modes/QuadraticMesh.DeckReadsBackWithTheSurfaceMidNodes/hex_pyramid_tet" 1)
 set("vdbmesh_cost_tsan_Modes/QuadraticMesh.DeckReadsBackWithTheSurfaceMidNodes/voxel" 1)
 set("vdbmesh_cost_tsan_Cli.MissingInputFailsWithOneLineAndNoOutput" 1)
-# The options issue's cases (session 18): normal measured, asan estimated until a CI run measures it.
-set("vdbmesh_cost_normal_OptionContract.EveryMeshOptionActsIsRefusedOrIsNeutral" 23)
+# The options issue's cases, from the cold run of session 18 (c1f1ab3).
+set("vdbmesh_cost_normal_OptionContract.EveryMeshOptionActsIsRefusedOrIsNeutral" 30)
+set("vdbmesh_cost_normal_Batch.ARerunRedoesChangedJobsAndSkipsTheSame" 7)
 set("vdbmesh_cost_normal_MeshRecords.FromReportRerunsTheJobByteForByte" 2)
-set("vdbmesh_cost_asan_MeshRecords.FromReportRerunsTheJobByteForByte" 12)
+set("vdbmesh_cost_asan_Batch.ARerunRedoesChangedJobsAndSkipsTheSame" 21)
+set("vdbmesh_cost_asan_MeshRecords.FromReportRerunsTheJobByteForByte" 8)
+set("vdbmesh_cost_asan_Hounsfield.BoneMaterialsNeedHuOrTheirCalibration" 6)
