@@ -3,6 +3,7 @@
 #include "vdbmesh/read/image_io.h"
 
 #include "read/itk_image.h"
+#include "read/metaimage_check.h"
 #include "read/nifti_raw_check.h"
 
 #include "vdbmesh/util/errors.h"
@@ -146,6 +147,7 @@ readImage(const std::string& path)
     checkFileHeader(path);
     checkHeader(path);
     if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
+    if (detail::isMetaImagePath(path)) detail::checkMetaImageData(path);
 
     auto reader = itk::ImageFileReader<FloatImage>::New();
     reader->SetFileName(path);

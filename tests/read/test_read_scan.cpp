@@ -325,7 +325,16 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
                "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"
             << std::string(32, '\0');
         std::ofstream(dir.file("in_unknown.xyz")) << "not an image";
+        // 3000 of the 16000 bytes the header promises: ITK read it, said "data not read
+        // completely" on stderr and meshed what was there.
+        std::ofstream(dir.file("in_short.mhd"))
+            << "ObjectType = Image\nNDims = 3\nDimSize = 20 20 20\nElementType = MET_SHORT\n"
+               "ElementDataFile = in_short.raw\n";
+        std::ofstream(dir.file("in_short.raw"), std::ios::binary) << std::string(3000, '\1');
     }
+    // A compressed MetaImage (writeImage compresses) cut in half.
+    writeImage(dir.file("in_short_z.mha"), good);
+    fs::resize_file(dir.file("in_short_z.mha"), fs::file_size(dir.file("in_short_z.mha")) / 2);
     // x.nii.gz beside x.nii: ITK's reader reads x.nii, whichever name it is given.
     writeImage(dir.file("in_twin.nii.gz"), good);
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_twin.nii"));
@@ -372,6 +381,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_2d.nii", "", EXIT_INPUT, "2D"},
         {"in_4d.nii", "", EXIT_INPUT, "4D"},
         {"in_empty_dir", "", EXIT_INPUT, "empty"},
+        {"in_short.mhd", "", EXIT_INPUT, "needs 16000 bytes of data, it holds 3000"},
+        {"in_short_z.mha", "", EXIT_INPUT, "the compressed data inflate to"},
         {"in_good.nii", "--iso 99999", EXIT_EMPTY_MESH, "nothing to mesh"},
         {"in_good.nii", "--iso -99999", EXIT_EMPTY_MESH, "minimum"},
         {"in_good.nii", "--sdf 3", EXIT_USAGE, "sdf"},

@@ -1,0 +1,148 @@
+#include "read/metaimage_check.h"
+
+#include "vdbmesh/util/errors.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace vdbmesh::detail {
+
+namespace {
+
+bool
+endsWith(const std::string& s, const char* suffix)
+{
+    const std::size_t n = std::strlen(suffix);
+    return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+
+std::string
+trimmed(const std::string& s)
+{
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// Bytes of a MetaIO element type; 0 for a name MetaIO does not have.
+unsigned
+elementBytes(const std::string& type)
+{
+    static const std::map<std::string, unsigned> bytes{{"MET_CHAR", 1}, {"MET_UCHAR", 1},
+        {"MET_SHORT", 2}, {"MET_USHORT", 2}, {"MET_INT", 4}, {"MET_UINT", 4}, {"MET_LONG", 4},
+        {"MET_ULONG", 4}, {"MET_LONG_LONG", 8}, {"MET_ULONG_LONG", 8}, {"MET_FLOAT", 4},
+        {"MET_DOUBLE", 8}};
+    const auto it = bytes.find(type);
+    return it == bytes.end() ? 0 : it->second;
+}
+
+// The bytes a zlib stream from `offset` of `path` inflates to, stopping past `enough`.
+std::uint64_t
+inflatedBytes(const std::string& path, std::uint64_t offset, std::uint64_t enough)
+{
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(offset));
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) return enough + 1;  // no verdict: ITK decides
+    std::vector<unsigned char> input(1 << 16), output(1 << 16);
+    std::uint64_t total = 0;
+    int status = Z_OK;
+    while (status == Z_OK && total <= enough) {
+        if (z.avail_in == 0) {
+            in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
+            if (in.gcount() == 0) break;
+            z.next_in = input.data();
+            z.avail_in = unsigned(in.gcount());
+        }
+        z.next_out = output.data();
+        z.avail_out = unsigned(output.size());
+        status = inflate(&z, Z_NO_FLUSH);
+        total += output.size() - z.avail_out;
+    }
+    inflateEnd(&z);
+    return total;
+}
+
+}  // namespace
+
+bool
+isMetaImagePath(const std::string& path)
+{
+    return endsWith(path, ".mha") || endsWith(path, ".mhd");
+}
+
+void
+checkMetaImageData(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return;  // the reader says why
+    std::map<std::string, std::string> fields;
+    std::uint64_t dataOffset = 0;
+    // The header is text up to ElementDataFile, which comes last; lines are read at most 4 KiB
+    // long, so a file that is not a header costs no more.
+    std::vector<char> buffer(4096);
+    while (dataOffset == 0 && in.getline(buffer.data(), std::streamsize(buffer.size()))) {
+        const std::string line(buffer.data());
+        const auto eq = line.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string key = trimmed(line.substr(0, eq));
+        fields[key] = trimmed(line.substr(eq + 1));
+        if (key == "ElementDataFile") dataOffset = std::uint64_t(in.tellg());
+        if (fields.size() > 200) return;  // not a header ITK reads
+    }
+    const auto field = [&](const char* key) {
+        const auto it = fields.find(key);
+        return it == fields.end() ? std::string() : it->second;
+    };
+    const std::string dataFile = field("ElementDataFile");
+    const unsigned bytes = elementBytes(field("ElementType"));
+    if (dataFile.empty() || bytes == 0 || dataFile == "LIST" ||
+        dataFile.find('%') != std::string::npos || dataFile.find(' ') != std::string::npos)
+        return;
+
+    std::istringstream dims(field("DimSize"));
+    std::uint64_t need = bytes;
+    std::string dimText;
+    int ndims = 0;
+    for (long d = 0; dims >> d; ++ndims) {
+        if (d <= 0) return;
+        need *= std::uint64_t(d);
+        dimText += (dimText.empty() ? "" : " ") + std::to_string(d);
+    }
+    if (ndims == 0 || need > (std::uint64_t(1) << 50)) return;  // the header check's to refuse
+    const long channels = std::atol(field("ElementNumberOfChannels").c_str());
+    if (channels > 1) need *= std::uint64_t(channels);
+
+    const bool local = dataFile == "LOCAL";
+    const std::string data =
+        local ? path : (std::filesystem::path(path).parent_path() / dataFile).string();
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(data, ec);
+    if (ec) return;  // missing: ITK names it
+    const long headerSize = std::atol(field("HeaderSize").c_str());
+    std::uint64_t start = local ? dataOffset : 0;
+    if (headerSize > 0) start += std::uint64_t(headerSize);
+    if (headerSize == -1 && size >= need) start = size - need;  // the data is the file's end
+    const bool compressed = field("CompressedData") == "True";
+    const std::uint64_t found = start > size ? 0
+        : compressed                         ? inflatedBytes(data, start, need)
+                                             : size - start;
+    if (found >= need) return;
+    std::ostringstream s;
+    s << path << (local ? "" : ": its data file " + dataFile) << ": truncated: DimSize " << dimText
+      << " of " << field("ElementType")
+      << (channels > 1 ? " x " + std::to_string(channels) + " channels" : "") << " needs " << need
+      << " bytes of data, " << (compressed ? "the compressed data inflate to " : "it holds ")
+      << found;
+    throw InputError(s.str());
+}
+
+}  // namespace vdbmesh::detail
