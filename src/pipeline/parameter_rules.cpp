@@ -5,6 +5,8 @@
 #include "vdbmesh/read/read_scan.h"
 #include "vdbmesh/util/errors.h"
 
+#include "util/path_suffix.h"
+
 #include <algorithm>
 #include <filesystem>
 
@@ -12,6 +14,7 @@ namespace vdbmesh {
 
 namespace {
 
+using detail::endsWith;
 using Relation = ParameterRelation;
 constexpr ParameterEffect NEUTRAL = ParameterEffect::NEUTRAL;
 
@@ -132,12 +135,6 @@ tokens(const std::vector<std::string_view>& paths)
     for (std::size_t i = 0; i < paths.size(); ++i)
         s += (i ? " or {" : "{") + std::string(paths[i]) + "}";
     return s;
-}
-
-bool
-endsWith(const std::string& s, std::string_view end)
-{
-    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
 }  // namespace

@@ -44,16 +44,17 @@ writeResult(const std::string& path, PipelineResult& result, const PipelineParam
     file.compress = params.output.compress;
     file.model = &result.model;
     file.labelSetNames = labelSetNames(result.labelNames);
+    const nlohmann::json record = meshParameterRecord(params);
     if (digestLast) {
         file.heading = headingLines(result, params, kLateTextPlaceholder, kLateTextPlaceholder);
         file.lateText = [&] {
             progress.start(Stage::INPUT_HASH);  // the wait, and the rename after it
             const std::string input = result.inputDigest.get();
-            return input + jobDigest(input, meshParameterRecord(params));
+            return input + jobDigest(input, record);
         };
     } else {
-        file.heading = headingLines(result, params, digest,
-            digest.empty() ? std::string() : jobDigest(digest, meshParameterRecord(params)));
+        file.heading = headingLines(
+            result, params, digest, digest.empty() ? std::string() : jobDigest(digest, record));
     }
     writeMesh(path, result.mesh, file);
 }

@@ -1,5 +1,6 @@
 #include "read/metaimage_check.h"
 
+#include "util/path_suffix.h"
 #include "vdbmesh/util/errors.h"
 
 #include <zlib.h>
@@ -16,13 +17,6 @@
 namespace vdbmesh::detail {
 
 namespace {
-
-bool
-endsWith(const std::string& s, const char* suffix)
-{
-    const std::size_t n = std::strlen(suffix);
-    return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
-}
 
 std::string
 trimmed(const std::string& s)

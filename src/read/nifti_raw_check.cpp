@@ -1,5 +1,6 @@
 #include "read/nifti_raw_check.h"
 
+#include "util/path_suffix.h"
 #include "vdbmesh/util/errors.h"
 
 #include <zlib.h>
@@ -17,13 +18,6 @@
 namespace vdbmesh::detail {
 
 namespace {
-
-bool
-endsWith(const std::string& s, const char* suffix)
-{
-    const std::size_t n = std::strlen(suffix);
-    return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
-}
 
 // Physical bounds of a scan's geometry, in mm: 1 nm to 1 km voxels, positions within 1000 km.
 constexpr float kMinSpacingMm = 1e-6f, kMaxSpacingMm = 1e6f, kMaxCoordinateMm = 1e9f;

@@ -10,6 +10,7 @@
 #include "vdbmesh/util/atomic_file.h"
 #include "vdbmesh/util/errors.h"
 
+#include "util/path_suffix.h"
 #include "util/text_output.h"
 #include "write/exchange_writers.h"
 #include "write/inp_model_writer.h"
@@ -30,14 +31,8 @@ namespace vdbmesh {
 
 namespace {
 
+using detail::endsWith;
 using detail::TextOutput;
-
-bool
-endsWith(const std::string& s, const char* suffix)
-{
-    const std::size_t n = std::strlen(suffix);
-    return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
-}
 
 // ---- ABAQUS / CalculiX ----------------------------------------------------------------------
 
