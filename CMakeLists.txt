@@ -87,6 +87,7 @@ add_library(vdbmesh_core STATIC
   src/util/interruption.cpp
   src/util/memory_guard.cpp
   src/util/whole_file.cpp
+  src/read/byte_source.cpp
   src/read/dicom_series.cpp
   src/read/image_io.cpp
   src/read/hounsfield.cpp
@@ -94,6 +95,9 @@ add_library(vdbmesh_core STATIC
   src/read/metaimage_check.cpp
   src/read/nifti_raw_check.cpp
   src/read/nifti_slices.cpp
+  src/read/nifti_sform.cpp
+  src/read/nrrd_header.cpp
+  src/read/nrrd_slices.cpp
   src/read/phantom.cpp
   src/read/read_scan.cpp
   src/read/scan.cpp

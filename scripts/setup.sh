@@ -12,6 +12,7 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     calculix-ccx
     python3-meshio python3-openvdb   # tests: independent readers of the .msh, .stl, .ply and .vdb outputs
+    python3-nibabel             # tests: NIfTI geometry as nibabel reads it (the reference of read/nifti_geometry)
     clang libclang-rt-14-dev    # scripts/fuzz.sh: libFuzzer and its sanitizer runtimes
     clang-tidy                  # scripts/tidy_cli.sh: the CLI's function sizes
     clang-format                # scripts/format_check.sh: the layout of every C++ file

@@ -86,6 +86,8 @@ add_executable(vdbmesh_tests
   pipeline/test_parameter_rules.cpp
   cli/test_mesh_records.cpp
   read/test_hounsfield.cpp
+  read/test_nifti_sform.cpp
+  read/test_nrrd_header.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

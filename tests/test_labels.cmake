@@ -23,7 +23,7 @@ set(vdbmesh_cli_cases
   "^ClassificationGrids\\." "^CompressedVtu\\." "^ExchangeFormatsOrder\\." "^Modes/ExchangeFormats\\."
   "^LabelMaps\\." "^CornerWarp\\.CommandLineOption$" "^NodeRelax\\.CommandLineOption$"
   "^FeModel\\.IslandsAreRefusedForADeck$" "^PrepareField\\.SharedL3ScanBecomesOneSolid$"
-  "^ScanInput\\.(BrokenInputFailsClearlyWithBoundedMemory|DicomSeriesLandsWhereItsHeadersSay|PermutedNiftiLandsWhereItsAffineSays)$"
+  "^ScanInput\\.(BrokenInputFailsClearlyWithBoundedMemory|DicomSeriesLandsWhereItsHeadersSay|PermutedNiftiLandsWhereItsAffineSays|SformItkRefusesLandsWhereNibabelPutsIt|NrrdThatVtkReadsIsRead)$"
   "^SdfSweep\\.CommandWritesCsvAndPlot$" "^Pipeline\\.ExampleEqualsTheCliByteForByte$" "^StreamScan\\.MeshCommandWritesTheSameFileStreamedOrNot$"
   "^OptionContract\\." "^MeshRecords\\." "^Hounsfield\\.BoneMaterialsNeedHuOrTheirCalibration$")
 set(vdbmesh_exhaustive_cases "^CellTables\\." "^CellAssembly\\.EveryPairOfFaceAdjacentCells$")

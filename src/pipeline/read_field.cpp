@@ -102,7 +102,7 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
         result.preparation = std::move(streamed.report);
         result.prepared = true;
         result.preparedIso = prepare.iso;
-        result.inputDescription = "image file";
+        result.inputDescription = describeImageFile(streamed.geometryNote);
     } else {
         DenseImage image = readInputImage(path, load, &result.inputDescription);
         return prepareImage(std::move(image), params, progress, result);

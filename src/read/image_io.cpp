@@ -5,6 +5,10 @@
 #include "read/itk_image.h"
 #include "read/metaimage_check.h"
 #include "read/nifti_raw_check.h"
+#include "read/nifti_sform.h"
+#include "read/nifti_slices.h"
+#include "read/nrrd_header.h"
+#include "read/nrrd_slices.h"
 
 #include "vdbmesh/util/errors.h"
 #include "vdbmesh/util/memory_guard.h"
@@ -18,6 +22,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -46,27 +52,10 @@ dimsText(const std::vector<std::size_t>& dims)
     return s;
 }
 
-// Reads the header only and refuses what vdbmesh cannot mesh, before any voxel is allocated.
-// `heldSlices`: 0 when the whole image is read, else how many slices' worth of memory
-// (kBytesPerScanVoxel a voxel) a slice-by-slice read holds at once.
-itk::ImageIOBase::Pointer
-checkHeader(const std::string& path, std::size_t heldSlices = 0)
+// Refuses what vdbmesh cannot mesh by its size alone.
+void
+checkDimensions(const std::string& path, const std::vector<std::size_t>& dims)
 {
-    auto io = itk::ImageIOFactory::CreateImageIO(
-        path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
-    if (!io) throw InputError(path + ": unknown or unreadable image format");
-    io->SetFileName(path);
-    try {
-        io->ReadImageInformation();
-    } catch (const itk::ExceptionObject& e) {
-        throw InputError(path + ": cannot read the image header (" + itkReason(e) + ")");
-    }
-    std::vector<std::size_t> dims;
-    std::size_t voxels = 1;
-    for (unsigned d = 0; d < io->GetNumberOfDimensions(); ++d) {
-        dims.push_back(io->GetDimensions(d));
-        voxels *= io->GetDimensions(d);
-    }
     if (dims.size() < 3) {
         throw InputError(path + ": is a " + std::to_string(dims.size()) + "D image (" +
             dimsText(dims) + "); vdbmesh needs a 3D volume");
@@ -77,6 +66,94 @@ checkHeader(const std::string& path, std::size_t heldSlices = 0)
                 dimsText(dims) + "); vdbmesh needs one 3D volume: extract it first");
         }
     }
+    std::size_t voxels = 1;
+    for (const std::size_t d : dims) voxels *= d;
+    if (voxels == 0) throw InputError(path + ": has no voxels (" + dimsText(dims) + ")");
+}
+
+// `heldSlices`: 0 when the whole image is read, else how many slices' worth of memory
+// (kBytesPerScanVoxel a voxel) a slice-by-slice read holds at once.
+void
+checkMemory(const std::string& path, const std::array<int, 3>& dims, std::size_t heldSlices)
+{
+    const std::size_t slice = std::size_t(dims[0]) * std::size_t(dims[1]);
+    const std::size_t voxels = slice * std::size_t(dims[2]);
+    requireMemoryFor(path, heldSlices ? std::min(voxels, slice * heldSlices) : voxels);
+}
+
+// A NIfTI header whose orientation ITK refuses, read by vdbmesh (nifti_sform.h says why ITK
+// refuses and what is read instead). Only voxel types NiftiSliceReader converts as ITK does
+// are read this way; the rest stays refused.
+ImageHeader
+ownNiftiHeader(const std::string& path, const std::string& itkRefusal, std::size_t heldSlices)
+{
+    std::unique_ptr<gzFile_s, decltype(&gzclose)> f(gzopen(path.c_str(), "rb"), &gzclose);
+    if (!f) throw InputError(path + ": cannot open for reading");
+    const auto layout = detail::readNiftiLayout(path, f.get());
+    if (!layout) throw InputError(path + ": cannot read the image header (" + itkRefusal + ")");
+    std::vector<std::size_t> dims(std::size_t(std::max(layout->rank, 1)), 1);
+    for (std::size_t d = 0; d < dims.size() && d < 3; ++d) dims[d] = std::size_t(layout->dims[d]);
+    if (dims.size() > 3) dims.back() = std::size_t(layout->voxels / (dims[0] * dims[1] * dims[2]));
+    checkDimensions(path, dims);
+    if (!detail::NiftiSliceReader(path).convertible()) {
+        throw InputError(path + ": cannot read the image header (" + itkRefusal +
+            "; vdbmesh reads such a file itself only for integer or float voxels without "
+            "complex scaling, and NIfTI datatype " +
+            std::to_string(layout->datatype) + " is not one)");
+    }
+    ImageHeader header;
+    header.dims = layout->dims;
+    const detail::SformGeometry sform = detail::sformGeometry(path, *layout);
+    header.geometry = sform.geometry;
+    header.geometryNote = sform.note;
+    checkMemory(path, header.dims, heldSlices);
+    return header;
+}
+
+// An NRRD header ITK refuses for `spacings` beside `space`, read by vdbmesh (nrrd_header.h).
+ImageHeader
+ownNrrdHeader(const std::string& path, const detail::NrrdHeader& nrrd,
+    const std::string& itkRefusal, std::size_t heldSlices)
+{
+    std::vector<std::size_t> dims(nrrd.sizes.begin(), nrrd.sizes.end());
+    checkDimensions(path, dims);
+    if (!detail::NrrdSliceReader(path, nrrd).convertible()) {
+        throw InputError(path + ": cannot read the image header (" + itkRefusal +
+            "; vdbmesh reads such a file itself only for raw or gzip integer or float voxels, "
+            "and this is " +
+            nrrd.encoding + " " + nrrd.type + ")");
+    }
+    ImageHeader header;
+    for (int a = 0; a < 3; ++a) header.dims[a] = int(dims[std::size_t(a)]);
+    header.geometry = detail::nrrdGeometry(path, nrrd, header.geometryNote);
+    checkMemory(path, header.dims, heldSlices);
+    return header;
+}
+
+// Reads the header only and refuses what vdbmesh cannot mesh, before any voxel is allocated.
+ImageHeader
+checkHeader(const std::string& path, std::size_t heldSlices = 0)
+{
+    auto io = itk::ImageIOFactory::CreateImageIO(
+        path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+    if (!io) throw InputError(path + ": unknown or unreadable image format");
+    io->SetFileName(path);
+    try {
+        io->ReadImageInformation();
+    } catch (const itk::ExceptionObject& e) {
+        const std::string reason = itkReason(e);
+        if (detail::isNiftiPath(path) && detail::isOrientationRefusal(reason))
+            return ownNiftiHeader(path, reason, heldSlices);
+        if (detail::isNrrdPath(path)) {
+            const auto nrrd = detail::readNrrdHeader(path);
+            if (nrrd && detail::itkRefusesSpacing(*nrrd))
+                return ownNrrdHeader(path, *nrrd, reason, heldSlices);
+        }
+        throw InputError(path + ": cannot read the image header (" + reason + ")");
+    }
+    std::vector<std::size_t> dims;
+    for (unsigned d = 0; d < io->GetNumberOfDimensions(); ++d) dims.push_back(io->GetDimensions(d));
+    checkDimensions(path, dims);
     if (io->GetNumberOfComponents() != 1) {
         throw InputError(path + ": has " + std::to_string(io->GetNumberOfComponents()) +
             " components per voxel; vdbmesh needs a scalar image");
@@ -90,9 +167,32 @@ checkHeader(const std::string& path, std::size_t heldSlices = 0)
             throw InputError(m.str());
         }
     }
-    if (voxels == 0) throw InputError(path + ": has no voxels (" + dimsText(dims) + ")");
-    requireMemoryFor(path, heldSlices ? std::min(voxels, dims[0] * dims[1] * heldSlices) : voxels);
-    return io;
+    // As itk::ImageFileReader::GenerateOutputInformation fills the image's geometry.
+    ImageHeader header;
+    for (unsigned a = 0; a < 3; ++a) {
+        header.dims[a] = int(io->GetDimensions(a));
+        header.geometry.origin[a] = io->GetOrigin(a);
+        header.geometry.spacing[a] = io->GetSpacing(a);
+        const std::vector<double> axis = io->GetDirection(a);
+        for (unsigned r = 0; r < 3; ++r) header.geometry.direction[3 * r + a] = axis[r];
+    }
+    checkMemory(path, header.dims, heldSlices);
+    return header;
+}
+
+// The voxels of a file whose header vdbmesh read itself, slice by slice as ITK would convert
+// them.
+template<typename SliceReader>
+DenseImage
+readOwnSlices(SliceReader& reader, const ImageHeader& header)
+{
+    DenseImage image;
+    image.dims = header.dims;
+    image.geometry = header.geometry;
+    image.values.resize(image.voxelCount());
+    const std::size_t slice = std::size_t(image.dims[0]) * std::size_t(image.dims[1]);
+    for (int z = 0; z < image.dims[2]; ++z) reader.readSlice(image.values.data() + slice * z);
+    return image;
 }
 
 void
@@ -142,12 +242,28 @@ checkFiniteValues(const std::string& what, const DenseImage& image)
 }
 
 DenseImage
-readImage(const std::string& path)
+readImage(const std::string& path, std::string* geometryNote)
 {
     checkFileHeader(path);
-    checkHeader(path);
+    const ImageHeader header = checkHeader(path);
     if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
     if (detail::isMetaImagePath(path)) detail::checkMetaImageData(path);
+    std::optional<detail::NrrdHeader> nrrd;
+    if (detail::isNrrdPath(path)) nrrd = detail::readNrrdHeader(path);
+    if (nrrd) detail::checkNrrdData(path, *nrrd);
+    if (geometryNote) *geometryNote = header.geometryNote;
+    if (!header.geometryNote.empty()) {
+        DenseImage image;
+        if (nrrd) {
+            detail::NrrdSliceReader reader(path, *nrrd);
+            image = readOwnSlices(reader, header);
+        } else {
+            detail::NiftiSliceReader reader(path);
+            image = readOwnSlices(reader, header);
+        }
+        checkFiniteValues(path, image);
+        return image;
+    }
 
     auto reader = itk::ImageFileReader<FloatImage>::New();
     reader->SetFileName(path);
@@ -165,17 +281,7 @@ ImageHeader
 readImageHeader(const std::string& path, std::size_t heldSlices)
 {
     checkFileHeader(path);
-    const auto io = checkHeader(path, heldSlices);
-    // As itk::ImageFileReader::GenerateOutputInformation fills the image's geometry.
-    ImageHeader header;
-    for (unsigned a = 0; a < 3; ++a) {
-        header.dims[a] = int(io->GetDimensions(a));
-        header.geometry.origin[a] = io->GetOrigin(a);
-        header.geometry.spacing[a] = io->GetSpacing(a);
-        const std::vector<double> axis = io->GetDirection(a);
-        for (unsigned r = 0; r < 3; ++r) header.geometry.direction[3 * r + a] = axis[r];
-    }
-    return header;
+    return checkHeader(path, heldSlices);
 }
 
 void

@@ -1,5 +1,7 @@
 #include "read/metaimage_check.h"
 
+#include "read/byte_source.h"
+
 #include "util/path_suffix.h"
 #include "vdbmesh/util/errors.h"
 
@@ -42,27 +44,8 @@ elementBytes(const std::string& type)
 std::uint64_t
 inflatedBytes(const std::string& path, std::uint64_t offset, std::uint64_t enough)
 {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(std::streamoff(offset));
-    z_stream z{};
-    if (inflateInit(&z) != Z_OK) return enough + 1;  // no verdict: ITK decides
-    std::vector<unsigned char> input(1 << 16), output(1 << 16);
-    std::uint64_t total = 0;
-    int status = Z_OK;
-    while (status == Z_OK && total <= enough) {
-        if (z.avail_in == 0) {
-            in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
-            if (in.gcount() == 0) break;
-            z.next_in = input.data();
-            z.avail_in = unsigned(in.gcount());
-        }
-        z.next_out = output.data();
-        z.avail_out = unsigned(output.size());
-        status = inflate(&z, Z_NO_FLUSH);
-        total += output.size() - z.avail_out;
-    }
-    inflateEnd(&z);
-    return total;
+    ByteSource data(path, offset, true);
+    return data.skip(enough + 1);
 }
 
 }  // namespace

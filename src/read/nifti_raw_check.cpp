@@ -1,5 +1,7 @@
 #include "read/nifti_raw_check.h"
 
+#include "read/stored_value.h"
+
 #include "util/path_suffix.h"
 #include "vdbmesh/util/errors.h"
 
@@ -55,19 +57,6 @@ niftiVoxelBytes(int datatype)
     }
 }
 
-// A header or data value; `swapped` for files written on a machine of the other byte order.
-template<typename T>
-T
-field(const unsigned char* bytes, std::size_t offset, bool swapped = false)
-{
-    unsigned char raw[sizeof(T)];
-    std::memcpy(raw, bytes + offset, sizeof raw);
-    if (swapped) std::reverse(raw, raw + sizeof raw);
-    T v;
-    std::memcpy(&v, raw, sizeof v);
-    return v;
-}
-
 }  // namespace
 
 bool
@@ -88,10 +77,10 @@ readNiftiLayout(const std::string& path, gzFile f)
     // sizeof_hdr skipped these checks and ITK aborted on its sform). A dim[0] bad both ways is
     // refused by ITK itself.
     auto validRank = [](std::int16_t d) { return d >= 1 && d <= 7; };
-    const bool swapped = !validRank(field<std::int16_t>(header, 40));
-    if (swapped && !validRank(field<std::int16_t>(header, 40, true))) return std::nullopt;
-    auto get16 = [&](std::size_t at) { return field<std::int16_t>(header, at, swapped); };
-    auto getFloat = [&](std::size_t at) { return field<float>(header, at, swapped); };
+    const bool swapped = !validRank(storedValue<std::int16_t>(header, 40));
+    if (swapped && !validRank(storedValue<std::int16_t>(header, 40, true))) return std::nullopt;
+    auto get16 = [&](std::size_t at) { return storedValue<std::int16_t>(header, at, swapped); };
+    auto getFloat = [&](std::size_t at) { return storedValue<float>(header, at, swapped); };
     const int ndim = get16(40);
     // At most 7 factors below 2^15: the product fits in 64 bits (the data size may not).
     // niftilib reads a dimension <= 0 as 1, so this does too (a fuzz finding: counted as 0,
@@ -155,6 +144,10 @@ readNiftiLayout(const std::string& path, gzFile f)
     layout.dataOffset = std::uint64_t(std::max(voxOffset, 352.0f));
     layout.sclSlope = getFloat(112);
     layout.sclInter = getFloat(116);
+    layout.rank = ndim;
+    for (int a = 0; a < 3; ++a) layout.pixdim[a] = getFloat(80 + 4 * std::size_t(a));
+    layout.sformCode = get16(254);
+    for (std::size_t i = 0; i < layout.srow.size(); ++i) layout.srow[i] = getFloat(280 + 4 * i);
     return layout;
 }
 
@@ -191,10 +184,10 @@ checkNifti(const std::string& path, bool withData)
         const auto* bytes = reinterpret_cast<const unsigned char*>(buffer.data());
         if (isFloat32) {
             for (int i = 0; i + 4 <= n; i += 4)
-                nonFinite += !std::isfinite(field<float>(bytes, std::size_t(i), swapped));
+                nonFinite += !std::isfinite(storedValue<float>(bytes, std::size_t(i), swapped));
         } else if (isFloat64) {
             for (int i = 0; i + 8 <= n; i += 8)
-                nonFinite += !std::isfinite(field<double>(bytes, std::size_t(i), swapped));
+                nonFinite += !std::isfinite(storedValue<double>(bytes, std::size_t(i), swapped));
         }
         got += std::size_t(n);
     }

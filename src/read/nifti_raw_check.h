@@ -21,8 +21,12 @@ struct NiftiLayout
     std::uint64_t voxels = 0;          ///< all dimensions, as niftilib counts them
     int datatype = 0;
     unsigned voxelBytes = 0;
-    std::uint64_t dataOffset = 352;    ///< of the first voxel, from the start of the file
-    float sclSlope = 0, sclInter = 0;  ///< value = slope * stored + inter, unless slope is 0
+    std::uint64_t dataOffset = 352;        ///< of the first voxel, from the start of the file
+    float sclSlope = 0, sclInter = 0;      ///< value = slope * stored + inter, unless slope is 0
+    int rank = 3;                          ///< dim[0]
+    std::array<float, 3> pixdim{1, 1, 1};  ///< pixdim[1..3], the spacing the header states
+    int sformCode = 0;                     ///< 0: no sform
+    std::array<float, 12> srow{};          ///< srow_x, srow_y, srow_z: RAS mm of a voxel index
 };
 
 /// @brief Reads and checks the 348-byte header from `f` (positioned at the start) as

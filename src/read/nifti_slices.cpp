@@ -1,5 +1,7 @@
 #include "read/nifti_slices.h"
 
+#include "read/stored_value.h"
+
 #include "vdbmesh/util/errors.h"
 
 #include <algorithm>
@@ -42,11 +44,7 @@ convert(const unsigned char* raw, std::size_t n, bool swapped, bool rescale, dou
     double inter, float* out)
 {
     for (std::size_t i = 0; i < n; ++i) {
-        unsigned char bytes[sizeof(T)];
-        std::memcpy(bytes, raw + i * sizeof(T), sizeof(T));
-        if (swapped) std::reverse(bytes, bytes + sizeof(T));
-        T v;
-        std::memcpy(&v, bytes, sizeof v);
+        const T v = storedValue<T>(raw, i * sizeof(T), swapped);
         out[i] = rescale ? float(double(v) * slope + inter) : static_cast<float>(v);
     }
 }

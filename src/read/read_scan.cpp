@@ -94,6 +94,12 @@ readVdb(const std::string& path)
 
 }  // namespace
 
+std::string
+describeImageFile(const std::string& geometryNote)
+{
+    return geometryNote.empty() ? "image file" : "image file; " + geometryNote;
+}
+
 bool
 isVdbPath(const std::string& path)
 {
@@ -116,8 +122,10 @@ readInputImage(const std::string& path, const ReadOptions& options, std::string*
         throw ParameterError("read.series", "",
             "{read.series} and {read.resampleSlices} need a DICOM directory, not " + path);
     }
-    if (description) *description = "image file";
-    return readImage(path);
+    std::string geometryNote;
+    DenseImage image = readImage(path, &geometryNote);
+    if (description) *description = describeImageFile(geometryNote);
+    return image;
 }
 
 Scan

@@ -290,6 +290,7 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
     out.scan.indexBox =
         openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(nx - 1, ny - 1, nz - 1));
     out.scan.geometry = header.geometry;
+    out.geometryNote = header.geometryNote;
     setScanTransform(*grid, header.geometry);
     out.scan.grid = grid;
     return out;

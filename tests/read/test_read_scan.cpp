@@ -17,6 +17,7 @@
 #include <itkImage.h>
 #include <itkImageFileReader.h>
 #include <itkImageFileWriter.h>
+#include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <zlib.h>
 
@@ -251,6 +252,103 @@ TEST(ScanInput, PermutedNiftiLandsWhereItsAffineSays)
     expectBoxesWithin(meshBox(dir.file("ras.inp")), ras, {1.5, 1.5, 1.5}, "RAS");
 }
 
+// A NIfTI whose sform ITK 5.2 refuses (nifti_sform.h says why): written by nibabel, meshed,
+// and every node checked against nibabel's own affine of the voxels >= iso.
+nlohmann::json
+nibabel(const TempDir& dir, const std::string& arguments)
+{
+    const auto r = runCommand(
+        "/usr/bin/python3 " VDBMESH_SOURCE_DIR "/tests/support/nibabel_nifti.py " + arguments,
+        dir.path().string());
+    if (r.exitCode != 0) throw std::runtime_error("nibabel_nifti.py failed: " + r.err);
+    return r.out.empty() ? nlohmann::json() : nlohmann::json::parse(r.out);
+}
+
+TEST(ScanInput, SformItkRefusesLandsWhereNibabelPutsIt)
+{
+    if (runCommand("/usr/bin/python3 -c 'import nibabel, meshio'", ".").exitCode != 0)
+        GTEST_SKIP() << "nibabel or meshio is not installed (scripts/setup.sh installs both)";
+    TempDir dir;
+    nibabel(dir, "write verse.nii 0");
+    nibabel(dir, "write sheared.nii 0.01");
+    const auto info = runCommand(cliPath() + " info verse.nii", dir.path().string());
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_NE(info.out.find("orientation from the sform (sform_code 2; ITK 5.2 refuses it)"),
+        std::string::npos)
+        << info.out;
+    EXPECT_NE(info.out.find("P-I-R"), std::string::npos) << info.out;
+    // Streamed (the default for a NIfTI) and read whole: the same file, nodes where nibabel
+    // puts the voxels (iso 200 between 0 and 400 puts every edge point at a midpoint).
+    for (const std::string streaming : {"", " --no-streaming"}) {
+        const auto run = runCommand(cliPath() + " mesh verse.nii --iso 200 --relax 0 -q -o verse" +
+                (streaming.empty() ? "" : "_whole") + ".vtu" + streaming,
+            dir.path().string());
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+    }
+    EXPECT_EQ(readBytes(dir.file("verse.vtu")), readBytes(dir.file("verse_whole.vtu")));
+    const auto check = nibabel(dir, "check verse.nii verse.vtu 200");
+    EXPECT_GT(check["inside_voxels"].get<int>(), 1000);
+    EXPECT_LE(check["farthest_node"].get<double>(), 0.5 + 1e-4) << check.dump();
+    EXPECT_EQ(check["inside_voxels_without_node"].get<int>(), 0) << check.dump();
+    // The check can fail: against the sheared affine (a 0.25 voxel shift across the scan)
+    // the same mesh is off by more than its tolerance.
+    EXPECT_GT(nibabel(dir, "check sheared.nii verse.vtu 200")["farthest_node"].get<double>(), 0.6);
+    // The same header sheared by 1e-2 is refused, with the deviation, and leaves no file.
+    const auto sheared =
+        runCommand(cliPath() + " mesh sheared.nii --iso 200 -o sheared.vtu", dir.path().string());
+    EXPECT_EQ(sheared.exitCode, 3);
+    EXPECT_NE(sheared.err.find("sheared.nii: the sform's axes are not orthonormal (largest "
+                               "|R^T R - I| is 0.0099"),
+        std::string::npos)
+        << sheared.err;
+    EXPECT_FALSE(fs::exists(dir.file("sheared.vtu")));
+}
+
+// An NRRD header VTK and teem read but ITK 5.2 refuses ("Error interpreting nrrd spacing
+// (nrrdSpacingStatusScalarWithSpace)"): `spacings` beside `space`, its data in 93 numbered
+// slice files. Read by vdbmesh, it meshes to the same elements and nodes as the same voxels
+// in a standard NRRD that ITK reads.
+TEST(ScanInput, NrrdThatVtkReadsIsRead)
+{
+    TempDir dir;
+    PhantomParams p;
+    p.shape = PhantomShape::SPHERE;
+    p.dims = {20, 18, 93};
+    p.spacing = {{0.75, 0.5, 0.25}};
+    p.radius = 5.0;
+    p.origin = {{-10.5, 20.25, -800.0}};
+    const DenseImage image = makePhantom(p);
+    writeImage(dir.file("standard.nrrd"), image);
+    std::ofstream(dir.file("quarter.nhdr"))
+        << "NRRD0004\n# as VTK's sample data writes it\ntype: float\ndimension: 3\n"
+           "space: 3D-left-handed\nsizes: 20 18 93\nspacings: 0.75 0.5 0.25\n"
+           "space origin: (-10.5,20.25,-800)\nendian: little\nencoding: raw\n"
+           "data file: quarter.%d 1 93 1\n";
+    const std::size_t slice = 20 * 18;
+    for (int z = 0; z < 93; ++z) {
+        std::ofstream(dir.file("quarter." + std::to_string(z + 1)), std::ios::binary)
+            .write(reinterpret_cast<const char*>(image.values.data() + slice * std::size_t(z)),
+                std::streamsize(slice * sizeof(float)));
+    }
+    const auto info = runCommand(cliPath() + " info quarter.nhdr", dir.path().string());
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_NE(info.out.find("NRRD `spacings` with `space: 3D-left-handed`"), std::string::npos)
+        << info.out;
+    EXPECT_NE(info.out.find("spacing     0.75 x 0.5 x 0.25 mm"), std::string::npos) << info.out;
+    for (const std::string name : {"quarter.nhdr", "standard.nrrd"}) {
+        const auto run = runCommand(
+            cliPath() + " mesh " + name + " --iso 0.5 -q -o " + name + ".inp", dir.path().string());
+        ASSERT_EQ(run.exitCode, 0) << name << ": " << run.err;
+    }
+    auto body = [&](const std::string& file) {
+        const std::string bytes = readBytes(dir.file(file));
+        return bytes.substr(bytes.find("*NODE"));
+    };
+    EXPECT_GT(body("quarter.nhdr.inp").size(), 10000u);
+    EXPECT_EQ(body("quarter.nhdr.inp"), body("standard.nrrd.inp"));
+    EXPECT_NE(readBytes(dir.file("quarter.nhdr.inp")).find("NRRD `spacings`"), std::string::npos);
+}
+
 // ---- broken input --------------------------------------------------------------------------
 
 std::size_t
@@ -332,6 +430,33 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
                "ElementDataFile = in_short.raw\n";
         std::ofstream(dir.file("in_short.raw"), std::ios::binary) << std::string(3000, '\1');
     }
+    // NRRD: 3000 of the 16000 bytes, attached, detached raw and detached gzip; and a gzip
+    // stream cut in half. ITK refused them with "Read: Error reading FILE:" and no numbers.
+    {
+        const std::string head = "NRRD0004\ntype: short\ndimension: 3\nsizes: 20 20 20\n"
+                                 "spacings: 1 1 1\nendian: little\n";
+        std::ofstream(dir.file("in_short_nrrd.nrrd"), std::ios::binary)
+            << head << "encoding: raw\n\n"
+            << std::string(3000, '\1');
+        std::ofstream(dir.file("in_short_nrrd_raw.nhdr"))
+            << head << "encoding: raw\ndata file: in_short_nrrd.raw\n";
+        std::ofstream(dir.file("in_short_nrrd.raw"), std::ios::binary) << std::string(3000, '\1');
+        std::ofstream(dir.file("in_short_nrrd_gz.nhdr"))
+            << head << "encoding: gzip\ndata file: in_short_nrrd.raw.gz\n";
+        std::ofstream(dir.file("in_cut_nrrd_gz.nhdr"))
+            << head << "encoding: gzip\ndata file: in_cut_nrrd.raw.gz\n";
+        for (const auto& [name, bytes] :
+            {std::pair<std::string, unsigned>{"in_short_nrrd.raw.gz", 3000},
+                {"in_cut_nrrd.raw.gz", 16000}}) {
+            gzFile z = gzopen(dir.file(name).c_str(), "wb");
+            std::vector<char> noise(bytes);
+            for (std::size_t i = 0; i < noise.size(); ++i) noise[i] = char(i * 7919 % 251);
+            gzwrite(z, noise.data(), bytes);
+            gzclose(z);
+        }
+        fs::resize_file(
+            dir.file("in_cut_nrrd.raw.gz"), fs::file_size(dir.file("in_cut_nrrd.raw.gz")) / 2);
+    }
     // A compressed MetaImage (writeImage compresses) cut in half.
     writeImage(dir.file("in_short_z.mha"), good);
     fs::resize_file(dir.file("in_short_z.mha"), fs::file_size(dir.file("in_short_z.mha")) / 2);
@@ -383,6 +508,14 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_empty_dir", "", EXIT_INPUT, "empty"},
         {"in_short.mhd", "", EXIT_INPUT, "needs 16000 bytes of data, it holds 3000"},
         {"in_short_z.mha", "", EXIT_INPUT, "the compressed data inflate to"},
+        {"in_short_nrrd.nrrd", "", EXIT_INPUT, "need 16000 bytes of data, it holds 3000"},
+        {"in_short_nrrd_raw.nhdr", "", EXIT_INPUT,
+            "its data file in_short_nrrd.raw: truncated: sizes 20 20 20 of short need 16000 bytes "
+            "of data, it holds 3000"},
+        {"in_short_nrrd_gz.nhdr", "", EXIT_INPUT,
+            "need 16000 bytes of data, the gzip data inflate to 3000"},
+        {"in_cut_nrrd_gz.nhdr", "", EXIT_INPUT,
+            "need 16000 bytes of data, the gzip data inflate to"},
         {"in_good.nii", "--iso 99999", EXIT_EMPTY_MESH, "nothing to mesh"},
         {"in_good.nii", "--iso -99999", EXIT_EMPTY_MESH, "minimum"},
         {"in_good.nii", "--sdf 3", EXIT_USAGE, "sdf"},

@@ -15,7 +15,8 @@ namespace vdbmesh {
 /// @throw InputError naming the file and the problem: missing, unknown format, unreadable or
 /// truncated, 2D or 4D, vector voxels, spacing not positive, more voxels than memory can hold,
 /// NaN or infinite values.
-DenseImage readImage(const std::string& path);
+/// @param geometryNote receives ImageHeader::geometryNote, if not null.
+DenseImage readImage(const std::string& path, std::string* geometryNote = nullptr);
 
 /// @brief The size and geometry of an image file, exactly as readImage() would give them,
 /// after the same header checks; no voxel is read. The memory check asks for the whole image,
@@ -24,6 +25,9 @@ struct ImageHeader
 {
     std::array<int, 3> dims{0, 0, 0};
     ScanGeometry geometry;
+    /// Empty when the geometry is ITK's; else what vdbmesh read instead, for `info` and the
+    /// records (a NIfTI sform ITK 5.2 refuses: read/nifti_sform.h).
+    std::string geometryNote;
 };
 ImageHeader readImageHeader(const std::string& path, std::size_t heldSlices = 0);
 

@@ -20,6 +20,10 @@ struct ReadOptions
     bool resampleSlices = PipelineParams::Read{}.resampleSlices;
 };
 
+/// @brief What readInputImage() says it read from an image file: "image file", then what
+/// vdbmesh read in ITK's stead, if anything (ImageHeader::geometryNote).
+std::string describeImageFile(const std::string& geometryNote);
+
 /// @brief True for the OpenVDB file extension.
 bool isVdbPath(const std::string& path);
 

@@ -16,6 +16,7 @@ struct StreamedScan
 {
     Scan scan;
     PrepareReport report;
+    std::string geometryNote;  ///< as ImageHeader::geometryNote (image_io.h)
 };
 
 /// @brief True when streamScan() can read `path`: a NIfTI file (.nii, .nii.gz) whose voxel

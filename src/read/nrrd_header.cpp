@@ -1,0 +1,355 @@
+#include "read/nrrd_header.h"
+
+#include "read/byte_source.h"
+#include "util/path_suffix.h"
+#include "vdbmesh/util/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace vdbmesh::detail {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxHeaderBytes = 1 << 20;
+constexpr std::uint64_t kMaxDataFiles = 1 << 20;
+
+std::string
+trimmed(const std::string& s)
+{
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+struct TypeInfo
+{
+    unsigned bytes;
+    bool isFloat, isSigned;
+};
+
+// teem's names of the types vdbmesh converts (64-bit integers are left to ITK).
+std::optional<TypeInfo>
+typeInfo(const std::string& name)
+{
+    static const std::map<std::string, TypeInfo> types{{"signed char", {1, false, true}},
+        {"int8", {1, false, true}}, {"int8_t", {1, false, true}}, {"uchar", {1, false, false}},
+        {"unsigned char", {1, false, false}}, {"uint8", {1, false, false}},
+        {"uint8_t", {1, false, false}}, {"short", {2, false, true}},
+        {"short int", {2, false, true}}, {"signed short", {2, false, true}},
+        {"signed short int", {2, false, true}}, {"int16", {2, false, true}},
+        {"int16_t", {2, false, true}}, {"ushort", {2, false, false}},
+        {"unsigned short", {2, false, false}}, {"unsigned short int", {2, false, false}},
+        {"uint16", {2, false, false}}, {"uint16_t", {2, false, false}}, {"int", {4, false, true}},
+        {"signed int", {4, false, true}}, {"int32", {4, false, true}},
+        {"int32_t", {4, false, true}}, {"uint", {4, false, false}},
+        {"unsigned int", {4, false, false}}, {"uint32", {4, false, false}},
+        {"uint32_t", {4, false, false}}, {"float", {4, true, true}}, {"double", {8, true, true}}};
+    const auto it = types.find(name);
+    if (it == types.end()) return std::nullopt;
+    return it->second;
+}
+
+// "(x,y,z)" into three numbers; nullopt for "none" or anything else.
+std::optional<std::array<double, 3>>
+parseVector(const std::string& text)
+{
+    std::array<double, 3> v{};
+    char end = 0;
+    if (std::sscanf(text.c_str(), " (%lf ,%lf ,%lf %c", &v[0], &v[1], &v[2], &end) != 4 ||
+        end != ')')
+        return std::nullopt;
+    return v;
+}
+
+// The vectors of "space directions": "(a,b,c) none (d,e,f)".
+bool
+parseDirections(const std::string& text, NrrdHeader& h)
+{
+    std::istringstream in(text);
+    std::string token;
+    while (in >> token) {
+        if (token == "none") {
+            h.spaceDirections.push_back(std::nullopt);
+            continue;
+        }
+        while (token.back() != ')' && in) {
+            std::string more;
+            if (!(in >> more)) return false;
+            token += more;
+        }
+        const auto v = parseVector(token);
+        if (!v) return false;
+        h.spaceDirections.push_back(v);
+    }
+    return true;
+}
+
+// A printf pattern with exactly one integer conversion ("quarter.%d", "slice_%03d.raw"),
+// checked before it is used: the header is not trusted with a format string.
+bool
+isNumberPattern(const std::string& pattern)
+{
+    int conversions = 0;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '%') continue;
+        std::size_t j = i + 1;
+        if (j < pattern.size() && pattern[j] == '%') {
+            i = j;
+            continue;
+        }
+        while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+        if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'u' && pattern[j] != 'i'))
+            return false;
+        ++conversions;
+        i = j;
+    }
+    return conversions == 1;
+}
+
+// "data file: NAME", "data file: PATTERN MIN MAX STEP [SUBDIM]" or "data file: LIST [SUBDIM]"
+// (the names then follow, one a line, to the end of the header file).
+bool
+parseDataFile(const std::string& value, const fs::path& folder, std::istream& rest, NrrdHeader& h)
+{
+    std::istringstream in(value);
+    std::string first;
+    in >> first;
+    auto inFolder = [&](const std::string& name) {
+        return fs::path(name).is_absolute() ? name : (folder / name).string();
+    };
+    if (first == "LIST") {
+        std::string line;
+        while (std::getline(rest, line)) {
+            line = trimmed(line);
+            if (!line.empty()) h.dataFiles.push_back(inFolder(line));
+            if (h.dataFiles.size() > kMaxDataFiles) return false;
+        }
+        return !h.dataFiles.empty();
+    }
+    long long lo = 0, hi = 0, step = 0;
+    if (!(in >> lo >> hi >> step)) {
+        h.dataFiles.push_back(inFolder(trimmed(value)));  // one name, spaces and all
+        return true;
+    }
+    if (!isNumberPattern(first) || step == 0 || (hi - lo) / step < 0 ||
+        std::uint64_t((hi - lo) / step) >= kMaxDataFiles)
+        return false;
+    for (long long i = lo; step > 0 ? i <= hi : i >= hi; i += step) {
+        std::vector<char> name(first.size() + 32);
+        std::snprintf(name.data(), name.size(), first.c_str(), static_cast<int>(i));
+        h.dataFiles.push_back(inFolder(name.data()));
+    }
+    return true;
+}
+
+bool
+setField(const std::string& key, const std::string& value, const fs::path& folder,
+    std::istream& rest, NrrdHeader& h)
+{
+    std::istringstream in(value);
+    if (key == "dimension") return bool(in >> h.dimension) && h.dimension >= 1 && h.dimension <= 16;
+    if (key == "sizes") {
+        for (std::uint64_t s; in >> s;) h.sizes.push_back(s);
+        return !h.sizes.empty();
+    }
+    if (key == "type") {
+        h.type = value;
+        if (const auto t = typeInfo(value)) {
+            h.typeBytes = t->bytes;
+            h.isFloat = t->isFloat;
+            h.isSigned = t->isSigned;
+        }
+        return true;
+    }
+    if (key == "endian") {
+        h.bigEndian = value == "big";
+        return value == "big" || value == "little";
+    }
+    if (key == "encoding") {
+        h.encoding = value == "gz" ? "gzip" : value;
+        return true;
+    }
+    if (key == "space") {
+        h.space = value;
+        return true;
+    }
+    if (key == "space dimension") {
+        if (h.space.empty()) h.space = "(" + value + "D, unnamed)";
+        return true;
+    }
+    if (key == "spacings") {
+        for (std::string s; in >> s;) h.spacings.push_back(s == "nan" ? NAN : std::atof(s.c_str()));
+        return true;
+    }
+    if (key == "space directions") return parseDirections(value, h);
+    if (key == "space origin") {
+        h.spaceOrigin = parseVector(value);
+        return bool(h.spaceOrigin);
+    }
+    if (key == "data file" || key == "datafile") return parseDataFile(value, folder, rest, h);
+    if (key == "byte skip" || key == "byteskip") return bool(in >> h.byteSkip) && h.byteSkip >= -1;
+    if (key == "line skip" || key == "lineskip") return bool(in >> h.lineSkip) && h.lineSkip >= 0;
+    return true;  // kinds, centers, labels, units, comments' kin: no bearing on the bytes
+}
+
+}  // namespace
+
+std::uint64_t
+NrrdHeader::voxels() const
+{
+    std::uint64_t n = 1;
+    for (const auto s : sizes) n = s == 0 || n > (std::uint64_t(1) << 50) / s ? 0 : n * s;
+    return n;
+}
+
+bool
+isNrrdPath(const std::string& path)
+{
+    return endsWith(path, ".nrrd") || endsWith(path, ".nhdr");
+}
+
+std::optional<NrrdHeader>
+readNrrdHeader(const std::string& path)
+{
+    std::ifstream file(path, std::ios::binary);
+    std::string magic;
+    if (!file || !std::getline(file, magic) || magic.rfind("NRRD000", 0) != 0) return std::nullopt;
+    NrrdHeader h;
+    const fs::path folder = fs::path(path).parent_path();
+    std::size_t read = magic.size() + 1;
+    for (std::string line; std::getline(file, line);) {
+        read += line.size() + 1;
+        if (read > kMaxHeaderBytes) return std::nullopt;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty()) {
+            h.attachedOffset = std::uint64_t(file.tellg());
+            break;
+        }
+        if (line[0] == '#' || line.find(":=") != std::string::npos) continue;
+        const auto colon = line.find(": ");
+        if (colon == std::string::npos) return std::nullopt;
+        if (!setField(line.substr(0, colon), trimmed(line.substr(colon + 2)), folder, file, h))
+            return std::nullopt;
+    }
+    if (h.dimension == 0 || h.sizes.size() != std::size_t(h.dimension) || h.encoding.empty())
+        return std::nullopt;
+    if (h.dataFiles.empty()) {
+        if (h.attachedOffset == 0) return std::nullopt;  // no data at all: ITK says so
+        h.dataFiles.push_back(path);
+    }
+    return h;
+}
+
+std::uint64_t
+nrrdDataStart(const std::string& path, const NrrdHeader& h, const std::string& dataFile)
+{
+    std::uint64_t start = dataFile == path ? h.attachedOffset : 0;
+    {
+        std::ifstream in(dataFile, std::ios::binary);
+        in.seekg(std::streamoff(start));
+        for (long l = 0; l < h.lineSkip && in; ++l) {
+            for (int c; (c = in.get()) != EOF;) {
+                ++start;
+                if (c == '\n') break;
+            }
+        }
+    }
+    if (h.encoding == "gzip") return start;
+    if (h.byteSkip != -1) return start + std::uint64_t(h.byteSkip);
+    std::error_code ec;
+    const std::uint64_t size = fs::file_size(dataFile, ec);
+    const std::uint64_t perFile = h.dataBytes() / h.dataFiles.size();
+    return size >= perFile ? size - perFile : size;
+}
+
+void
+checkNrrdData(const std::string& path, const NrrdHeader& h)
+{
+    const bool gzip = h.encoding == "gzip";
+    if ((h.encoding != "raw" && !gzip) || h.typeBytes == 0 || h.voxels() == 0) return;
+    const std::uint64_t need = h.dataBytes();
+    const std::uint64_t files = h.dataFiles.size();
+    if (need % files != 0) {
+        std::ostringstream s;
+        s << path << ": its " << files << " data files cannot hold " << need
+          << " bytes of data in equal parts";
+        throw InputError(s.str());
+    }
+    const std::uint64_t perFile = need / files;
+    const bool attached = h.dataFiles.size() == 1 && h.dataFiles[0] == path;
+    for (const auto& data : h.dataFiles) {
+        std::error_code ec;
+        const std::uint64_t size = fs::file_size(data, ec);
+        if (ec)
+            throw InputError(
+                path + ": its data file " + data + " cannot be read (" + ec.message() + ")");
+        const std::uint64_t start = nrrdDataStart(path, h, data);
+        std::uint64_t found = 0;
+        if (!gzip) {
+            found = start > size ? 0 : size - start;
+        } else {
+            ByteSource inflated(data, start, true);
+            const std::uint64_t skip = std::uint64_t(std::max<long long>(h.byteSkip, 0));
+            found = inflated.skip(skip) < skip ? 0 : inflated.skip(perFile + 1);
+        }
+        if (found >= perFile) continue;
+        std::ostringstream s;
+        s << path << (attached ? "" : ": its data file " + fs::path(data).filename().string())
+          << ": truncated: sizes";
+        for (const auto n : h.sizes) s << " " << n;
+        s << " of " << h.type << " need " << perFile << " bytes of data"
+          << (files > 1 ? " a file" : "") << ", "
+          << (gzip ? "the gzip data inflate to " : "it holds ") << found;
+        throw InputError(s.str());
+    }
+}
+
+bool
+itkRefusesSpacing(const NrrdHeader& h)
+{
+    return !h.space.empty() && !h.spacings.empty() && h.spaceDirections.empty();
+}
+
+ScanGeometry
+nrrdGeometry(const std::string& path, const NrrdHeader& h, std::string& note)
+{
+    ScanGeometry g;
+    for (std::size_t a = 0; a < 3; ++a) {
+        const double s = a < h.spacings.size() ? h.spacings[a] : 1.0;
+        if (!(s > 0) || !std::isfinite(s)) {
+            std::ostringstream m;
+            m << path << ": spacing along axis " << a << " is " << s << "; it must be positive";
+            throw InputError(m.str());
+        }
+        g.spacing[a] = s;
+    }
+    // The anatomical spaces turned to ITK's LPS as ITK turns their space directions; the
+    // generic ones (3D-right-handed, 3D-left-handed, scanner-xyz) are taken as they are.
+    static const std::map<std::string, std::array<double, 3>> toLps{
+        {"right-anterior-superior", {-1, -1, 1}}, {"RAS", {-1, -1, 1}},
+        {"right-anterior-superior-time", {-1, -1, 1}}, {"RAST", {-1, -1, 1}},
+        {"left-anterior-superior", {1, -1, 1}}, {"LAS", {1, -1, 1}},
+        {"left-anterior-superior-time", {1, -1, 1}}, {"LAST", {1, -1, 1}}};
+    const auto flip = toLps.count(h.space) ? toLps.at(h.space) : std::array<double, 3>{1, 1, 1};
+    for (int r = 0; r < 3; ++r) {
+        g.direction[4 * r] = flip[r];
+        g.origin[r] = h.spaceOrigin ? flip[r] * (*h.spaceOrigin)[r] : 0.0;
+    }
+    std::ostringstream s;
+    s << "NRRD `spacings` with `space: " << h.space
+      << "` (teem wants `space directions` with a space): read as VTK reads it, the index axes "
+         "along the space's axes at "
+      << g.spacing[0] << " x " << g.spacing[1] << " x " << g.spacing[2] << " mm";
+    note = s.str();
+    return g;
+}
+
+}  // namespace vdbmesh::detail

@@ -1,0 +1,132 @@
+// NRRD headers as teem defines them, read by vdbmesh: data file lists and numbered patterns,
+// line and byte skips, either byte order, raw and gzip; a header it cannot trust is left to ITK.
+#include "read/nrrd_header.h"
+#include "read/nrrd_slices.h"
+
+#include "support/temp_dir.h"
+
+#include "vdbmesh/util/errors.h"
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <fstream>
+
+namespace vdbmesh::test {
+namespace {
+
+const std::string kHead = "NRRD0005\ntype: int16\ndimension: 3\nsizes: 3 2 2\n";
+
+// 12 int16 values 1..12 as big-endian bytes.
+std::string
+bigEndianValues(int first, int count)
+{
+    std::string bytes;
+    for (int v = first; v < first + count; ++v) {
+        bytes += char(v >> 8);
+        bytes += char(v & 0xff);
+    }
+    return bytes;
+}
+
+std::vector<float>
+readAll(const std::string& path)
+{
+    const auto header = detail::readNrrdHeader(path);
+    EXPECT_TRUE(header) << path;
+    if (!header) return {};
+    detail::checkNrrdData(path, *header);
+    detail::NrrdSliceReader reader(path, *header);
+    EXPECT_TRUE(reader.convertible());
+    std::vector<float> values(12);
+    reader.readSlice(values.data());
+    reader.readSlice(values.data() + 6);
+    return values;
+}
+
+const std::vector<float> kOneToTwelve{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+
+TEST(NrrdHeader, NumberedFilesWithLineAndByteSkipsInBigEndian)
+{
+    TempDir dir;
+    std::ofstream(dir.file("n.nhdr")) << kHead
+                                      << "endian: big\nencoding: raw\nline skip: 1\nbyte skip: 2\n"
+                                         "data file: slice_%03d.raw 10 12 2\n";
+    std::ofstream(dir.file("slice_010.raw"), std::ios::binary) << "a line\n"
+                                                               << "xx" << bigEndianValues(1, 6);
+    std::ofstream(dir.file("slice_012.raw"), std::ios::binary) << "another\n"
+                                                               << "yy" << bigEndianValues(7, 6);
+    const auto header = detail::readNrrdHeader(dir.file("n.nhdr"));
+    ASSERT_TRUE(header);
+    ASSERT_EQ(header->dataFiles.size(), 2u);
+    EXPECT_EQ(header->dataFiles[1], dir.file("slice_012.raw"));
+    EXPECT_EQ(readAll(dir.file("n.nhdr")), kOneToTwelve);
+}
+
+TEST(NrrdHeader, ListedFilesAndAByteSkipOfMinusOne)
+{
+    TempDir dir;
+    std::ofstream(dir.file("l.nhdr")) << kHead
+                                      << "endian: big\nencoding: raw\nbyte skip: -1\n"
+                                         "data file: LIST\nfirst.raw\nsecond.raw\n";
+    std::ofstream(dir.file("first.raw"), std::ios::binary)
+        << "junk before" << bigEndianValues(1, 6);
+    std::ofstream(dir.file("second.raw"), std::ios::binary) << bigEndianValues(7, 6);
+    EXPECT_EQ(readAll(dir.file("l.nhdr")), kOneToTwelve);
+}
+
+TEST(NrrdHeader, AttachedGzipSkipsItsByteSkipAfterInflating)
+{
+    TempDir dir;
+    const std::string head = kHead + "endian: big\nencoding: gzip\nbyte skip: 3\n\n";
+    std::ofstream(dir.file("a.nrrd"), std::ios::binary) << head;
+    {
+        gzFile z = gzopen(dir.file("a.nrrd").c_str(), "ab");
+        const std::string data = "abc" + bigEndianValues(1, 12);
+        gzwrite(z, data.data(), unsigned(data.size()));
+        gzclose(z);
+    }
+    EXPECT_EQ(readAll(dir.file("a.nrrd")), kOneToTwelve);
+}
+
+TEST(NrrdHeader, APatternThatIsNotOneIntegerIsLeftToItk)
+{
+    TempDir dir;
+    for (const std::string pattern : {"slice_%s 1 2 1", "slice_%d_%d 1 2 1", "slice_%n 1 2 1"}) {
+        std::ofstream(dir.file("p.nhdr"))
+            << kHead << "encoding: raw\ndata file: " << pattern << "\n";
+        EXPECT_FALSE(detail::readNrrdHeader(dir.file("p.nhdr"))) << pattern;
+    }
+    std::ofstream(dir.file("m.nhdr")) << "not a NRRD\n";
+    EXPECT_FALSE(detail::readNrrdHeader(dir.file("m.nhdr")));
+}
+
+TEST(NrrdHeader, DataThatCannotBeSplitEvenlyIsRefused)
+{
+    TempDir dir;
+    std::ofstream(dir.file("u.nhdr")) << kHead << "encoding: raw\ndata file: LIST\na\nb\nc\nd\ne\n";
+    const auto header = detail::readNrrdHeader(dir.file("u.nhdr"));
+    ASSERT_TRUE(header);
+    EXPECT_THROW(detail::checkNrrdData(dir.file("u.nhdr"), *header), InputError);
+}
+
+TEST(NrrdHeader, SpacingsBesideASpaceGiveAxisAlignedGeometry)
+{
+    detail::NrrdHeader h;
+    h.space = "right-anterior-superior";
+    h.spacings = {0.5, 0.5, 2};
+    h.spaceOrigin = std::array<double, 3>{10, 20, 30};
+    ASSERT_TRUE(detail::itkRefusesSpacing(h));
+    std::string note;
+    const auto g = detail::nrrdGeometry("ras.nhdr", h, note);
+    // RAS turned to ITK's LPS: x and y change sign.
+    EXPECT_EQ(g.direction, (std::array<double, 9>{-1, 0, 0, 0, -1, 0, 0, 0, 1}));
+    EXPECT_EQ(g.origin, (std::array<double, 3>{-10, -20, 30}));
+    EXPECT_EQ(g.spacing, (std::array<double, 3>{0.5, 0.5, 2}));
+    EXPECT_NE(note.find("`spacings` with `space: right-anterior-superior`"), std::string::npos);
+    h.spacings[1] = NAN;
+    EXPECT_THROW(detail::nrrdGeometry("nan.nhdr", h, note), InputError);
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
