@@ -5,8 +5,10 @@
 #include "vdbmesh/util/errors.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -27,6 +29,20 @@ trimmed(const std::string& s)
     const auto b = s.find_first_not_of(" \t\r");
     if (b == std::string::npos) return "";
     return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// std::getline with a bound: a file that is not a header may have no line ends at all.
+// False at the end of the file or on a line longer than the whole header may be.
+bool
+boundedLine(std::istream& in, std::string& line)
+{
+    line.clear();
+    for (int c; (c = in.get()) != EOF;) {
+        if (c == '\n') return true;
+        line += char(c);
+        if (line.size() > kMaxHeaderBytes) return false;
+    }
+    return !line.empty();
 }
 
 struct TypeInfo
@@ -105,7 +121,10 @@ isNumberPattern(const std::string& pattern)
             i = j;
             continue;
         }
+        // At most two digits of width: a width of 10^9 would take printf seconds a name.
+        const std::size_t widthStart = j;
         while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+        if (j - widthStart > 2) return false;
         if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'u' && pattern[j] != 'i'))
             return false;
         ++conversions;
@@ -127,7 +146,7 @@ parseDataFile(const std::string& value, const fs::path& folder, std::istream& re
     };
     if (first == "LIST") {
         std::string line;
-        while (std::getline(rest, line)) {
+        while (boundedLine(rest, line)) {
             line = trimmed(line);
             if (!line.empty()) h.dataFiles.push_back(inFolder(line));
             if (h.dataFiles.size() > kMaxDataFiles) return false;
@@ -139,8 +158,10 @@ parseDataFile(const std::string& value, const fs::path& folder, std::istream& re
         h.dataFiles.push_back(inFolder(trimmed(value)));  // one name, spaces and all
         return true;
     }
-    if (!isNumberPattern(first) || step == 0 || (hi - lo) / step < 0 ||
-        std::uint64_t((hi - lo) / step) >= kMaxDataFiles)
+    constexpr long long kLargestNumber = 1000000000;  // keeps hi - lo and i + step exact
+    if (!isNumberPattern(first) || step == 0 || std::llabs(lo) > kLargestNumber ||
+        std::llabs(hi) > kLargestNumber || std::llabs(step) > kLargestNumber ||
+        (hi - lo) / step < 0 || std::uint64_t((hi - lo) / step) >= kMaxDataFiles)
         return false;
     for (long long i = lo; step > 0 ? i <= hi : i >= hi; i += step) {
         std::vector<char> name(first.size() + 32);
@@ -221,11 +242,11 @@ readNrrdHeader(const std::string& path)
 {
     std::ifstream file(path, std::ios::binary);
     std::string magic;
-    if (!file || !std::getline(file, magic) || magic.rfind("NRRD000", 0) != 0) return std::nullopt;
+    if (!file || !boundedLine(file, magic) || magic.rfind("NRRD000", 0) != 0) return std::nullopt;
     NrrdHeader h;
     const fs::path folder = fs::path(path).parent_path();
     std::size_t read = magic.size() + 1;
-    for (std::string line; std::getline(file, line);) {
+    for (std::string line; boundedLine(file, line);) {
         read += line.size() + 1;
         if (read > kMaxHeaderBytes) return std::nullopt;
         if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -1,9 +1,11 @@
 /// @file fuzz_scan_inputs.cpp
 /// @brief libFuzzer target: the input paths of `vdbmesh mesh` that are our own code: the raw
-/// NIfTI check that runs before ITK (then ITK's reader on what it passes, since a header the
+/// NIfTI check that runs before ITK, the MetaImage and NRRD checks and vdbmesh's own NRRD
+/// reader (each then ITK's reader through readInputImage on what it passes, since a header the
 /// check lets through must not crash the load), the label-names file, and the option parsers
 /// (--label, --sdf lists, --mode). Refusals must be InputError or UsageError. The first byte
-/// chooses the path.
+/// chooses the path (its value modulo 6), or VDBMESH_FUZZ_PATH=N fixes it, for a run given to
+/// one format (docs/robustness.md has a run per format).
 
 #include "fuzz_file.h"
 #include "read/nifti_raw_check.h"
@@ -16,6 +18,7 @@
 #include "vdbmesh/util/errors.h"
 
 #include <cmath>
+#include <cstdlib>
 
 extern "C" int
 LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -23,8 +26,10 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     if (size == 0) return 0;
     vdbmesh::silenceReaderWarnings();  // as the CLI does
     const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
+    static const char* const fixedPath = std::getenv("VDBMESH_FUZZ_PATH");
+    const int chosen = fixedPath ? std::atoi(fixedPath) % 6 : data[0] % 6;
     try {
-        switch (data[0] % 4) {
+        switch (chosen) {
             case 0: {
                 const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".nii");
                 vdbmesh::detail::checkNiftiRaw(path);
@@ -47,6 +52,14 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
                     if (!(s >= 0 && s <= 1)) __builtin_trap();  // the parser promises [0,1]
                 }
                 (void)vdbmesh::parseElementMode(text);
+                break;
+            }
+            case 4:    // a MetaImage with its data attached (LOCAL)
+            case 5: {  // an NRRD with its data attached
+                const std::string path = vdbmesh::fuzz::writeFuzzFile(
+                    data + 1, size - 1, chosen == 4 ? ".mha" : ".nrrd");
+                const vdbmesh::DenseImage image = vdbmesh::readInputImage(path, {});
+                if (image.values.size() != image.voxelCount()) __builtin_trap();
                 break;
             }
         }

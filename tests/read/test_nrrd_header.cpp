@@ -92,7 +92,8 @@ TEST(NrrdHeader, AttachedGzipSkipsItsByteSkipAfterInflating)
 TEST(NrrdHeader, APatternThatIsNotOneIntegerIsLeftToItk)
 {
     TempDir dir;
-    for (const std::string pattern : {"slice_%s 1 2 1", "slice_%d_%d 1 2 1", "slice_%n 1 2 1"}) {
+    for (const std::string pattern : {"slice_%s 1 2 1", "slice_%d_%d 1 2 1", "slice_%n 1 2 1",
+             "slice_%999999999d 1 2 1", "slice_%d -9223372036854775807 9223372036854775807 1"}) {
         std::ofstream(dir.file("p.nhdr"))
             << kHead << "encoding: raw\ndata file: " << pattern << "\n";
         EXPECT_FALSE(detail::readNrrdHeader(dir.file("p.nhdr"))) << pattern;
