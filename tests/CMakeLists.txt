@@ -88,6 +88,7 @@ add_executable(vdbmesh_tests
   read/test_hounsfield.cpp
   read/test_nifti_sform.cpp
   read/test_nrrd_header.cpp
+  read/test_dicom_pixel_check.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

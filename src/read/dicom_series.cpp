@@ -4,6 +4,8 @@
 // HU. Slice geometry is checked here because ITK's series reader silently assumes even spacing.
 #include "vdbmesh/read/dicom_series.h"
 
+#include "read/dicom_pixel_check.h"
+
 #include "vdbmesh/util/errors.h"
 #include "vdbmesh/util/memory_guard.h"
 
@@ -234,6 +236,7 @@ readDicomSeries(
     const std::size_t voxels =
         std::size_t(series->columns) * std::size_t(series->rows) * series->files.size();
     requireMemoryFor(dir, voxels);
+    for (const auto& file : series->files) detail::checkDicomPixelData(file);
 
     auto reader = itk::ImageSeriesReader<FloatImage>::New();
     auto io = itk::GDCMImageIO::New();

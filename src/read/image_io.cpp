@@ -2,6 +2,7 @@
 // translated here into one-line errors that name the file.
 #include "vdbmesh/read/image_io.h"
 
+#include "read/dicom_pixel_check.h"
 #include "read/itk_image.h"
 #include "read/metaimage_check.h"
 #include "read/nifti_raw_check.h"
@@ -251,6 +252,7 @@ readImage(const std::string& path, std::string* geometryNote)
     std::optional<detail::NrrdHeader> nrrd;
     if (detail::isNrrdPath(path)) nrrd = detail::readNrrdHeader(path);
     if (nrrd) detail::checkNrrdData(path, *nrrd);
+    detail::checkDicomPixelData(path);  // a multi-frame DICOM file; others pass untouched
     if (geometryNote) *geometryNote = header.geometryNote;
     if (!header.geometryNote.empty()) {
         DenseImage image;

@@ -2,12 +2,14 @@
 /// @brief libFuzzer target: the input paths of `vdbmesh mesh` that are our own code: the raw
 /// NIfTI check that runs before ITK, the MetaImage and NRRD checks and vdbmesh's own NRRD
 /// reader (each then ITK's reader through readInputImage on what it passes, since a header the
-/// check lets through must not crash the load), the label-names file, and the option parsers
-/// (--label, --sdf lists, --mode). Refusals must be InputError or UsageError. The first byte
-/// chooses the path (its value modulo 6), or VDBMESH_FUZZ_PATH=N fixes it, for a run given to
-/// one format (docs/robustness.md has a run per format).
+/// check lets through must not crash the load), the DICOM pixel-data walk, the label-names
+/// file, and the option parsers (--label, --sdf lists, --mode). Refusals must be InputError or
+/// UsageError. The first byte chooses the path (its value modulo 8: the seeds' first bytes are
+/// the digits '0' to '6'), or VDBMESH_FUZZ_PATH=N fixes it, for a run given to one format
+/// (docs/robustness.md has a run per format).
 
 #include "fuzz_file.h"
+#include "read/dicom_pixel_check.h"
 #include "read/nifti_raw_check.h"
 
 #include "vdbmesh/mesher/mesh_scan.h"
@@ -27,7 +29,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     vdbmesh::silenceReaderWarnings();  // as the CLI does
     const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
     static const char* const fixedPath = std::getenv("VDBMESH_FUZZ_PATH");
-    const int chosen = fixedPath ? std::atoi(fixedPath) % 6 : data[0] % 6;
+    const int chosen = fixedPath ? std::atoi(fixedPath) % 8 : data[0] % 8;
     try {
         switch (chosen) {
             case 0: {
@@ -60,6 +62,12 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
                     data + 1, size - 1, chosen == 4 ? ".mha" : ".nrrd");
                 const vdbmesh::DenseImage image = vdbmesh::readInputImage(path, {});
                 if (image.values.size() != image.voxelCount()) __builtin_trap();
+                break;
+            }
+            case 6:
+            case 7: {  // a DICOM file: vdbmesh's walk to its pixel data (GDCM's parser is GDCM's)
+                const std::string path = vdbmesh::fuzz::writeFuzzFile(data + 1, size - 1, ".dcm");
+                vdbmesh::detail::checkDicomPixelData(path);
                 break;
             }
         }

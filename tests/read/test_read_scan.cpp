@@ -17,6 +17,7 @@
 #include <itkImage.h>
 #include <itkImageFileReader.h>
 #include <itkImageFileWriter.h>
+#include <itkMetaDataObject.h>
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <zlib.h>
@@ -370,6 +371,30 @@ patchFile(const std::string& path, std::size_t offset, const void* bytes, std::s
     f.write(static_cast<const char*>(bytes), std::streamsize(n));
 }
 
+// A DICOM file rewritten with native (uncompressed) pixel data, its header kept, as ITK's
+// DICOM examples decompress.
+void
+decompressDicom(const std::string& in, const std::string& out)
+{
+    using Slice = itk::Image<std::int16_t, 2>;
+    auto io = itk::GDCMImageIO::New();
+    auto reader = itk::ImageFileReader<Slice>::New();
+    reader->SetImageIO(io);
+    reader->SetFileName(in);
+    reader->Update();
+    io->SetUseCompression(false);
+    io->KeepOriginalUIDOn();
+    // The shared sample is anonymised to an empty SOP Class UID, which GDCM will not write.
+    itk::EncapsulateMetaData<std::string>(
+        io->GetMetaDataDictionary(), "0008|0016", "1.2.840.10008.5.1.4.1.1.2");
+    auto writer = itk::ImageFileWriter<Slice>::New();
+    writer->UseInputMetaDataDictionaryOff();
+    writer->SetImageIO(io);
+    writer->SetInput(reader->GetOutput());
+    writer->SetFileName(out);
+    writer->Update();
+}
+
 struct BrokenCase
 {
     std::string name;  // input file or directory, made inside "in_" names
@@ -529,6 +554,26 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             if (i != 9) fs::copy_file(slices[i], dir.path() / "in_gap" / slices[i].filename());
         }
         cases.push_back({"in_gap", "", EXIT_INPUT, "missing"});
+        // One slice cut short inside its JPEG 2000 fragment, and the same series decompressed
+        // with one slice's native pixel data cut short: GDCM read both with warnings only,
+        // and ITK failed naming no file ("Failed to change to Implicit Transfer Syntax").
+        fs::create_directory(dir.file("in_cut_j2k"));
+        fs::create_directory(dir.file("in_cut_native"));
+        for (std::size_t i = 0; i < slices.size(); ++i) {
+            const fs::path j2k = dir.path() / "in_cut_j2k" / slices[i].filename();
+            const fs::path native = dir.path() / "in_cut_native" / slices[i].filename();
+            fs::copy_file(slices[i], j2k);
+            decompressDicom(slices[i].string(), native.string());
+            if (i == 4) {
+                fs::resize_file(j2k, fs::file_size(j2k) - 20000);
+                fs::resize_file(native, fs::file_size(native) - 20000);
+            }
+        }
+        cases.push_back({"in_cut_j2k", "", EXIT_INPUT,
+            "truncated: its compressed pixel data (1.2.840.10008.1.2.4.90) fragment 1 need"});
+        cases.push_back({"in_cut_native", "", EXIT_INPUT,
+            "truncated: its pixel data (512 rows x 512 columns x 16 bits) need 524288 bytes, the "
+            "file holds 504288"});
     }
     for (const auto& c : cases) {
         const auto r = runCommand(
@@ -571,6 +616,26 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         EXPECT_NE(json.str().find("20\n"), std::string::npos) << json.str().substr(0, 400);
         fs::remove(dir.file("gap.inp"));
         fs::remove(dir.file("gap.json"));
+        // The check refuses no whole file: the series decompressed whole meshes to the same
+        // nodes and elements as the JPEG 2000 original.
+        const std::string dicom = sharedData("totalseg-ct-dicom/dicom");
+        fs::create_directory(dir.file("in_native_whole"));
+        for (const auto& e : fs::directory_iterator(dicom))
+            decompressDicom(
+                e.path().string(), (dir.path() / "in_native_whole" / e.path().filename()).string());
+        for (const std::string& input : {std::string("in_native_whole"), "'" + dicom + "'"}) {
+            const auto whole = runCommand(cliPath() + " mesh " + input +
+                    " --iso 400 --relax 0 --no-quality -q -o " +
+                    (input == "in_native_whole" ? "native.inp" : "j2k.inp"),
+                dir.path().string());
+            EXPECT_EQ(whole.exitCode, 0) << input << ": " << whole.err;
+        }
+        auto body = [&](const std::string& file) {
+            const std::string bytes = readBytes(dir.file(file));
+            return bytes.substr(std::min(bytes.size(), bytes.find("*NODE")));
+        };
+        EXPECT_GT(body("native.inp").size(), 1000u);
+        EXPECT_EQ(body("native.inp"), body("j2k.inp"));
     }
 }
 
