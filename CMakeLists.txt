@@ -88,6 +88,7 @@ add_library(vdbmesh_core STATIC
   src/util/memory_guard.cpp
   src/util/whole_file.cpp
   src/read/byte_source.cpp
+  src/read/data_file_list.cpp
   src/read/dicom_pixel_check.cpp
   src/read/dicom_series.cpp
   src/read/image_io.cpp

@@ -19,6 +19,9 @@
 #include <itkImageFileWriter.h>
 #include <itkImageIOFactory.h>
 #include <itkImportImageFilter.h>
+#include <itkMetaImageIO.h>
+#include <itkNiftiImageIO.h>
+#include <itkNrrdImageIO.h>
 
 #include <algorithm>
 #include <cmath>
@@ -131,13 +134,40 @@ ownNrrdHeader(const std::string& path, const detail::NrrdHeader& nrrd,
     return header;
 }
 
+// ITK's factory chooses a reader by the file's bytes, not its name: a .mha holding a DICOM
+// file went to GDCM, whose probe alone runs openjpeg on the pixel data (a fuzz finding: past
+// vdbmesh's MetaImage check into a decoder that leaks on bad data). A name that says NIfTI,
+// MetaImage or NRRD gets that reader, or a refusal; other names go to the factory.
+itk::ImageIOBase::Pointer
+imageIoFor(const std::string& path)
+{
+    itk::ImageIOBase::Pointer io;
+    const char* format = nullptr;
+    if (detail::isNiftiPath(path)) {
+        io = itk::NiftiImageIO::New();
+        format = "NIfTI";
+    } else if (detail::isMetaImagePath(path)) {
+        io = itk::MetaImageIO::New();
+        format = "MetaImage";
+    } else if (detail::isNrrdPath(path)) {
+        io = itk::NrrdImageIO::New();
+        format = "NRRD";
+    } else {
+        io = itk::ImageIOFactory::CreateImageIO(
+            path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+        if (!io) throw InputError(path + ": unknown or unreadable image format");
+        return io;
+    }
+    if (!io->CanReadFile(path.c_str()))
+        throw InputError(path + ": is not a " + format + " file, as its name says");
+    return io;
+}
+
 // Reads the header only and refuses what vdbmesh cannot mesh, before any voxel is allocated.
 ImageHeader
 checkHeader(const std::string& path, std::size_t heldSlices = 0)
 {
-    auto io = itk::ImageIOFactory::CreateImageIO(
-        path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
-    if (!io) throw InputError(path + ": unknown or unreadable image format");
+    const auto io = imageIoFor(path);
     io->SetFileName(path);
     try {
         io->ReadImageInformation();
@@ -214,6 +244,12 @@ checkFileHeader(const std::string& path)
         }
     }
     if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
+    if (detail::isMetaImagePath(path)) detail::checkMetaImageData(path);
+    if (detail::isNrrdPath(path)) {
+        std::string problem;
+        if (!detail::readNrrdHeader(path, &problem))
+            throw InputError(path + ": is not an NRRD header vdbmesh can read: " + problem);
+    }
 }
 
 }  // namespace
@@ -248,7 +284,6 @@ readImage(const std::string& path, std::string* geometryNote)
     checkFileHeader(path);
     const ImageHeader header = checkHeader(path);
     if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
-    if (detail::isMetaImagePath(path)) detail::checkMetaImageData(path);
     std::optional<detail::NrrdHeader> nrrd;
     if (detail::isNrrdPath(path)) nrrd = detail::readNrrdHeader(path);
     if (nrrd) detail::checkNrrdData(path, *nrrd);
@@ -268,6 +303,7 @@ readImage(const std::string& path, std::string* geometryNote)
     }
 
     auto reader = itk::ImageFileReader<FloatImage>::New();
+    reader->SetImageIO(imageIoFor(path));
     reader->SetFileName(path);
     try {
         reader->Update();

@@ -1,6 +1,7 @@
 #include "read/metaimage_check.h"
 
 #include "read/byte_source.h"
+#include "read/data_file_list.h"
 
 #include "util/path_suffix.h"
 #include "vdbmesh/util/errors.h"
@@ -79,12 +80,14 @@ checkMetaImageData(const std::string& path)
         const auto it = fields.find(key);
         return it == fields.end() ? std::string() : it->second;
     };
+    // MetaIO reads a header without these, then fails on the data and leaks (a fuzz finding).
+    for (const char* key : {"NDims", "DimSize", "ElementType", "ElementDataFile"}) {
+        if (field(key).empty())
+            throw InputError(path + ": is not a MetaImage header: it has no " + key);
+    }
     const std::string dataFile = field("ElementDataFile");
     const unsigned bytes = elementBytes(field("ElementType"));
-    if (dataFile.empty() || bytes == 0 || dataFile == "LIST" ||
-        dataFile.find('%') != std::string::npos || dataFile.find(' ') != std::string::npos)
-        return;
-
+    if (bytes == 0) return;  // a type MetaIO does not have: ITK refuses it
     std::istringstream dims(field("DimSize"));
     std::uint64_t need = bytes;
     std::string dimText;
@@ -98,28 +101,65 @@ checkMetaImageData(const std::string& path)
     const long channels = std::atol(field("ElementNumberOfChannels").c_str());
     if (channels > 1) need *= std::uint64_t(channels);
 
+    // The data files: the header's own (LOCAL), one file, a LIST of files (one a line to the
+    // end of the header) or a pattern "slice%03d.raw MIN MAX STEP"; the data split evenly.
     const bool local = dataFile == "LOCAL";
-    const std::string data =
-        local ? path : (std::filesystem::path(path).parent_path() / dataFile).string();
-    std::error_code ec;
-    const std::uint64_t size = std::filesystem::file_size(data, ec);
-    if (ec) return;  // missing: ITK names it
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::vector<std::string> files;
+    std::istringstream words(dataFile);
+    std::string first;
+    long long lo = 0, hi = 0, step = 0;
+    words >> first;
+    if (local) {
+        files = {path};
+    } else if (first == "LIST") {
+        auto listed = listedFiles(in, folder, 4096);
+        if (!listed)
+            throw InputError(path + ": its ElementDataFile LIST names no readable list of files");
+        files = std::move(*listed);
+    } else if (words >> lo >> hi >> step) {
+        auto numbered = numberedFiles(first, lo, hi, step, folder);
+        if (!numbered) {
+            throw InputError(path + ": its ElementDataFile pattern '" + dataFile +
+                "' is not one integer conversion (at most 2 digits of width) with MIN MAX STEP "
+                "within 10^9");
+        }
+        files = std::move(*numbered);
+    } else {
+        files = {inFolder(folder, dataFile)};
+    }
+    if (need % files.size() != 0) {
+        std::ostringstream m;
+        m << path << ": its " << files.size() << " data files cannot hold " << need
+          << " bytes of data in equal parts";
+        throw InputError(m.str());
+    }
+    const std::uint64_t perFile = need / files.size();
     const long headerSize = std::atol(field("HeaderSize").c_str());
-    std::uint64_t start = local ? dataOffset : 0;
-    if (headerSize > 0) start += std::uint64_t(headerSize);
-    if (headerSize == -1 && size >= need) start = size - need;  // the data is the file's end
     const bool compressed = field("CompressedData") == "True";
-    const std::uint64_t found = start > size ? 0
-        : compressed                         ? inflatedBytes(data, start, need)
-                                             : size - start;
-    if (found >= need) return;
-    std::ostringstream s;
-    s << path << (local ? "" : ": its data file " + dataFile) << ": truncated: DimSize " << dimText
-      << " of " << field("ElementType")
-      << (channels > 1 ? " x " + std::to_string(channels) + " channels" : "") << " needs " << need
-      << " bytes of data, " << (compressed ? "the compressed data inflate to " : "it holds ")
-      << found;
-    throw InputError(s.str());
+    for (const auto& data : files) {
+        std::error_code ec;
+        const std::uint64_t size = std::filesystem::file_size(data, ec);
+        const std::string name = std::filesystem::path(data).filename().string();
+        if (ec)
+            throw InputError(
+                path + ": its data file " + name + " cannot be read (" + ec.message() + ")");
+        std::uint64_t start = local ? dataOffset : 0;
+        if (headerSize > 0) start += std::uint64_t(headerSize);
+        if (headerSize == -1 && size >= perFile) start = size - perFile;  // the data end the file
+        const std::uint64_t found = start > size ? 0
+            : compressed                         ? inflatedBytes(data, start, perFile)
+                                                 : size - start;
+        if (found >= perFile) continue;
+        std::ostringstream s;
+        s << path << (local ? "" : ": its data file " + name) << ": truncated: DimSize " << dimText
+          << " of " << field("ElementType")
+          << (channels > 1 ? " x " + std::to_string(channels) + " channels" : "")
+          << (files.size() > 1 ? " in " + std::to_string(files.size()) + " files" : "") << " needs "
+          << perFile << " bytes of data" << (files.size() > 1 ? " a file" : "") << ", "
+          << (compressed ? "the compressed data inflate to " : "it holds ") << found;
+        throw InputError(s.str());
+    }
 }
 
 }  // namespace vdbmesh::detail

@@ -12,9 +12,11 @@ namespace vdbmesh::detail {
 /// @brief True for .mha and .mhd names.
 bool isMetaImagePath(const std::string& path);
 
-/// @brief Throws InputError naming the file (and the .mhd's ElementDataFile) with the bytes its header's DimSize, ElementType and channels need and the
-/// bytes found, when fewer are there (after decompression, for CompressedData). Lists of slice
-/// files (ElementDataFile LIST or a pattern) and headers ITK would refuse are left to ITK.
+/// @brief Throws InputError naming the file (and the .mhd's ElementDataFile): a header without
+/// NDims, DimSize, ElementType or ElementDataFile, a data file that cannot be read, or data
+/// shorter than the header's DimSize, ElementType and channels need (after decompression, for
+/// CompressedData), with the bytes needed and found; for lists of slice files (ElementDataFile
+/// LIST or a pattern) every file. Runs before ITK reads the header.
 void checkMetaImageData(const std::string& path);
 
 }  // namespace vdbmesh::detail

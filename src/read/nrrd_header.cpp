@@ -1,6 +1,7 @@
 #include "read/nrrd_header.h"
 
 #include "read/byte_source.h"
+#include "read/data_file_list.h"
 #include "util/path_suffix.h"
 #include "vdbmesh/util/errors.h"
 
@@ -21,7 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxHeaderBytes = 1 << 20;
-constexpr std::uint64_t kMaxDataFiles = 1 << 20;
 
 std::string
 trimmed(const std::string& s)
@@ -29,20 +29,6 @@ trimmed(const std::string& s)
     const auto b = s.find_first_not_of(" \t\r");
     if (b == std::string::npos) return "";
     return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-// std::getline with a bound: a file that is not a header may have no line ends at all.
-// False at the end of the file or on a line longer than the whole header may be.
-bool
-boundedLine(std::istream& in, std::string& line)
-{
-    line.clear();
-    for (int c; (c = in.get()) != EOF;) {
-        if (c == '\n') return true;
-        line += char(c);
-        if (line.size() > kMaxHeaderBytes) return false;
-    }
-    return !line.empty();
 }
 
 struct TypeInfo
@@ -108,31 +94,6 @@ parseDirections(const std::string& text, NrrdHeader& h)
     return true;
 }
 
-// A printf pattern with exactly one integer conversion ("quarter.%d", "slice_%03d.raw"),
-// checked before it is used: the header is not trusted with a format string.
-bool
-isNumberPattern(const std::string& pattern)
-{
-    int conversions = 0;
-    for (std::size_t i = 0; i < pattern.size(); ++i) {
-        if (pattern[i] != '%') continue;
-        std::size_t j = i + 1;
-        if (j < pattern.size() && pattern[j] == '%') {
-            i = j;
-            continue;
-        }
-        // At most two digits of width: a width of 10^9 would take printf seconds a name.
-        const std::size_t widthStart = j;
-        while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
-        if (j - widthStart > 2) return false;
-        if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'u' && pattern[j] != 'i'))
-            return false;
-        ++conversions;
-        i = j;
-    }
-    return conversions == 1;
-}
-
 // "data file: NAME", "data file: PATTERN MIN MAX STEP [SUBDIM]" or "data file: LIST [SUBDIM]"
 // (the names then follow, one a line, to the end of the header file).
 bool
@@ -141,34 +102,19 @@ parseDataFile(const std::string& value, const fs::path& folder, std::istream& re
     std::istringstream in(value);
     std::string first;
     in >> first;
-    auto inFolder = [&](const std::string& name) {
-        return fs::path(name).is_absolute() ? name : (folder / name).string();
-    };
     if (first == "LIST") {
-        std::string line;
-        while (boundedLine(rest, line)) {
-            line = trimmed(line);
-            if (!line.empty()) h.dataFiles.push_back(inFolder(line));
-            if (h.dataFiles.size() > kMaxDataFiles) return false;
-        }
-        return !h.dataFiles.empty();
+        auto names = listedFiles(rest, folder, kMaxHeaderBytes);
+        if (names) h.dataFiles = std::move(*names);
+        return bool(names);
     }
     long long lo = 0, hi = 0, step = 0;
     if (!(in >> lo >> hi >> step)) {
-        h.dataFiles.push_back(inFolder(trimmed(value)));  // one name, spaces and all
+        h.dataFiles.push_back(inFolder(folder, trimmed(value)));  // one name, spaces and all
         return true;
     }
-    constexpr long long kLargestNumber = 1000000000;  // keeps hi - lo and i + step exact
-    if (!isNumberPattern(first) || step == 0 || std::llabs(lo) > kLargestNumber ||
-        std::llabs(hi) > kLargestNumber || std::llabs(step) > kLargestNumber ||
-        (hi - lo) / step < 0 || std::uint64_t((hi - lo) / step) >= kMaxDataFiles)
-        return false;
-    for (long long i = lo; step > 0 ? i <= hi : i >= hi; i += step) {
-        std::vector<char> name(first.size() + 32);
-        std::snprintf(name.data(), name.size(), first.c_str(), static_cast<int>(i));
-        h.dataFiles.push_back(inFolder(name.data()));
-    }
-    return true;
+    auto names = numberedFiles(first, lo, hi, step, folder);
+    if (names) h.dataFiles = std::move(*names);
+    return bool(names);
 }
 
 bool
@@ -238,17 +184,28 @@ isNrrdPath(const std::string& path)
 }
 
 std::optional<NrrdHeader>
-readNrrdHeader(const std::string& path)
+readNrrdHeader(const std::string& path, std::string* problem)
 {
+    auto fail = [&](const std::string& why) -> std::optional<NrrdHeader> {
+        if (problem) *problem = why;
+        return std::nullopt;
+    };
+    // A line of the file for a message: at most 40 characters, the unprintable ones as '?'.
+    auto shown = [](std::string line) {
+        if (line.size() > 40) line = line.substr(0, 40) + "...";
+        for (char& c : line) c = std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+        return line;
+    };
     std::ifstream file(path, std::ios::binary);
     std::string magic;
-    if (!file || !boundedLine(file, magic) || magic.rfind("NRRD000", 0) != 0) return std::nullopt;
+    if (!file || !readBoundedLine(file, magic, kMaxHeaderBytes) || magic.rfind("NRRD000", 0) != 0)
+        return fail("its first line is not NRRD000N");
     NrrdHeader h;
     const fs::path folder = fs::path(path).parent_path();
     std::size_t read = magic.size() + 1;
-    for (std::string line; boundedLine(file, line);) {
+    for (std::string line; readBoundedLine(file, line, kMaxHeaderBytes);) {
         read += line.size() + 1;
-        if (read > kMaxHeaderBytes) return std::nullopt;
+        if (read > kMaxHeaderBytes) return fail("its header is longer than 1 MiB");
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) {
             h.attachedOffset = std::uint64_t(file.tellg());
@@ -256,14 +213,14 @@ readNrrdHeader(const std::string& path)
         }
         if (line[0] == '#' || line.find(":=") != std::string::npos) continue;
         const auto colon = line.find(": ");
-        if (colon == std::string::npos) return std::nullopt;
+        if (colon == std::string::npos) return fail("'" + shown(line) + "' is not 'field: value'");
         if (!setField(line.substr(0, colon), trimmed(line.substr(colon + 2)), folder, file, h))
-            return std::nullopt;
+            return fail("its '" + shown(line.substr(0, colon)) + "' field cannot be read");
     }
     if (h.dimension == 0 || h.sizes.size() != std::size_t(h.dimension) || h.encoding.empty())
-        return std::nullopt;
+        return fail("it needs a dimension, as many sizes, and an encoding");
     if (h.dataFiles.empty()) {
-        if (h.attachedOffset == 0) return std::nullopt;  // no data at all: ITK says so
+        if (h.attachedOffset == 0) return fail("it names no data file and has no data attached");
         h.dataFiles.push_back(path);
     }
     return h;

@@ -42,9 +42,11 @@ struct NrrdHeader
 /// @brief True for .nrrd and .nhdr names.
 bool isNrrdPath(const std::string& path);
 
-/// @brief The header of `path`; nullopt when it is not one vdbmesh reads (no NRRD magic, or a
-/// field it cannot parse), which leaves it to ITK. Reads at most 1 MiB of text.
-std::optional<NrrdHeader> readNrrdHeader(const std::string& path);
+/// @brief The header of `path`; nullopt when it is not one vdbmesh reads (no NRRD magic, a
+/// line that is not "field: value", a field it cannot parse), with `problem` saying why. The
+/// image reader refuses such a file before ITK sees it: ITK's NRRD reader (teem) leaks its
+/// error messages on them. Reads at most 1 MiB of text.
+std::optional<NrrdHeader> readNrrdHeader(const std::string& path, std::string* problem = nullptr);
 
 /// @brief Where the voxel bytes of `dataFile` (one of header.dataFiles) begin in the file as
 /// stored: after the attached header, teem's line skip and, for raw data, the byte skip (-1:

@@ -1,5 +1,6 @@
 // NRRD headers as teem defines them, read by vdbmesh: data file lists and numbered patterns,
-// line and byte skips, either byte order, raw and gzip; a header it cannot trust is left to ITK.
+// line and byte skips, either byte order, raw and gzip; a header it cannot trust is refused with
+// the reason.
 #include "read/nrrd_header.h"
 #include "read/nrrd_slices.h"
 
@@ -89,17 +90,26 @@ TEST(NrrdHeader, AttachedGzipSkipsItsByteSkipAfterInflating)
     EXPECT_EQ(readAll(dir.file("a.nrrd")), kOneToTwelve);
 }
 
-TEST(NrrdHeader, APatternThatIsNotOneIntegerIsLeftToItk)
+TEST(NrrdHeader, AHeaderItCannotTrustIsRefusedWithTheReason)
 {
     TempDir dir;
     for (const std::string pattern : {"slice_%s 1 2 1", "slice_%d_%d 1 2 1", "slice_%n 1 2 1",
              "slice_%999999999d 1 2 1", "slice_%d -9223372036854775807 9223372036854775807 1"}) {
         std::ofstream(dir.file("p.nhdr"))
             << kHead << "encoding: raw\ndata file: " << pattern << "\n";
-        EXPECT_FALSE(detail::readNrrdHeader(dir.file("p.nhdr"))) << pattern;
+        std::string problem;
+        EXPECT_FALSE(detail::readNrrdHeader(dir.file("p.nhdr"), &problem)) << pattern;
+        EXPECT_EQ(problem, "its 'data file' field cannot be read") << pattern;
     }
     std::ofstream(dir.file("m.nhdr")) << "not a NRRD\n";
-    EXPECT_FALSE(detail::readNrrdHeader(dir.file("m.nhdr")));
+    std::string problem;
+    EXPECT_FALSE(detail::readNrrdHeader(dir.file("m.nhdr"), &problem));
+    EXPECT_EQ(problem, "its first line is not NRRD000N");
+    std::ofstream(dir.file("g.nrrd"), std::ios::binary) << kHead
+                                                        << "gar\x01"
+                                                           "bage\n";
+    EXPECT_FALSE(detail::readNrrdHeader(dir.file("g.nrrd"), &problem));
+    EXPECT_EQ(problem, "'gar?bage' is not 'field: value'");
 }
 
 TEST(NrrdHeader, DataThatCannotBeSplitEvenlyIsRefused)

@@ -482,6 +482,21 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         fs::resize_file(
             dir.file("in_cut_nrrd.raw.gz"), fs::file_size(dir.file("in_cut_nrrd.raw.gz")) / 2);
     }
+    // A MetaImage of 20 slice files by a pattern, the 8th short (ITK meshed it, exit 0), and the
+    // same with the 8th missing.
+    for (const std::string name : {"in_short_slices", "in_missing_slice"}) {
+        std::ofstream(dir.file(name + ".mhd"))
+            << "ObjectType = Image\nNDims = 3\nDimSize = 20 20 20\nElementType = MET_SHORT\n"
+               "ElementDataFile = "
+            << name << "_%02d.raw 1 20 1\n";
+        for (int z = 1; z <= 20; ++z) {
+            if (z == 8 && name == "in_missing_slice") continue;
+            char file[64];
+            std::snprintf(file, sizeof file, "%s_%02d.raw", name.c_str(), z);
+            std::ofstream(dir.file(file), std::ios::binary)
+                << std::string(z == 8 ? 500 : 800, '\1');
+        }
+    }
     // A compressed MetaImage (writeImage compresses) cut in half.
     writeImage(dir.file("in_short_z.mha"), good);
     fs::resize_file(dir.file("in_short_z.mha"), fs::file_size(dir.file("in_short_z.mha")) / 2);
@@ -533,6 +548,11 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_empty_dir", "", EXIT_INPUT, "empty"},
         {"in_short.mhd", "", EXIT_INPUT, "needs 16000 bytes of data, it holds 3000"},
         {"in_short_z.mha", "", EXIT_INPUT, "the compressed data inflate to"},
+        {"in_short_slices.mhd", "", EXIT_INPUT,
+            "its data file in_short_slices_08.raw: truncated: DimSize 20 20 20 of MET_SHORT in 20 "
+            "files needs 800 bytes of data a file, it holds 500"},
+        {"in_missing_slice.mhd", "", EXIT_INPUT,
+            "its data file in_missing_slice_08.raw cannot be read"},
         {"in_short_nrrd.nrrd", "", EXIT_INPUT, "need 16000 bytes of data, it holds 3000"},
         {"in_short_nrrd_raw.nhdr", "", EXIT_INPUT,
             "its data file in_short_nrrd.raw: truncated: sizes 20 20 20 of short need 16000 bytes "
@@ -569,6 +589,9 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
                 fs::resize_file(native, fs::file_size(native) - 20000);
             }
         }
+        // A DICOM file named .mha: ITK chose GDCM by its bytes (fuzz finding).
+        fs::copy_file(slices[0], dir.file("in_dicom_named.mha"));
+        cases.push_back({"in_dicom_named.mha", "", EXIT_INPUT, "is not a MetaImage"});
         cases.push_back({"in_cut_j2k", "", EXIT_INPUT,
             "truncated: its compressed pixel data (1.2.840.10008.1.2.4.90) fragment 1 need"});
         cases.push_back({"in_cut_native", "", EXIT_INPUT,
