@@ -4,6 +4,8 @@
 # each for a while on its corpus.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     (default 600 s, every target)
 #   FUZZ_PARALLEL=N  targets run at once (default 2: this project's machines have 2 cores)
+#   FUZZ_ITK_LEAKS=suppress  ignore leaks inside ITK's readers on files they refuse
+#                    (tests/fuzz/lsan_itk_error_paths.supp): scripts/test.sh's short runs only
 # The corpus grows in build-asan/fuzz/corpus/TARGET (seeded from tests/fuzz/seeds/TARGET);
 # crashing inputs go to build-asan/fuzz/artifacts/TARGET; each run's libFuzzer log is
 # build-asan/fuzz/logs/TARGET.log.
@@ -25,8 +27,11 @@ fuzz=build-asan/fuzz
 run_target() {
     local t=$1 dir=$fuzz
     mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t" "$dir/logs" "$dir/tmp/$t"
+    local lsan=${LSAN_OPTIONS:-}
+    [ "${FUZZ_ITK_LEAKS:-}" = suppress ] &&
+        lsan="suppressions=$PWD/tests/fuzz/lsan_itk_error_paths.supp${lsan:+:$lsan}"
     # -rss_limit_mb: a header that makes a reader allocate without bound is a finding.
-    TMPDIR="$dir/tmp/$t" "build-asan/tests/fuzz/$t" -max_total_time="$seconds" -timeout=30 \
+    LSAN_OPTIONS="$lsan" TMPDIR="$dir/tmp/$t" "build-asan/tests/fuzz/$t" -max_total_time="$seconds" -timeout=30 \
         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t/" \
         "$dir/corpus/$t" "tests/fuzz/seeds/$t" >"$dir/logs/$t.log" 2>&1
 }

@@ -133,7 +133,9 @@ else
         tsan_build_pid=$!
         echo "== fuzz: ${VDBMESH_FUZZ_SECONDS:-20} s per target (the tsan tree builds beside it) =="
         fuzz_failed=0
-        bash scripts/fuzz.sh "${VDBMESH_FUZZ_SECONDS:-20}" | tee "$logs/fuzz.txt" || fuzz_failed=1
+        # The short runs ignore leaks inside ITK's readers on refused files (fuzz.sh says why).
+        FUZZ_ITK_LEAKS=suppress bash scripts/fuzz.sh "${VDBMESH_FUZZ_SECONDS:-20}" |
+            tee "$logs/fuzz.txt" || fuzz_failed=1
         targets=$(awk '/^fuzz_/ && NF == 6' "$logs/fuzz.txt" | wc -l)
         with_findings=$(awk '/^fuzz_/ && NF == 6 && $6 != "0"' "$logs/fuzz.txt" | wc -l)
         if [ "$fuzz_failed" -eq 1 ] && [ "$with_findings" -eq 0 ]; then with_findings=1; fi

@@ -247,8 +247,9 @@ checkFileHeader(const std::string& path)
     if (detail::isMetaImagePath(path)) detail::checkMetaImageData(path);
     if (detail::isNrrdPath(path)) {
         std::string problem;
-        if (!detail::readNrrdHeader(path, &problem))
-            throw InputError(path + ": is not an NRRD header vdbmesh can read: " + problem);
+        const auto nrrd = detail::readNrrdHeader(path, &problem);
+        if (!nrrd) throw InputError(path + ": is not an NRRD header vdbmesh can read: " + problem);
+        detail::checkNrrdData(path, *nrrd);
     }
 }
 
@@ -286,7 +287,6 @@ readImage(const std::string& path, std::string* geometryNote)
     if (detail::isNiftiPath(path)) detail::checkNiftiRaw(path);
     std::optional<detail::NrrdHeader> nrrd;
     if (detail::isNrrdPath(path)) nrrd = detail::readNrrdHeader(path);
-    if (nrrd) detail::checkNrrdData(path, *nrrd);
     detail::checkDicomPixelData(path);  // a multi-frame DICOM file; others pass untouched
     if (geometryNote) *geometryNote = header.geometryNote;
     if (!header.geometryNote.empty()) {

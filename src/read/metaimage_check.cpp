@@ -72,7 +72,9 @@ checkMetaImageData(const std::string& path)
         const auto eq = line.find('=');
         if (eq == std::string::npos) continue;
         const std::string key = trimmed(line.substr(0, eq));
-        fields[key] = trimmed(line.substr(eq + 1));
+        // MetaIO reads a key given twice one way and sizes its data another (a fuzz finding).
+        if (!fields.emplace(key, trimmed(line.substr(eq + 1))).second)
+            throw InputError(path + ": is not a MetaImage header: " + key + " is given twice");
         if (key == "ElementDataFile") dataOffset = std::uint64_t(in.tellg());
         if (fields.size() > 200) return;  // not a header ITK reads
     }
@@ -86,18 +88,28 @@ checkMetaImageData(const std::string& path)
             throw InputError(path + ": is not a MetaImage header: it has no " + key);
     }
     const std::string dataFile = field("ElementDataFile");
+    // What MetaIO refuses, refused first: it leaks on its error paths (fuzz findings).
     const unsigned bytes = elementBytes(field("ElementType"));
-    if (bytes == 0) return;  // a type MetaIO does not have: ITK refuses it
+    if (bytes == 0) {
+        throw InputError(path + ": is not a MetaImage header: ElementType " + field("ElementType") +
+            " is not a MetaIO type");
+    }
+    const long rank = std::atol(field("NDims").c_str());
     std::istringstream dims(field("DimSize"));
     std::uint64_t need = bytes;
     std::string dimText;
     int ndims = 0;
     for (long d = 0; dims >> d; ++ndims) {
-        if (d <= 0) return;
+        if (d <= 0)
+            throw InputError(path + ": is not a MetaImage header: a DimSize is not positive");
         need *= std::uint64_t(d);
         dimText += (dimText.empty() ? "" : " ") + std::to_string(d);
     }
-    if (ndims == 0 || need > (std::uint64_t(1) << 50)) return;  // the header check's to refuse
+    if (rank < 1 || rank > 10 || ndims < rank) {
+        throw InputError(path + ": is not a MetaImage header: NDims " + field("NDims") +
+            " with DimSize " + field("DimSize"));
+    }
+    if (need > (std::uint64_t(1) << 50)) return;  // the header check's to refuse
     const long channels = std::atol(field("ElementNumberOfChannels").c_str());
     if (channels > 1) need *= std::uint64_t(channels);
 

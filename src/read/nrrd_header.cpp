@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace vdbmesh::detail {
@@ -133,16 +134,24 @@ setField(const std::string& key, const std::string& value, const fs::path& folde
             h.typeBytes = t->bytes;
             h.isFloat = t->isFloat;
             h.isSigned = t->isSigned;
+            return true;
         }
-        return true;
+        // teem's other names: 64-bit integers and blocks, left to ITK to convert.
+        static const std::set<std::string> others{"long long", "longlong", "long long int",
+            "signed long long", "signed long long int", "int64", "int64_t", "unsigned long long",
+            "ulonglong", "unsigned long long int", "uint64", "uint64_t", "block"};
+        return others.count(value) > 0;
     }
     if (key == "endian") {
         h.bigEndian = value == "big";
+        h.endianGiven = true;
         return value == "big" || value == "little";
     }
     if (key == "encoding") {
+        static const std::set<std::string> teemNames{
+            "raw", "txt", "text", "ascii", "hex", "gz", "gzip", "bz2", "bzip2"};
         h.encoding = value == "gz" ? "gzip" : value;
-        return true;
+        return teemNames.count(value) > 0;
     }
     if (key == "space") {
         h.space = value;
@@ -203,6 +212,7 @@ readNrrdHeader(const std::string& path, std::string* problem)
     NrrdHeader h;
     const fs::path folder = fs::path(path).parent_path();
     std::size_t read = magic.size() + 1;
+    std::set<std::string> seen;
     for (std::string line; readBoundedLine(file, line, kMaxHeaderBytes);) {
         read += line.size() + 1;
         if (read > kMaxHeaderBytes) return fail("its header is longer than 1 MiB");
@@ -214,11 +224,24 @@ readNrrdHeader(const std::string& path, std::string* problem)
         if (line[0] == '#' || line.find(":=") != std::string::npos) continue;
         const auto colon = line.find(": ");
         if (colon == std::string::npos) return fail("'" + shown(line) + "' is not 'field: value'");
+        // teem refuses a field given twice, under either of its spellings.
+        std::string key = line.substr(0, colon);
+        if (key == "datafile" || key == "byteskip" || key == "lineskip")
+            key = key.substr(0, 4) + " " + key.substr(4);
+        if (!seen.insert(key).second) return fail("its '" + shown(key) + "' field is given twice");
         if (!setField(line.substr(0, colon), trimmed(line.substr(colon + 2)), folder, file, h))
             return fail("its '" + shown(line.substr(0, colon)) + "' field cannot be read");
     }
-    if (h.dimension == 0 || h.sizes.size() != std::size_t(h.dimension) || h.encoding.empty())
-        return fail("it needs a dimension, as many sizes, and an encoding");
+    if (h.dimension == 0 || h.sizes.size() != std::size_t(h.dimension) || h.encoding.empty() ||
+        h.type.empty())
+        return fail("it needs a type, a dimension, as many sizes, and an encoding");
+    for (const auto size : h.sizes) {
+        if (size == 0) return fail("a size is 0");
+    }
+    // teem's rule: the byte order of multi-byte data that is not text.
+    const bool text = h.encoding == "txt" || h.encoding == "text" || h.encoding == "ascii";
+    if (h.typeBytes != 1 && !text && !h.endianGiven && h.type != "block")
+        return fail("it needs an endian for " + h.type + " data");
     if (h.dataFiles.empty()) {
         if (h.attachedOffset == 0) return fail("it names no data file and has no data attached");
         h.dataFiles.push_back(path);
@@ -251,6 +274,13 @@ nrrdDataStart(const std::string& path, const NrrdHeader& h, const std::string& d
 void
 checkNrrdData(const std::string& path, const NrrdHeader& h)
 {
+    for (const auto& data : h.dataFiles) {
+        std::error_code ec;
+        if (!fs::is_regular_file(data, ec)) {
+            throw InputError(path + ": its data file " + fs::path(data).filename().string() +
+                " is not a readable file");
+        }
+    }
     const bool gzip = h.encoding == "gzip";
     if ((h.encoding != "raw" && !gzip) || h.typeBytes == 0 || h.voxels() == 0) return;
     const std::uint64_t need = h.dataBytes();

@@ -23,7 +23,8 @@ struct NrrdHeader
     unsigned typeBytes = 0;  ///< 0: a type vdbmesh does not convert (left to ITK)
     bool isFloat = false, isSigned = false;
     bool bigEndian = false;  ///< of the stored data (irrelevant for one-byte types)
-    std::string encoding;    ///< "raw", "gzip", or another teem name (left to ITK)
+    bool endianGiven = false;
+    std::string encoding;  ///< "raw", "gzip", or another teem name (left to ITK)
     /// The data files in order, paths as opened (relative to the header's folder); the
     /// header's own file for attached data.
     std::vector<std::string> dataFiles;

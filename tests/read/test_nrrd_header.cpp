@@ -110,12 +110,20 @@ TEST(NrrdHeader, AHeaderItCannotTrustIsRefusedWithTheReason)
                                                            "bage\n";
     EXPECT_FALSE(detail::readNrrdHeader(dir.file("g.nrrd"), &problem));
     EXPECT_EQ(problem, "'gar?bage' is not 'field: value'");
+    // What teem refuses (and leaks on, inside ITK): an unknown encoding, no endian for 16 bits.
+    std::ofstream(dir.file("e.nhdr")) << kHead << "endian: big\nencoding: raW\ndata file: x\n";
+    EXPECT_FALSE(detail::readNrrdHeader(dir.file("e.nhdr"), &problem));
+    EXPECT_EQ(problem, "its 'encoding' field cannot be read");
+    std::ofstream(dir.file("b.nhdr")) << kHead << "encoding: raw\ndata file: x\n";
+    EXPECT_FALSE(detail::readNrrdHeader(dir.file("b.nhdr"), &problem));
+    EXPECT_EQ(problem, "it needs an endian for int16 data");
 }
 
 TEST(NrrdHeader, DataThatCannotBeSplitEvenlyIsRefused)
 {
     TempDir dir;
-    std::ofstream(dir.file("u.nhdr")) << kHead << "encoding: raw\ndata file: LIST\na\nb\nc\nd\ne\n";
+    std::ofstream(dir.file("u.nhdr"))
+        << kHead << "endian: big\nencoding: raw\ndata file: LIST\na\nb\nc\nd\ne\n";
     const auto header = detail::readNrrdHeader(dir.file("u.nhdr"));
     ASSERT_TRUE(header);
     EXPECT_THROW(detail::checkNrrdData(dir.file("u.nhdr"), *header), InputError);
