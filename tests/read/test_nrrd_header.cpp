@@ -117,6 +117,9 @@ TEST(NrrdHeader, AHeaderItCannotTrustIsRefusedWithTheReason)
     std::ofstream(dir.file("b.nhdr")) << kHead << "encoding: raw\ndata file: x\n";
     EXPECT_FALSE(detail::readNrrdHeader(dir.file("b.nhdr"), &problem));
     EXPECT_EQ(problem, "it needs an endian for int16 data");
+    std::ofstream(dir.file("t.nhdr")) << kHead << "endian: big\nencoding: raw\ndimension: 3\n";
+    EXPECT_FALSE(detail::readNrrdHeader(dir.file("t.nhdr"), &problem));
+    EXPECT_EQ(problem, "its 'dimension' field is given twice");
 }
 
 TEST(NrrdHeader, DataThatCannotBeSplitEvenlyIsRefused)

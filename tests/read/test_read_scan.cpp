@@ -448,6 +448,15 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
                "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"
             << std::string(32, '\0');
         std::ofstream(dir.file("in_unknown.xyz")) << "not an image";
+        // What MetaIO refuses, and leaks on (fuzz findings): a key twice, an unknown type.
+        std::ofstream(dir.file("in_key_twice.mha"))
+            << "ObjectType = Image\nNDims = 3\nDimSize = 1 1 6\nDimSize = 2 2 2\n"
+               "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"
+            << std::string(16, '\0');
+        std::ofstream(dir.file("in_unknown_type.mha"))
+            << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_FOO\n"
+               "ElementDataFile = LOCAL\n"
+            << std::string(16, '\0');
         // 3000 of the 16000 bytes the header promises: ITK read it, said "data not read
         // completely" on stderr and meshed what was there.
         std::ofstream(dir.file("in_short.mhd"))
@@ -548,6 +557,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_empty_dir", "", EXIT_INPUT, "empty"},
         {"in_short.mhd", "", EXIT_INPUT, "needs 16000 bytes of data, it holds 3000"},
         {"in_short_z.mha", "", EXIT_INPUT, "the compressed data inflate to"},
+        {"in_key_twice.mha", "", EXIT_INPUT, "is not a MetaImage header: DimSize is given twice"},
+        {"in_unknown_type.mha", "", EXIT_INPUT, "ElementType MET_FOO is not a MetaIO type"},
         {"in_short_slices.mhd", "", EXIT_INPUT,
             "its data file in_short_slices_08.raw: truncated: DimSize 20 20 20 of MET_SHORT in 20 "
             "files needs 800 bytes of data a file, it holds 500"},
