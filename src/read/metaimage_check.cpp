@@ -9,6 +9,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -68,10 +69,18 @@ checkMetaImageData(const std::string& path)
     // long, so a file that is not a header costs no more.
     std::vector<char> buffer(4096);
     while (dataOffset == 0 && in.getline(buffer.data(), std::streamsize(buffer.size()))) {
+        // (a line longer than the buffer ends the loop; ElementDataFile is then missing)
         const std::string line(buffer.data());
+        if (trimmed(line).empty()) continue;
+        // MetaIO copies a key into a fixed buffer: a long one aborted the process ("buffer
+        // overflow detected", a fuzz finding). Keys are MetaIO's names: letters and digits.
         const auto eq = line.find('=');
-        if (eq == std::string::npos) continue;
         const std::string key = trimmed(line.substr(0, eq));
+        const bool plainKey = !key.empty() && key.size() <= 64 &&
+            std::all_of(key.begin(), key.end(),
+                [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+        if (eq == std::string::npos || !plainKey)
+            throw InputError(path + ": is not a MetaImage header: a line is not 'Key = Value'");
         // MetaIO reads a key given twice one way and sizes its data another (a fuzz finding).
         if (!fields.emplace(key, trimmed(line.substr(eq + 1))).second)
             throw InputError(path + ": is not a MetaImage header: " + key + " is given twice");

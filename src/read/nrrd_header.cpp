@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -123,11 +124,24 @@ setField(const std::string& key, const std::string& value, const fs::path& folde
     std::istream& rest, NrrdHeader& h)
 {
     std::istringstream in(value);
-    if (key == "dimension") return bool(in >> h.dimension) && h.dimension >= 1 && h.dimension <= 16;
-    if (key == "sizes") {
-        for (std::uint64_t s; in >> s;) h.sizes.push_back(s);
-        return !h.sizes.empty();
+    // Numbers as teem reads them: every word of the value a whole number (a fuzz finding:
+    // "dimension: 3!space" read as 3 here and refused by teem, which leaked inside ITK).
+    auto integers = [&](auto& out) {
+        for (std::string word; in >> word;) {
+            std::uint64_t v = 0;
+            const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), v);
+            if (error != std::errc() || end != word.data() + word.size()) return false;
+            out.push_back(v);
+        }
+        return !out.empty();
+    };
+    if (key == "dimension") {
+        std::vector<std::uint64_t> d;
+        if (!integers(d) || d.size() != 1 || d[0] < 1 || d[0] > 16) return false;
+        h.dimension = int(d[0]);
+        return true;
     }
+    if (key == "sizes") return integers(h.sizes);
     if (key == "type") {
         h.type = value;
         if (const auto t = typeInfo(value)) {
@@ -162,8 +176,13 @@ setField(const std::string& key, const std::string& value, const fs::path& folde
         return true;
     }
     if (key == "spacings") {
-        for (std::string s; in >> s;) h.spacings.push_back(s == "nan" ? NAN : std::atof(s.c_str()));
-        return true;
+        for (std::string word; in >> word;) {
+            char* end = nullptr;
+            const double v = word == "nan" ? NAN : std::strtod(word.c_str(), &end);
+            if (word != "nan" && end != word.c_str() + word.size()) return false;
+            h.spacings.push_back(v);
+        }
+        return !h.spacings.empty();
     }
     if (key == "space directions") return parseDirections(value, h);
     if (key == "space origin") {
@@ -171,8 +190,11 @@ setField(const std::string& key, const std::string& value, const fs::path& folde
         return bool(h.spaceOrigin);
     }
     if (key == "data file" || key == "datafile") return parseDataFile(value, folder, rest, h);
-    if (key == "byte skip" || key == "byteskip") return bool(in >> h.byteSkip) && h.byteSkip >= -1;
-    if (key == "line skip" || key == "lineskip") return bool(in >> h.lineSkip) && h.lineSkip >= 0;
+    std::string extra;
+    if (key == "byte skip" || key == "byteskip")
+        return bool(in >> h.byteSkip) && !(in >> extra) && h.byteSkip >= -1;
+    if (key == "line skip" || key == "lineskip")
+        return bool(in >> h.lineSkip) && !(in >> extra) && h.lineSkip >= 0;
     return true;  // kinds, centers, labels, units, comments' kin: no bearing on the bytes
 }
 

@@ -120,6 +120,9 @@ TEST(NrrdHeader, AHeaderItCannotTrustIsRefusedWithTheReason)
     std::ofstream(dir.file("t.nhdr")) << kHead << "endian: big\nencoding: raw\ndimension: 3\n";
     EXPECT_FALSE(detail::readNrrdHeader(dir.file("t.nhdr"), &problem));
     EXPECT_EQ(problem, "its 'dimension' field is given twice");
+    std::ofstream(dir.file("n.nhdr")) << "NRRD0004\ntype: int16\ndimension: 3!space: x\n";
+    EXPECT_FALSE(detail::readNrrdHeader(dir.file("n.nhdr"), &problem));
+    EXPECT_EQ(problem, "its 'dimension' field cannot be read");
 }
 
 TEST(NrrdHeader, DataThatCannotBeSplitEvenlyIsRefused)

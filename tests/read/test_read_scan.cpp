@@ -453,6 +453,13 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             << "ObjectType = Image\nNDims = 3\nDimSize = 1 1 6\nDimSize = 2 2 2\n"
                "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"
             << std::string(16, '\0');
+        // A key of 300 characters: MetaIO's strcpy into its field buffer aborted the process
+        // ("buffer overflow detected", exit 134; fuzz finding).
+        std::ofstream(dir.file("in_long_key.mha"))
+            << std::string(300, 'K')
+            << " = Image\nNDims = 3\nDimSize = 2 2 2\n"
+               "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"
+            << std::string(16, '\0');
         std::ofstream(dir.file("in_unknown_type.mha"))
             << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_FOO\n"
                "ElementDataFile = LOCAL\n"
@@ -559,6 +566,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_short_z.mha", "", EXIT_INPUT, "the compressed data inflate to"},
         {"in_key_twice.mha", "", EXIT_INPUT, "is not a MetaImage header: DimSize is given twice"},
         {"in_unknown_type.mha", "", EXIT_INPUT, "ElementType MET_FOO is not a MetaIO type"},
+        {"in_long_key.mha", "", EXIT_INPUT,
+            "is not a MetaImage header: a line is not 'Key = Value'"},
         {"in_short_slices.mhd", "", EXIT_INPUT,
             "its data file in_short_slices_08.raw: truncated: DimSize 20 20 20 of MET_SHORT in 20 "
             "files needs 800 bytes of data a file, it holds 500"},
