@@ -198,6 +198,45 @@ setField(const std::string& key, const std::string& value, const fs::path& folde
     return true;  // kinds, centers, labels, units, comments' kin: no bearing on the bytes
 }
 
+// The hex digits, or the numbers, of text data from `start`, counted up to `enough`;
+// nullopt when something else is there (teem refuses it, and leaked inside ITK: fuzz finding).
+std::optional<std::uint64_t>
+countTextData(const std::string& file, std::uint64_t start, bool hex, std::uint64_t enough)
+{
+    ByteSource data(file, start, false);
+    std::vector<unsigned char> chunk(1 << 16);
+    std::uint64_t count = 0;
+    std::string word;
+    auto endWord = [&] {
+        if (word.empty()) return true;
+        char* end = nullptr;
+        std::strtod(word.c_str(), &end);
+        const bool number = word.size() < 64 && end == word.c_str() + word.size();
+        word.clear();
+        ++count;
+        return number;
+    };
+    for (std::size_t n; count <= enough && (n = data.read(chunk.data(), chunk.size())) > 0;) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const unsigned char c = chunk[i];
+            const bool space = std::isspace(c) || (!hex && c == ',');
+            if (hex) {
+                if (std::isxdigit(c))
+                    ++count;
+                else if (!space)
+                    return std::nullopt;
+            } else if (space) {
+                if (!endWord()) return std::nullopt;
+            } else {
+                word += char(c);
+                if (word.size() > 64) return std::nullopt;
+            }
+        }
+    }
+    if (!hex && !endWord()) return std::nullopt;
+    return count;
+}
+
 }  // namespace
 
 std::uint64_t
@@ -303,9 +342,17 @@ checkNrrdData(const std::string& path, const NrrdHeader& h)
                 " is not a readable file");
         }
     }
+    if (h.encoding == "bz2" || h.encoding == "bzip2") {
+        throw InputError(path +
+            ": its data are bzip2-compressed, which ITK 5.2's NRRD reader "
+            "cannot read; recompress them with gzip");
+    }
     const bool gzip = h.encoding == "gzip";
-    if ((h.encoding != "raw" && !gzip) || h.typeBytes == 0 || h.voxels() == 0) return;
-    const std::uint64_t need = h.dataBytes();
+    const bool text = h.encoding == "txt" || h.encoding == "text" || h.encoding == "ascii";
+    const bool hex = h.encoding == "hex";
+    if (h.typeBytes == 0 || h.voxels() == 0) return;
+    // What each file must hold: bytes (raw, gzip), hex digits (2 a byte) or numbers (text).
+    const std::uint64_t need = text ? h.voxels() : hex ? 2 * h.dataBytes() : h.dataBytes();
     const std::uint64_t files = h.dataFiles.size();
     if (need % files != 0) {
         std::ostringstream s;
@@ -323,7 +370,14 @@ checkNrrdData(const std::string& path, const NrrdHeader& h)
                 path + ": its data file " + data + " cannot be read (" + ec.message() + ")");
         const std::uint64_t start = nrrdDataStart(path, h, data);
         std::uint64_t found = 0;
-        if (!gzip) {
+        if (text || hex) {
+            const auto counted = countTextData(data, start, hex, perFile);
+            if (!counted) {
+                throw InputError(path + ": its " + h.encoding +
+                    " data hold something that is not " + (hex ? "a hex digit" : "a number"));
+            }
+            found = *counted;
+        } else if (!gzip) {
             found = start > size ? 0 : size - start;
         } else {
             ByteSource inflated(data, start, true);
@@ -335,8 +389,8 @@ checkNrrdData(const std::string& path, const NrrdHeader& h)
         s << path << (attached ? "" : ": its data file " + fs::path(data).filename().string())
           << ": truncated: sizes";
         for (const auto n : h.sizes) s << " " << n;
-        s << " of " << h.type << " need " << perFile << " bytes of data"
-          << (files > 1 ? " a file" : "") << ", "
+        const char* unit = text ? " numbers" : hex ? " hex digits" : " bytes of data";
+        s << " of " << h.type << " need " << perFile << unit << (files > 1 ? " a file" : "") << ", "
           << (gzip ? "the gzip data inflate to " : "it holds ") << found;
         throw InputError(s.str());
     }

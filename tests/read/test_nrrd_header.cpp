@@ -125,6 +125,36 @@ TEST(NrrdHeader, AHeaderItCannotTrustIsRefusedWithTheReason)
     EXPECT_EQ(problem, "its 'dimension' field cannot be read");
 }
 
+// Hex and text data are counted too (teem refuses short or foreign ones, and leaked inside
+// ITK: fuzz finding); bzip2, which ITK 5.2's NRRD reader lacks, is refused with the way out.
+TEST(NrrdHeader, HexAndTextDataAreCountedAndBzip2IsRefused)
+{
+    TempDir dir;
+    auto check = [&](const std::string& encoding, const std::string& data) -> std::string {
+        std::ofstream(dir.file("t.nrrd"), std::ios::binary)
+            << kHead << "endian: little\nencoding: " << encoding << "\n\n"
+            << data;
+        const auto header = detail::readNrrdHeader(dir.file("t.nrrd"));
+        if (!header) return "unreadable header";
+        try {
+            detail::checkNrrdData(dir.file("t.nrrd"), *header);
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_EQ(check("text", "1 2 3 4 5 6\n7,8,9,10,11,-12e0\n"), "");
+    EXPECT_NE(
+        check("text", "1 2 3 4 5 6 7").find("need 12 numbers, it holds 7"), std::string::npos);
+    EXPECT_NE(
+        check("ascii", "1 2 3 x 5 6 7 8 9 10 11 12").find("is not a number"), std::string::npos);
+    EXPECT_EQ(check("hex", std::string(48, 'a')), "");
+    EXPECT_NE(check("hex", std::string(40, 'F')).find("need 48 hex digits, it holds 40"),
+        std::string::npos);
+    EXPECT_NE(check("hex", std::string(47, '0') + "g").find("not a hex digit"), std::string::npos);
+    EXPECT_NE(check("bzip2", "BZh").find("recompress them with gzip"), std::string::npos);
+}
+
 TEST(NrrdHeader, DataThatCannotBeSplitEvenlyIsRefused)
 {
     TempDir dir;
