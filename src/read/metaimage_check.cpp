@@ -2,6 +2,7 @@
 
 #include "read/byte_source.h"
 #include "read/data_file_list.h"
+#include "util/text_case.h"
 
 #include "util/path_suffix.h"
 #include "vdbmesh/util/errors.h"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -65,9 +67,9 @@ checkMetaImageData(const std::string& path)
     if (!in) return;  // the reader says why
     std::map<std::string, std::string> fields;
     std::uint64_t dataOffset = 0;
-    // The header is text up to ElementDataFile, which comes last; lines are read at most 4 KiB
-    // long, so a file that is not a header costs no more.
-    std::vector<char> buffer(4096);
+    // The header is text up to ElementDataFile, which comes last; lines are read at most 1 KiB
+    // long (MetaIO keeps a value in about 2 KB), so a file that is not a header costs no more.
+    std::vector<char> buffer(1024);
     while (dataOffset == 0 && in.getline(buffer.data(), std::streamsize(buffer.size()))) {
         // (a line longer than the buffer ends the loop; ElementDataFile is then missing)
         const std::string line(buffer.data());
@@ -85,7 +87,8 @@ checkMetaImageData(const std::string& path)
         if (!fields.emplace(key, trimmed(line.substr(eq + 1))).second)
             throw InputError(path + ": is not a MetaImage header: " + key + " is given twice");
         if (key == "ElementDataFile") dataOffset = std::uint64_t(in.tellg());
-        if (fields.size() > 200) return;  // not a header ITK reads
+        if (fields.size() > 200)
+            throw InputError(path + ": is not a MetaImage header: more than 200 keys");
     }
     const auto field = [&](const char* key) {
         const auto it = fields.find(key);
@@ -100,25 +103,30 @@ checkMetaImageData(const std::string& path)
     // What MetaIO refuses, refused first: it leaks on its error paths (fuzz findings).
     const unsigned bytes = elementBytes(field("ElementType"));
     if (bytes == 0) {
-        throw InputError(path + ": is not a MetaImage header: ElementType " + field("ElementType") +
-            " is not a MetaIO type");
+        throw InputError(path + ": is not a MetaImage header: ElementType " +
+            shownInMessage(field("ElementType")) + " is not a MetaIO type");
     }
     const long rank = std::atol(field("NDims").c_str());
     std::istringstream dims(field("DimSize"));
     std::uint64_t need = bytes;
     std::string dimText;
     int ndims = 0;
-    for (long d = 0; dims >> d; ++ndims) {
-        if (d <= 0)
-            throw InputError(path + ": is not a MetaImage header: a DimSize is not positive");
-        need *= std::uint64_t(d);
+    for (std::string word; dims >> word; ++ndims) {
+        // Whole positive numbers, at most 2^31 each (so the product below cannot wrap).
+        long d = 0;
+        const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), d);
+        if (error != std::errc() || end != word.data() + word.size() || d <= 0 || d > (1L << 31))
+            throw InputError(
+                path + ": is not a MetaImage header: DimSize " + shownInMessage(field("DimSize")));
+        need = need > (std::uint64_t(1) << 50) ? need : need * std::uint64_t(d);
         dimText += (dimText.empty() ? "" : " ") + std::to_string(d);
     }
     if (rank < 1 || rank > 10 || ndims < rank) {
-        throw InputError(path + ": is not a MetaImage header: NDims " + field("NDims") +
-            " with DimSize " + field("DimSize"));
+        throw InputError(path + ": is not a MetaImage header: NDims " +
+            shownInMessage(field("NDims")) + " with DimSize " + shownInMessage(field("DimSize")));
     }
-    if (need > (std::uint64_t(1) << 50)) return;  // the header check's to refuse
+    if (need > (std::uint64_t(1) << 50))
+        throw InputError(path + ": DimSize " + dimText + " asks for more than 2^50 bytes");
     const long channels = std::atol(field("ElementNumberOfChannels").c_str());
     if (channels > 1) need *= std::uint64_t(channels);
 

@@ -3,6 +3,7 @@
 #include "read/byte_source.h"
 #include "read/data_file_list.h"
 #include "util/path_suffix.h"
+#include "util/text_case.h"
 #include "vdbmesh/util/errors.h"
 
 #include <algorithm>
@@ -260,12 +261,6 @@ readNrrdHeader(const std::string& path, std::string* problem)
         if (problem) *problem = why;
         return std::nullopt;
     };
-    // A line of the file for a message: at most 40 characters, the unprintable ones as '?'.
-    auto shown = [](std::string line) {
-        if (line.size() > 40) line = line.substr(0, 40) + "...";
-        for (char& c : line) c = std::isprint(static_cast<unsigned char>(c)) ? c : '?';
-        return line;
-    };
     std::ifstream file(path, std::ios::binary);
     std::string magic;
     if (!file || !readBoundedLine(file, magic, kMaxHeaderBytes) || magic.rfind("NRRD000", 0) != 0)
@@ -284,14 +279,16 @@ readNrrdHeader(const std::string& path, std::string* problem)
         }
         if (line[0] == '#' || line.find(":=") != std::string::npos) continue;
         const auto colon = line.find(": ");
-        if (colon == std::string::npos) return fail("'" + shown(line) + "' is not 'field: value'");
+        if (colon == std::string::npos)
+            return fail("'" + shownInMessage(line) + "' is not 'field: value'");
         // teem refuses a field given twice, under either of its spellings.
         std::string key = line.substr(0, colon);
         if (key == "datafile" || key == "byteskip" || key == "lineskip")
             key = key.substr(0, 4) + " " + key.substr(4);
-        if (!seen.insert(key).second) return fail("its '" + shown(key) + "' field is given twice");
+        if (!seen.insert(key).second)
+            return fail("its '" + shownInMessage(key) + "' field is given twice");
         if (!setField(line.substr(0, colon), trimmed(line.substr(colon + 2)), folder, file, h))
-            return fail("its '" + shown(line.substr(0, colon)) + "' field cannot be read");
+            return fail("its '" + shownInMessage(line.substr(0, colon)) + "' field cannot be read");
     }
     if (h.dimension == 0 || h.sizes.size() != std::size_t(h.dimension) || h.encoding.empty() ||
         h.type.empty())
