@@ -63,9 +63,11 @@ numberedFiles(const std::string& pattern, long long min, long long max, long lon
     const std::filesystem::path& folder)
 {
     constexpr long long kLargestNumber = 1000000000;
+    // (max - min) / step truncates toward zero: 3..2 by 6 is 0, not negative, and made no
+    // names at all (a fuzz finding: a division by zero in the caller). The sign test is exact.
     if (!isNumberPattern(pattern) || step == 0 || std::llabs(min) > kLargestNumber ||
         std::llabs(max) > kLargestNumber || std::llabs(step) > kLargestNumber ||
-        (max - min) / step < 0 || std::size_t((max - min) / step) >= kMaxDataFiles)
+        (step > 0 ? max < min : max > min) || std::size_t((max - min) / step) >= kMaxDataFiles)
         return std::nullopt;
     std::vector<std::string> names;
     for (long long i = min; step > 0 ? i <= max : i >= max; i += step) {

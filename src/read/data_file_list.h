@@ -27,7 +27,7 @@ std::string inFolder(const std::filesystem::path& folder, const std::string& nam
 /// integer conversion of at most two digits of width (a width of 10^9 takes printf seconds a
 /// name; %s or %n would read or write through a missing argument), a number is beyond 10^9
 /// (keeps MAX - MIN exact), the step is 0 or walks away from MAX, or there would be more than
-/// kMaxDataFiles names.
+/// kMaxDataFiles names. Never an empty list.
 std::optional<std::vector<std::string>> numberedFiles(const std::string& pattern, long long min,
     long long max, long long step, const std::filesystem::path& folder);
 

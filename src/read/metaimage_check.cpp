@@ -149,7 +149,7 @@ checkMetaImageData(const std::string& path)
     } else if (words >> lo >> hi >> step) {
         auto numbered = numberedFiles(first, lo, hi, step, folder);
         if (!numbered) {
-            throw InputError(path + ": its ElementDataFile pattern '" + dataFile +
+            throw InputError(path + ": its ElementDataFile pattern '" + shownInMessage(dataFile) +
                 "' is not one integer conversion (at most 2 digits of width) with MIN MAX STEP "
                 "within 10^9");
         }

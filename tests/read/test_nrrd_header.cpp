@@ -94,7 +94,8 @@ TEST(NrrdHeader, AHeaderItCannotTrustIsRefusedWithTheReason)
 {
     TempDir dir;
     for (const std::string pattern : {"slice_%s 1 2 1", "slice_%d_%d 1 2 1", "slice_%n 1 2 1",
-             "slice_%999999999d 1 2 1", "slice_%d -9223372036854775807 9223372036854775807 1"}) {
+             "slice_%999999999d 1 2 1", "slice_%d -9223372036854775807 9223372036854775807 1",
+             "slice_%d 3 2 6", "slice_%d 2 3 -1", "slice_%d 1 2 0"}) {
         std::ofstream(dir.file("p.nhdr"))
             << kHead << "encoding: raw\ndata file: " << pattern << "\n";
         std::string problem;
