@@ -94,7 +94,8 @@ add_library(vdbmesh_core STATIC
   src/read/image_io.cpp
   src/read/hounsfield.cpp
   src/read/image_stats.cpp
-  src/read/metaimage_check.cpp
+  src/read/metaimage_header.cpp
+  src/read/metaimage_slices.cpp
   src/read/nifti_raw_check.cpp
   src/read/nifti_slices.cpp
   src/read/nifti_sform.cpp

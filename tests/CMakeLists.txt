@@ -11,6 +11,7 @@ add_executable(vdbmesh_tests
   support/mesh_validity.cpp
   support/random_bumps.cpp
   support/run_command.cpp
+  support/stream_match.cpp
   support/temp_dir.cpp
   mesher/test_cube.cpp
   mesher/test_cell_tables.cpp
@@ -89,6 +90,7 @@ add_executable(vdbmesh_tests
   read/test_nifti_sform.cpp
   read/test_nrrd_header.cpp
   read/test_dicom_pixel_check.cpp
+  read/test_stream_formats.cpp
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)

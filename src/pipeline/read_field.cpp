@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace vdbmesh::detail {
@@ -27,17 +28,20 @@ cleanUpParams(const PipelineParams::Prepare& prepare, double iso)
     return out;
 }
 
-// A NIfTI file meshed with no step that needs the whole image (resampling, smoothing, labels,
+// A scan meshed with no step that needs the whole image (resampling, smoothing, labels,
 // hysteresis, morphology, HU materials, the grids, which write the scan as read) is read slice
-// by slice (stream_scan.h).
+// by slice (stream_scan.h): a DICOM series, or a NIfTI, MetaImage or NRRD file that vdbmesh's
+// own readers convert.
 bool
 streamsInput(const std::string& path, const PipelineParams& params)
 {
     const auto& p = params.prepare;
+    std::error_code ec;
     return params.read.streaming && params.output.gridsPath.empty() && !p.roiIndex && !p.roiMm &&
         !p.voxelSizeMm && p.smoothSigmaMm <= 0 && p.labelsFile.empty() &&
         std::isnan(p.hysteresisLow) && p.closeVoxels <= 0 && p.openVoxels <= 0 &&
-        !params.fe.boneMaterials && params.read.series.empty() && !params.read.resampleSlices &&
+        !params.fe.boneMaterials && !params.read.resampleSlices &&
+        (params.read.series.empty() || std::filesystem::is_directory(path, ec)) &&
         canStreamScan(path);
 }
 
@@ -97,12 +101,13 @@ readField(const std::string& path, const PipelineParams& params, const Progress&
         field.scan = readScan(path, load, &result.inputDescription);
     } else if (streamsInput(path, params)) {
         // Slice by slice into the grid, cleaned up there: the same mesh without the dense image.
-        StreamedScan streamed = streamScan(path, cleanUpParams(prepare, prepare.iso), progress);
+        StreamedScan streamed =
+            streamScan(path, cleanUpParams(prepare, prepare.iso), progress, load);
         field.scan = std::move(streamed.scan);
         result.preparation = std::move(streamed.report);
         result.prepared = true;
         result.preparedIso = prepare.iso;
-        result.inputDescription = describeImageFile(streamed.geometryNote);
+        result.inputDescription = std::move(streamed.description);
     } else {
         DenseImage image = readInputImage(path, load, &result.inputDescription);
         return prepareImage(std::move(image), params, progress, result);

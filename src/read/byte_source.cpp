@@ -68,4 +68,28 @@ ByteSource::skip(std::uint64_t n)
     return done;
 }
 
+ChainedBytes::ChainedBytes(std::size_t files, std::uint64_t perFile,
+    std::function<std::unique_ptr<ByteSource>(std::size_t)> open)
+    : files_(files), perFile_(perFile), open_(std::move(open))
+{}
+
+bool
+ChainedBytes::read(unsigned char* out, std::size_t n)
+{
+    std::size_t got = 0;
+    while (got < n) {
+        if (leftInFile_ == 0) {
+            if (next_ >= files_) return false;
+            source_ = open_(next_++);
+            leftInFile_ = perFile_;
+        }
+        const std::size_t want = std::size_t(std::min<std::uint64_t>(n - got, leftInFile_));
+        const std::size_t read = source_->read(out + got, want);
+        got += read;
+        leftInFile_ -= read;
+        if (read < want) return false;
+    }
+    return true;
+}
+
 }  // namespace vdbmesh::detail

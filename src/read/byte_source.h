@@ -1,13 +1,15 @@
 /// @file byte_source.h
 /// @brief The voxel bytes of an image file read in order from an offset, as stored or
 /// inflated (zlib or gzip, told apart by their headers), through one bounded buffer: what
-/// the MetaImage and NRRD checks count and the NRRD reader converts.
+/// the MetaImage and NRRD checks count and their slice readers convert; and the bytes of data
+/// split evenly among several files, read across them in order.
 #pragma once
 
 #include <zlib.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +39,30 @@ private:
     bool ended_ = false;
     z_stream zlib_{};
     std::vector<unsigned char> input_;
+};
+
+/// @brief The data of an image split evenly among `files` files (one, for most images), each
+/// opened only when the one before is used up.
+class ChainedBytes
+{
+public:
+    /// @param open the bytes of file `index`, from where its data begin.
+    ChainedBytes(std::size_t files, std::uint64_t perFile,
+        std::function<std::unique_ptr<ByteSource>(std::size_t index)> open);
+
+    /// @brief The next `n` bytes into `out`; false when the data end first, and then
+    /// shortFile() holds only foundInShortFile() of the bytes it must.
+    bool read(unsigned char* out, std::size_t n);
+    std::size_t shortFile() const { return next_ - 1; }
+    std::uint64_t foundInShortFile() const { return perFile_ - leftInFile_; }
+
+private:
+    std::size_t files_;
+    std::uint64_t perFile_;
+    std::function<std::unique_ptr<ByteSource>(std::size_t)> open_;
+    std::size_t next_ = 0;
+    std::unique_ptr<ByteSource> source_;
+    std::uint64_t leftInFile_ = 0;
 };
 
 }  // namespace vdbmesh::detail

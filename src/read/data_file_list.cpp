@@ -1,5 +1,7 @@
 #include "read/data_file_list.h"
 
+#include "util/text_case.h"
+
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -28,14 +30,6 @@ isNumberPattern(const std::string& pattern)
         i = j;
     }
     return conversions == 1;
-}
-
-std::string
-trimmed(const std::string& s)
-{
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
 }  // namespace

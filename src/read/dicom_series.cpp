@@ -5,6 +5,7 @@
 #include "vdbmesh/read/dicom_series.h"
 
 #include "read/dicom_pixel_check.h"
+#include "read/dicom_slices.h"
 
 #include "vdbmesh/util/errors.h"
 #include "vdbmesh/util/memory_guard.h"
@@ -14,6 +15,7 @@
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
 #include <itkImage.h>
+#include <itkImageFileReader.h>
 #include <itkImageSeriesReader.h>
 
 #include <algorithm>
@@ -50,6 +52,7 @@ struct SliceHeader
     std::array<double, 2> spacing{};
     std::string description;
     std::string seriesUid;
+    unsigned frames = 1;
 };
 
 SliceHeader
@@ -71,6 +74,7 @@ readSliceHeader(const std::string& file)
     h.columns = int(io->GetDimensions(0));
     h.rows = int(io->GetDimensions(1));
     h.spacing = {io->GetSpacing(0), io->GetSpacing(1)};
+    if (io->GetNumberOfDimensions() > 2) h.frames = unsigned(io->GetDimensions(2));
     std::string d;
     if (io->GetValueFromTag("0008|103e", d)) h.description = trimmed(d);
     if (io->GetValueFromTag("0020|000e", d)) h.seriesUid = trimmed(d);
@@ -201,38 +205,91 @@ resampleSlices(const DenseImage& stack, const std::vector<double>& z, double spa
     return out;
 }
 
+// The series of `dir` a read takes, its slices checked for position and size.
+struct ChosenSeries
+{
+    DicomSeriesInfo series;
+    std::string uidText;  ///< the UID, or "#N (no UID)"
+    std::vector<SliceHeader> headers;
+    std::vector<double> z;
+    double sliceSpacing = 1;
+};
+
+ChosenSeries
+chooseSeries(const std::string& dir, const std::string& uid, bool resample)
+{
+    auto all = listDicomSeries(dir);
+    std::size_t chosen = 0;
+    if (!uid.empty()) {
+        // A UID, or the series' number in `vdbmesh info`'s list (anonymised data often has
+        // empty UIDs).
+        chosen = all.size();
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            if (all[i].uid == uid || std::to_string(i + 1) == uid) chosen = i;
+        }
+        if (chosen == all.size())
+            throw InputError(dir + ": no series " + uid + " (see `vdbmesh info " + dir + "`)");
+    }
+    ChosenSeries out;
+    out.series = std::move(all[chosen]);
+    out.uidText =
+        out.series.uid.empty() ? "#" + std::to_string(chosen + 1) + " (no UID)" : out.series.uid;
+    out.sliceSpacing = checkSliceSpacing(dir, out.series.files, out.headers, out.z, resample);
+    for (const auto& h : out.headers) {
+        if (h.columns != out.headers[0].columns || h.rows != out.headers[0].rows) {
+            throw InputError(dir + ": slices of series " + out.series.uid + " differ in size");
+        }
+    }
+    return out;
+}
+
+// The slices of a series of single-frame files, one file at a time, each read as ITK's series
+// reader reads it (an ImageFileReader of the output's type through GDCMImageIO).
+class DicomFileSlices : public detail::SliceSource
+{
+public:
+    DicomFileSlices(std::string dir, ChosenSeries series)
+        : dir_(std::move(dir)), series_(std::move(series))
+    {}
+
+    void readSlice(float* out) override
+    {
+        const std::string& file = series_.series.files[next_++];
+        detail::checkDicomPixelData(file);
+        auto reader = itk::ImageFileReader<FloatImage>::New();
+        reader->SetImageIO(itk::GDCMImageIO::New());
+        reader->SetFileName(file);
+        try {
+            reader->Update();
+        } catch (const itk::ExceptionObject& e) {
+            throw InputError(
+                dir_ + ": cannot read series " + series_.series.uid + " (" + firstLine(e) + ")");
+        }
+        const FloatImage& slice = *reader->GetOutput();
+        const auto size = slice.GetLargestPossibleRegion().GetSize();
+        if (int(size[0]) != series_.series.columns || int(size[1]) != series_.series.rows ||
+            size[2] != 1) {
+            throw InputError(dir_ + ": " + std::filesystem::path(file).filename().string() +
+                " is not one slice of the series' size");
+        }
+        std::copy_n(slice.GetBufferPointer(), size[0] * size[1], out);
+    }
+
+private:
+    std::string dir_;
+    ChosenSeries series_;
+    std::size_t next_ = 0;
+};
+
 }  // namespace
 
 DenseImage
 readDicomSeries(
     const std::string& dir, const std::string& uid, bool resample, std::string* chosenUid)
 {
-    const auto all = listDicomSeries(dir);
-    const DicomSeriesInfo* series = &all.front();
-    std::size_t number = 1;
-    if (!uid.empty()) {
-        // A UID, or the series' number in `vdbmesh info`'s list (anonymised data often has
-        // empty UIDs).
-        series = nullptr;
-        for (std::size_t i = 0; i < all.size(); ++i) {
-            if (all[i].uid == uid || std::to_string(i + 1) == uid) {
-                series = &all[i];
-                number = i + 1;
-            }
-        }
-        if (!series)
-            throw InputError(dir + ": no series " + uid + " (see `vdbmesh info " + dir + "`)");
-    }
-    if (chosenUid)
-        *chosenUid = series->uid.empty() ? "#" + std::to_string(number) + " (no UID)" : series->uid;
-    std::vector<SliceHeader> headers;
-    std::vector<double> z;
-    const double sliceSpacing = checkSliceSpacing(dir, series->files, headers, z, resample);
-    for (const auto& h : headers) {
-        if (h.columns != headers[0].columns || h.rows != headers[0].rows) {
-            throw InputError(dir + ": slices of series " + series->uid + " differ in size");
-        }
-    }
+    const ChosenSeries chosen = chooseSeries(dir, uid, resample);
+    const DicomSeriesInfo* series = &chosen.series;
+    if (chosenUid) *chosenUid = chosen.uidText;
     const std::size_t voxels =
         std::size_t(series->columns) * std::size_t(series->rows) * series->files.size();
     requireMemoryFor(dir, voxels);
@@ -249,9 +306,55 @@ readDicomSeries(
     }
     DenseImage image = detail::fromItkImage(*reader->GetOutput());
     // ITK takes the slice spacing from the slice positions too; the checked median is exact.
-    image.geometry.spacing[2] = sliceSpacing;
-    if (resample && z.size() >= 2) return resampleSlices(image, z, sliceSpacing);
+    image.geometry.spacing[2] = chosen.sliceSpacing;
+    if (resample && chosen.z.size() >= 2)
+        return resampleSlices(image, chosen.z, chosen.sliceSpacing);
     return image;
 }
+
+namespace detail {
+
+DicomSlices
+openDicomSlices(const std::string& dir, const std::string& uid, std::size_t heldSlices)
+{
+    ChosenSeries chosen = chooseSeries(dir, uid, /*resample=*/false);
+    const DicomSeriesInfo& series = chosen.series;
+    DicomSlices out;
+    out.chosenUid = chosen.uidText;
+    const bool singleFrames = std::all_of(chosen.headers.begin(), chosen.headers.end(),
+        [](const SliceHeader& h) { return h.frames == 1; });
+    if (!singleFrames) {  // read whole, as readDicomSeries() reads it
+        DenseImage image = readDicomSeries(dir, uid, false, nullptr);
+        out.header.dims = image.dims;
+        out.header.geometry = image.geometry;
+        out.slices = std::make_unique<DenseSlices>(std::move(image));
+        out.whole = true;
+        return out;
+    }
+    const std::size_t slice = std::size_t(series.columns) * std::size_t(series.rows);
+    requireMemoryFor(dir, slice * std::min(heldSlices, series.files.size()));
+    // The geometry of readDicomSeries(): its series reader's, from the files' headers alone.
+    auto reader = itk::ImageSeriesReader<FloatImage>::New();
+    reader->SetImageIO(itk::GDCMImageIO::New());
+    reader->SetFileNames(series.files);
+    try {
+        reader->UpdateOutputInformation();
+    } catch (const itk::ExceptionObject& e) {
+        throw InputError(dir + ": cannot read series " + series.uid + " (" + firstLine(e) + ")");
+    }
+    const FloatImage& info = *reader->GetOutput();
+    for (int a = 0; a < 3; ++a) {
+        out.header.dims[a] = int(info.GetLargestPossibleRegion().GetSize()[a]);
+        out.header.geometry.origin[a] = info.GetOrigin()[a];
+        out.header.geometry.spacing[a] = info.GetSpacing()[a];
+        for (int b = 0; b < 3; ++b)
+            out.header.geometry.direction[3 * a + b] = info.GetDirection()[a][b];
+    }
+    out.header.geometry.spacing[2] = chosen.sliceSpacing;
+    out.slices = std::make_unique<DicomFileSlices>(dir, std::move(chosen));
+    return out;
+}
+
+}  // namespace detail
 
 }  // namespace vdbmesh

@@ -4,7 +4,8 @@
 
 #include "read/dicom_pixel_check.h"
 #include "read/itk_image.h"
-#include "read/metaimage_check.h"
+#include "read/metaimage_header.h"
+#include "read/metaimage_slices.h"
 #include "read/nifti_raw_check.h"
 #include "read/nifti_sform.h"
 #include "read/nifti_slices.h"
@@ -213,9 +214,8 @@ checkHeader(const std::string& path, std::size_t heldSlices = 0)
 
 // The voxels of a file whose header vdbmesh read itself, slice by slice as ITK would convert
 // them.
-template<typename SliceReader>
 DenseImage
-readOwnSlices(SliceReader& reader, const ImageHeader& header)
+readOwnSlices(detail::SliceSource& reader, const ImageHeader& header)
 {
     DenseImage image;
     image.dims = header.dims;
@@ -226,8 +226,10 @@ readOwnSlices(SliceReader& reader, const ImageHeader& header)
     return image;
 }
 
+// `countCompressed` false leaves compressed MetaImage and gzip NRRD data to a slice reader,
+// which counts them as it inflates them (rather than inflating them twice).
 void
-checkFileHeader(const std::string& path)
+checkFileHeader(const std::string& path, bool countCompressed = true)
 {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
@@ -244,12 +246,13 @@ checkFileHeader(const std::string& path)
         }
     }
     if (detail::isNiftiPath(path)) detail::checkNiftiHeader(path);
-    if (detail::isMetaImagePath(path)) detail::checkMetaImageData(path);
+    if (detail::isMetaImagePath(path))
+        detail::checkMetaImageData(path, detail::readMetaImageHeader(path), countCompressed);
     if (detail::isNrrdPath(path)) {
         std::string problem;
         const auto nrrd = detail::readNrrdHeader(path, &problem);
         if (!nrrd) throw InputError(path + ": is not an NRRD header vdbmesh can read: " + problem);
-        detail::checkNrrdData(path, *nrrd);
+        detail::checkNrrdData(path, *nrrd, countCompressed);
     }
 }
 
@@ -321,6 +324,61 @@ readImageHeader(const std::string& path, std::size_t heldSlices)
     checkFileHeader(path);
     return checkHeader(path, heldSlices);
 }
+
+namespace detail {
+
+bool
+hasImageSlices(const std::string& path)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return false;
+    if (isNiftiPath(path)) return NiftiSliceReader(path).convertible();
+    if (isMetaImagePath(path))
+        return MetaImageSliceReader(path, readMetaImageHeader(path)).convertible();
+    if (isNrrdPath(path)) {
+        const auto nrrd = readNrrdHeader(path);
+        return nrrd && NrrdSliceReader(path, *nrrd).convertible();
+    }
+    return false;
+}
+
+std::unique_ptr<SliceSource>
+openImageSlices(const std::string& path, std::size_t heldSlices, ImageHeader& header)
+{
+    checkFileHeader(path, /*countCompressed=*/false);
+    header = checkHeader(path, heldSlices);
+    std::array<std::uint64_t, 3> dims{};
+    std::unique_ptr<SliceSource> slices;
+    if (isNiftiPath(path)) {
+        auto nifti = std::make_unique<NiftiSliceReader>(path);
+        if (nifti->convertible()) {
+            for (int a = 0; a < 3; ++a) dims[std::size_t(a)] = std::uint64_t(nifti->dims()[a]);
+            slices = std::move(nifti);
+        }
+    } else if (isMetaImagePath(path)) {
+        auto meta = std::make_unique<MetaImageSliceReader>(path, readMetaImageHeader(path));
+        if (meta->convertible()) {
+            dims = meta->dims();
+            slices = std::move(meta);
+        }
+    } else if (isNrrdPath(path)) {
+        if (const auto nrrd = readNrrdHeader(path); nrrd && nrrd->sizes.size() >= 3) {
+            auto reader = std::make_unique<NrrdSliceReader>(path, *nrrd);
+            if (reader->convertible()) {
+                dims = {nrrd->sizes[0], nrrd->sizes[1], nrrd->sizes[2]};
+                slices = std::move(reader);
+            }
+        }
+    }
+    // A header ITK reads with other axes than the file's own order (an NRRD whose first axis
+    // is a one-component vector, say) is read whole.
+    for (int a = 0; a < 3 && slices; ++a) {
+        if (dims[std::size_t(a)] != std::uint64_t(header.dims[a])) slices.reset();
+    }
+    return slices;
+}
+
+}  // namespace detail
 
 void
 writeImage(const std::string& path, const DenseImage& image)

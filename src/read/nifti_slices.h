@@ -6,6 +6,7 @@
 #pragma once
 
 #include "read/nifti_raw_check.h"
+#include "read/slice_source.h"
 
 #include <zlib.h>
 
@@ -16,7 +17,7 @@
 
 namespace vdbmesh::detail {
 
-class NiftiSliceReader
+class NiftiSliceReader : public SliceSource
 {
 public:
     /// @brief Opens `path` and checks its header as checkNiftiHeader() does.
@@ -28,11 +29,7 @@ public:
     bool convertible() const { return convertible_; }
     const std::array<int, 3>& dims() const { return layout_.dims; }
 
-    /// @brief The next slice, nx * ny values, x fastest. Values are not checked for NaN or
-    /// infinity here: the caller's own pass over every voxel does that (stream_scan.cpp), on
-    /// the threads, rather than this serial reader a second time.
-    /// @throw InputError naming the file: data truncated.
-    void readSlice(float* out);
+    void readSlice(float* out) override;
 
 private:
     std::string path_;

@@ -26,14 +26,6 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxHeaderBytes = 1 << 20;
 
-std::string
-trimmed(const std::string& s)
-{
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
 struct TypeInfo
 {
     unsigned bytes;
@@ -329,8 +321,28 @@ nrrdDataStart(const std::string& path, const NrrdHeader& h, const std::string& d
     return size >= perFile ? size - perFile : size;
 }
 
+std::string
+nrrdTruncation(
+    const std::string& path, const NrrdHeader& h, const std::string& dataFile, std::uint64_t found)
+{
+    const bool gzip = h.encoding == "gzip";
+    const bool text = h.encoding == "txt" || h.encoding == "text" || h.encoding == "ascii";
+    const bool hex = h.encoding == "hex";
+    const std::uint64_t need = text ? h.voxels() : hex ? 2 * h.dataBytes() : h.dataBytes();
+    const std::uint64_t files = h.dataFiles.size();
+    const bool attached = files == 1 && h.dataFiles[0] == path;
+    std::ostringstream s;
+    s << path << (attached ? "" : ": its data file " + fs::path(dataFile).filename().string())
+      << ": truncated: sizes";
+    for (const auto n : h.sizes) s << " " << n;
+    const char* unit = text ? " numbers" : hex ? " hex digits" : " bytes of data";
+    s << " of " << h.type << " need " << need / files << unit << (files > 1 ? " a file" : "")
+      << ", " << (gzip ? "the gzip data inflate to " : "it holds ") << found;
+    return s.str();
+}
+
 void
-checkNrrdData(const std::string& path, const NrrdHeader& h)
+checkNrrdData(const std::string& path, const NrrdHeader& h, bool inflateGzip)
 {
     for (const auto& data : h.dataFiles) {
         std::error_code ec;
@@ -358,7 +370,7 @@ checkNrrdData(const std::string& path, const NrrdHeader& h)
         throw InputError(s.str());
     }
     const std::uint64_t perFile = need / files;
-    const bool attached = h.dataFiles.size() == 1 && h.dataFiles[0] == path;
+    if (gzip && !inflateGzip) return;
     for (const auto& data : h.dataFiles) {
         std::error_code ec;
         const std::uint64_t size = fs::file_size(data, ec);
@@ -381,15 +393,7 @@ checkNrrdData(const std::string& path, const NrrdHeader& h)
             const std::uint64_t skip = std::uint64_t(std::max<long long>(h.byteSkip, 0));
             found = inflated.skip(skip) < skip ? 0 : inflated.skip(perFile + 1);
         }
-        if (found >= perFile) continue;
-        std::ostringstream s;
-        s << path << (attached ? "" : ": its data file " + fs::path(data).filename().string())
-          << ": truncated: sizes";
-        for (const auto n : h.sizes) s << " " << n;
-        const char* unit = text ? " numbers" : hex ? " hex digits" : " bytes of data";
-        s << " of " << h.type << " need " << perFile << unit << (files > 1 ? " a file" : "") << ", "
-          << (gzip ? "the gzip data inflate to " : "it holds ") << found;
-        throw InputError(s.str());
+        if (found < perFile) throw InputError(nrrdTruncation(path, h, data, found));
     }
 }
 

@@ -57,9 +57,14 @@ std::uint64_t nrrdDataStart(
 
 /// @brief Throws InputError naming the file (and the data file) with the bytes the header's
 /// sizes and type need and the bytes found, when fewer are there: raw data by file size,
-/// gzip data by inflating it (memory bounded). Encodings other than raw and gzip are left to
-/// ITK.
-void checkNrrdData(const std::string& path, const NrrdHeader& header);
+/// gzip data by inflating it (memory bounded) unless `inflateGzip` is false (a reader that
+/// counts as it inflates: NrrdSliceReader). Text and hex data are counted too; bzip2 is
+/// refused.
+void checkNrrdData(const std::string& path, const NrrdHeader& header, bool inflateGzip = true);
+
+/// @brief checkNrrdData()'s message for `dataFile` holding `found` of the bytes it must.
+std::string nrrdTruncation(const std::string& path, const NrrdHeader& header,
+    const std::string& dataFile, std::uint64_t found);
 
 /// @brief Whether ITK 5.2 refuses this header for its spacing (`spacings` beside `space`)
 /// although teem's intent is plain: axis-aligned voxels of those spacings.

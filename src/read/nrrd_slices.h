@@ -1,11 +1,13 @@
 /// @file nrrd_slices.h
 /// @brief An NRRD file's voxels one z-slice at a time, as the floats ITK's reader would give:
 /// raw or gzip, attached or in detached data files (one, a list or a numbered pattern), either
-/// byte order. For the headers ITK refuses (nrrd_header.h).
+/// byte order. For streamScan(), and for the headers ITK refuses (nrrd_header.h).
 #pragma once
 
 #include "read/byte_source.h"
 #include "read/nrrd_header.h"
+#include "read/slice_source.h"
+#include "read/stored_value.h"
 
 #include <memory>
 #include <string>
@@ -13,27 +15,24 @@
 
 namespace vdbmesh::detail {
 
-class NrrdSliceReader
+class NrrdSliceReader : public SliceSource
 {
 public:
     /// @brief `header` as readNrrdHeader(path) gave it, its data checked by checkNrrdData().
     NrrdSliceReader(const std::string& path, NrrdHeader header);
+    NrrdSliceReader(const NrrdSliceReader&) = delete;  // bytes_ opens files through `this`
+    NrrdSliceReader& operator=(const NrrdSliceReader&) = delete;
 
     /// @brief False for encodings and types this does not convert (left to ITK).
     bool convertible() const;
 
-    /// @brief The next slice, sizes[0] * sizes[1] values, x fastest.
-    /// @throw InputError naming the file: data truncated.
-    void readSlice(float* out);
+    void readSlice(float* out) override;
 
 private:
-    void openFile(std::size_t index);
-
     std::string path_;
     NrrdHeader header_;
-    std::size_t nextFile_ = 0;
-    std::unique_ptr<ByteSource> source_;
-    std::uint64_t leftInFile_ = 0;
+    StoredType type_;
+    ChainedBytes bytes_;
     std::vector<unsigned char> raw_;
 };
 

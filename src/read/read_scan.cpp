@@ -100,6 +100,12 @@ describeImageFile(const std::string& geometryNote)
     return geometryNote.empty() ? "image file" : "image file; " + geometryNote;
 }
 
+std::string
+describeDicomSeries(const std::string& chosenUid, bool resampled)
+{
+    return "DICOM series " + chosenUid + (resampled ? ", resampled" : "");
+}
+
 bool
 isVdbPath(const std::string& path)
 {
@@ -114,8 +120,7 @@ readInputImage(const std::string& path, const ReadOptions& options, std::string*
         std::string uid;
         DenseImage image = readDicomSeries(path, options.seriesUid, options.resampleSlices, &uid);
         checkFiniteValues(path, image);
-        if (description)
-            *description = "DICOM series " + uid + (options.resampleSlices ? ", resampled" : "");
+        if (description) *description = describeDicomSeries(uid, options.resampleSlices);
         return image;
     }
     if (!options.seriesUid.empty() || options.resampleSlices) {

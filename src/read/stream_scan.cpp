@@ -5,7 +5,8 @@
 // shell around it, not the soft tissue and noise a CT has everywhere else.
 #include "vdbmesh/read/stream_scan.h"
 
-#include "read/nifti_slices.h"
+#include "read/dicom_slices.h"
+#include "read/slice_source.h"
 
 #include "vdbmesh/mesher/inside_rule.h"
 #include "vdbmesh/read/image_io.h"
@@ -98,30 +99,67 @@ anyNear(const std::uint8_t* row, int width)
     return std::find(row, row + width, std::uint8_t(1)) != row + width;
 }
 
+// Memory for the ring of 18 float slices, 8 near-inside byte slices and a byte slice per
+// thread: about 84 bytes a slice voxel, 7 slices at the 12 bytes a voxel of memory_guard.h.
+// The grid grows with the bone actually read, which the file's size bounds.
+constexpr std::size_t kHeldSlices = 7;
+
+struct OpenedScan
+{
+    ImageHeader header;
+    std::unique_ptr<detail::SliceSource> slices;
+    std::string description;
+    bool whole = false;
+};
+
+// The slices of `path`: a DICOM series file by file, a file by vdbmesh's own reader, or,
+// where only ITK reads it, the image read whole.
+OpenedScan
+openScan(const std::string& path, const ReadOptions& read)
+{
+    OpenedScan out;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        detail::DicomSlices dicom = detail::openDicomSlices(path, read.seriesUid, kHeldSlices);
+        out.header = dicom.header;
+        out.slices = std::move(dicom.slices);
+        out.description = describeDicomSeries(dicom.chosenUid, false);
+        out.whole = dicom.whole;
+        return out;
+    }
+    out.slices = detail::openImageSlices(path, kHeldSlices, out.header);
+    if (!out.slices) {
+        DenseImage image = readInputImage(path, read, &out.description);
+        out.header.dims = image.dims;
+        out.header.geometry = image.geometry;
+        out.slices = std::make_unique<detail::DenseSlices>(std::move(image));
+        out.whole = true;
+        return out;
+    }
+    out.description = describeImageFile(out.header.geometryNote);
+    return out;
+}
+
 }  // namespace
 
 bool
 canStreamScan(const std::string& path)
 {
     std::error_code ec;
-    if (!detail::isNiftiPath(path) || !std::filesystem::is_regular_file(path, ec)) return false;
-    return detail::NiftiSliceReader(path).convertible();
+    return std::filesystem::is_directory(path, ec) || detail::hasImageSlices(path);
 }
 
 StreamedScan
-streamScan(const std::string& path, const PrepareParams& params, const Progress& progress)
+streamScan(const std::string& path, const PrepareParams& params, const Progress& progress,
+    const ReadOptions& read)
 {
     if (!std::isnan(params.hysteresisLow))
         throw std::invalid_argument("streamScan: hysteresis needs the whole image");
-    // Memory for the ring of 18 float slices, 8 near-inside byte slices and a byte slice per
-    // thread: about 84 bytes a slice voxel, 7 slices at the 12 bytes a voxel of memory_guard.h.
-    // The grid grows with the bone actually read, which the file's size bounds.
-    const ImageHeader header = readImageHeader(path, 7);
-    detail::NiftiSliceReader reader(path);
-    if (!reader.convertible() || reader.dims() != header.dims) {
-        throw InputError(path +
-            ": cannot be read slice by slice (its NIfTI header and ITK disagree on the size)");
-    }
+    if (read.resampleSlices)
+        throw std::invalid_argument("streamScan: resampling slices needs them all");
+    OpenedScan opened = openScan(path, read);
+    const ImageHeader& header = opened.header;
+    detail::SliceSource& reader = *opened.slices;
     openvdb::initialize();
     const float threshold = insideThreshold(params.iso);
     const int nx = header.dims[0], ny = header.dims[1], nz = header.dims[2];
@@ -290,7 +328,8 @@ streamScan(const std::string& path, const PrepareParams& params, const Progress&
     out.scan.indexBox =
         openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(nx - 1, ny - 1, nz - 1));
     out.scan.geometry = header.geometry;
-    out.geometryNote = header.geometryNote;
+    out.description = opened.description;
+    out.readWhole = opened.whole;
     setScanTransform(*grid, header.geometry);
     out.scan.grid = grid;
     return out;

@@ -1,6 +1,6 @@
 /// @file text_case.h
 /// @brief ASCII upper case, for the case-insensitive names of decks and solver printouts; text
-/// from a file made fit for a one-line message.
+/// from a file made fit for a one-line message; a header line without its surrounding blanks.
 #pragma once
 
 #include <cctype>
@@ -23,6 +23,15 @@ shownInMessage(std::string text, std::size_t limit = 40)
     if (text.size() > limit) text = text.substr(0, limit) + "...";
     for (char& c : text) c = std::isprint(static_cast<unsigned char>(c)) ? c : '?';
     return text;
+}
+
+/// @brief `s` without the spaces, tabs and carriage returns at its ends.
+inline std::string
+trimmed(const std::string& s)
+{
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
 }  // namespace vdbmesh::detail

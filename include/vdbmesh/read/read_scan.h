@@ -24,6 +24,10 @@ struct ReadOptions
 /// vdbmesh read in ITK's stead, if anything (ImageHeader::geometryNote).
 std::string describeImageFile(const std::string& geometryNote);
 
+/// @brief What readInputImage() says it read from a DICOM directory: "DICOM series " and the
+/// series' UID (or its number), ", resampled" when its slices were.
+std::string describeDicomSeries(const std::string& chosenUid, bool resampled);
+
 /// @brief True for the OpenVDB file extension.
 bool isVdbPath(const std::string& path);
 

@@ -1,0 +1,22 @@
+/// @file stream_match.h
+/// @brief The check that streamScan() gives what the whole-image path (readInputImage(),
+/// prepareField(), denseToScan()) gives: geometry, clean-up report, every voxel the mesher
+/// reads, and the mesh in every cell mode.
+#pragma once
+
+#include "vdbmesh/prepare/prepare_field.h"
+
+#include <string>
+#include <vector>
+
+namespace vdbmesh::test {
+
+/// @param what names the case in failure messages.
+void expectStreamMatchesDense(
+    const std::string& path, const PrepareParams& params, const std::string& what);
+
+/// @brief Five clean-ups at `iso`: none, islands under 20 mm^3 removed, the largest part
+/// kept, cavities filled, cavities filled and islands under 5 mm^3 removed.
+std::vector<PrepareParams> cleanUpVariants(double iso);
+
+}  // namespace vdbmesh::test
