@@ -3,6 +3,7 @@
 #include "vdbmesh/read/image_io.h"
 #include "vdbmesh/read/phantom.h"
 #include "vdbmesh/read/read_scan.h"
+#include "vdbmesh/util/errors.h"
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +22,7 @@ struct PhantomOptions
     double radius = 0, length = 0, noise = 0;
     std::uint64_t seed = 1;
     bool quiet = false;
+    bool uncompressed = false;
 };
 
 template<std::size_t N, typename T>
@@ -45,11 +47,17 @@ runPhantom(const PhantomOptions& opt)
     if (opt.length > 0) p.length = opt.length;
     p.noise = opt.noise;
     p.seed = opt.seed;
+    if (opt.uncompressed && !compressionIsChosen(opt.output)) {
+        throw UsageError(
+            "--uncompressed: only .mha, .mhd, .nrrd and .nhdr outputs store their voxels "
+            "either way, not " +
+            opt.output);
+    }
     const DenseImage image = makePhantom(p);
     if (isVdbPath(opt.output)) {
         writeVdb(opt.output, denseToScan(image));
     } else {
-        writeImage(opt.output, image);
+        writeImage(opt.output, image, !opt.uncompressed);
     }
     if (!opt.quiet) {
         std::cout << "wrote " << opt.output << ": " << opt.shape << ", " << image.dims[0] << "x"
@@ -91,6 +99,8 @@ addPhantomCommand(CLI::App& app)
     cmd->add_option("--direction", opt->direction, "Direction matrix, 9 values row-major (ITK)")
         ->delimiter(',')
         ->expected(9);
+    cmd->add_flag("--uncompressed", opt->uncompressed,
+        "Store the voxels uncompressed (.mha, .mhd, .nrrd, .nhdr; default: zlib or gzip)");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
     cmd->callback([opt]() { runPhantom(*opt); });
 }

@@ -380,8 +380,14 @@ openImageSlices(const std::string& path, std::size_t heldSlices, ImageHeader& he
 
 }  // namespace detail
 
+bool
+compressionIsChosen(const std::string& path)
+{
+    return detail::isMetaImagePath(path) || detail::isNrrdPath(path);
+}
+
 void
-writeImage(const std::string& path, const DenseImage& image)
+writeImage(const std::string& path, const DenseImage& image, bool compress)
 {
     auto importer = itk::ImportImageFilter<float, 3>::New();
     itk::ImportImageFilter<float, 3>::SizeType size;
@@ -419,7 +425,7 @@ writeImage(const std::string& path, const DenseImage& image)
     auto writer = itk::ImageFileWriter<FloatImage>::New();
     writer->SetFileName((staging / target.filename()).string());
     writer->SetInput(importer->GetOutput());
-    writer->SetUseCompression(true);
+    writer->SetUseCompression(compress);
     try {
         writer->Update();
         for (const auto& f : fs::directory_iterator(staging))

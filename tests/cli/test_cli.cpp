@@ -157,5 +157,40 @@ TEST(Cli, BadOptionsFailClearly)
     }
 }
 
+TEST(Cli, PhantomUncompressedStoresRawVoxelsOrIsRefused)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    const std::string phantom = cli + " phantom sphere --dims 16,16,16 -q ";
+    for (const std::string name : {"a.mhd", "a.nhdr"}) {
+        const std::string plain = "plain_" + name, packed = "packed_" + name;
+        ASSERT_EQ(
+            runCommand(phantom + "--uncompressed -o " + plain, dir.path().string()).exitCode, 0);
+        ASSERT_EQ(runCommand(phantom + "-o " + packed, dir.path().string()).exitCode, 0);
+        std::ifstream in(dir.file(plain));
+        const std::string header((std::istreambuf_iterator<char>(in)), {});
+        // 16^3 floats as they are beside the header, against a compressed stream.
+        const bool meta = name == "a.mhd";
+        EXPECT_NE(header.find(meta ? "CompressedData = False" : "encoding: raw"), std::string::npos)
+            << header;
+        EXPECT_EQ(std::filesystem::file_size(dir.file("plain_a.raw")), 16u * 16u * 16u * 4u);
+        // Both read to the same mesh.
+        for (const std::string& input : {plain, packed}) {
+            const auto r = runCommand(
+                cli + " mesh " + input + " -o " + input + ".inp -q", dir.path().string());
+            ASSERT_EQ(r.exitCode, 0) << r.err;
+        }
+        std::ifstream a(dir.file(plain + ".inp")), b(dir.file(packed + ".inp"));
+        std::string ta((std::istreambuf_iterator<char>(a)), {}),
+            tb((std::istreambuf_iterator<char>(b)), {});
+        // The headings name the inputs; the rest is the same.
+        EXPECT_EQ(ta.substr(ta.find("*NODE")), tb.substr(tb.find("*NODE"))) << name;
+    }
+    const auto r = runCommand(phantom + "--uncompressed -o s.nii.gz", dir.path().string());
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("--uncompressed"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("s.nii.gz")));
+}
+
 }  // namespace
 }  // namespace vdbmesh::test

@@ -39,8 +39,12 @@ void silenceReaderWarnings();
 void checkFiniteValues(const std::string& what, const DenseImage& image);
 
 /// @brief Writes `image` (as float) in the format chosen by the file extension (.nii, .nii.gz,
-/// .nrrd, .nhdr, .mha, .mhd); the files appear only when complete.
+/// .nrrd, .nhdr, .mha, .mhd); the files appear only when complete. `compress` chooses for
+/// MetaImage (zlib) and NRRD (gzip); NIfTI is compressed by its name (.nii.gz).
 /// @throw OutputError naming the file and the problem.
-void writeImage(const std::string& path, const DenseImage& image);
+void writeImage(const std::string& path, const DenseImage& image, bool compress = true);
+
+/// @brief Whether writeImage()'s `compress` chooses for this name: MetaImage and NRRD.
+bool compressionIsChosen(const std::string& path);
 
 }  // namespace vdbmesh
