@@ -32,7 +32,7 @@ profiled() {
     python3 -c 'import json, sys
 r = json.load(open(sys.argv[1]))["profile"]
 wall = {s["stage"]: s["wall_s"] for s in r["stages"]}
-print(wall["read"] + wall.get("grid", 0), wall["total"], r["peak_rss_mb"])' "$1"
+print(wall["read"] + wall.get("grid", 0), r["total_wall_s"], r["peak_rss_mb"])' "$1"
 }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 

@@ -362,16 +362,15 @@ openImageSlices(const std::string& path, std::size_t heldSlices, ImageHeader& he
             slices = std::move(meta);
         }
     } else if (isNrrdPath(path)) {
-        if (const auto nrrd = readNrrdHeader(path); nrrd && nrrd->sizes.size() >= 3) {
+        if (const auto nrrd = readNrrdHeader(path)) {
             auto reader = std::make_unique<NrrdSliceReader>(path, *nrrd);
             if (reader->convertible()) {
-                dims = {nrrd->sizes[0], nrrd->sizes[1], nrrd->sizes[2]};
+                dims = {reader->dims()[0], reader->dims()[1], reader->dims()[2]};
                 slices = std::move(reader);
             }
         }
     }
-    // A header ITK reads with other axes than the file's own order (an NRRD whose first axis
-    // is a one-component vector, say) is read whole.
+    // A header ITK reads with other axes than the file's own order is read whole.
     for (int a = 0; a < 3 && slices; ++a) {
         if (dims[std::size_t(a)] != std::uint64_t(header.dims[a])) slices.reset();
     }

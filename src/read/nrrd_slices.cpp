@@ -19,19 +19,26 @@ NrrdSliceReader::NrrdSliceReader(const std::string& path, NrrdHeader header)
               if (gzip) source->skip(std::uint64_t(std::max<long long>(header_.byteSkip, 0)));
               return source;
           })
-{}
+{
+    for (std::size_t a = 0; a < header_.sizes.size(); ++a) {
+        const bool offSpace =
+            a < header_.spaceDirections.size() && !header_.spaceDirections[a].has_value();
+        if (!(offSpace && header_.sizes[a] == 1)) dims_.push_back(header_.sizes[a]);
+    }
+}
 
 bool
 NrrdSliceReader::convertible() const
 {
-    return type_.converts() && (header_.encoding == "raw" || header_.encoding == "gzip") &&
-        header_.voxels() > 0 && header_.dataBytes() % header_.dataFiles.size() == 0;
+    return type_.converts() && dims_.size() >= 3 &&
+        (header_.encoding == "raw" || header_.encoding == "gzip") && header_.voxels() > 0 &&
+        header_.dataBytes() % header_.dataFiles.size() == 0;
 }
 
 void
 NrrdSliceReader::readSlice(float* out)
 {
-    const std::size_t n = std::size_t(header_.sizes[0] * header_.sizes[1]);
+    const std::size_t n = std::size_t(dims_[0] * dims_[1]);
     raw_.resize(n * header_.typeBytes);
     if (!bytes_.read(raw_.data(), raw_.size())) {
         throw InputError(nrrdTruncation(

@@ -25,6 +25,10 @@ public:
 
     /// @brief False for encodings and types this does not convert (left to ITK).
     bool convertible() const;
+    /// @brief The image's sizes without its one-sample axes that are not in space (`none` in
+    /// `space directions`: a scalar's list or time axis, which ITK drops too); the slices are
+    /// the first two. Fewer than 3 when the image is not a volume.
+    const std::vector<std::uint64_t>& dims() const { return dims_; }
 
     void readSlice(float* out) override;
 
@@ -32,6 +36,7 @@ private:
     std::string path_;
     NrrdHeader header_;
     StoredType type_;
+    std::vector<std::uint64_t> dims_;
     ChainedBytes bytes_;
     std::vector<unsigned char> raw_;
 };

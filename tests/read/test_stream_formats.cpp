@@ -50,6 +50,16 @@ withLine(const std::string& text, const std::string& key, const std::string& lin
     return text.substr(0, at) + line + text.substr(end + 1);
 }
 
+// The value of the line that starts with `key` (after the key and one space).
+std::string
+lineValue(const std::string& text, const std::string& key)
+{
+    const auto at = text.find(key);
+    EXPECT_NE(at, std::string::npos) << key;
+    const auto from = at + key.size() + 1;
+    return text.substr(from, text.find('\n', at) - from);
+}
+
 // `bytes` with every value of `width` bytes reversed: the other byte order.
 std::string
 swapped(std::string bytes, std::size_t width)
@@ -171,8 +181,28 @@ TEST(StreamFormats, NrrdMatchesTheWholeImageRead)
     writeText(dir.file("list.nhdr"), list);
     writeSliceFiles(dir.path(), data, [](int z) { return numbered("listed_%02d.raw", z); });
 
+    // A one-sample axis off space (`none` in `space directions`), first, between or last: the
+    // same voxels, ITK drops the axis.
+    const std::string directions = lineValue(header, "space directions:");
+    const auto axes = [&](const std::string& sizes, const std::string& spaceDirections,
+                          const std::string& kinds) {
+        return withLine(withLine(withLine(withLine(header, "dimension:", "dimension: 4\n"),
+                                     "sizes:", "sizes: " + sizes + "\n"),
+                            "space directions:", "space directions: " + spaceDirections + "\n"),
+            "kinds:", "kinds: " + kinds + "\n");
+    };
+    const std::string d0 = directions.substr(0, directions.find(' '));
+    const std::string d12 = directions.substr(directions.find(' ') + 1);
+    writeText(dir.file("none_first.nhdr"),
+        axes("1 37 29 45", "none " + directions, "list domain domain domain"));
+    writeText(dir.file("none_between.nhdr"),
+        axes("37 1 29 45", d0 + " none " + d12, "domain list domain domain"));
+    writeText(dir.file("none_last.nhdr"),
+        axes("37 29 45 1", directions + " none", "domain domain domain list"));
+
     expectEveryCaseStreams(
-        {{"i16.nrrd", 250}, {"f32gz.nrrd", 250}, {"f64.nhdr", 250}, {"i32gz.nhdr", 250},
+        {{"none_first.nhdr", 250}, {"none_between.nhdr", 250}, {"none_last.nhdr", 250},
+            {"i16.nrrd", 250}, {"f32gz.nrrd", 250}, {"f64.nhdr", 250}, {"i32gz.nhdr", 250},
             {"u16.nrrd", 250 + 1024}, {"u8.nhdr", 156}, {"big.nhdr", 250}, {"skip.nhdr", 250},
             {"tail.nhdr", 250}, {"pattern.nhdr", 250}, {"list.nhdr", 250}},
         dir);
