@@ -18,14 +18,14 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 phantom=(phantom spine --dims 512,512,1000 --spacing 0.5,0.5,0.5 --noise 40 -q)
-# .nii and .nii.gz in folders of their own: ITK's NIfTI reader would read x.nii for x.nii.gz.
-mkdir "$work/plain" "$work/packed"
-"$bin" "${phantom[@]}" -o "$work/plain/spine.nii"
-"$bin" "${phantom[@]}" -o "$work/plain/spine.mhd" --uncompressed
-"$bin" "${phantom[@]}" -o "$work/plain/spine.nhdr" --uncompressed
-"$bin" "${phantom[@]}" -o "$work/packed/spine.nii.gz"
-"$bin" "${phantom[@]}" -o "$work/packed/spine.mha"
-"$bin" "${phantom[@]}" -o "$work/packed/spine.nrrd"
+# One folder an input: ITK's NIfTI reader would read x.nii for x.nii.gz, and a detached
+# MetaImage and NRRD would both name x.raw.
+for input in spine.nii spine.mhd spine.nhdr spine.nii.gz spine.mha spine.nrrd; do
+    mkdir "$work/${input#spine.}"
+    extra=()
+    case $input in *.mhd | *.nhdr) extra=(--uncompressed) ;; esac
+    "$bin" "${phantom[@]}" -o "$work/${input#spine.}/$input" "${extra[@]}"
+done
 
 # The report's profile: a stage's wall seconds, the total's, the peak RSS.
 profiled() {
@@ -39,8 +39,8 @@ median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2
 echo "== read + grid by input format: spine 512x512x1000 float, iso 150, default options, median of $reps =="
 printf "%-28s %12s %10s %10s %10s %12s\n" input "read+grid s" ratio "total s" "RSS MB" "file MB"
 declare -A base
-for entry in plain/spine.nii plain/spine.mhd plain/spine.nhdr "plain/spine.mhd --no-streaming" \
-    packed/spine.nii.gz packed/spine.mha packed/spine.nrrd; do
+for entry in nii/spine.nii mhd/spine.mhd nhdr/spine.nhdr "mhd/spine.mhd --no-streaming" \
+    nii.gz/spine.nii.gz mha/spine.mha nrrd/spine.nrrd; do
     read -r input extra <<<"$entry"
     reads=(); totals=(); rss=()
     for ((r = 0; r < reps; r++)); do
@@ -52,12 +52,13 @@ for entry in plain/spine.nii plain/spine.mhd plain/spine.nhdr "plain/spine.mhd -
         reads+=("$t"); totals+=("$total"); rss+=("$mem")
     done
     t=$(printf "%s\n" "${reads[@]}" | median)
-    folder=${input%%/*}
-    [ -z "${base[$folder]:-}" ] && base[$folder]=$t
-    size=0
-    for f in "$work/${input%.*}".*; do size=$((size + $(stat -c %s "$f"))); done
+    # Against the NIfTI file of the same compression: the first row of each kind.
+    kind=plain
+    case $input in *.gz | *.mha | *.nrrd) kind=compressed ;; esac
+    [ -z "${base[$kind]:-}" ] && base[$kind]=$t
+    size=$(du -sb "$work/${input%%/*}" | cut -f1)
     printf "%-28s %12.3f %9.2fx %10.3f %10.0f %12.1f\n" "$input${extra:+ $extra}" "$t" \
-        "$(awk -v a="$t" -v b="${base[$folder]}" 'BEGIN {print a / b}')" \
+        "$(awk -v a="$t" -v b="${base[$kind]}" 'BEGIN {print a / b}')" \
         "$(printf "%s\n" "${totals[@]}" | median)" "$(printf "%s\n" "${rss[@]}" | median)" \
         "$(awk -v s="$size" 'BEGIN {print s / 1e6}')"
 done
