@@ -1,8 +1,11 @@
 #include "vdbmesh/read/scan.h"
 
 #include <openvdb/tools/Dense.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace vdbmesh {
@@ -14,7 +17,17 @@ denseToScan(const DenseImage& image)
         throw std::invalid_argument("image has no voxels or a size that does not match its dims");
     }
     openvdb::initialize();
-    const float background = *std::min_element(image.values.begin(), image.values.end());
+    // Both passes over the dense image run on the threads: the minimum here, the conversion in
+    // copyFromDense (blocks of a leaf each; only the leaves' insertion is serial).
+    const float background = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, image.values.size(), std::size_t(1) << 16),
+        std::numeric_limits<float>::infinity(),
+        [&](const tbb::blocked_range<std::size_t>& r, float least) {
+            return std::min(least,
+                *std::min_element(image.values.begin() + std::ptrdiff_t(r.begin()),
+                    image.values.begin() + std::ptrdiff_t(r.end())));
+        },
+        [](float a, float b) { return std::min(a, b); });
     Scan scan;
     scan.indexBox = openvdb::CoordBBox(
         openvdb::Coord(0), openvdb::Coord(image.dims[0] - 1, image.dims[1] - 1, image.dims[2] - 1));

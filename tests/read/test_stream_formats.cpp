@@ -261,11 +261,38 @@ writeDicomSeries(const fs::path& folder, unsigned seed)
     }
 }
 
+// The same volume as one multi-frame file, which is read whole (StreamedScan::readWhole).
+void
+writeMultiFrameDicom(const fs::path& folder, unsigned seed)
+{
+    fs::create_directory(folder);
+    const TempDir scratch;
+    writeRandomScan<short>(scratch.file("volume.mha"), kDims, seed, 1, 0);
+    using Volume = itk::Image<short, 3>;
+    auto volume = itk::ImageFileReader<Volume>::New();
+    volume->SetFileName(scratch.file("volume.mha"));
+    auto io = itk::GDCMImageIO::New();
+    auto& tags = io->GetMetaDataDictionary();
+    itk::EncapsulateMetaData<std::string>(tags, "0008|0016", "1.2.840.10008.5.1.4.1.1.2");
+    itk::EncapsulateMetaData<std::string>(tags, "0008|0060", "CT");
+    itk::EncapsulateMetaData<std::string>(tags, "0028|0004", "MONOCHROME2");
+    io->KeepOriginalUIDOn();
+    auto writer = itk::ImageFileWriter<Volume>::New();
+    writer->SetImageIO(io);
+    writer->UseInputMetaDataDictionaryOff();
+    writer->SetInput(volume->GetOutput());
+    writer->SetFileName((folder / "frames.dcm").string());
+    writer->Update();
+}
+
 TEST(StreamFormats, DicomSeriesMatchesTheWholeSeriesRead)
 {
     TempDir dir;
     writeDicomSeries(dir.path() / "series", 51);
     expectEveryCaseStreams({{"series", 250}}, dir);
+    writeMultiFrameDicom(dir.path() / "frames", 52);
+    expectStreamMatchesDense(dir.file("frames"), cleanUpVariants(250)[0], "multi-frame file",
+        /*bySlices=*/false);
     if (const std::string shared = sharedData("totalseg-ct-dicom/dicom"); !shared.empty()) {
         expectStreamMatchesDense(shared, cleanUpVariants(400)[0], "shared DICOM sample");
     } else {

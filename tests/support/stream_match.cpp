@@ -26,7 +26,7 @@ expectSameParts(const std::vector<PrepareReport::Part>& a,
 
 void
 expectStreamMatchesDense(
-    const std::string& path, const PrepareParams& params, const std::string& what)
+    const std::string& path, const PrepareParams& params, const std::string& what, bool bySlices)
 {
     std::string description;
     DenseImage image = readInputImage(path, {}, &description);
@@ -35,7 +35,7 @@ expectStreamMatchesDense(
     ASSERT_TRUE(canStreamScan(path)) << what;
     const StreamedScan streamed = streamScan(path, params);
     EXPECT_EQ(streamed.description, description) << what;
-    EXPECT_FALSE(streamed.readWhole) << what << ": read whole, not slice by slice";
+    EXPECT_EQ(streamed.readWhole, !bySlices) << what << ": read whole or slice by slice";
 
     EXPECT_EQ(streamed.scan.indexBox, dense.indexBox) << what;
     EXPECT_EQ(streamed.scan.geometry.origin, dense.geometry.origin) << what;

@@ -12,8 +12,10 @@
 namespace vdbmesh::test {
 
 /// @param what names the case in failure messages.
-void expectStreamMatchesDense(
-    const std::string& path, const PrepareParams& params, const std::string& what);
+/// @param bySlices whether the input must be read slice by slice (else whole, as streamScan()
+/// reads what only ITK reads: StreamedScan::readWhole).
+void expectStreamMatchesDense(const std::string& path, const PrepareParams& params,
+    const std::string& what, bool bySlices = true);
 
 /// @brief Five clean-ups at `iso`: none, islands under 20 mm^3 removed, the largest part
 /// kept, cavities filled, cavities filled and islands under 5 mm^3 removed.
