@@ -45,6 +45,11 @@ for p in "${phantoms[@]}"; do
     done
     cp "$work/old/phantom_$name.nii.gz" "$work/inputs/$name.nii.gz"
 done
+# The spine in the other formats too (compressed, as every vdbmesh writes them), for the
+# readers of each.
+for ext in mha nhdr; do
+    "$old" phantom spine --dims 64,64,120 --noise 40 -o "$work/inputs/spine.$ext" -q
+done
 
 l3=$data/tptbox-l3-ct/sub-ct_label-22_ct.nii.gz
 l3_vert=$data/tptbox-l3-ct/sub-ct_seg-vert_label-22_msk.nii.gz
@@ -70,6 +75,8 @@ cases=(
     "sphere_warp_sdf|mesh $in/sphere.nii.gz -o sphere_warp.inp --warp 0.2 --sdf 0.5 --relax 2 --relax-shift 0.1"
     "sphere_torsion_ras|mesh $in/sphere.nii.gz -o sphere_torsion.inp --material 10000,0.3 --deck torsion --angle 1 --ras"
     "spine_default|mesh $in/spine.nii.gz --iso 150 -o spine.inp --report spine.json"
+    "spine_mha|mesh $in/spine.mha --iso 150 -o spine_mha.inp --report spine_mha.json"
+    "spine_nhdr|mesh $in/spine.nhdr --iso 150 -o spine_nhdr.vtu --largest"
     "spine_threads1|mesh $in/spine.nii.gz --iso 150 -o spine_t1.inp --threads 1"
     "spine_morphology|mesh $in/spine.nii.gz --iso 150 -o spine_close.inp --close 1 --smooth 0.5"
     "spine_sweep|sweep $in/spine.nii.gz --iso 150 -o spine_sweep.csv --plot spine_sweep.svg"
