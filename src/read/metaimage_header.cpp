@@ -84,11 +84,18 @@ readMetaImageHeader(const std::string& path)
     if (!in) throw InputError(path + ": cannot open for reading");
     // The header is text up to ElementDataFile, which comes last; lines are read at most 1 KiB
     // long (MetaIO keeps a value in about 2 KB), so a file that is not a header costs no more.
-    std::vector<char> buffer(1024);
+    std::string line;
     bool ended = false;
-    while (!ended && in.getline(buffer.data(), std::streamsize(buffer.size()))) {
-        // (a line longer than the buffer ends the loop; ElementDataFile is then missing)
-        const std::string line(buffer.data());
+    while (!ended && readBoundedLine(in, line, 1024)) {
+        // (a line longer than that ends the loop; ElementDataFile is then missing)
+        // A control character makes MetaIO read the line otherwise than this does: a line
+        // "\0MET_SHORT" was skipped here as blank, and MetaIO then took its data from another
+        // offset (a fuzz finding, by streamed and whole reads that differed).
+        if (std::any_of(line.begin(), line.end(),
+                [](unsigned char c) { return c < 0x20 && c != '\t' && c != '\r'; })) {
+            throw InputError(
+                path + ": is not a MetaImage header: a line holds a control character");
+        }
         if (trimmed(line).empty()) continue;
         // MetaIO copies a key into a fixed buffer: a long one aborted the process ("buffer
         // overflow detected", a fuzz finding). Keys are MetaIO's names: letters and digits.

@@ -460,6 +460,12 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             << " = Image\nNDims = 3\nDimSize = 2 2 2\n"
                "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"
             << std::string(16, '\0');
+        // A line that starts with a NUL: read as blank here and otherwise by MetaIO, which took
+        // the data from another offset (fuzz finding: streamed and whole reads differed).
+        std::ofstream(dir.file("in_nul_line.mha"), std::ios::binary)
+            << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
+            << std::string(1, '\0') << "MET_SHORT\nElementDataFile = LOCAL\n"
+            << std::string(16, '\0');
         std::ofstream(dir.file("in_unknown_type.mha"))
             << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_FOO\n"
                "ElementDataFile = LOCAL\n"
@@ -566,6 +572,7 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_short_z.mha", "", EXIT_INPUT, "the compressed data inflate to"},
         {"in_key_twice.mha", "", EXIT_INPUT, "is not a MetaImage header: DimSize is given twice"},
         {"in_unknown_type.mha", "", EXIT_INPUT, "ElementType MET_FOO is not a MetaIO type"},
+        {"in_nul_line.mha", "", EXIT_INPUT, "a line holds a control character"},
         {"in_long_key.mha", "", EXIT_INPUT,
             "is not a MetaImage header: a line is not 'Key = Value'"},
         {"in_short_slices.mhd", "", EXIT_INPUT,
