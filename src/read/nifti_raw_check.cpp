@@ -72,6 +72,19 @@ readNiftiLayout(const std::string& path, gzFile f)
     if (gzread(f, header, sizeof header) != int(sizeof header)) {
         throw InputError(path + ": too short for a NIfTI header");
     }
+    // niftilib reads a header without NIfTI-1's magic as ANALYZE 7.5: voxels from offset 0
+    // (the header's own bytes), unscaled, no orientation. The checks here and the slice reader
+    // read NIfTI-1 only, so such a file read otherwise by each (a fuzz finding: streamed and
+    // whole reads differed); nibabel refuses it too.
+    if (std::memcmp(header + 344, "n+1\0", 4) != 0) {
+        const auto size = storedValue<std::int32_t>(header, 0);
+        if (size == 540 || storedValue<std::int32_t>(header, 0, true) == 540)
+            throw InputError(
+                path + ": is a NIfTI-2 file, which ITK 5.2 cannot read; save it as NIfTI-1");
+        throw InputError(path +
+            ": is not a NIfTI-1 file: its header lacks the magic 'n+1' at byte 344 (an ANALYZE "
+            "7.5 header, or a damaged one)");
+    }
     // NIfTI-1 in either byte order, told apart as niftilib (inside ITK) does: by dim[0], not
     // by sizeof_hdr, which niftilib does not insist on (a fuzz finding: a header with a bad
     // sizeof_hdr skipped these checks and ITK aborted on its sform). A dim[0] bad both ways is

@@ -435,6 +435,14 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_negative_dim.nii"));
     const std::int16_t negativeDim[3] = {20483, -1, 11375};
     patchFile(dir.file("in_negative_dim.nii"), 42, negativeDim, sizeof negativeDim);
+    // No NIfTI-1 magic (byte 344): niftilib reads ANALYZE 7.5 from offset 0, unscaled, and
+    // vdbmesh's reader read NIfTI-1 (fuzz finding: the two reads differed). And a NIfTI-2
+    // header size, which ITK 5.2 cannot read.
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_no_magic.nii"));
+    patchFile(dir.file("in_no_magic.nii"), 344, "n+0", 4);
+    fs::copy_file(dir.file("in_no_magic.nii"), dir.file("in_nifti2.nii"));
+    const std::int32_t nifti2Size = 540;
+    patchFile(dir.file("in_nifti2.nii"), 0, &nifti2Size, 4);
     // A NaN in the sform (srow_x[0], byte 280): ITK's reader aborted the process (fuzz finding).
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_nan_sform.nii"));
     patchFile(dir.file("in_nan_sform.nii"), 280, &nan, 4);
@@ -558,6 +566,8 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_zero_spacing.nii", "", EXIT_INPUT, "spacing"},
         {"in_nan_spacing.nii", "", EXIT_INPUT, "spacing"},
         {"in_far_offset.nii", "", EXIT_INPUT, "impossibly large"},
+        {"in_no_magic.nii", "", EXIT_INPUT, "lacks the magic 'n+1'"},
+        {"in_nifti2.nii", "", EXIT_INPUT, "is a NIfTI-2 file"},
         {"in_nan_sform.nii", "", EXIT_INPUT, "orientation"},
         {"in_nan_sform_bad_size.nii", "", EXIT_INPUT, "orientation"},
         {"in_bitpix_lies.nii", "", EXIT_INPUT, "truncated"},
