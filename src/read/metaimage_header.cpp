@@ -71,6 +71,12 @@ MetaImageHeader::dataStart(const std::string& file) const
 }
 
 bool
+metaIoTrue(const std::string& value)
+{
+    return !value.empty() && (value[0] == 'T' || value[0] == 't' || value[0] == '1');
+}
+
+bool
 isMetaImagePath(const std::string& path)
 {
     return endsWith(path, ".mha") || endsWith(path, ".mhd");
@@ -129,11 +135,18 @@ readMetaImageHeader(const std::string& path)
         throw InputError(path + ": is not a MetaImage header: ElementType " +
             shownInMessage(h.elementType) + " is not a MetaIO type");
     }
-    // MetaIO's booleans: true when the value starts with T, t or 1; unsaid, the machine's order.
+    // BinaryData false means voxels as text, which MetaIO reads with `>>` and, on any word it
+    // cannot, leaves the rest of the image undefined without an error (a fuzz finding:
+    // `BinaryData = age` meshed zeros). CT is not stored so; refused rather than counted.
+    if (const std::string binary = h.field("BinaryData"); !binary.empty() && !metaIoTrue(binary)) {
+        throw InputError(path + ": its voxels are text (BinaryData = " + shownInMessage(binary) +
+            "), which vdbmesh does not read; save the image with binary data");
+    }
+    // Byte order unsaid: the machine's.
     h.bigEndian = hostIsBigEndian();
     for (const char* key : {"BinaryDataByteOrderMSB", "ElementByteOrderMSB"}) {
         const std::string v = h.field(key);
-        if (!v.empty()) h.bigEndian = v[0] == 'T' || v[0] == 't' || v[0] == '1';
+        if (!v.empty()) h.bigEndian = metaIoTrue(v);
     }
     const long rank = std::atol(h.field("NDims").c_str());
     std::istringstream dims(h.field("DimSize"));
@@ -192,7 +205,7 @@ readMetaImageHeader(const std::string& path)
         throw InputError(m.str());
     }
     h.headerSize = std::atol(h.field("HeaderSize").c_str());
-    h.compressed = h.field("CompressedData") == "True";
+    h.compressed = metaIoTrue(h.field("CompressedData"));
     return h;
 }
 

@@ -39,6 +39,9 @@ struct MetaImageHeader
     std::uint64_t dataStart(const std::string& file) const;
 };
 
+/// @brief A MetaIO boolean: true when the value starts with T, t or 1.
+bool metaIoTrue(const std::string& value);
+
 /// @brief True for .mha and .mhd names.
 bool isMetaImagePath(const std::string& path);
 

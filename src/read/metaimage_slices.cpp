@@ -18,10 +18,8 @@ MetaImageSliceReader::convertible() const
     const auto& h = header_;
     const std::string msb = h.field("BinaryDataByteOrderMSB"),
                       element = h.field("ElementByteOrderMSB");
-    const auto isTrue = [](const std::string& v) {
-        return v[0] == 'T' || v[0] == 't' || v[0] == '1';
-    };
-    const bool orderClear = msb.empty() || element.empty() || isTrue(msb) == isTrue(element);
+    const bool orderClear =
+        msb.empty() || element.empty() || metaIoTrue(msb) == metaIoTrue(element);
     const bool plainCompression = !h.compressed || (h.files.size() == 1 && h.headerSize == 0);
     return h.stored.converts() && h.channels == 1 && h.dims.size() >= 3 && orderClear &&
         plainCompression && h.field("ElementToIntensityFunctionSlope").empty() &&

@@ -474,6 +474,11 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
             << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
             << std::string(1, '\0') << "MET_SHORT\nElementDataFile = LOCAL\n"
             << std::string(16, '\0');
+        // Text voxels (BinaryData not true): MetaIO stops at a word it cannot read and leaves
+        // the rest undefined, without an error (fuzz finding: `BinaryData = age` meshed zeros).
+        std::ofstream(dir.file("in_text_voxels.mha"))
+            << "ObjectType = Image\nNDims = 3\nBinaryData = False\nDimSize = 2 2 2\n"
+               "ElementType = MET_SHORT\nElementDataFile = LOCAL\n1 2 3 4 5 6 7 x\n";
         std::ofstream(dir.file("in_unknown_type.mha"))
             << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_FOO\n"
                "ElementDataFile = LOCAL\n"
@@ -583,6 +588,7 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_key_twice.mha", "", EXIT_INPUT, "is not a MetaImage header: DimSize is given twice"},
         {"in_unknown_type.mha", "", EXIT_INPUT, "ElementType MET_FOO is not a MetaIO type"},
         {"in_nul_line.mha", "", EXIT_INPUT, "a line holds a control character"},
+        {"in_text_voxels.mha", "", EXIT_INPUT, "its voxels are text (BinaryData = False)"},
         {"in_long_key.mha", "", EXIT_INPUT,
             "is not a MetaImage header: a line is not 'Key = Value'"},
         {"in_short_slices.mhd", "", EXIT_INPUT,
