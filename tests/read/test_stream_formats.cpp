@@ -8,6 +8,7 @@
 #include "support/temp_dir.h"
 
 #include "vdbmesh/read/stream_scan.h"
+#include "vdbmesh/util/errors.h"
 
 #include <gtest/gtest.h>
 #include <itkGDCMImageIO.h>
@@ -290,6 +291,18 @@ TEST(StreamFormats, DicomSeriesMatchesTheWholeSeriesRead)
     TempDir dir;
     writeDicomSeries(dir.path() / "series", 51);
     expectEveryCaseStreams({{"series", 250}}, dir);
+    // The series chosen by its number or UID streams as the default choice does.
+    const PrepareParams params = cleanUpVariants(250)[0];
+    ReadOptions byNumber, byUid, missing;
+    byNumber.seriesUid = "1";
+    byUid.seriesUid = "1.2.826.0.1.3680043.2.1125.2";
+    missing.seriesUid = "2";
+    const StreamedScan chosen = streamScan(dir.file("series"), params, {}, byNumber);
+    const StreamedScan named = streamScan(dir.file("series"), params, {}, byUid);
+    const StreamedScan first = streamScan(dir.file("series"), params);
+    EXPECT_EQ(chosen.scan.grid->activeVoxelCount(), first.scan.grid->activeVoxelCount());
+    EXPECT_EQ(named.description, first.description);
+    EXPECT_THROW(streamScan(dir.file("series"), params, {}, missing), InputError);
     writeMultiFrameDicom(dir.path() / "frames", 52);
     expectStreamMatchesDense(dir.file("frames"), cleanUpVariants(250)[0], "multi-frame file",
         /*bySlices=*/false);
