@@ -97,8 +97,11 @@ readMetaImageHeader(const std::string& path)
         // A control character makes MetaIO read the line otherwise than this does: a line
         // "\0MET_SHORT" was skipped here as blank, and MetaIO then took its data from another
         // offset (a fuzz finding, by streamed and whole reads that differed).
-        if (std::any_of(line.begin(), line.end(),
-                [](unsigned char c) { return c < 0x20 && c != '\t' && c != '\r'; })) {
+        // (A carriage return only ends a line: "= \r\r LOCAL" was LOCAL here and a file name
+        // to MetaIO, which leaked on it: a fuzz finding.)
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (std::any_of(
+                line.begin(), line.end(), [](unsigned char c) { return c < 0x20 && c != '\t'; })) {
             throw InputError(
                 path + ": is not a MetaImage header: a line holds a control character");
         }

@@ -135,7 +135,8 @@ readNiftiLayout(const std::string& path, gzFile f)
     }
     const float voxOffset = getFloat(108);
     if (ndim < 1 || ndim > 7) return std::nullopt;  // ITK refuses the header
-    if (voxels > std::numeric_limits<std::uint64_t>::max() / 16 || !(voxOffset < 0x1p62f)) {
+    // niftilib converts vox_offset to an int: 2^31 or more is undefined there.
+    if (voxels > std::numeric_limits<std::uint64_t>::max() / 16 || !(voxOffset < 0x1p31f)) {
         throw InputError(path + ": the header's dimensions or data offset are impossibly large");
     }
     // ITK sizes its buffer by the datatype (bitpix only when the datatype is unknown to us):
@@ -153,8 +154,11 @@ readNiftiLayout(const std::string& path, gzFile f)
     layout.voxels = voxels;
     layout.datatype = datatype;
     layout.voxelBytes = voxelBytes;
-    // A single-file NIfTI-1 has its data at vox_offset, at least 352 (readers treat less so).
-    layout.dataOffset = std::uint64_t(std::max(voxOffset, 352.0f));
+    // Where niftilib (inside ITK) reads the data of a single file: vox_offset truncated to an
+    // int, and at least the header's 348 bytes. (The standard says at least 352; taking 352
+    // here read 4 bytes later than ITK when vox_offset is below: a fuzz finding, the streamed
+    // read differed from the whole one.)
+    layout.dataOffset = std::uint64_t(std::max<std::int64_t>(std::int64_t(voxOffset), 348));
     layout.sclSlope = getFloat(112);
     layout.sclInter = getFloat(116);
     layout.rank = ndim;

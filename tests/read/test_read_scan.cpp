@@ -479,6 +479,11 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         std::ofstream(dir.file("in_text_voxels.mha"))
             << "ObjectType = Image\nNDims = 3\nBinaryData = False\nDimSize = 2 2 2\n"
                "ElementType = MET_SHORT\nElementDataFile = LOCAL\n1 2 3 4 5 6 7 x\n";
+        // Carriage returns inside a line: LOCAL here, a file name to MetaIO (which leaked).
+        std::ofstream(dir.file("in_cr_in_line.mha"), std::ios::binary)
+            << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
+               "ElementDataFile =\r\r LOCAL\n"
+            << std::string(16, '\0');
         std::ofstream(dir.file("in_unknown_type.mha"))
             << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_FOO\n"
                "ElementDataFile = LOCAL\n"
@@ -588,6 +593,7 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_key_twice.mha", "", EXIT_INPUT, "is not a MetaImage header: DimSize is given twice"},
         {"in_unknown_type.mha", "", EXIT_INPUT, "ElementType MET_FOO is not a MetaIO type"},
         {"in_nul_line.mha", "", EXIT_INPUT, "a line holds a control character"},
+        {"in_cr_in_line.mha", "", EXIT_INPUT, "a line holds a control character"},
         {"in_text_voxels.mha", "", EXIT_INPUT, "its voxels are text (BinaryData = False)"},
         {"in_long_key.mha", "", EXIT_INPUT,
             "is not a MetaImage header: a line is not 'Key = Value'"},

@@ -70,6 +70,23 @@ TEST(StreamScan, MatchesTheWholeImageReadOnRandomScansOfEveryVoxelType)
     }
 }
 
+TEST(StreamScan, ADataOffsetBelowTheHeaderIsReadWhereNiftilibReadsIt)
+{
+    // niftilib reads a single file's data from vox_offset, truncated, but at least byte 348; the
+    // slice reader took 352 (a fuzz finding: the two reads differed by one voxel's shift).
+    TempDir dir;
+    const std::string path = dir.file("offset.nii");
+    writeRandomScan<float>(path, {21, 17, 19}, 5, 1, 0);
+    for (const float offset : {0.0f, 348.5f}) {
+        std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(108);  // vox_offset
+        f.write(reinterpret_cast<const char*>(&offset), 4);
+        f.close();
+        expectStreamMatchesDense(
+            path, cleanUpVariants(250)[0], "vox_offset " + std::to_string(offset));
+    }
+}
+
 TEST(StreamScan, SeedsChooseTheSameComponents)
 {
     TempDir dir;
