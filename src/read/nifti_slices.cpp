@@ -59,10 +59,14 @@ NiftiSliceReader::NiftiSliceReader(const std::string& path)
     const auto layout = readNiftiLayout(path, file_.get());
     if (!layout) return;  // left to ITK, which refuses it
     layout_ = *layout;
-    // ITK rescales when the slope is not 0 and the pair is not (1, 0) (NiftiImageIO::MustRescale).
+    // As ITK's NiftiImageIO: a slope under double's epsilon (0 among them) is taken as 1, the
+    // intercept kept; it rescales when the pair is then not (1, 0) (MustRescale). (A slope of
+    // 1e-44 with intercept 1 was read unscaled here and +1 by ITK: a fuzz finding.)
     const double eps = std::numeric_limits<double>::epsilon();
-    const double slope = layout_.sclSlope, inter = layout_.sclInter;
-    rescale_ = std::abs(slope) > eps && (std::abs(slope - 1.0) > eps || std::abs(inter) > eps);
+    slope_ = std::abs(double(layout_.sclSlope)) < eps ? 1.0 : double(layout_.sclSlope);
+    inter_ = layout_.sclInter;
+    const double slope = slope_, inter = inter_;
+    rescale_ = std::abs(slope - 1.0) > eps || std::abs(inter) > eps;
     bool exact = false;
     convertible_ = knownType(layout_.datatype, exact) && (!rescale_ || exact) &&
         std::isfinite(slope) && std::isfinite(inter) &&
@@ -102,7 +106,7 @@ NiftiSliceReader::readSlice(float* out)
         throw InputError(m.str());
     }
     const bool sw = layout_.swapped;
-    const double slope = layout_.sclSlope, inter = layout_.sclInter;
+    const double slope = slope_, inter = inter_;
     switch (asIs ? 0 : layout_.datatype) {
         case 0:
             break;

@@ -37,6 +37,7 @@ private:
     NiftiLayout layout_;
     bool convertible_ = false;
     bool rescale_ = false;
+    double slope_ = 1, inter_ = 0;  ///< as ITK applies them
     int nextSlice_ = 0;
     std::vector<unsigned char> raw_;
 };

@@ -87,6 +87,24 @@ TEST(StreamScan, ADataOffsetBelowTheHeaderIsReadWhereNiftilibReadsIt)
     }
 }
 
+TEST(StreamScan, ASlopeOfZeroIsOneWithItsIntercept)
+{
+    // ITK's NiftiImageIO takes a slope under double's epsilon as 1 and keeps the intercept; the
+    // slice reader left such voxels unscaled (a fuzz finding: a slope of 1e-44, intercept 1).
+    TempDir dir;
+    const std::string path = dir.file("slope.nii");
+    for (const float slope : {0.0f, 1e-30f}) {
+        writeRandomScan<short>(path, {21, 17, 19}, 6, 1, 0);
+        std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+        const float inter = 300;
+        f.seekp(112);  // scl_slope, scl_inter
+        f.write(reinterpret_cast<const char*>(&slope), 4);
+        f.write(reinterpret_cast<const char*>(&inter), 4);
+        f.close();
+        expectStreamMatchesDense(path, cleanUpVariants(550)[0], "slope " + std::to_string(slope));
+    }
+}
+
 TEST(StreamScan, SeedsChooseTheSameComponents)
 {
     TempDir dir;
