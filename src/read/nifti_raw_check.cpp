@@ -135,8 +135,9 @@ readNiftiLayout(const std::string& path, gzFile f)
     }
     const float voxOffset = getFloat(108);
     if (ndim < 1 || ndim > 7) return std::nullopt;  // ITK refuses the header
-    // niftilib converts vox_offset to an int: 2^31 or more is undefined there.
-    if (voxels > std::numeric_limits<std::uint64_t>::max() / 16 || !(voxOffset < 0x1p31f)) {
+    // niftilib converts vox_offset to an int: beyond +-2^31 that is undefined (here too).
+    if (voxels > std::numeric_limits<std::uint64_t>::max() / 16 ||
+        !(voxOffset < 0x1p31f && voxOffset > -0x1p31f)) {
         throw InputError(path + ": the header's dimensions or data offset are impossibly large");
     }
     // ITK sizes its buffer by the datatype (bitpix only when the datatype is unknown to us):

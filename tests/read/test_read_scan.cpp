@@ -424,6 +424,10 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
     fs::copy_file(dir.file("in_good.nii"), dir.file("in_far_offset.nii"));
     const float farOffset = 1e30f;
     patchFile(dir.file("in_far_offset.nii"), 108, &farOffset, 4);
+    // And -6.5e37: its conversion to an integer offset was undefined (fuzz finding, UBSan).
+    fs::copy_file(dir.file("in_good.nii"), dir.file("in_negative_offset.nii"));
+    const float negativeOffset = -6.5e37f;
+    patchFile(dir.file("in_negative_offset.nii"), 108, &negativeOffset, 4);
     // Float data (datatype 16) with bitpix (byte 72) 1 and dims that fit in memory but not in
     // the file: sized by bitpix (0 bytes a voxel) the data looked present, and ITK allocated by
     // the datatype before finding it short (fuzz finding).
@@ -576,6 +580,7 @@ TEST(ScanInput, BrokenInputFailsClearlyWithBoundedMemory)
         {"in_zero_spacing.nii", "", EXIT_INPUT, "spacing"},
         {"in_nan_spacing.nii", "", EXIT_INPUT, "spacing"},
         {"in_far_offset.nii", "", EXIT_INPUT, "impossibly large"},
+        {"in_negative_offset.nii", "", EXIT_INPUT, "impossibly large"},
         {"in_no_magic.nii", "", EXIT_INPUT, "lacks the magic 'n+1'"},
         {"in_nifti2.nii", "", EXIT_INPUT, "is a NIfTI-2 file"},
         {"in_nan_sform.nii", "", EXIT_INPUT, "orientation"},
