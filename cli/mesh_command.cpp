@@ -368,8 +368,8 @@ addInputOptions(CLI::App* cmd, MeshOptions& opt)
     cmd->add_option("--label-names", p.prepare.labelNamesFile,
         "Table of label names, \"NUMBER NAME\" per line");
     cmd->add_flag("--no-streaming", opt.noStreaming,
-        "Read a NIfTI file whole before meshing, as other formats are, instead of slice by slice "
-        "(same mesh, more memory)");
+        "Read the scan whole before meshing instead of slice by slice (same mesh, more "
+        "memory)");
 }
 
 void

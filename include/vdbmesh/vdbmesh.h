@@ -79,8 +79,8 @@ struct PipelineParams
         std::string series;
         /// DICOM: interpolate uneven or gapped slices onto a uniform grid at the median spacing.
         bool resampleSlices = false;
-        /// A NIfTI file with no step that needs the whole image is read slice by slice into the
-        /// grid (same mesh, less memory); false reads it whole, as other formats are.
+        /// A scan with no step that needs the whole image is read slice by slice into the grid
+        /// (same mesh, less memory; stream_scan.h); false reads it whole.
         bool streaming = true;
     } read;
 

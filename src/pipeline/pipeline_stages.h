@@ -22,8 +22,8 @@ struct Field
     std::vector<std::int32_t> gridLabels;
 };
 
-/// @brief The scan at `path` as the field to mesh: a .vdb as it is, a NIfTI file slice by slice
-/// where nothing needs the whole image, anything else through prepareImage().
+/// @brief The scan at `path` as the field to mesh: a .vdb as it is, any other scan slice by
+/// slice where nothing needs the whole image (stream_scan.h), else through prepareImage().
 Field readField(const std::string& path, const PipelineParams& params, const Progress& progress,
     PipelineResult& result);
 

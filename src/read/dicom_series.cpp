@@ -244,7 +244,8 @@ chooseSeries(const std::string& dir, const std::string& uid, bool resample)
 }
 
 // The slices of a series of single-frame files, one file at a time, each read as ITK's series
-// reader reads it (an ImageFileReader of the output's type through GDCMImageIO).
+// reader reads it (an ImageFileReader of the output's type through GDCMImageIO); their pixel
+// data checked beforehand (openDicomSlices).
 class DicomFileSlices : public detail::SliceSource
 {
 public:
@@ -255,7 +256,6 @@ public:
     void readSlice(float* out) override
     {
         const std::string& file = series_.series.files[next_++];
-        detail::checkDicomPixelData(file);
         auto reader = itk::ImageFileReader<FloatImage>::New();
         reader->SetImageIO(itk::GDCMImageIO::New());
         reader->SetFileName(file);
@@ -333,6 +333,10 @@ openDicomSlices(const std::string& dir, const std::string& uid, std::size_t held
     }
     const std::size_t slice = std::size_t(series.columns) * std::size_t(series.rows);
     requireMemoryFor(dir, slice * std::min(heldSlices, series.files.size()));
+    // Every file's pixel data checked before any is decoded, as readDicomSeries() does: a file
+    // cut short fails at once, not after the slices before it are read (and their decoder's
+    // memory taken).
+    for (const auto& file : series.files) detail::checkDicomPixelData(file);
     // The geometry of readDicomSeries(): its series reader's, from the files' headers alone.
     auto reader = itk::ImageSeriesReader<FloatImage>::New();
     reader->SetImageIO(itk::GDCMImageIO::New());
