@@ -123,6 +123,7 @@ add_library(vdbmesh_core STATIC
   src/improve/corner_warp.cpp
   src/improve/improve_mesh.cpp
   src/improve/hex_split.cpp
+  src/improve/node_colours.cpp
   src/improve/node_relax.cpp
   src/improve/surface_index.cpp
   src/improve/warp_merge.cpp
@@ -173,13 +174,15 @@ if(VDBMESH_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(VDBMESH_KERNEL_INLINING -mllvm -inline-threshold=2000)
   set_source_files_properties(
     src/mesh/boundary_faces.cpp src/prepare/voxel_components.cpp src/improve/corner_warp.cpp src/quality/element_quality.cpp
-    src/fe/fe_sets.cpp src/improve/hex_split.cpp src/improve/node_relax.cpp src/mesh/mesh_components.cpp
+    src/fe/fe_sets.cpp src/improve/hex_split.cpp src/improve/node_relax.cpp src/improve/node_colours.cpp src/mesh/mesh_components.cpp
     src/mesh/mesh_elements.cpp src/fe/quadratic_mesh.cpp src/improve/surface_index.cpp src/improve/warp_merge.cpp
     src/tables/cell_boundary.cpp src/tables/cell_table_generator.cpp
     src/tables/exact_cell_geometry.cpp src/tables/front_search.cpp
     PROPERTIES COMPILE_OPTIONS "${VDBMESH_KERNEL_INLINING}")
 endif()
-target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic ${VDBMESH_FUZZ_COVERAGE})
+# No fused multiply-adds, whatever a toolchain's default: the node positions and every decision
+# made from a measure must be the same bits on every machine of a cluster (docs/design.md §9).
+target_compile_options(vdbmesh_core PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off ${VDBMESH_FUZZ_COVERAGE})
 target_compile_definitions(vdbmesh_core PUBLIC VDBMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vdbmesh_core PUBLIC OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json PRIVATE ${ITK_LIBRARIES} OpenSSL::Crypto ZLIB::ZLIB)
 

@@ -1,6 +1,8 @@
 // Candidates, passes and clean-up of the warp; the move and its checks are warp_merge.cpp's.
 #include "vdbmesh/improve/corner_warp.h"
 
+#include "improve/coloured_passes.h"
+#include "improve/node_colours.h"
 #include "improve/surface_index.h"
 #include "improve/warp_merge.h"
 
@@ -74,7 +76,7 @@ struct Candidate
 
 // Drops the emptied tets and the merged nodes, keeping the order of the rest.
 void
-compact(VolumeMesh& mesh, const std::vector<bool>& removedNode)
+compact(VolumeMesh& mesh, const std::vector<bool>& removedNode, std::vector<std::uint8_t>* colours)
 {
     const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
     const bool labelled = !mesh.elementLabel.empty();
@@ -108,9 +110,11 @@ compact(VolumeMesh& mesh, const std::vector<bool>& removedNode)
             continue;
         }
         std::copy_n(&mesh.nodes[3 * v], 3, &mesh.nodes[3 * std::size_t(next)]);
+        if (colours) (*colours)[next] = (*colours)[v];
         newId[v] = next++;
     }
     mesh.nodes.resize(3 * std::size_t(next));
+    if (colours) colours->resize(next);
     for (auto* ids : {&mesh.hexes, &mesh.tets, &mesh.pyramids}) {
         for (std::uint32_t& v : *ids) v = newId[v];
     }
@@ -123,8 +127,10 @@ compact(VolumeMesh& mesh, const std::vector<bool>& removedNode)
 constexpr double kAbsorbLevels[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.0};
 
 // One pass over the candidates, nearest node first (then by lattice point); returns the moves.
+// A target takes its lattice point's colour (coloured_passes.h).
 std::uint64_t
-warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& report)
+warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& report,
+    std::vector<std::uint8_t>* colours)
 {
     detail::MeshElements elements(mesh);
     const std::vector<EdgeEnd> ends = edgeEnds(elements, params.geometry);
@@ -168,6 +174,7 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
                     !detail::tryMerge(elements, stars, surface, removed, merged, target))
                     continue;
                 touched[target] = true;
+                if (colours) (*colours)[target] = detail::mergedNodeColour(cand.point);
                 for (std::uint32_t m : merged) touched[m] = removed[m] = true;
                 ++moves;
                 done = true;
@@ -176,7 +183,7 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
         }
     }
     const std::uint64_t tetsBefore = mesh.tetCount();
-    compact(mesh, removed);
+    compact(mesh, removed, colours);
     report.candidates += candidates.size();
     report.moves += moves;
     report.removedTets += tetsBefore - mesh.tetCount();
@@ -194,17 +201,34 @@ checkWarpAlpha(double alpha)
     }
 }
 
+namespace {
+
 CornerWarpReport
-warpCornersOntoSurface(VolumeMesh& mesh, const CornerWarpParams& params)
+warpCorners(VolumeMesh& mesh, const CornerWarpParams& params, std::vector<std::uint8_t>* colours)
 {
     checkWarpAlpha(params.alpha);
     if (mesh.quadratic()) throw std::invalid_argument("cannot warp a quadratic mesh");
     CornerWarpReport report;
     for (int pass = 0; params.alpha > 0.0 && pass < kWarpPasses; ++pass) {
         ++report.passes;
-        if (warpPass(mesh, params, report) == 0) break;
+        if (warpPass(mesh, params, report, colours) == 0) break;
     }
     return report;
+}
+
+}  // namespace
+
+CornerWarpReport
+warpCornersOntoSurface(VolumeMesh& mesh, const CornerWarpParams& params)
+{
+    return warpCorners(mesh, params, nullptr);
+}
+
+CornerWarpReport
+detail::warpCornersOntoSurface(
+    VolumeMesh& mesh, const CornerWarpParams& params, std::vector<std::uint8_t>& colours)
+{
+    return warpCorners(mesh, params, &colours);
 }
 
 }  // namespace vdbmesh

@@ -1,6 +1,8 @@
 #include "vdbmesh/improve/improve_mesh.h"
 
+#include "improve/coloured_passes.h"
 #include "improve/hex_split.h"
+#include "improve/node_colours.h"
 
 #include "vdbmesh/util/errors.h"
 
@@ -42,12 +44,16 @@ improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
         progress.start(Stage::SPLIT);
         splitHexes = detail::splitHexesAtWarningCorners(mesh, geometry);
     }
+    // The relaxation's colours are found before the warp moves any node (coloured_passes.h).
+    std::vector<std::uint8_t> colours;
+    if (passes > 0) colours = detail::latticeColours(mesh, geometry);
     if (params.warpAlpha > 0.0) {
         progress.start(Stage::WARP);
         CornerWarpParams warp;
         warp.alpha = params.warpAlpha;
         warp.geometry = geometry;
-        report.warp = warpCornersOntoSurface(mesh, warp);
+        report.warp = passes > 0 ? detail::warpCornersOntoSurface(mesh, warp, colours)
+                                 : warpCornersOntoSurface(mesh, warp);
     }
     if (beforeRelax) beforeRelax(mesh);
     if (passes > 0) {
@@ -59,7 +65,7 @@ improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
         relax.geometry = geometry;
         relax.boundaryShift = params.relaxShift;
         relax.progress.cancel = progress.cancel;
-        report.relax = relaxNodes(mesh, relax);
+        report.relax = detail::relaxNodes(mesh, relax, colours);
         report.relax.splitHexes += splitHexes;
     }
     return report;

@@ -2,7 +2,9 @@
 // and the local search for a better position.
 #include "vdbmesh/improve/node_relax.h"
 
+#include "improve/coloured_passes.h"
 #include "improve/hex_split.h"
+#include "improve/node_colours.h"
 #include "improve/surface_index.h"
 #include "mesh/face_key.h"
 #include "mesh/mesh_elements.h"
@@ -13,6 +15,7 @@
 #include "vdbmesh/util/errors.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -28,6 +31,8 @@ namespace {
 
 using detail::MeshElements;
 using detail::NodeElements;
+using detail::SurfaceIndex;
+using detail::SurfaceTriangle;
 
 struct StarScore
 {
@@ -176,21 +181,48 @@ along(const Vec3& from, const Vec3& to, double t)
         from[2] + t * (to[2] - from[2])};
 }
 
-// Where a node may go: anywhere (interior nodes), or within `radius` of `anchor` (boundary
-// nodes, held near the SDF-1 surface).
+// Where a node may go: anywhere (interior nodes), or within `radius` of `anchor` and within
+// kLeashBox voxels of it along every index axis (boundary nodes, held near the SDF-1
+// surface). The box keeps a boundary node inside its own star's cells however anisotropic the
+// voxels, which the colours' argument needs (node_colours.h): for voxels that are about
+// cubes the sphere lies inside the box.
+constexpr double kLeashBox = 0.25;
+
 struct Leash
 {
     Vec3 anchor{};
     double radius = std::numeric_limits<double>::infinity();
+    const ScanGeometry* geometry = nullptr;  // with a finite radius
+    Vec3 anchorIndex{};
+
+    Leash() = default;
+    Leash(const Vec3& at, double r, const ScanGeometry& g)
+        : anchor(at), radius(r), geometry(&g), anchorIndex(g.worldToIndex(at))
+    {}
 
     bool holds(const Vec3& p) const
     {
-        return std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]) <= radius;
+        if (!(std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]) <= radius))
+            return false;
+        if (!geometry) return true;
+        const Vec3 q = geometry->worldToIndex(p);
+        for (int a = 0; a < 3; ++a) {
+            if (!(std::abs(q[std::size_t(a)] - anchorIndex[std::size_t(a)]) <= kLeashBox))
+                return false;
+        }
+        return true;
     }
     Vec3 clamp(const Vec3& p) const
     {
         const double d = std::hypot(p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]);
-        return d <= radius ? p : along(anchor, p, radius / d);
+        const Vec3 inSphere = d <= radius ? p : along(anchor, p, radius / d);
+        if (!geometry || holds(inSphere)) return inSphere;
+        Vec3 q = geometry->worldToIndex(inSphere);
+        for (int a = 0; a < 3; ++a) {
+            const double c = anchorIndex[std::size_t(a)];
+            q[std::size_t(a)] = std::clamp(q[std::size_t(a)], c - kLeashBox, c + kLeashBox);
+        }
+        return geometry->indexToWorld(q[0], q[1], q[2]);
     }
 };
 
@@ -304,16 +336,18 @@ checkRelaxShift(double shiftVoxels)
     }
 }
 
+namespace detail {
+
 NodeRelaxReport
-relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params)
+relaxNodes(
+    VolumeMesh& mesh, const NodeRelaxParams& params, const std::vector<std::uint8_t>& colours)
 {
     checkRelaxPasses(params.passes);
     checkRelaxShift(params.boundaryShift);
     if (mesh.quadratic()) throw std::invalid_argument("cannot relax a quadratic mesh");
     NodeRelaxReport report;
     if (params.passes == 0) return report;
-    if (params.splitHexes)
-        report.splitHexes = detail::splitHexesAtWarningCorners(mesh, params.geometry);
+    if (params.splitHexes) report.splitHexes = splitHexesAtWarningCorners(mesh, params.geometry);
     const MeshElements elements(mesh);
     const NodeElements stars(elements);
     // Which tets are warning elements, kept up to date as nodes move: most nodes have none
@@ -332,7 +366,9 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params)
     // part of the boundary (surface_index.h): the anchors are where they start.
     const bool boundary = params.boundaryShift > 0.0;
     const std::uint64_t firstEdge = mesh.cornerNodes, lastEdge = mesh.cornerNodes + mesh.edgeNodes;
-    std::optional<detail::SurfaceIndex> surface;
+    const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;
+    const ColourClasses classes = colourClasses(mesh, colours, last);
+    std::optional<SurfaceIndex> surface;
     std::vector<Vec3> anchors;
     double radius = 0.0;
     if (boundary) {
@@ -342,48 +378,102 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params)
         const auto& h = params.geometry.spacing;
         radius = params.boundaryShift * std::cbrt(std::abs(h[0] * h[1] * h[2]));
     }
+
+    // What one node of a colour would do, judged against the state before its colour.
+    struct Proposal
+    {
+        bool candidate = false;
+        bool move = false;
+        Vec3 to{};
+    };
+    struct Scratch
+    {
+        Star star;
+        std::vector<SurfaceTriangle> fan;
+    };
+    tbb::enumerable_thread_specific<Scratch> scratch;
+    const auto propose = [&](std::uint32_t v, Scratch& s) {
+        Proposal p;
+        bool near = false;
+        for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1] && !near; ++j) {
+            near = elements.isTet(stars.elements[j]) && warning[stars.elements[j] - hexes];
+        }
+        const bool onBoundary = v >= firstEdge;
+        if (!near || !movableStar(elements, stars, v, s.star, onBoundary ? &s.fan : nullptr))
+            return p;
+        p.candidate = true;
+        const Leash leash =
+            onBoundary ? Leash(anchors[v - firstEdge], radius, params.geometry) : Leash();
+        const std::optional<Vec3> to = betterPosition(elements, s.star, v, leash);
+        if (!to) return p;
+        if (onBoundary) {
+            const auto holdsV = [v](const SurfaceTriangle& t) {
+                return t[0] == v || t[1] == v || t[2] == v;
+            };
+            const SurfaceIndex::MovedNode moved{v, *to};
+            if (surface->crosses(s.fan, holdsV, &moved)) return p;
+        }
+        p.move = true;
+        p.to = *to;
+        return p;
+    };
+
+    std::vector<Proposal> proposals;
+    std::vector<std::uint32_t> moved;
+    std::vector<SurfaceTriangle> fan;
     Star star;
-    std::vector<detail::SurfaceTriangle> fan;
     for (int pass = 0; pass < params.passes; ++pass) {
-        params.progress.checkCancel();
         ++report.passes;
         std::uint64_t moves = 0;
-        const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;
-        for (std::uint64_t node = 0; node < last; ++node) {
-            const auto v = std::uint32_t(node);
-            bool near = false;
-            for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1] && !near; ++j) {
-                near = elements.isTet(stars.elements[j]) && warning[stars.elements[j] - hexes];
-            }
-            const bool onBoundary = node >= firstEdge;
-            if (!near || !movableStar(elements, stars, v, star, onBoundary ? &fan : nullptr))
-                continue;
-            ++report.candidates;
-            const Leash leash = onBoundary ? Leash{anchors[node - firstEdge], radius} : Leash{};
-            const std::optional<Vec3> to = betterPosition(elements, star, v, leash);
-            if (!to) continue;
-            if (onBoundary) {
-                const Vec3 from = elements.position(v);
-                elements.setPosition(v, *to);
-                const auto holdsV = [v](const detail::SurfaceTriangle& t) {
-                    return t[0] == v || t[1] == v || t[2] == v;
-                };
-                if (surface->crosses(fan, holdsV)) {
-                    elements.setPosition(v, from);
-                    continue;
+        for (int c = 0; c < kNodeColours; ++c) {
+            params.progress.checkCancel();
+            const std::uint32_t* nodes = classes.nodes.data() + classes.first[std::size_t(c)];
+            const std::size_t count =
+                classes.first[std::size_t(c) + 1] - classes.first[std::size_t(c)];
+            proposals.assign(count, Proposal{});
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 256),
+                [&](const tbb::blocked_range<std::size_t>& r) {
+                    Scratch& s = scratch.local();
+                    for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        proposals[i] = propose(nodes[i], s);
+                });
+            // The colour's moves, in id order; then its tets' warning flags (its stars share no
+            // tet) and the moved boundary triangles, before the next colour looks at them.
+            moved.clear();
+            for (std::size_t i = 0; i < count; ++i) {
+                report.candidates += proposals[i].candidate;
+                if (!proposals[i].move) continue;
+                const std::uint32_t v = nodes[i];
+                elements.setPosition(v, proposals[i].to);
+                moved.push_back(v);
+                if (v >= firstEdge) {
+                    movableStar(elements, stars, v, star, &fan);
+                    for (const auto& t : fan) surface->add(t);  // indexed where they are now
+                    ++report.boundaryMoves;
                 }
-                for (const auto& t : fan) surface->add(t);  // indexed where they are now
-                ++report.boundaryMoves;
-            } else {
-                elements.setPosition(v, *to);
             }
-            ++moves;
-            for (std::uint64_t e : star.tets) flag(e);
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, moved.size(), 16),
+                [&](const tbb::blocked_range<std::size_t>& r) {
+                    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        const std::uint32_t v = moved[i];
+                        for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j)
+                            flag(stars.elements[j]);
+                    }
+                });
+            moves += moved.size();
         }
         report.moves += moves;
         if (moves == 0) break;
     }
     return report;
+}
+
+}  // namespace detail
+
+NodeRelaxReport
+relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params)
+{
+    return detail::relaxNodes(mesh, params, detail::latticeColours(mesh, params.geometry));
 }
 
 }  // namespace vdbmesh

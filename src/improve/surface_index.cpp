@@ -174,13 +174,13 @@ SurfaceIndex::position(std::uint32_t v) const
     return {mMesh.nodes[3 * v], mMesh.nodes[3 * v + 1], mMesh.nodes[3 * v + 2]};
 }
 
-template<typename Fn>
+template<typename At, typename Fn>
 void
-SurfaceIndex::forEachCell(const SurfaceTriangle& t, Fn&& fn) const
+SurfaceIndex::forEachCell(const SurfaceTriangle& t, const At& at, Fn&& fn) const
 {
     std::array<std::int64_t, 3> lo{}, hi{};
     for (int i = 0; i < 3; ++i) {
-        const auto q = mGeometry.worldToIndex(position(t[std::size_t(i)]));
+        const auto q = mGeometry.worldToIndex(at(t[std::size_t(i)]));
         for (int a = 0; a < 3; ++a) {
             // A point on a cell face belongs to both cells: widen by a little.
             const std::int64_t l = std::int64_t(std::floor(q[a] - 1e-6)),
@@ -200,14 +200,18 @@ SurfaceIndex::add(const SurfaceTriangle& t)
 {
     const std::uint32_t id = std::uint32_t(mTriangles.size());
     mTriangles.push_back(t);
-    forEachCell(t, [&](std::uint64_t key) { mCells[key].push_back(id); });
+    forEachCell(
+        t, [this](std::uint32_t v) { return position(v); },
+        [&](std::uint64_t key) { mCells[key].push_back(id); });
 }
 
 bool
 SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
-    const std::function<bool(const SurfaceTriangle&)>& stale) const
+    const std::function<bool(const SurfaceTriangle&)>& stale, const MovedNode* moved) const
 {
-    const auto at = [this](std::uint32_t v) { return position(v); };
+    const auto at = [this, moved](std::uint32_t v) {
+        return moved && v == moved->node ? moved->to : position(v);
+    };
     for (std::size_t i = 0; i < fan.size(); ++i) {
         for (std::size_t j = i + 1; j < fan.size(); ++j) {
             if (meet(fan[i], fan[j], at)) return true;
@@ -219,9 +223,9 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
         P lo, hi;
     };
     auto boxOf = [&](const SurfaceTriangle& t) {
-        Box b{position(t[0]), position(t[0])};
+        Box b{at(t[0]), at(t[0])};
         for (int i = 1; i < 3; ++i) {
-            const P p = position(t[std::size_t(i)]);
+            const P p = at(t[std::size_t(i)]);
             for (int a = 0; a < 3; ++a) {
                 b.lo[a] = std::min(b.lo[a], p[a]);
                 b.hi[a] = std::max(b.hi[a], p[a]);
@@ -242,16 +246,16 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
     };
     std::vector<Box> fanBoxes;
     for (const auto& t : fan) fanBoxes.push_back(boxOf(t));
-    ++mVisit;
-    if (mSeen.size() < mTriangles.size()) mSeen.resize(mTriangles.size(), 0);
+    // The triangles tested so far: a fan's cells hold a few dozen.
+    std::vector<std::uint32_t> seen;
     bool found = false;
     for (const auto& t : fan) {
-        forEachCell(t, [&](std::uint64_t key) {
+        forEachCell(t, at, [&](std::uint64_t key) {
             const auto it = mCells.find(key);
             if (found || it == mCells.end()) return;
             for (std::uint32_t id : it->second) {
-                if (mSeen[id] == mVisit) continue;
-                mSeen[id] = mVisit;
+                if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
+                seen.push_back(id);
                 const SurfaceTriangle& other = mTriangles[id];
                 if (stale(other)) continue;
                 const Box box = boxOf(other);

@@ -26,24 +26,32 @@ public:
     /// Registers a triangle created by a warp.
     void add(const SurfaceTriangle& t);
 
+    /// A node taken to be at `to` rather than where the mesh has it.
+    struct MovedNode
+    {
+        std::uint32_t node;
+        std::array<double, 3> to;
+    };
+
     /// Whether some triangle of `fan` meets a registered triangle, or another triangle of
     /// `fan`, anywhere but at the vertices and edges they share. Registered triangles for which
-    /// `stale` is true (they hold a node that a warp removed or moved) are skipped.
+    /// `stale` is true (they hold a node that a warp removed or moved) are skipped. With
+    /// `moved`, that node is taken to be where it says. Reads only: queries may run at the
+    /// same time on several threads as long as nothing is added or moved meanwhile.
     bool crosses(const std::vector<SurfaceTriangle>& fan,
-        const std::function<bool(const SurfaceTriangle&)>& stale) const;
+        const std::function<bool(const SurfaceTriangle&)>& stale,
+        const MovedNode* moved = nullptr) const;
 
 private:
     std::array<double, 3> position(std::uint32_t v) const;
-    template<typename Fn>
-    void forEachCell(const SurfaceTriangle& t, Fn&& fn) const;
+    template<typename At, typename Fn>
+    void forEachCell(const SurfaceTriangle& t, const At& at, Fn&& fn) const;
 
     const VolumeMesh& mMesh;
     ScanGeometry mGeometry;
     std::vector<SurfaceTriangle> mTriangles;
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>>
-        mCells;                                // lattice cell -> triangles
-    mutable std::vector<std::uint32_t> mSeen;  // per triangle: the last query that tested it
-    mutable std::uint32_t mVisit = 0;
+        mCells;  // lattice cell -> triangles
 };
 
 /// @brief Whether triangles `a` and `b` (node ids, positions from `at`) meet anywhere but at

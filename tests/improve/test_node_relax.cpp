@@ -243,15 +243,19 @@ TEST(NodeRelax, OutputIsByteIdenticalForAnyThreadCount)
     p.dims = {64, 64, 64};
     p.noise = 40;
     const Scan scan = denseToScan(makePhantom(p));
-    for (ElementMode mode : {ElementMode::TET, ElementMode::HEX_TET}) {
-        MeshParams params;
-        params.iso = 150;
-        params.mode = mode;
-        ImproveParams improve;
-        improve.warpAlpha = 0.25;
-        improve.relaxPasses = 3;
-        expectSameBytesForAnyThreadCount(
-            scan, params, improve, dir.path().string(), elementModeName(mode));
+    // Every mode, with the default improvement and with the warp before it (whose merged
+    // nodes take their lattice points' colours).
+    for (ElementMode mode : kRelaxModes) {
+        for (const double warp : {0.0, 0.25}) {
+            MeshParams params;
+            params.iso = 150;
+            params.mode = mode;
+            ImproveParams improve;
+            improve.warpAlpha = warp;
+            improve.relaxPasses = 3;
+            expectSameBytesForAnyThreadCount(scan, params, improve, dir.path().string(),
+                std::string(elementModeName(mode)) + (warp > 0 ? " with the warp" : ""));
+        }
     }
 }
 

@@ -24,8 +24,16 @@
 ///   `boundaryShift` voxels of where it started (where SDF 1 put it), and a position is taken
 ///   only when the node's new boundary triangles meet no other boundary triangle
 ///   (surface_index.h).
-/// - Up to `passes` passes over the nodes in id order (lattice nodes, then edge nodes); a pass
-///   that moves nothing ends it.
+/// - Up to `passes` passes over the nodes; a pass that moves nothing ends it. A pass takes the
+///   nodes colour by colour (docs/design.md §9): a node's colour is its owning voxel's index
+///   mod 3 on each axis and its kind (lattice corner, edge along x, y, z), so two nodes of one
+///   colour share no element and their stars lie a whole cell apart. All nodes of a colour are
+///   judged at the same time against the positions the colours before left, on every thread;
+///   their moves, the warning flags of their tets and their new boundary triangles are then
+///   applied in id order before the next colour.
+/// - Boundary nodes stay inside their own star's cells: besides the distance, each stays
+///   within a quarter voxel of where it started along every index axis, which only binds for
+///   voxels far from cubes.
 ///
 /// Why the mesh stays valid: for an interior node, the star's outer faces (the node's link) do
 /// not move, and with every tet positive the number of tets over a point inside the link is
@@ -35,8 +43,10 @@
 /// which stays 1 inside and 0 outside as long as the boundary does not meet itself (the same
 /// argument as the warp's, corner_warp.h).
 ///
-/// Deterministic: nodes are visited in id order on one thread (only the first scoring of all
-/// tets is parallel, and each tet's score is its own).
+/// Deterministic for any number of threads: a node's move depends only on the positions before
+/// its colour, and what a colour changes is applied in one order. The colours are found from
+/// where the mesher put the nodes (node_colours.h); a mesh the warp changed is relaxed through
+/// improveMesh, which colours the nodes before the warp.
 #pragma once
 
 #include "vdbmesh/mesh/volume_mesh.h"
