@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <unordered_set>
 #include <vector>
 
 namespace vdbmesh {
@@ -127,10 +128,10 @@ compact(VolumeMesh& mesh, const std::vector<bool>& removedNode, std::vector<std:
 constexpr double kAbsorbLevels[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.0};
 
 // One pass over the candidates, nearest node first (then by lattice point); returns the moves.
-// A target takes its lattice point's colour (coloured_passes.h).
+// With `colours`, a target takes its lattice point's colour (coloured_passes.h, node_colours.h).
 std::uint64_t
 warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& report,
-    std::vector<std::uint8_t>* colours)
+    std::vector<std::uint8_t>* colours, std::unordered_set<std::uint64_t>* colouredPoints)
 {
     detail::MeshElements elements(mesh);
     const std::vector<EdgeEnd> ends = edgeEnds(elements, params.geometry);
@@ -174,7 +175,13 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
                     !detail::tryMerge(elements, stars, surface, removed, merged, target))
                     continue;
                 touched[target] = true;
-                if (colours) (*colours)[target] = detail::mergedNodeColour(cand.point);
+                if (colours && (*colours)[target] != detail::kFixedNode) {
+                    // A point lends its colour once: a second target there would share tets
+                    // with the first.
+                    (*colours)[target] = colouredPoints->insert(cand.point).second
+                        ? detail::mergedNodeColour(cand.point, *colours, merged, inside)
+                        : detail::kFixedNode;
+                }
                 for (std::uint32_t m : merged) touched[m] = removed[m] = true;
                 ++moves;
                 done = true;
@@ -209,9 +216,10 @@ warpCorners(VolumeMesh& mesh, const CornerWarpParams& params, std::vector<std::u
     checkWarpAlpha(params.alpha);
     if (mesh.quadratic()) throw std::invalid_argument("cannot warp a quadratic mesh");
     CornerWarpReport report;
+    std::unordered_set<std::uint64_t> colouredPoints;  // lattice points a target took the colour of
     for (int pass = 0; params.alpha > 0.0 && pass < kWarpPasses; ++pass) {
         ++report.passes;
-        if (warpPass(mesh, params, report, colours) == 0) break;
+        if (warpPass(mesh, params, report, colours, &colouredPoints) == 0) break;
     }
     return report;
 }

@@ -56,8 +56,12 @@ latticeColours(const VolumeMesh& mesh, const ScanGeometry& geometry)
 }
 
 std::uint8_t
-mergedNodeColour(std::uint64_t point)
+mergedNodeColour(std::uint64_t point, const std::vector<std::uint8_t>& colours,
+    const std::vector<std::uint32_t>& merged, bool withCorner)
 {
+    for (std::size_t i = withCorner ? 1 : 0; i < merged.size(); ++i) {
+        if (colours[merged[i]] % 4 == 0) return kFixedNode;  // a corner's colour, or fixed
+    }
     // latticePointKey's packing: 21 bits per axis, offset by 2^20.
     constexpr std::int64_t kOffset = std::int64_t(1) << 20;
     constexpr std::uint64_t kMask = (std::uint64_t(1) << 21) - 1;
@@ -77,7 +81,8 @@ colourClasses(const VolumeMesh& m, const std::vector<std::uint8_t>& colours, std
                 const std::uint32_t* n = &m.tets[4 * t];
                 for (int i = 0; i < 4; ++i) {
                     for (int j = i + 1; j < 4; ++j) {
-                        if (n[i] < nodeEnd && n[j] < nodeEnd && colours[n[i]] == colours[n[j]])
+                        if (n[i] < nodeEnd && n[j] < nodeEnd && colours[n[i]] < kNodeColours &&
+                            colours[n[i]] == colours[n[j]])
                             found = std::min(found, t);
                     }
                 }

@@ -26,8 +26,13 @@ constexpr std::uint8_t kFixedNode = kNodeColours;
 std::vector<std::uint8_t> latticeColours(const VolumeMesh& mesh, const ScanGeometry& geometry);
 
 /// @brief The colour a node takes when a warp merges the lattice point with key `point`
-/// (lattice_edge.h) into it: that point's corner colour, since its star is now the point's.
-std::uint8_t mergedNodeColour(std::uint64_t point);
+/// (lattice_edge.h) and the nodes `merged` into it: that point's corner colour, since its star
+/// is now the point's (`merged` begins with the point's corner node when `withCorner`). When
+/// a merged node had itself taken a point's colour in an earlier merge, the new star reaches
+/// beyond the point's cells, which no colour allows: the node then stays where it is
+/// (kFixedNode).
+std::uint8_t mergedNodeColour(std::uint64_t point, const std::vector<std::uint8_t>& colours,
+    const std::vector<std::uint32_t>& merged, bool withCorner);
 
 /// @brief Nodes [0, nodeEnd) by colour: colour c's are nodes[first[c], first[c + 1]), in id
 /// order.

@@ -8,6 +8,7 @@
 #include "improve/node_colours.h"
 #include "mesh/mesh_elements.h"
 
+#include "vdbmesh/improve/corner_warp.h"
 #include "vdbmesh/improve/node_relax.h"
 #include "vdbmesh/mesher/lattice_edge.h"
 #include "vdbmesh/mesher/mesh_scan.h"
@@ -105,6 +106,32 @@ TEST(NodeColours, OneColoursStarsShareNoElementAndLieACellApart)
         }
     }
     EXPECT_GT(checkedNodes, 10000u);
+}
+
+TEST(NodeColours, WarpedMeshesKeepOneColourOutOfEveryTet)
+{
+    // The warp merges lattice points into edge nodes, in up to three passes: a target takes its
+    // point's colour, a second target at the same point or a target that swallows an earlier
+    // one stays put. Without those two rules the relaxation refuses some of these meshes.
+    std::mt19937_64 rng(515);
+    std::uint64_t merges = 0;
+    for (int n = 0; n < 60; ++n) {
+        const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
+        for (ElementMode mode :
+            {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}) {
+            MeshParams params;
+            params.iso = 0.0;
+            params.mode = mode;
+            ImproveParams improve;
+            improve.warpAlpha = n % 3 == 0 ? kMaxWarpAlpha : n % 3 == 1 ? 0.25 : 0.1;
+            improve.relaxPasses = 1;
+            ImproveReport report;
+            ASSERT_NO_THROW(meshAndImprove(denseToScan(image), params, improve, &report))
+                << "volume " << n << " " << elementModeName(mode);
+            merges += report.warp.moves;
+        }
+    }
+    EXPECT_GT(merges, 1000u);
 }
 
 TEST(NodeColours, AColouringWhereATetHoldsTwoNodesOfOneColourIsRefused)
