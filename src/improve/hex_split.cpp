@@ -8,10 +8,12 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 
 namespace vdbmesh::detail {
 
@@ -51,39 +53,44 @@ cellCorners(const VolumeMesh& mesh, const std::uint32_t* hex, const ScanGeometry
 
 }  // namespace
 
+namespace {
+
+// splitHexesIntoKuhnTets with the elements at every node of the mesh before the split.
 void
-splitHexesIntoKuhnTets(
-    VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry)
+splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry,
+    const NodeElements& stars)
 {
     const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
-    std::int64_t transitions = std::int64_t(mesh.transitionFaces);
-    {
-        // A face toward a hex becomes a transition unless that hex is split too; one toward a
-        // cut cell was a transition. The hex across a face holds its four nodes.
-        const MeshElements elements(mesh);
-        const NodeElements stars(elements);
-        for (std::uint64_t h = 0; h < hexes; ++h) {
-            if (!split[h]) continue;
-            const std::uint32_t* n = &mesh.hexes[8 * h];
-            for (const auto& f : kHexFaceNodes) {
-                const std::uint32_t a = n[f[0]], b = n[f[1]], c = n[f[2]], d = n[f[3]];
-                std::uint64_t other = hexes;
-                for (std::uint64_t j = stars.first[a]; j < stars.first[a + 1]; ++j) {
-                    const std::uint64_t e = stars.elements[j];
-                    if (e >= hexes || e == h) continue;
-                    const std::uint32_t* m = &mesh.hexes[8 * e];
-                    const auto holds = [m](std::uint32_t v) {
-                        return std::find(m, m + 8, v) != m + 8;
-                    };
-                    if (holds(b) && holds(c) && holds(d)) other = e;
+    // A face toward a hex becomes a transition unless that hex is split too; one toward a cut
+    // cell was a transition. The hex across a face holds its four nodes.
+    const std::int64_t change = tbb::parallel_reduce(
+        tbb::blocked_range<std::uint64_t>(0, hexes), std::int64_t(0),
+        [&](const tbb::blocked_range<std::uint64_t>& r, std::int64_t sum) {
+            for (std::uint64_t h = r.begin(); h != r.end(); ++h) {
+                if (!split[h]) continue;
+                const std::uint32_t* n = &mesh.hexes[8 * h];
+                for (const auto& f : kHexFaceNodes) {
+                    const std::uint32_t a = n[f[0]], b = n[f[1]], c = n[f[2]], d = n[f[3]];
+                    std::uint64_t other = hexes;
+                    for (std::uint64_t j = stars.first[a]; j < stars.first[a + 1]; ++j) {
+                        const std::uint64_t e = stars.elements[j];
+                        if (e >= hexes || e == h) continue;
+                        const std::uint32_t* m = &mesh.hexes[8 * e];
+                        const auto holds = [m](std::uint32_t v) {
+                            return std::find(m, m + 8, v) != m + 8;
+                        };
+                        if (holds(b) && holds(c) && holds(d)) other = e;
+                    }
+                    if (other == hexes)
+                        --sum;  // toward a cut cell: no longer a transition
+                    else if (!split[other])
+                        ++sum;  // toward a hex that stays
                 }
-                if (other == hexes)
-                    --transitions;  // toward a cut cell: no longer a transition
-                else if (!split[other])
-                    ++transitions;  // toward a hex that stays
             }
-        }
-    }
+            return sum;
+        },
+        std::plus<>());
+    const std::int64_t transitions = std::int64_t(mesh.transitionFaces) + change;
 
     const bool labelled = !mesh.elementLabel.empty();
     std::vector<std::int32_t> newTetLabels;
@@ -124,42 +131,63 @@ splitHexesIntoKuhnTets(
     mesh.transitionFaces = std::uint64_t(transitions);
 }
 
+}  // namespace
+
+void
+splitHexesIntoKuhnTets(
+    VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry)
+{
+    const MeshElements elements(mesh);
+    splitWith(mesh, split, geometry, NodeElements(elements));
+}
+
 std::uint64_t
 splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry)
 {
-    if (mesh.hexCount() == 0) return 0;
-    std::vector<bool> split(mesh.hexCount(), false);
-    {
-        const MeshElements elements(mesh);
-        const NodeElements stars(elements);
-        const std::uint64_t hexes = mesh.hexCount();
-        std::vector<std::uint8_t> warningTet(mesh.tetCount());
-        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()),
-            [&](const tbb::blocked_range<std::uint64_t>& r) {
-                for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
-                    warningTet[t] = isWarningElement(
-                        ElementShape::TET, elements.tetQualityOf(elements.nodes(hexes + t)));
+    const std::uint64_t hexes = mesh.hexCount();
+    if (hexes == 0) return 0;
+    const MeshElements elements(mesh);
+    const NodeElements stars(elements);
+    std::vector<std::uint8_t> warningTet(mesh.tetCount());
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()),
+        [&](const tbb::blocked_range<std::uint64_t>& r) {
+            for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
+                warningTet[t] = isWarningElement(
+                    ElementShape::TET, elements.tetQualityOf(elements.nodes(hexes + t)));
+            }
+        });
+    // The corners to free: a warning tet and a hex among their elements, and no pyramid.
+    std::vector<std::uint8_t> freed(mesh.cornerNodes);
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.cornerNodes),
+        [&](const tbb::blocked_range<std::uint64_t>& r) {
+            for (std::uint64_t v = r.begin(); v != r.end(); ++v) {
+                bool warning = false, hex = false, pyramid = false;
+                for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
+                    const std::uint64_t e = stars.elements[j];
+                    if (elements.isTet(e))
+                        warning = warning || warningTet[e - hexes];
+                    else if (e < hexes)
+                        hex = true;
+                    else
+                        pyramid = true;
                 }
-            });
-        for (std::uint32_t v = 0; v < mesh.cornerNodes; ++v) {
-            bool warning = false, hex = false, pyramid = false;
-            for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-                const std::uint64_t e = stars.elements[j];
-                if (elements.isTet(e))
-                    warning = warning || warningTet[e - hexes];
-                else if (e < hexes)
-                    hex = true;
-                else
-                    pyramid = true;
+                freed[v] = warning && hex && !pyramid;
             }
-            if (!warning || !hex || pyramid) continue;
-            for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-                if (stars.elements[j] < mesh.hexCount()) split[stars.elements[j]] = true;
+        });
+    // A hex goes when one of its corners is freed (hex nodes are all lattice corners).
+    std::vector<std::uint8_t> split(hexes);
+    const std::uint64_t count = tbb::parallel_reduce(
+        tbb::blocked_range<std::uint64_t>(0, hexes), std::uint64_t(0),
+        [&](const tbb::blocked_range<std::uint64_t>& r, std::uint64_t sum) {
+            for (std::uint64_t h = r.begin(); h != r.end(); ++h) {
+                const std::uint32_t* n = &mesh.hexes[8 * h];
+                split[h] = std::any_of(n, n + 8, [&](std::uint32_t v) { return freed[v] != 0; });
+                sum += split[h];
             }
-        }
-    }
-    const auto count = std::uint64_t(std::count(split.begin(), split.end(), true));
-    if (count > 0) splitHexesIntoKuhnTets(mesh, split, geometry);
+            return sum;
+        },
+        std::plus<>());
+    if (count > 0) splitWith(mesh, split, geometry, stars);
     return count;
 }
 

@@ -17,7 +17,7 @@ namespace vdbmesh::detail {
 /// becomes a transition face, one toward a cut cell stops being one (transitionFaces is
 /// updated). Only for hex-tet meshes: there every hex face toward a cut cell is a transition.
 void splitHexesIntoKuhnTets(
-    VolumeMesh& mesh, const std::vector<bool>& split, const ScanGeometry& geometry);
+    VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry);
 
 /// @brief Splits (as above) the hexes at every corner node with a warning tet among its
 /// elements and no pyramid; returns how many.
