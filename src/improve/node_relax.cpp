@@ -368,6 +368,18 @@ relaxNodes(
     const std::uint64_t firstEdge = mesh.cornerNodes, lastEdge = mesh.cornerNodes + mesh.edgeNodes;
     const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;
     const ColourClasses classes = colourClasses(mesh, colours, last);
+    // Per node that may move, its warning tets: colours visit nodes all over the mesh, and
+    // this small array is all most of them need read.
+    std::vector<std::uint16_t> warningsAt(last);
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, last),
+        [&](const tbb::blocked_range<std::uint64_t>& r) {
+            for (std::uint64_t v = r.begin(); v != r.end(); ++v) {
+                for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
+                    const std::uint64_t e = stars.elements[j];
+                    warningsAt[v] += elements.isTet(e) && warning[e - hexes];
+                }
+            }
+        });
     std::optional<SurfaceIndex> surface;
     std::vector<Vec3> anchors;
     double radius = 0.0;
@@ -394,12 +406,9 @@ relaxNodes(
     tbb::enumerable_thread_specific<Scratch> scratch;
     const auto propose = [&](std::uint32_t v, Scratch& s) {
         Proposal p;
-        bool near = false;
-        for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1] && !near; ++j) {
-            near = elements.isTet(stars.elements[j]) && warning[stars.elements[j] - hexes];
-        }
         const bool onBoundary = v >= firstEdge;
-        if (!near || !movableStar(elements, stars, v, s.star, onBoundary ? &s.fan : nullptr))
+        if (warningsAt[v] == 0 ||
+            !movableStar(elements, stars, v, s.star, onBoundary ? &s.fan : nullptr))
             return p;
         p.candidate = true;
         const Leash leash =
@@ -418,7 +427,13 @@ relaxNodes(
         return p;
     };
 
-    std::vector<Proposal> proposals;
+    std::size_t largestColour = 0;
+    for (int c = 0; c < kNodeColours; ++c) {
+        largestColour = std::max<std::size_t>(
+            largestColour, classes.first[std::size_t(c) + 1] - classes.first[std::size_t(c)]);
+    }
+    std::vector<Proposal> proposals(largestColour);  // each slot written before it is read
+    std::vector<std::uint8_t> changed(mesh.tetCount());
     std::vector<std::uint32_t> moved;
     std::vector<SurfaceTriangle> fan;
     Star star;
@@ -430,7 +445,6 @@ relaxNodes(
             const std::uint32_t* nodes = classes.nodes.data() + classes.first[std::size_t(c)];
             const std::size_t count =
                 classes.first[std::size_t(c) + 1] - classes.first[std::size_t(c)];
-            proposals.assign(count, Proposal{});
             tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 256),
                 [&](const tbb::blocked_range<std::size_t>& r) {
                     Scratch& s = scratch.local();
@@ -456,10 +470,28 @@ relaxNodes(
                 [&](const tbb::blocked_range<std::size_t>& r) {
                     for (std::size_t i = r.begin(); i != r.end(); ++i) {
                         const std::uint32_t v = moved[i];
-                        for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j)
-                            flag(stars.elements[j]);
+                        for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
+                            const std::uint64_t e = stars.elements[j];
+                            const std::uint8_t was = warning[e - hexes];
+                            flag(e);
+                            changed[e - hexes] = was != warning[e - hexes];
+                        }
                     }
                 });
+            // The counts of the changed tets' nodes, one node at a time (stars of one colour
+            // share nodes, not tets).
+            for (const std::uint32_t v : moved) {
+                for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
+                    const std::uint64_t t = stars.elements[j] - hexes;
+                    if (!changed[t]) continue;
+                    changed[t] = 0;
+                    for (int i = 0; i < 4; ++i) {
+                        const std::uint32_t u = mesh.tets[4 * t + std::size_t(i)];
+                        if (u < last)
+                            warningsAt[u] = std::uint16_t(warningsAt[u] + (warning[t] ? 1 : -1));
+                    }
+                }
+            }
             moves += moved.size();
         }
         report.moves += moves;

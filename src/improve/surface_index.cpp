@@ -246,26 +246,23 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
     };
     std::vector<Box> fanBoxes;
     for (const auto& t : fan) fanBoxes.push_back(boxOf(t));
-    // The triangles tested so far: a fan's cells hold a few dozen.
-    std::vector<std::uint32_t> seen;
-    bool found = false;
+    // The triangles in the fan's cells, each once.
+    std::vector<std::uint32_t> near;
     for (const auto& t : fan) {
         forEachCell(t, at, [&](std::uint64_t key) {
             const auto it = mCells.find(key);
-            if (found || it == mCells.end()) return;
-            for (std::uint32_t id : it->second) {
-                if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
-                seen.push_back(id);
-                const SurfaceTriangle& other = mTriangles[id];
-                if (stale(other)) continue;
-                const Box box = boxOf(other);
-                for (std::size_t f = 0; f < fan.size() && !found; ++f) {
-                    found = overlap(box, fanBoxes[f]) && meet(fan[f], other, at);
-                }
-                if (found) return;
-            }
+            if (it != mCells.end()) near.insert(near.end(), it->second.begin(), it->second.end());
         });
-        if (found) return true;
+    }
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (const std::uint32_t id : near) {
+        const SurfaceTriangle& other = mTriangles[id];
+        if (stale(other)) continue;
+        const Box box = boxOf(other);
+        for (std::size_t f = 0; f < fan.size(); ++f) {
+            if (overlap(box, fanBoxes[f]) && meet(fan[f], other, at)) return true;
+        }
     }
     return false;
 }
