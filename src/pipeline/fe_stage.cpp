@@ -61,7 +61,7 @@ inspectMesh(const PipelineParams& params, const Progress& progress, PipelineResu
     }
     if (params.quality.measure) {
         progress.start(Stage::QUALITY);
-        result.quality = measureMeshQuality(cornerMeshOf(result.mesh));
+        result.quality = measureMeshQuality(result.mesh);
     }
 }
 

@@ -85,13 +85,70 @@ cornerCount(ElementShape s)
     return s == ElementShape::TET ? 4 : s == ElementShape::PYRAMID ? 5 : 8;
 }
 
+// The two kinds of mesh the summary reads, element by element: a CornerMesh as it is, and a
+// VolumeMesh read in place as cornerMeshOf would copy it (hexes, tets, pyramids; one type per
+// non-empty block, named in that order).
+struct CornerMeshView
+{
+    const CornerMesh& mesh;
+
+    std::size_t size() const { return mesh.shapes.size(); }
+    ElementShape shape(std::size_t e) const { return mesh.shapes[e]; }
+    std::uint32_t corner(std::size_t e, std::size_t i) const { return mesh.corners[e][i]; }
+    std::uint8_t type(std::size_t e) const { return mesh.typeOf[e]; }
+    const std::vector<std::string>& typeNames() const { return mesh.typeNames; }
+    const std::vector<double>& nodes() const { return mesh.nodes; }
+};
+
+class VolumeMeshView
+{
+public:
+    explicit VolumeMeshView(const VolumeMesh& mesh)
+        : mMesh(mesh), mHexes(mesh.hexCount()), mTets(mesh.tetCount())
+    {
+        const bool q = mesh.quadratic();
+        if (mHexes) mNames.emplace_back(q ? "C3D20R" : "C3D8");
+        if (mTets) mNames.emplace_back(q ? "C3D10" : "C3D4");
+        if (mesh.pyramidCount()) mNames.emplace_back(q ? "C3D20R (pyramid)" : "C3D5");
+        mTetType = mHexes ? 1 : 0;
+        mPyramidType = std::uint8_t(mTetType + (mTets ? 1 : 0));
+    }
+
+    std::size_t size() const { return mMesh.elementCount(); }
+    ElementShape shape(std::size_t e) const
+    {
+        return e < mHexes        ? ElementShape::HEX
+            : e < mHexes + mTets ? ElementShape::TET
+                                 : ElementShape::PYRAMID;
+    }
+    std::uint32_t corner(std::size_t e, std::size_t i) const
+    {
+        if (e < mHexes) return mMesh.hexes[8 * e + i];
+        if (e < mHexes + mTets) return mMesh.tets[4 * (e - mHexes) + i];
+        return mMesh.pyramids[5 * (e - mHexes - mTets) + i];
+    }
+    std::uint8_t type(std::size_t e) const
+    {
+        return e < mHexes ? 0 : e < mHexes + mTets ? mTetType : mPyramidType;
+    }
+    const std::vector<std::string>& typeNames() const { return mNames; }
+    const std::vector<double>& nodes() const { return mMesh.nodes; }
+
+private:
+    const VolumeMesh& mMesh;
+    std::size_t mHexes, mTets;
+    std::vector<std::string> mNames;
+    std::uint8_t mTetType = 0, mPyramidType = 0;
+};
+
 // Face `f` (of facesOf) of element `e`, its corners in the face's cyclic order; a triangle's
 // fourth is ~0u.
+template<typename Mesh>
 Corners
-faceCorners(const CornerMesh& mesh, std::size_t e, const std::vector<int>& f)
+faceCorners(const Mesh& mesh, std::size_t e, const std::vector<int>& f)
 {
     Corners c{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu};
-    for (std::size_t i = 0; i < f.size(); ++i) c[i] = mesh.corners[e][std::size_t(f[i])];
+    for (std::size_t i = 0; i < f.size(); ++i) c[i] = mesh.corner(e, std::size_t(f[i]));
     return c;
 }
 
@@ -99,11 +156,12 @@ faceCorners(const CornerMesh& mesh, std::size_t e, const std::vector<int>& f)
 // sort (20 M keys for a 4 M-element mesh): counted into buckets by their smallest corner, a
 // key's leading 32 bits, then each bucket sorted on its own, in parallel. A bucket's keys are
 // sorted values, so where the threads put them within it does not matter.
+template<typename Mesh>
 std::vector<detail::FaceKey>
-sortedFaceKeys(const CornerMesh& mesh)
+sortedFaceKeys(const Mesh& mesh)
 {
     using Key = detail::FaceKey;
-    const std::size_t n = mesh.shapes.size();
+    const std::size_t n = mesh.size();
     struct Extent
     {
         std::uint64_t faces = 0;
@@ -113,9 +171,9 @@ sortedFaceKeys(const CornerMesh& mesh)
         tbb::blocked_range<std::size_t>(0, n), Extent{},
         [&](const tbb::blocked_range<std::size_t>& r, Extent x) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                x.faces += facesOf(mesh.shapes[e]).size();
-                for (std::size_t i = 0; i < cornerCount(mesh.shapes[e]); ++i)
-                    x.largestCorner = std::max(x.largestCorner, mesh.corners[e][i]);
+                x.faces += facesOf(mesh.shape(e)).size();
+                for (std::size_t i = 0; i < cornerCount(mesh.shape(e)); ++i)
+                    x.largestCorner = std::max(x.largestCorner, mesh.corner(e, i));
             }
             return x;
         },
@@ -125,9 +183,9 @@ sortedFaceKeys(const CornerMesh& mesh)
             return a;
         });
     auto smallestCorner = [&](std::size_t e, const std::vector<int>& f) {
-        std::uint32_t m = mesh.corners[e][std::size_t(f[0])];
+        std::uint32_t m = mesh.corner(e, std::size_t(f[0]));
         for (std::size_t i = 1; i < f.size(); ++i)
-            m = std::min(m, mesh.corners[e][std::size_t(f[i])]);
+            m = std::min(m, mesh.corner(e, std::size_t(f[i])));
         return m;
     };
     // next[b]: where bucket b's next key goes (first its count, then its start).
@@ -135,7 +193,7 @@ sortedFaceKeys(const CornerMesh& mesh)
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                for (const auto& f : facesOf(mesh.shapes[e]))
+                for (const auto& f : facesOf(mesh.shape(e)))
                     next[smallestCorner(e, f) + 1].fetch_add(1, std::memory_order_relaxed);
             }
         });
@@ -149,7 +207,7 @@ sortedFaceKeys(const CornerMesh& mesh)
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                for (const auto& f : facesOf(mesh.shapes[e])) {
+                for (const auto& f : facesOf(mesh.shape(e))) {
                     keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] =
                         Key::of(faceCorners(mesh, e, f), int(f.size()));
                 }
@@ -164,8 +222,9 @@ sortedFaceKeys(const CornerMesh& mesh)
     return keys;
 }
 
+template<typename Mesh>
 void
-countFaces(const CornerMesh& mesh, MeshQuality& q)
+countFaces(const Mesh& mesh, MeshQuality& q)
 {
     using Key = detail::FaceKey;
     const std::vector<Key> faces = sortedFaceKeys(mesh);
@@ -215,10 +274,10 @@ countFaces(const CornerMesh& mesh, MeshQuality& q)
         return std::binary_search(single.begin(), single.end(), k);
     };
     const std::uint64_t transitions = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, mesh.shapes.size()), std::uint64_t(0),
+        tbb::blocked_range<std::size_t>(0, mesh.size()), std::uint64_t(0),
         [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t n) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                for (const auto& f : facesOf(mesh.shapes[e])) {
+                for (const auto& f : facesOf(mesh.shape(e))) {
                     if (f.size() != 4) continue;
                     const Corners c = faceCorners(mesh, e, f);
                     if (!unmatched(Key::of(c, 4))) continue;
@@ -334,13 +393,14 @@ cornerMeshOf(const InpDeck& deck)
 
 namespace {
 
+template<typename Mesh>
 std::vector<TypeQuality>
-startTypes(const CornerMesh& mesh)
+startTypes(const Mesh& mesh)
 {
-    std::vector<TypeQuality> types(mesh.typeNames.size());
+    std::vector<TypeQuality> types(mesh.typeNames().size());
     for (std::size_t i = 0; i < types.size(); ++i) {
         TypeQuality& t = types[i];
-        t.type = mesh.typeNames[i];
+        t.type = mesh.typeNames()[i];
         t.scaledJacobian = startRange(kJacobian);
         t.minDihedral = t.maxDihedral = t.minFaceAngle = t.maxFaceAngle = startRange(kAngle);
         t.edgeRatio = startRange(kEdgeRatio);
@@ -376,25 +436,24 @@ merge(TypeQuality& into, const TypeQuality& part)
     }
 }
 
-}  // namespace
-
+template<typename Mesh>
 MeshQuality
-measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
+measure(const Mesh& mesh, const QualityCriteria& criteria)
 {
     // Fixed chunks, each summed in element order and merged in chunk order: the sums, and so
     // the report, never depend on the threads, and no per-element record is kept.
     constexpr std::size_t kChunk = 1 << 15;
-    const std::size_t n = mesh.shapes.size(), chunks = (n + kChunk - 1) / kChunk;
+    const std::size_t n = mesh.size(), chunks = (n + kChunk - 1) / kChunk;
     std::vector<std::vector<TypeQuality>> partial(chunks);
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::vector<TypeQuality> types = startTypes(mesh);
         for (std::size_t e = c * kChunk; e < std::min(n, (c + 1) * kChunk); ++e) {
             auto at = [&](int i) {
-                const std::size_t v = mesh.corners[e][std::size_t(i)];
-                return Vec3{mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
+                const std::size_t v = mesh.corner(e, std::size_t(i));
+                return Vec3{mesh.nodes()[3 * v], mesh.nodes()[3 * v + 1], mesh.nodes()[3 * v + 2]};
             };
             ElementQuality m;
-            switch (mesh.shapes[e]) {
+            switch (mesh.shape(e)) {
                 case ElementShape::TET:
                     m = tetQuality({at(0), at(1), at(2), at(3)});
                     break;
@@ -405,20 +464,20 @@ measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
                     m = hexQuality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)});
                     break;
             }
-            TypeQuality& t = types[mesh.typeOf[e]];
+            TypeQuality& t = types[mesh.type(e)];
             ++t.elements;
             t.volume += m.volume;
             const bool error = isErrorElement(m);
             t.errors += error;
-            t.warnings += !error && isWarningElement(mesh.shapes[e], m, criteria);
-            t.strictWarnings += !error && isStrictWarningElement(mesh.shapes[e], m, criteria);
+            t.warnings += !error && isWarningElement(mesh.shape(e), m, criteria);
+            t.strictWarnings += !error && isStrictWarningElement(mesh.shape(e), m, criteria);
             add(t.scaledJacobian, m.scaledJacobian);
             add(t.minDihedral, m.minDihedral);
             add(t.maxDihedral, m.maxDihedral);
             add(t.minFaceAngle, m.minFaceAngle);
             add(t.maxFaceAngle, m.maxFaceAngle);
             add(t.edgeRatio, m.edgeRatio);
-            if (mesh.shapes[e] == ElementShape::TET) {
+            if (mesh.shape(e) == ElementShape::TET) {
                 add(t.radiusRatio, m.radiusRatio);
                 add(t.shapeFactor, m.shapeFactor);
             }
@@ -453,6 +512,20 @@ measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
     }
     countFaces(mesh, q);
     return q;
+}
+
+}  // namespace
+
+MeshQuality
+measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
+{
+    return measure(CornerMeshView{mesh}, criteria);
+}
+
+MeshQuality
+measureMeshQuality(const VolumeMesh& mesh, const QualityCriteria& criteria)
+{
+    return measure(VolumeMeshView(mesh), criteria);
 }
 
 nlohmann::json

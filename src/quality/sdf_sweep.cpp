@@ -50,8 +50,7 @@ sweepSdf(const Scan& scan, MeshParams mesher, const ImproveParams& improve,
         } else {
             edges = edgeNodeEdges(mesh);
         }
-        const CornerMesh corners = cornerMeshOf(mesh);
-        const MeshQuality q = measureMeshQuality(corners, criteria);
+        const MeshQuality q = measureMeshQuality(mesh, criteria);
         SweepRow row;
         row.sdf = sdf;
         row.elements = q.elements;

@@ -5,6 +5,11 @@
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
+#include "vdbmesh/fe/quadratic_mesh.h"
+#include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/quality/mesh_quality.h"
+#include "vdbmesh/read/phantom.h"
+#include "vdbmesh/read/scan.h"
 #include "vdbmesh/readback/vtu_mesh.h"
 #include "vdbmesh/util/errors.h"
 
@@ -18,6 +23,31 @@ namespace {
 
 const char* kNodes =
     "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0.5, 0.5, 0.5\n6, 0, 0, 1\n";
+
+TEST(MeshQuality, ReadInPlaceItIsTheSummaryOfTheCornerCopy)
+{
+    // The pipeline measures its VolumeMesh where it is; the quality command measures the
+    // CornerMesh it reads. Both must give the same report, to the bit, in every mode and order.
+    PhantomParams p;
+    p.shape = PhantomShape::VERTEBRA;
+    p.dims = {40, 40, 30};
+    p.noise = 40;
+    const Scan scan = denseToScan(makePhantom(p));
+    for (ElementMode mode : {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET,
+             ElementMode::VOXEL}) {
+        for (const bool quadratic : {false, true}) {
+            MeshParams params;
+            params.iso = 150;
+            params.mode = mode;
+            VolumeMesh mesh = meshScan(scan, params);
+            if (quadratic) elevateToQuadratic(mesh);
+            ASSERT_GT(mesh.elementCount(), 0u);
+            EXPECT_EQ(qualityJson(measureMeshQuality(mesh)).dump(),
+                qualityJson(measureMeshQuality(cornerMeshOf(mesh))).dump())
+                << elementModeName(mode) << (quadratic ? " quadratic" : "");
+        }
+    }
+}
 
 TEST(QualityCommand, PyramidIsJudgedAlikeAsC3D5AndCollapsedC3D8)
 {

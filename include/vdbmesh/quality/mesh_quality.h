@@ -64,6 +64,8 @@ struct MeshQuality
 };
 
 MeshQuality measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria = {});
+/// @brief The same summary as of cornerMeshOf(mesh), read in place (no copy of the mesh).
+MeshQuality measureMeshQuality(const VolumeMesh& mesh, const QualityCriteria& criteria = {});
 
 nlohmann::json qualityJson(const MeshQuality& q);
 
