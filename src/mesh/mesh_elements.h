@@ -68,9 +68,11 @@ private:
 /// @brief The elements of every node, as they were when built (compressed rows). A merge only
 /// replaces nodes of elements that hold a merged node, and a merged or target node never takes
 /// part in a later merge of the same pass, so the rows stay right for the nodes still to come.
+/// @throw std::length_error for a mesh of 2^32 elements or more.
 struct NodeElements
 {
-    std::vector<std::uint64_t> first, elements;
+    std::vector<std::uint64_t> first;
+    std::vector<std::uint32_t> elements;  ///< half the bytes of 64-bit ids: 20 M for 4 M elements
     explicit NodeElements(const MeshElements& mesh);
 };
 

@@ -273,6 +273,16 @@ countFaces(const Mesh& mesh, MeshQuality& q)
     auto unmatched = [&](const Key& k) {
         return std::binary_search(single.begin(), single.end(), k);
     };
+    // The nodes of unmatched faces: a quad with another node cannot be unmatched, which spares
+    // the search for nearly every hex face.
+    std::vector<std::uint8_t> onUnmatched(mesh.nodes().size() / 3, 0);
+    for (const Key& k : single) {
+        for (const std::uint64_t half : {k.high, k.low}) {
+            for (const std::uint64_t v : {half >> 32, half & 0xffffffffu}) {
+                if (v < onUnmatched.size()) onUnmatched[v] = 1;
+            }
+        }
+    }
     const std::uint64_t transitions = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, mesh.size()), std::uint64_t(0),
         [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t n) {
@@ -280,7 +290,10 @@ countFaces(const Mesh& mesh, MeshQuality& q)
                 for (const auto& f : facesOf(mesh.shape(e))) {
                     if (f.size() != 4) continue;
                     const Corners c = faceCorners(mesh, e, f);
-                    if (!unmatched(Key::of(c, 4))) continue;
+                    if (!std::all_of(c.begin(), c.end(),
+                            [&](std::uint32_t v) { return onUnmatched[v] != 0; }) ||
+                        !unmatched(Key::of(c, 4)))
+                        continue;
                     const bool split02 =
                         unmatched(tri(c[0], c[1], c[2])) && unmatched(tri(c[0], c[2], c[3]));
                     const bool split13 =
