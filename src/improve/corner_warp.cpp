@@ -138,6 +138,7 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
     const auto corners = cornerPoints(elements, params.geometry);
     const detail::NodeElements stars(elements);
     detail::SurfaceIndex surface(mesh, params.geometry);
+    detail::SurfaceIndex::Marks marks;
 
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < ends.size();) {
@@ -172,7 +173,7 @@ warpPass(VolumeMesh& mesh, const CornerWarpParams& params, CornerWarpReport& rep
                 if (isTouched(target) || std::any_of(merged.begin(), merged.end(), isTouched))
                     break;  // try taking fewer
                 if (merged.empty() ||
-                    !detail::tryMerge(elements, stars, surface, removed, merged, target))
+                    !detail::tryMerge(elements, stars, surface, marks, removed, merged, target))
                     continue;
                 touched[target] = true;
                 if (colours && (*colours)[target] != detail::kFixedNode) {

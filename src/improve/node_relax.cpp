@@ -402,6 +402,7 @@ relaxNodes(
     {
         Star star;
         std::vector<SurfaceTriangle> fan;
+        SurfaceIndex::Marks marks;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
     const auto propose = [&](std::uint32_t v, Scratch& s) {
@@ -420,7 +421,7 @@ relaxNodes(
                 return t[0] == v || t[1] == v || t[2] == v;
             };
             const SurfaceIndex::MovedNode moved{v, *to};
-            if (surface->crosses(s.fan, holdsV, &moved)) return p;
+            if (surface->crosses(s.fan, holdsV, s.marks, &moved)) return p;
         }
         p.move = true;
         p.to = *to;

@@ -207,7 +207,8 @@ SurfaceIndex::add(const SurfaceTriangle& t)
 
 bool
 SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
-    const std::function<bool(const SurfaceTriangle&)>& stale, const MovedNode* moved) const
+    const std::function<bool(const SurfaceTriangle&)>& stale, Marks& marks,
+    const MovedNode* moved) const
 {
     const auto at = [this, moved](std::uint32_t v) {
         return moved && v == moved->node ? moved->to : position(v);
@@ -246,23 +247,29 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
     };
     std::vector<Box> fanBoxes;
     for (const auto& t : fan) fanBoxes.push_back(boxOf(t));
-    // The triangles in the fan's cells, each once.
-    std::vector<std::uint32_t> near;
+    if (++marks.query == 0) {  // wrapped: start the marks again
+        std::fill(marks.seen.begin(), marks.seen.end(), 0);
+        marks.query = 1;
+    }
+    if (marks.seen.size() < mTriangles.size()) marks.seen.resize(mTriangles.size(), 0);
+    bool found = false;
     for (const auto& t : fan) {
         forEachCell(t, at, [&](std::uint64_t key) {
             const auto it = mCells.find(key);
-            if (it != mCells.end()) near.insert(near.end(), it->second.begin(), it->second.end());
+            if (found || it == mCells.end()) return;
+            for (std::uint32_t id : it->second) {
+                if (marks.seen[id] == marks.query) continue;
+                marks.seen[id] = marks.query;
+                const SurfaceTriangle& other = mTriangles[id];
+                if (stale(other)) continue;
+                const Box box = boxOf(other);
+                for (std::size_t f = 0; f < fan.size() && !found; ++f) {
+                    found = overlap(box, fanBoxes[f]) && meet(fan[f], other, at);
+                }
+                if (found) return;
+            }
         });
-    }
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
-    for (const std::uint32_t id : near) {
-        const SurfaceTriangle& other = mTriangles[id];
-        if (stale(other)) continue;
-        const Box box = boxOf(other);
-        for (std::size_t f = 0; f < fan.size(); ++f) {
-            if (overlap(box, fanBoxes[f]) && meet(fan[f], other, at)) return true;
-        }
+        if (found) return true;
     }
     return false;
 }

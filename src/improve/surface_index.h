@@ -33,13 +33,22 @@ public:
         std::array<double, 3> to;
     };
 
+    /// What one thread's queries keep between them: per triangle, the last query that tested
+    /// it (so that a triangle in several of a fan's cells is tested once).
+    struct Marks
+    {
+        std::vector<std::uint32_t> seen;
+        std::uint32_t query = 0;
+    };
+
     /// Whether some triangle of `fan` meets a registered triangle, or another triangle of
     /// `fan`, anywhere but at the vertices and edges they share. Registered triangles for which
     /// `stale` is true (they hold a node that a warp removed or moved) are skipped. With
-    /// `moved`, that node is taken to be where it says. Reads only: queries may run at the
-    /// same time on several threads as long as nothing is added or moved meanwhile.
+    /// `moved`, that node is taken to be where it says. Reads only the index: queries with
+    /// marks of their own may run at the same time on several threads, as long as nothing is
+    /// added or moved meanwhile.
     bool crosses(const std::vector<SurfaceTriangle>& fan,
-        const std::function<bool(const SurfaceTriangle&)>& stale,
+        const std::function<bool(const SurfaceTriangle&)>& stale, Marks& marks,
         const MovedNode* moved = nullptr) const;
 
 private:

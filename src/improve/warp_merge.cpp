@@ -141,8 +141,8 @@ linkIsDisc(const std::vector<std::array<std::uint32_t, 3>>& link, std::size_t ri
 
 bool
 tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surface,
-    const std::vector<bool>& removedNode, const std::vector<std::uint32_t>& merged,
-    std::uint32_t target)
+    SurfaceIndex::Marks& marks, const std::vector<bool>& removedNode,
+    const std::vector<std::uint32_t>& merged, std::uint32_t target)
 {
     std::vector<std::uint64_t> region;
     auto addStar = [&](std::uint32_t v) {
@@ -267,7 +267,7 @@ tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surf
         }
         return false;
     };
-    if (surface.crosses(fan, stale)) return false;
+    if (surface.crosses(fan, stale, marks)) return false;
 
     for (const auto& t : fan) surface.add(t);
     for (std::size_t k = 0; k < region.size(); ++k) {

@@ -27,7 +27,7 @@ namespace vdbmesh::detail {
 ///   many with no larger minimum scaled Jacobian.
 /// `removedNode` flags the nodes earlier merges removed.
 bool tryMerge(const MeshElements& mesh, const NodeElements& stars, SurfaceIndex& surface,
-    const std::vector<bool>& removedNode, const std::vector<std::uint32_t>& merged,
-    std::uint32_t target);
+    SurfaceIndex::Marks& marks, const std::vector<bool>& removedNode,
+    const std::vector<std::uint32_t>& merged, std::uint32_t target);
 
 }  // namespace vdbmesh::detail

@@ -114,6 +114,7 @@ selfIntersections(const VolumeMesh& mesh, const ScanGeometry& geometry)
 {
     const detail::SurfaceIndex surface(mesh, geometry);
     std::uint64_t count = 0;
+    detail::SurfaceIndex::Marks marks;
     for (const ElementFace& f : boundaryFaces(mesh)) {
         std::array<std::uint32_t, 4> c;
         if (faceCorners(mesh, f.element, f.face, c) != 3) continue;
@@ -124,7 +125,7 @@ selfIntersections(const VolumeMesh& mesh, const ScanGeometry& geometry)
         };
         const auto key = sorted(t);
         count += surface.crosses(
-            {t}, [&](const detail::SurfaceTriangle& o) { return sorted(o) == key; });
+            {t}, [&](const detail::SurfaceTriangle& o) { return sorted(o) == key; }, marks);
     }
     return count;
 }
