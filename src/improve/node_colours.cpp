@@ -27,7 +27,7 @@ std::uint8_t
 colourOf(int kind, std::int64_t x, std::int64_t y, std::int64_t z)
 {
     const int r = residue(x) + 3 * residue(y) + 9 * residue(z);
-    return std::uint8_t(4 * r + kind);
+    return std::uint8_t(kind == 0 ? r : 27 + 3 * r + (kind - 1));
 }
 
 }  // namespace
@@ -60,7 +60,8 @@ mergedNodeColour(std::uint64_t point, const std::vector<std::uint8_t>& colours,
     const std::vector<std::uint32_t>& merged, bool withCorner)
 {
     for (std::size_t i = withCorner ? 1 : 0; i < merged.size(); ++i) {
-        if (colours[merged[i]] % 4 == 0) return kFixedNode;  // a corner's colour, or fixed
+        if (colours[merged[i]] < 27 || colours[merged[i]] == kFixedNode)
+            return kFixedNode;  // it took a point's colour before
     }
     // latticePointKey's packing: 21 bits per axis, offset by 2^20.
     constexpr std::int64_t kOffset = std::int64_t(1) << 20;

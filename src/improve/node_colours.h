@@ -11,11 +11,13 @@
 
 namespace vdbmesh::detail {
 
-/// The 27 residues of a node's owning voxel index mod 3 (x fastest), each with its four kinds
-/// in the order the mesher numbers a voxel's nodes: the lattice corner, then the edge nodes
-/// along x, y and z. The relaxation takes the colours in this order. (Of the orders tried, this
-/// left the fewest warnings on the L3 CT: 0.46% of elements after the default three passes,
-/// against 0.52% with all corners first and 0.49% for the former one-thread pass in id order.)
+/// A node's kind (lattice corner, edge node along x, y, z) times the 27 residues of its owning
+/// voxel's index mod 3 (x fastest), in the order the mesher numbers nodes: the corners' 27
+/// colours (0-26), then the edge nodes', residue by residue and within one its x, y, z edges
+/// (27 + 3 residue + axis). The relaxation takes the colours in this order. Of the orders
+/// tried it keeps the L3 CT's volume best (-0.20% after the default passes, as the former
+/// one-thread pass in id order -0.18%) with 0.51% warnings; each residue's corner and edges
+/// together left 0.46% but moved the boundary more (-0.28%).
 constexpr int kNodeColours = 4 * 27;
 /// The colour of nodes that never move (cell centres).
 constexpr std::uint8_t kFixedNode = kNodeColours;

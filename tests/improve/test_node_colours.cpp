@@ -91,7 +91,8 @@ TEST(NodeColours, OneColoursStarsShareNoElementAndLieACellApart)
                         s += f * int(((owner[std::size_t(a)] % 3) + 3) % 3);
                     return s;
                 }();
-                ASSERT_EQ(int(colours[v]), 4 * r + kind) << what << ": node " << v;
+                ASSERT_EQ(int(colours[v]), kind == 0 ? r : 27 + 3 * r + kind - 1)
+                    << what << ": node " << v;
                 for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
                     const Index cell = cellOf(elements, image.geometry, stars.elements[j]);
                     for (int a = 0; a < 3; ++a) {
