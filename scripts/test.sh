@@ -151,14 +151,14 @@ else
         if [ "$tbb_ok" -eq 1 ] && [ "$tsan_built" -eq 1 ]; then
             echo "== tsan: the parallel stages under ThreadSanitizer =="
             # The cases that run the TBB passes (classify, number, emit, each kernel alone, quality, quadratic
-            # elevation, the sweep), the streamed read (a reading thread beside TBB), the CLI
+            # elevation, the sweep, the split and the relaxation colour by colour), the streamed read (a reading thread beside TBB), the CLI
             # with --threads and two pipeline calls side by side with a cancel, against the instrumented libtbb (libopenvdb.so loads it too).
             # die_after_fork=0: the cases fork+exec the CLI from a threaded process.
             LD_LIBRARY_PATH="$tbb" \
             TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
             VDBMESH_RANDOM_VOLUMES=12 \
                 run_ctest tsan build-tsan "$start" \
-                -R '^(MeshScan|MesherKernels|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan|Pipeline)\.'
+                -R '^((MeshScan|MesherKernels|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan|Pipeline|NodeColours)\.|NodeRelax\.OutputIsByteIdenticalForAnyThreadCount$)'
         else
             record tsan 0 1 "$start"
         fi

@@ -30,7 +30,8 @@ set(vdbmesh_exhaustive_cases "^CellTables\\." "^CellAssembly\\.EveryPairOfFaceAd
 set(vdbmesh_slow_cases
   "^MeshScan\\.(RandomIntegerVolumesWithTies|OutputIsByteIdenticalForAnyThreadCount|AnalyticShapesInEveryModeAndSdf)$"
   "^CellAssembly\\.RandomBlocksOfEightCells$" "^NodeRelax\\.RandomVolumesStayValidWithTheirBoundary$"
-  "^CornerWarp\\.RandomVolumesStayValid$")
+  "^CornerWarp\\.RandomVolumesStayValid$"
+  "^NodeColours\\.(WarpedMeshesKeepOneColourOutOfEveryTet|BoundaryNodesStayWithinAQuarterVoxelOnEveryAxis)$")
 
 include("${CMAKE_CURRENT_LIST_DIR}/test_costs.cmake")
 

@@ -19,12 +19,22 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 namespace vdbmesh::test {
 namespace {
+
+// VDBMESH_RANDOM_VOLUMES (200 by default, fewer in the sanitizer trees) scales the volume
+// counts below, as it does the other random-volume cases'.
+int
+volumes(int atTheDefault)
+{
+    const char* env = std::getenv("VDBMESH_RANDOM_VOLUMES");
+    return env ? std::max(2, atTheDefault * std::atoi(env) / 200) : atTheDefault;
+}
 
 using Index = std::array<std::int64_t, 3>;
 
@@ -60,7 +70,8 @@ TEST(NodeColours, OneColoursStarsShareNoElementAndLieACellApart)
 {
     std::mt19937_64 rng(2812);
     std::uint64_t checkedNodes = 0;
-    for (int n = 0; n < 24; ++n) {
+    const int count = volumes(24);
+    for (int n = 0; n < count; ++n) {
         const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
         const Scan scan = denseToScan(image);
         for (ElementMode mode :
@@ -106,7 +117,7 @@ TEST(NodeColours, OneColoursStarsShareNoElementAndLieACellApart)
             }
         }
     }
-    EXPECT_GT(checkedNodes, 10000u);
+    EXPECT_GT(checkedNodes, 500u * std::uint64_t(count));
 }
 
 TEST(NodeColours, WarpedMeshesKeepOneColourOutOfEveryTet)
@@ -116,7 +127,8 @@ TEST(NodeColours, WarpedMeshesKeepOneColourOutOfEveryTet)
     // one stays put. Without those two rules the relaxation refuses some of these meshes.
     std::mt19937_64 rng(515);
     std::uint64_t merges = 0;
-    for (int n = 0; n < 60; ++n) {
+    const int count = volumes(60);
+    for (int n = 0; n < count; ++n) {
         const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
         for (ElementMode mode :
             {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}) {
@@ -132,7 +144,7 @@ TEST(NodeColours, WarpedMeshesKeepOneColourOutOfEveryTet)
             merges += report.warp.moves;
         }
     }
-    EXPECT_GT(merges, 1000u);
+    EXPECT_GT(merges, 15u * std::uint64_t(count));
 }
 
 TEST(NodeColours, AColouringWhereATetHoldsTwoNodesOfOneColourIsRefused)
@@ -160,7 +172,7 @@ TEST(NodeColours, BoundaryNodesStayWithinAQuarterVoxelOnEveryAxis)
     // what keeps each boundary node in its star's cells.
     std::mt19937_64 rng(33);
     std::uint64_t moves = 0;
-    for (int n = 0; n < 12; ++n) {
+    for (int n = 0; n < std::max(4, volumes(12)); ++n) {
         DenseImage image = randomBumpVolume(rng, false);
         image.geometry.spacing = {0.2, 0.2, 3.0};
         const Scan scan = denseToScan(image);
