@@ -15,8 +15,11 @@ namespace vdbmesh::detail {
 CornerWarpReport warpCornersOntoSurface(
     VolumeMesh& mesh, const CornerWarpParams& params, std::vector<std::uint8_t>& colours);
 
-/// @brief relaxNodes with the nodes' colours given rather than found from their positions.
-NodeRelaxReport relaxNodes(
-    VolumeMesh& mesh, const NodeRelaxParams& params, const std::vector<std::uint8_t>& colours);
+/// @brief relaxNodes with the nodes' colours given rather than found from their positions, and
+/// with `warningTets` (one flag per tet, as splitHexesAtWarningCorners leaves them) when the
+/// mesh has not changed since they were scored.
+NodeRelaxReport relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
+    const std::vector<std::uint8_t>& colours,
+    const std::vector<std::uint8_t>* warningTets = nullptr);
 
 }  // namespace vdbmesh::detail

@@ -142,10 +142,14 @@ splitHexesIntoKuhnTets(
 }
 
 std::uint64_t
-splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry)
+splitHexesAtWarningCorners(
+    VolumeMesh& mesh, const ScanGeometry& geometry, std::vector<std::uint8_t>* warningTets)
 {
     const std::uint64_t hexes = mesh.hexCount();
-    if (hexes == 0) return 0;
+    if (hexes == 0) {
+        if (warningTets) warningTets->clear();  // not scored: the caller scores them
+        return 0;
+    }
     const MeshElements elements(mesh);
     const NodeElements stars(elements);
     std::vector<std::uint8_t> warningTet(mesh.tetCount());
@@ -187,7 +191,22 @@ splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry)
             return sum;
         },
         std::plus<>());
+    const std::uint64_t tetsBefore = mesh.tetCount();
     if (count > 0) splitWith(mesh, split, geometry, stars);
+    if (warningTets) {
+        // The old tets keep their places; the Kuhn tets follow them.
+        warningTet.resize(mesh.tetCount());
+        const MeshElements after(mesh);
+        const std::uint64_t hexesAfter = mesh.hexCount();
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(tetsBefore, mesh.tetCount()),
+            [&](const tbb::blocked_range<std::uint64_t>& r) {
+                for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
+                    warningTet[t] = isWarningElement(
+                        ElementShape::TET, after.tetQualityOf(after.nodes(hexesAfter + t)));
+                }
+            });
+        *warningTets = std::move(warningTet);
+    }
     return count;
 }
 

@@ -20,7 +20,10 @@ void splitHexesIntoKuhnTets(
     VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry);
 
 /// @brief Splits (as above) the hexes at every corner node with a warning tet among its
-/// elements and no pyramid; returns how many.
-std::uint64_t splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry);
+/// elements and no pyramid; returns how many. With `warningTets`, leaves there whether each
+/// tet of the mesh after the split is a warning element (the tets before it as this scored
+/// them, the new ones scored), so that the relaxation need not score them again.
+std::uint64_t splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry,
+    std::vector<std::uint8_t>* warningTets = nullptr);
 
 }  // namespace vdbmesh::detail

@@ -40,9 +40,10 @@ improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
     // Hex corners never move: to relax a hex-tet mesh, the hexes at corners with a warning tet
     // are split into Kuhn tets before the warp, so that the warp too can move those corners.
     std::uint64_t splitHexes = 0;
+    std::vector<std::uint8_t> warningTets;  // the split's scores, for the relaxation
     if (mode == ElementMode::HEX_TET && passes > 0) {
         progress.start(Stage::SPLIT);
-        splitHexes = detail::splitHexesAtWarningCorners(mesh, geometry);
+        splitHexes = detail::splitHexesAtWarningCorners(mesh, geometry, &warningTets);
     }
     // The relaxation's colours are found before the warp moves any node (coloured_passes.h).
     std::vector<std::uint8_t> colours;
@@ -65,7 +66,9 @@ improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
         relax.geometry = geometry;
         relax.boundaryShift = params.relaxShift;
         relax.progress.cancel = progress.cancel;
-        report.relax = detail::relaxNodes(mesh, relax, colours);
+        // The warp changes tets: its mesh is scored afresh.
+        report.relax = detail::relaxNodes(
+            mesh, relax, colours, params.warpAlpha > 0.0 ? nullptr : &warningTets);
         report.relax.splitHexes += splitHexes;
     }
     return report;

@@ -339,8 +339,8 @@ checkRelaxShift(double shiftVoxels)
 namespace detail {
 
 NodeRelaxReport
-relaxNodes(
-    VolumeMesh& mesh, const NodeRelaxParams& params, const std::vector<std::uint8_t>& colours)
+relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
+    const std::vector<std::uint8_t>& colours, const std::vector<std::uint8_t>* warningTets)
 {
     checkRelaxPasses(params.passes);
     checkRelaxShift(params.boundaryShift);
@@ -358,10 +358,14 @@ relaxNodes(
         warning[e - hexes] =
             isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(e)));
     };
-    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(hexes, hexes + mesh.tetCount()),
-        [&](const tbb::blocked_range<std::uint64_t>& r) {
-            for (std::uint64_t e = r.begin(); e != r.end(); ++e) flag(e);
-        });
+    if (warningTets && !params.splitHexes && warningTets->size() == mesh.tetCount()) {
+        warning = *warningTets;  // scored by the split
+    } else {
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(hexes, hexes + mesh.tetCount()),
+            [&](const tbb::blocked_range<std::uint64_t>& r) {
+                for (std::uint64_t e = r.begin(); e != r.end(); ++e) flag(e);
+            });
+    }
     // Boundary nodes move only with a leash, and only where their new triangles meet no other
     // part of the boundary (surface_index.h): the anchors are where they start.
     const bool boundary = params.boundaryShift > 0.0;

@@ -10,7 +10,11 @@
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
+#include "improve/coloured_passes.h"
+#include "improve/hex_split.h"
+#include "improve/node_colours.h"
 #include "improve/surface_index.h"
+#include "mesh/mesh_elements.h"
 
 #include "vdbmesh/improve/node_relax.h"
 #include "vdbmesh/mesh/boundary_faces.h"
@@ -257,6 +261,49 @@ TEST(NodeRelax, OutputIsByteIdenticalForAnyThreadCount)
             expectSameBytesForAnyThreadCount(scan, params, improve, dir.path().string(),
                 std::string(elementModeName(mode)) + (warp > 0 ? " with the warp" : ""));
         }
+    }
+}
+
+TEST(NodeRelax, TheSplitsScoresServeTheRelaxationUnchanged)
+{
+    // improveMesh hands the split's warning flags to the relaxation; scoring every tet again
+    // after the split must give the same mesh, node for node.
+    std::mt19937_64 rng(404);
+    for (int n = 0; n < 6; ++n) {
+        const DenseImage image = randomBumpVolume(rng, n % 2 == 1);
+        const Scan scan = denseToScan(image);
+        MeshParams params;
+        params.iso = 0.0;
+        params.mode = ElementMode::HEX_TET;
+        ImproveParams improve;
+        improve.relaxPasses = 3;
+        ImproveReport report;
+        const VolumeMesh handed = meshAndImprove(scan, params, improve, &report);
+
+        // The flags the split leaves are every tet's own after the split.
+        VolumeMesh flagged = meshScan(scan, params);
+        std::vector<std::uint8_t> flags;
+        detail::splitHexesAtWarningCorners(flagged, image.geometry, &flags);
+        ASSERT_EQ(flags.size(), flagged.tetCount());
+        const detail::MeshElements elements(flagged);
+        for (std::uint64_t t = 0; t < flagged.tetCount(); ++t) {
+            ASSERT_EQ(bool(flags[t]),
+                isWarningElement(ElementShape::TET,
+                    elements.tetQualityOf(elements.nodes(flagged.hexCount() + t))))
+                << "volume " << n << " tet " << t;
+        }
+
+        VolumeMesh scored = meshScan(scan, params);
+        const std::uint64_t split = detail::splitHexesAtWarningCorners(scored, image.geometry);
+        NodeRelaxParams relax;
+        relax.passes = 3;
+        relax.boundaryShift = improve.relaxShift;
+        relax.geometry = image.geometry;
+        detail::relaxNodes(scored, relax, detail::latticeColours(scored, image.geometry));
+        EXPECT_EQ(split, report.relax.splitHexes) << "volume " << n;
+        EXPECT_EQ(handed.nodes, scored.nodes) << "volume " << n;
+        EXPECT_EQ(handed.tets, scored.tets) << "volume " << n;
+        EXPECT_GT(report.relax.moves, 0u) << "volume " << n;
     }
 }
 
