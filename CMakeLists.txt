@@ -102,6 +102,7 @@ add_library(vdbmesh_core STATIC
   src/read/nrrd_header.cpp
   src/read/nrrd_slices.cpp
   src/read/phantom.cpp
+  src/read/trabecular_phantom.cpp
   src/read/read_scan.cpp
   src/read/scan.cpp
   src/read/stream_scan.cpp

@@ -9,6 +9,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace vdbmesh::cli {
 
@@ -20,6 +21,8 @@ struct PhantomOptions
     std::vector<int> dims;
     std::vector<double> spacing, origin, direction;
     double radius = 0, length = 0, noise = 0;
+    std::optional<double> boneFraction, cellSize;
+    std::string voxelType = "float";
     std::uint64_t seed = 1;
     bool quiet = false;
     bool uncompressed = false;
@@ -47,6 +50,13 @@ runPhantom(const PhantomOptions& opt)
     if (opt.length > 0) p.length = opt.length;
     p.noise = opt.noise;
     p.seed = opt.seed;
+    p.boneFraction = opt.boneFraction;
+    p.cellSize = opt.cellSize;
+    p.voxelType = parseVoxelType(opt.voxelType);
+    if (p.voxelType != VoxelType::FLOAT32 && isVdbPath(opt.output)) {
+        throw UsageError("--type " + opt.voxelType +
+            ": an OpenVDB output holds float voxels; write .nii, .nrrd or .mha instead");
+    }
     if (opt.uncompressed && !compressionIsChosen(opt.output)) {
         throw UsageError(
             "--uncompressed: only .mha, .mhd, .nrrd and .nhdr outputs store their voxels "
@@ -57,13 +67,18 @@ runPhantom(const PhantomOptions& opt)
     if (isVdbPath(opt.output)) {
         writeVdb(opt.output, denseToScan(image));
     } else {
-        writeImage(opt.output, image, !opt.uncompressed);
+        writeImage(opt.output, image, !opt.uncompressed, p.voxelType);
     }
     if (!opt.quiet) {
         std::cout << "wrote " << opt.output << ": " << opt.shape << ", " << image.dims[0] << "x"
-                  << image.dims[1] << "x" << image.dims[2] << " voxels of "
-                  << image.geometry.spacing[0] << " x " << image.geometry.spacing[1] << " x "
-                  << image.geometry.spacing[2] << " mm\n";
+                  << image.dims[1] << "x" << image.dims[2] << " " << voxelTypeName(p.voxelType)
+                  << " voxels of " << image.geometry.spacing[0] << " x "
+                  << image.geometry.spacing[1] << " x " << image.geometry.spacing[2] << " mm";
+        if (p.shape == PhantomShape::TRABECULAR) {
+            std::cout << "; bone fraction " << p.boneFraction.value_or(0.2) << " above --iso "
+                      << trabecularMiddleGrey(p.voxelType);
+        }
+        std::cout << "\n";
     }
 }
 
@@ -75,7 +90,8 @@ addPhantomCommand(CLI::App& app)
     auto opt = std::make_shared<PhantomOptions>();
     CLI::App* cmd = app.add_subcommand(
         "phantom", "Write a synthetic CT volume in HU (NIfTI, NRRD, MetaImage, OpenVDB)");
-    cmd->add_option("shape", opt->shape, "sphere | cylinder | torus | vertebra | spine")
+    cmd->add_option(
+           "shape", opt->shape, "sphere | cylinder | torus | vertebra | spine | trabecular")
         ->required();
     cmd->add_option(
            "-o,--output", opt->output, "Image file: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vdb")
@@ -89,8 +105,15 @@ addPhantomCommand(CLI::App& app)
         ->expected(3);
     cmd->add_option("--radius", opt->radius, "Sphere/cylinder/torus-tube radius, mm");
     cmd->add_option("--length", opt->length, "Cylinder length, mm");
-    cmd->add_option(
-        "--noise", opt->noise, "Noise SD in HU on trabecular bone (stays above 150 HU)");
+    cmd->add_option("--noise", opt->noise,
+        "Noise SD in HU on trabecular bone (stays above 150 HU); trabecular: on every voxel, "
+        "never across the middle grey value");
+    cmd->add_option("--bone-fraction", opt->boneFraction,
+        "trabecular: share of the voxels that are bone, 0.02..0.6 (default 0.2)");
+    cmd->add_option("--cell-size", opt->cellSize,
+        "trabecular: mean pore spacing in mm, the plates and rods around it (default 0.8)");
+    cmd->add_option("--type", opt->voxelType,
+        "Voxel type stored: float | int16 | uint8 (uint8 only for trabecular; default float)");
     cmd->add_option("--seed", opt->seed, "Noise seed");
     cmd->add_option(
            "--origin", opt->origin, "World position of voxel 0,0,0 in mm (default: centred)")

@@ -77,6 +77,7 @@ add_executable(vdbmesh_tests
   util/test_interruption.cpp
   fe/test_fe_sets.cpp
   read/test_phantom.cpp
+  read/test_trabecular_phantom.cpp
   read/test_image_io.cpp
   pipeline/test_pipeline_report.cpp
   prepare/test_prepare_report.cpp

@@ -27,9 +27,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
 #include <unistd.h>
 
 namespace vdbmesh {
@@ -385,14 +388,40 @@ compressionIsChosen(const std::string& path)
     return detail::isMetaImagePath(path) || detail::isNrrdPath(path);
 }
 
-void
-writeImage(const std::string& path, const DenseImage& image, bool compress)
+namespace {
+
+// The voxels as T, rounded to the nearest; a value T cannot hold is refused, not clamped, so
+// that a file never holds other values than the image.
+template<typename T>
+std::vector<T>
+storedVoxels(const std::string& path, const DenseImage& image)
 {
-    auto importer = itk::ImportImageFilter<float, 3>::New();
-    itk::ImportImageFilter<float, 3>::SizeType size;
-    itk::ImportImageFilter<float, 3>::IndexType start;
+    std::vector<T> stored(image.values.size());
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+        const double v = std::nearbyint(double(image.values[i]));
+        if (!(v >= double(std::numeric_limits<T>::lowest()) &&
+                v <= double(std::numeric_limits<T>::max()))) {
+            throw OutputError(path + ": voxel " + std::to_string(i) + " holds " +
+                std::to_string(image.values[i]) + ", which " +
+                voxelTypeName(
+                    std::is_same_v<T, std::uint8_t> ? VoxelType::UINT8 : VoxelType::INT16) +
+                " voxels cannot store");
+        }
+        stored[i] = T(v);
+    }
+    return stored;
+}
+
+template<typename T>
+void
+writeTypedImage(const std::string& path, const DenseImage& image, const T* voxels, bool compress)
+{
+    using TypedImage = itk::Image<T, 3>;
+    auto importer = itk::ImportImageFilter<T, 3>::New();
+    typename itk::ImportImageFilter<T, 3>::SizeType size;
+    typename itk::ImportImageFilter<T, 3>::IndexType start;
     double origin[3], spacing[3];
-    FloatImage::DirectionType direction;
+    typename TypedImage::DirectionType direction;
     for (int a = 0; a < 3; ++a) {
         size[a] = itk::SizeValueType(image.dims[a]);
         start[a] = 0;
@@ -400,14 +429,14 @@ writeImage(const std::string& path, const DenseImage& image, bool compress)
         spacing[a] = image.geometry.spacing[a];
         for (int b = 0; b < 3; ++b) direction[a][b] = image.geometry.direction[3 * a + b];
     }
-    itk::ImportImageFilter<float, 3>::RegionType region;
+    typename itk::ImportImageFilter<T, 3>::RegionType region;
     region.SetSize(size);
     region.SetIndex(start);
     importer->SetRegion(region);
     importer->SetOrigin(origin);
     importer->SetSpacing(spacing);
     importer->SetDirection(direction);
-    importer->SetImportPointer(const_cast<float*>(image.values.data()), image.values.size(), false);
+    importer->SetImportPointer(const_cast<T*>(voxels), image.values.size(), false);
 
     // Two-file formats (.mhd + .raw, .nhdr + .raw) name their data file in the header, so the
     // files are written under their final names into a temporary folder beside the target and
@@ -421,7 +450,7 @@ writeImage(const std::string& path, const DenseImage& image, bool compress)
     if (!fs::create_directory(staging, ec))
         throw OutputError(
             path + ": cannot write in " + folder.string() + " (" + ec.message() + ")");
-    auto writer = itk::ImageFileWriter<FloatImage>::New();
+    auto writer = itk::ImageFileWriter<TypedImage>::New();
     writer->SetFileName((staging / target.filename()).string());
     writer->SetInput(importer->GetOutput());
     writer->SetUseCompression(compress);
@@ -438,6 +467,50 @@ writeImage(const std::string& path, const DenseImage& image, bool compress)
             path + ": cannot move the written image into place (" + e.code().message() + ")");
     }
     fs::remove_all(staging, ec);
+}
+
+}  // namespace
+
+std::string
+voxelTypeName(VoxelType type)
+{
+    switch (type) {
+        case VoxelType::INT16:
+            return "int16";
+        case VoxelType::UINT8:
+            return "uint8";
+        default:
+            return "float";
+    }
+}
+
+VoxelType
+parseVoxelType(const std::string& name)
+{
+    for (VoxelType t : {VoxelType::FLOAT32, VoxelType::INT16, VoxelType::UINT8}) {
+        if (name == voxelTypeName(t)) return t;
+    }
+    throw std::invalid_argument(
+        "unknown voxel type '" + name + "' (expected float, int16 or uint8)");
+}
+
+void
+writeImage(const std::string& path, const DenseImage& image, bool compress, VoxelType type)
+{
+    switch (type) {
+        case VoxelType::INT16: {
+            const auto voxels = storedVoxels<std::int16_t>(path, image);
+            writeTypedImage(path, image, voxels.data(), compress);
+            break;
+        }
+        case VoxelType::UINT8: {
+            const auto voxels = storedVoxels<std::uint8_t>(path, image);
+            writeTypedImage(path, image, voxels.data(), compress);
+            break;
+        }
+        default:
+            writeTypedImage(path, image, image.values.data(), compress);
+    }
 }
 
 }  // namespace vdbmesh

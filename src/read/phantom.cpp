@@ -2,6 +2,8 @@
 // centres. Composite shapes (vertebra) take the minimum of their parts' distances: not an exact
 // distance inside the unions, but exact enough for a ramp two voxels wide.
 #include "vdbmesh/read/phantom.h"
+
+#include "read/trabecular_phantom.h"
 #include "vdbmesh/util/vec3.h"
 
 #include <algorithm>
@@ -98,6 +100,8 @@ defaultExtent(const PhantomParams& p)
             return {{80, 80, 40}};
         case PhantomShape::SPINE:
             return {{80, 80, kVertebraPitch * kSpineVertebrae}};
+        case PhantomShape::TRABECULAR:
+            return {{6, 6, 6}};  // a micro-CT core: 300 voxels of 20 micron
         default:
             return {{50, 50, 50}};
     }
@@ -119,8 +123,9 @@ parsePhantomShape(const std::string& name)
     if (name == "torus") return PhantomShape::TORUS;
     if (name == "vertebra") return PhantomShape::VERTEBRA;
     if (name == "spine") return PhantomShape::SPINE;
-    throw std::invalid_argument(
-        "unknown phantom '" + name + "' (expected sphere, cylinder, torus, vertebra or spine)");
+    if (name == "trabecular") return PhantomShape::TRABECULAR;
+    throw std::invalid_argument("unknown phantom '" + name +
+        "' (expected sphere, cylinder, torus, vertebra, spine or trabecular)");
 }
 
 double
@@ -166,6 +171,17 @@ makePhantom(const PhantomParams& params)
         image.geometry.origin[a] = params.origin ? (*params.origin)[a] : -centreOffset[a];
     }
 
+    if (params.shape == PhantomShape::TRABECULAR) {
+        detail::fillTrabecularPhantom(params, image);
+        return image;
+    }
+    if (params.boneFraction || params.cellSize)
+        throw std::invalid_argument(
+            "only the trabecular phantom takes a bone fraction or cell size");
+    if (params.voxelType == VoxelType::UINT8) {
+        throw std::invalid_argument("this phantom is in HU up to 1000, which uint8 voxels cannot "
+                                    "hold (use int16 or float)");
+    }
     const double rampWidth = 2.0 * std::max({spacing[0], spacing[1], spacing[2]});
     std::mt19937_64 rng(params.seed);
     std::normal_distribution<double> noise(0.0, std::max(params.noise, 0.0));
@@ -201,6 +217,7 @@ makePhantom(const PhantomParams& params)
                 } else {
                     value = 1000.0 * linearRamp(phantomSignedDistance(params, p), rampWidth);
                 }
+                if (params.voxelType != VoxelType::FLOAT32) value = std::nearbyint(value);
                 image.values[image.index(i, j, k)] = float(value);
             }
         }

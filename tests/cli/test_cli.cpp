@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -190,6 +191,34 @@ TEST(Cli, PhantomUncompressedStoresRawVoxelsOrIsRefused)
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("--uncompressed"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir.file("s.nii.gz")));
+}
+
+TEST(Cli, TrabecularPhantomWritesItsVoxelTypeAndMeshesAtTheIsoItNames)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    const std::string phantom =
+        cli + " phantom trabecular --dims 40,40,40 --spacing 0.025,0.025,0.025 --cell-size 0.5 ";
+    auto r = runCommand(phantom + "--type uint8 --noise 10 -o t.nii", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("uint8 voxels"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("bone fraction 0.2 above --iso 125"), std::string::npos) << r.out;
+    EXPECT_EQ(std::filesystem::file_size(dir.file("t.nii")), 352u + 40u * 40u * 40u);
+    r = runCommand(cli + " mesh t.nii --iso 125 -o t.inp --report r.json -q", dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(dir.file("r.json"));
+    EXPECT_EQ(nlohmann::json::parse(in)["counts"]["components"].get<int>(), 1);
+    // What cannot be made or stored is refused in one line, and nothing is written.
+    for (const std::string& bad : {phantom + "--type int16 -o t.vdb",
+             cli + " phantom sphere --dims 8,8,8 --type uint8 -o s.nii",
+             cli + " phantom sphere --dims 8,8,8 --bone-fraction 0.2 -o s.nii",
+             phantom + "--bone-fraction 0.9 -o u.nii", phantom + "--type int32 -o u.nii"}) {
+        r = runCommand(bad, dir.path().string());
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+    for (const char* name : {"t.vdb", "s.nii", "u.nii"})
+        EXPECT_FALSE(std::filesystem::exists(dir.file(name))) << name;
 }
 
 }  // namespace

@@ -11,6 +11,10 @@
 
 namespace vdbmesh {
 
+/// @brief How an image file stores its voxels: what writeImage() writes and what a phantom's
+/// grey values are made to fit.
+enum class VoxelType { FLOAT32, INT16, UINT8 };
+
 /// @brief Voxel values, x fastest, then y, then z; index (i,j,k) at world
 /// geometry.indexToWorld(i,j,k).
 struct DenseImage

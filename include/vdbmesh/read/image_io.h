@@ -38,11 +38,18 @@ void silenceReaderWarnings();
 /// @brief Throws InputError naming `what` if any value of `image` is NaN or infinite.
 void checkFiniteValues(const std::string& what, const DenseImage& image);
 
-/// @brief Writes `image` (as float) in the format chosen by the file extension (.nii, .nii.gz,
-/// .nrrd, .nhdr, .mha, .mhd); the files appear only when complete. `compress` chooses for
-/// MetaImage (zlib) and NRRD (gzip); NIfTI is compressed by its name (.nii.gz).
-/// @throw OutputError naming the file and the problem.
-void writeImage(const std::string& path, const DenseImage& image, bool compress = true);
+/// @brief Writes `image` in the format chosen by the file extension (.nii, .nii.gz, .nrrd,
+/// .nhdr, .mha, .mhd), its voxels stored as `type` (integers rounded to the nearest); the files
+/// appear only when complete. `compress` chooses for MetaImage (zlib) and NRRD (gzip); NIfTI is
+/// compressed by its name (.nii.gz).
+/// @throw OutputError naming the file and the problem, among them a value `type` cannot hold.
+void writeImage(const std::string& path, const DenseImage& image, bool compress = true,
+    VoxelType type = VoxelType::FLOAT32);
+
+/// @brief "float", "int16" or "uint8"; parseVoxelType() is its inverse.
+std::string voxelTypeName(VoxelType type);
+/// @throw std::invalid_argument for another name.
+VoxelType parseVoxelType(const std::string& name);
 
 /// @brief Whether writeImage()'s `compress` chooses for this name: MetaImage and NRRD.
 bool compressionIsChosen(const std::string& path);
