@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Benchmarks (never part of the tests): the mesher alone with Google Benchmark, and the whole
-# CLI run (read, mesh, write) with its wall time and peak RSS. Quote medians; machines are noisy.
-# Usage: scripts/bench.sh [repetitions]   (default 5)
+# CLI run (read, mesh, write) with its wall time and peak RSS, by default and bare, beside VTK:
+# the vertebra, the spine as NIfTI and MetaImage, a 300^3 trabecular core and (if present) the L3
+# CT, each with its stages' shares and the improvement stages at 1 and 2 threads. Quote medians;
+# machines are noisy. Usage: scripts/bench.sh [repetitions]   (default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 reps=${1:-5}
@@ -53,34 +55,45 @@ done
 # vdbmesh runs its whole `mesh` command (components, FE sets and the quality summary included);
 # --bare is the same command without those (`--min-volume 0 --no-quality`), and without the
 # node relaxation that is on by default (`--relax 0`: VTK's clip does not improve its cells)...
+# The spine also as MetaImage (uncompressed, as scanners export it; VTK's row is NIfTI's), and a
+# micro-CT core: the trabecular phantom at 20 micron, int16, where the improvement stages are
+# most of a run.
 build-bench/vdbmesh phantom vertebra --dims 256,256,256 --noise 40 -o "$work/vertebra256.nii" -q
 build-bench/vdbmesh phantom spine --dims 512,512,1000 --spacing 0.5,0.5,0.5 --noise 40 -o "$work/spine512.nii" -q
-inputs=(vertebra256:150 spine512:150)
+build-bench/vdbmesh phantom spine --dims 512,512,1000 --spacing 0.5,0.5,0.5 --noise 40 --uncompressed \
+    -o "$work/spine512.mha" -q
+build-bench/vdbmesh phantom trabecular --dims 300,300,300 --noise 40 --type int16 -o "$work/trabecular300.nii" -q
+inputs=(vertebra256.nii:150 spine512.nii:150 spine512.mha:150 trabecular300.nii:500)
 l3=../shared/data/tptbox-l3-ct/sub-ct_label-22_ct.nii.gz
 if [ -f "$l3" ]; then
     gzip -dc "$l3" > "$work/l3ct.nii"
-    inputs+=(l3ct:250)
+    inputs+=(l3ct.nii:250)
 else
     echo "(the L3 CT is not here: $l3 is absent; its rows are skipped)"
 fi
 now() { date +%s.%N; }
 echo "== end to end, .nii -> .vtu (median of $reps) =="
-printf "%-12s %-22s %8s %10s %10s %12s %10s\n" input pipeline threads elements "wall s" "elements/s" "RSS MB"
+printf "%-18s %-22s %8s %10s %10s %12s %10s\n" input pipeline threads elements "wall s" "elements/s" "RSS MB"
 for entry in "${inputs[@]}"; do
     input=${entry%%:*}
     iso=${entry##*:}
-    walls=(); rss=(); cells=0
-    for ((r = 0; r < reps; r++)); do
-        rm -f "$work/vtk.vtu"
-        line=$(/usr/bin/time -f "rss_kb=%M" build-bench/vtk_clip_pipeline "$work/$input.nii" "$iso" "$work/vtk.vtu" 2>"$work/time.txt")
-        walls+=("$(echo "$line" | sed 's/.*total_s=\([0-9.]*\).*/\1/')")
-        rss+=("$(sed -n 's/rss_kb=//p' "$work/time.txt")")
-        cells=$(echo "$line" | sed 's/cells=\([0-9]*\).*/\1/')
-    done
-    vtkWall=$(printf "%s\n" "${walls[@]}" | median)
-    vtkRate=$(awk -v e="$cells" -v w="$vtkWall" 'BEGIN {print e / w}')
-    printf "%-12s %-22s %8s %10d %10.3f %12.0f %10.0f\n" "$input" "VTK clip" 1 "$cells" "$vtkWall" "$vtkRate" \
-        "$(printf "%s\n" "${rss[@]}" | median | awk '{print $1 / 1024}')"
+    if [ "${input##*.}" != nii ]; then
+        # VTK's reader here is NIfTI's: the other formats are held against the .nii row above.
+        printf "%-18s %-22s\n" "$input" "VTK clip: the .nii row"
+    else
+        walls=(); rss=(); cells=0
+        for ((r = 0; r < reps; r++)); do
+            rm -f "$work/vtk.vtu"
+            line=$(/usr/bin/time -f "rss_kb=%M" build-bench/vtk_clip_pipeline "$work/$input" "$iso" "$work/vtk.vtu" 2>"$work/time.txt")
+            walls+=("$(echo "$line" | sed 's/.*total_s=\([0-9.]*\).*/\1/')")
+            rss+=("$(sed -n 's/rss_kb=//p' "$work/time.txt")")
+            cells=$(echo "$line" | sed 's/cells=\([0-9]*\).*/\1/')
+        done
+        vtkWall=$(printf "%s\n" "${walls[@]}" | median)
+        vtkRate=$(awk -v e="$cells" -v w="$vtkWall" 'BEGIN {print e / w}')
+        printf "%-18s %-22s %8s %10d %10.3f %12.0f %10.0f\n" "$input" "VTK clip (.nii)" 1 "$cells" "$vtkWall" "$vtkRate" \
+            "$(printf "%s\n" "${rss[@]}" | median | awk '{print $1 / 1024}')"
+    fi
     for variant in full bare; do
         extra=()
         [ "$variant" = bare ] && extra=(--min-volume 0 --no-quality --relax 0)
@@ -88,26 +101,48 @@ for entry in "${inputs[@]}"; do
             walls=(); rss=(); elements=0
             for ((r = 0; r < reps; r++)); do
                 rm -f "$work/out.vtu"
-                build-bench/vdbmesh mesh "$work/$input.nii" --iso "$iso" --threads "$threads" "${extra[@]}" \
-                    -o "$work/out.vtu" --report "$work/r.json" --profile -q >/dev/null
-                walls+=("$(field "$work/r.json" total_wall_s)")
-                rss+=("$(field "$work/r.json" peak_rss_mb)")
-                elements=$(field "$work/r.json" elements)
+                report="$work/r-$variant-$threads-$r.json"
+                build-bench/vdbmesh mesh "$work/$input" --iso "$iso" --threads "$threads" "${extra[@]}" \
+                    -o "$work/out.vtu" --report "$report" --profile -q >/dev/null
+                walls+=("$(field "$report" total_wall_s)")
+                rss+=("$(field "$report" peak_rss_mb)")
+                elements=$(field "$report" elements)
             done
             wall=$(printf "%s\n" "${walls[@]}" | median)
             rate=$(awk -v e="$elements" -v w="$wall" 'BEGIN {print e / w}')
-            printf "%-12s %-22s %8d %10d %10.3f %12.0f %10.0f   %.1fx VTK\n" "$input" "vdbmesh ($variant)" "$threads" \
+            printf "%-18s %-22s %8d %10d %10.3f %12.0f %10.0f   %.1fx VTK\n" "$input" "vdbmesh ($variant)" "$threads" \
                 "$elements" "$wall" "$rate" "$(printf "%s\n" "${rss[@]}" | median)" \
                 "$(awk -v a="$rate" -v b="$vtkRate" 'BEGIN {print a / b}')"
         done
     done
+    # Where the default run's time goes: each stage's median wall and share of the total at 2
+    # threads, the improvement stages (split + relax + quality) at 1 and 2 threads, and the
+    # default run against the bare one (wall and peak RSS).
+    python3 - "$work" "$reps" "$input" <<'PY'
+import json, statistics as st, sys
+work, reps, name = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+runs = {(v, t): [json.load(open('%s/r-%s-%d-%d.json' % (work, v, t, r))) for r in range(reps)]
+        for v in ('full', 'bare') for t in (1, 2)}
+med = lambda rows, f: st.median([f(r) for r in rows])
+improve = lambda r: sum(r['timings_s'].get(k, 0.0) for k in ('split', 'relax', 'quality'))
+total = med(runs['full', 2], lambda r: r['timings_s']['total'])
+stages = [row['stage'] for row in runs['full', 2][0]['profile']['stages'] if row['stage'] != 'total']
+shares = ', '.join('%s %.2f s %.0f%%' % (k, w, 100 * w / total) for k in stages
+                   for w in [med(runs['full', 2], lambda r: r['timings_s'].get(k, 0.0))] if w >= 0.01 * total)
+print('%-18s stages of the default run, 2 threads (of %.2f s): %s' % (name, total, shares))
+one, two = med(runs['full', 1], improve), med(runs['full', 2], improve)
+print('%-18s split+relax+quality: 1 thread %.3f s, 2 threads %.3f s, %.2fx' % (name, one, two, one / two))
+wall = lambda v: med(runs[v, 2], lambda r: r['timings_s']['total'])
+rss = lambda v: med(runs[v, 2], lambda r: r['peak_rss_mb'])
+print('%-18s default / bare, 2 threads: wall %.2fx, peak RSS %.2fx' % (name, wall('full') / wall('bare'), rss('full') / rss('bare')))
+PY
     # The I/O floor: reading the input's bytes and writing the output's, from and to the page
     # cache as both pipelines do (neither syncs).
     bytes=$(stat -c %s "$work/out.vtu")
-    t0=$(now); cat "$work/$input.nii" > /dev/null; t1=$(now)
+    t0=$(now); cat "$work/$input" > /dev/null; t1=$(now)
     head -c "$bytes" /dev/zero > "$work/floor.bin"; t2=$(now)
     rm -f "$work/floor.bin"
-    printf "%-12s I/O floor: read %d MB in %.3f s, write %d MB in %.3f s, together %.3f s\n" "$input" \
-        "$(( $(stat -c %s "$work/$input.nii") / 1000000 ))" "$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" \
+    printf "%-18s I/O floor: read %d MB in %.3f s, write %d MB in %.3f s, together %.3f s\n" "$input" \
+        "$(( $(stat -c %s "$work/$input") / 1000000 ))" "$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" \
         "$(( bytes / 1000000 ))" "$(awk -v a="$t1" -v b="$t2" 'BEGIN {print b - a}')" "$(awk -v a="$t0" -v b="$t2" 'BEGIN {print b - a}')"
 done
