@@ -92,31 +92,52 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
         std::plus<>());
     const std::int64_t transitions = std::int64_t(mesh.transitionFaces) + change;
 
+    // Kept hexes and new tets go where a serial pass in hex order would put them: chunks of a
+    // fixed size count their kept hexes, a prefix over the chunks gives each its first slots.
     const bool labelled = !mesh.elementLabel.empty();
-    std::vector<std::int32_t> newTetLabels;
-    std::vector<std::uint32_t> keptHexes;
-    std::vector<std::uint8_t> keptHexCase;
-    std::vector<std::int32_t> keptHexLabels;
-    for (std::uint64_t h = 0; h < hexes; ++h) {
-        const std::uint32_t* n = &mesh.hexes[8 * h];
-        if (!split[h]) {
-            keptHexes.insert(keptHexes.end(), n, n + 8);
-            keptHexCase.push_back(mesh.hexCase[h]);
-            if (labelled) keptHexLabels.push_back(mesh.elementLabel[h]);
-            continue;
+    constexpr std::uint64_t kChunk = 1 << 14;
+    const std::uint64_t chunks = (hexes + kChunk - 1) / kChunk;
+    std::vector<std::uint64_t> keptBefore(chunks + 1, 0);
+    tbb::parallel_for(std::uint64_t(0), chunks, [&](std::uint64_t c) {
+        const std::uint64_t end = std::min(hexes, (c + 1) * kChunk);
+        for (std::uint64_t h = c * kChunk; h < end; ++h) keptBefore[c + 1] += !split[h];
+    });
+    for (std::uint64_t c = 0; c < chunks; ++c) keptBefore[c + 1] += keptBefore[c];
+    const std::uint64_t kept = keptBefore[chunks], splitCount = hexes - kept;
+    std::vector<std::uint32_t> keptHexes(8 * kept);
+    std::vector<std::uint8_t> keptHexCase(kept);
+    std::vector<std::int32_t> keptHexLabels(labelled ? kept : 0);
+    std::vector<std::int32_t> newTetLabels(labelled ? 6 * splitCount : 0);
+    mesh.tets.resize(4 * (tets + 6 * splitCount));
+    mesh.tetCase.resize(tets + 6 * splitCount, 255);
+    tbb::parallel_for(std::uint64_t(0), chunks, [&](std::uint64_t c) {
+        std::uint64_t keep = keptBefore[c], cut = c * kChunk - keptBefore[c];
+        const std::uint64_t end = std::min(hexes, (c + 1) * kChunk);
+        for (std::uint64_t h = c * kChunk; h < end; ++h) {
+            const std::uint32_t* n = &mesh.hexes[8 * h];
+            if (!split[h]) {
+                std::copy(n, n + 8, keptHexes.begin() + std::ptrdiff_t(8 * keep));
+                keptHexCase[keep] = mesh.hexCase[h];
+                if (labelled) keptHexLabels[keep] = mesh.elementLabel[h];
+                ++keep;
+                continue;
+            }
+            const auto cell = cellCorners(mesh, n, geometry);
+            for (std::size_t k = 0; k < kKuhnTets.size(); ++k) {
+                std::array<std::uint32_t, 4> t{cell[std::size_t(kKuhnTets[k][0])],
+                    cell[std::size_t(kKuhnTets[k][1])], cell[std::size_t(kKuhnTets[k][2])],
+                    cell[std::size_t(kKuhnTets[k][3])]};
+                if (detail::sixTetVolume(nodeAt(mesh, t[0]), nodeAt(mesh, t[1]), nodeAt(mesh, t[2]),
+                        nodeAt(mesh, t[3])) < 0)
+                    std::swap(t[2], t[3]);  // mirrored axes
+                const std::uint64_t slot = 6 * cut + k;
+                std::copy(
+                    t.begin(), t.end(), mesh.tets.begin() + std::ptrdiff_t(4 * (tets + slot)));
+                if (labelled) newTetLabels[slot] = mesh.elementLabel[h];
+            }
+            ++cut;
         }
-        const auto cell = cellCorners(mesh, n, geometry);
-        for (const auto& k : kKuhnTets) {
-            std::array<std::uint32_t, 4> t{cell[std::size_t(k[0])], cell[std::size_t(k[1])],
-                cell[std::size_t(k[2])], cell[std::size_t(k[3])]};
-            if (detail::sixTetVolume(nodeAt(mesh, t[0]), nodeAt(mesh, t[1]), nodeAt(mesh, t[2]),
-                    nodeAt(mesh, t[3])) < 0)
-                std::swap(t[2], t[3]);  // mirrored axes
-            mesh.tets.insert(mesh.tets.end(), t.begin(), t.end());
-            mesh.tetCase.push_back(255);
-            if (labelled) newTetLabels.push_back(mesh.elementLabel[h]);
-        }
-    }
+    });
     if (labelled) {
         std::vector<std::int32_t> labels = std::move(keptHexLabels);
         labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes),

@@ -63,12 +63,8 @@ mergedNodeColour(std::uint64_t point, const std::vector<std::uint8_t>& colours,
         if (colours[merged[i]] < 27 || colours[merged[i]] == kFixedNode)
             return kFixedNode;  // it took a point's colour before
     }
-    // latticePointKey's packing: 21 bits per axis, offset by 2^20.
-    constexpr std::int64_t kOffset = std::int64_t(1) << 20;
-    constexpr std::uint64_t kMask = (std::uint64_t(1) << 21) - 1;
-    return colourOf(0, std::int64_t(point & kMask) - kOffset,
-        std::int64_t((point >> 21) & kMask) - kOffset,
-        std::int64_t((point >> 42) & kMask) - kOffset);
+    const auto at = latticePointOfKey(point);
+    return colourOf(0, at[0], at[1], at[2]);
 }
 
 ColourClasses

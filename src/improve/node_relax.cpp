@@ -401,6 +401,7 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
         bool candidate = false;
         bool move = false;
         Vec3 to{};
+        std::vector<SurfaceTriangle> fan;  ///< a moving boundary node's triangles
     };
     struct Scratch
     {
@@ -409,27 +410,27 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
         SurfaceIndex::Marks marks;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
-    const auto propose = [&](std::uint32_t v, Scratch& s) {
-        Proposal p;
+    const auto propose = [&](std::uint32_t v, Scratch& s, Proposal& p) {
+        p.candidate = p.move = false;
         const bool onBoundary = v >= firstEdge;
         if (warningsAt[v] == 0 ||
             !movableStar(elements, stars, v, s.star, onBoundary ? &s.fan : nullptr))
-            return p;
+            return;
         p.candidate = true;
         const Leash leash =
             onBoundary ? Leash(anchors[v - firstEdge], radius, params.geometry) : Leash();
         const std::optional<Vec3> to = betterPosition(elements, s.star, v, leash);
-        if (!to) return p;
+        if (!to) return;
         if (onBoundary) {
             const auto holdsV = [v](const SurfaceTriangle& t) {
                 return t[0] == v || t[1] == v || t[2] == v;
             };
             const SurfaceIndex::MovedNode moved{v, *to};
-            if (surface->crosses(s.fan, holdsV, s.marks, &moved)) return p;
+            if (surface->crosses(s.fan, holdsV, s.marks, &moved)) return;
+            p.fan = s.fan;  // the star's topology, so still its fan after the move
         }
         p.move = true;
         p.to = *to;
-        return p;
     };
 
     std::size_t largestColour = 0;
@@ -440,8 +441,6 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
     std::vector<Proposal> proposals(largestColour);  // each slot written before it is read
     std::vector<std::uint8_t> changed(mesh.tetCount());
     std::vector<std::uint32_t> moved;
-    std::vector<SurfaceTriangle> fan;
-    Star star;
     for (int pass = 0; pass < params.passes; ++pass) {
         ++report.passes;
         std::uint64_t moves = 0;
@@ -454,7 +453,7 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
                 [&](const tbb::blocked_range<std::size_t>& r) {
                     Scratch& s = scratch.local();
                     for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        proposals[i] = propose(nodes[i], s);
+                        propose(nodes[i], s, proposals[i]);
                 });
             // The colour's moves, in id order; then its tets' warning flags (its stars share no
             // tet) and the moved boundary triangles, before the next colour looks at them.
@@ -466,8 +465,7 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
                 elements.setPosition(v, proposals[i].to);
                 moved.push_back(v);
                 if (v >= firstEdge) {
-                    movableStar(elements, stars, v, star, &fan);
-                    for (const auto& t : fan) surface->add(t);  // indexed where they are now
+                    for (const auto& t : proposals[i].fan) surface->add(t);  // where they are now
                     ++report.boundaryMoves;
                 }
             }

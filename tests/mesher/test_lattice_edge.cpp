@@ -34,6 +34,10 @@ TEST(LatticeEdge, FindsTheEdgeOfANodeInAnObliqueGeometry)
     EXPECT_LT(latticePointKey(-1, 0, 0), latticePointKey(0, 0, 0));
     EXPECT_LT(latticePointKey(5, -1, 0), latticePointKey(-5, 0, 0));
     EXPECT_LT(latticePointKey(5, 5, -1), latticePointKey(-5, -5, 0));
+    // ... and unpack to their points.
+    for (const std::array<std::int64_t, 3> p :
+        {std::array<std::int64_t, 3>{-1, 0, 7}, {(1 << 20) - 1, -(1 << 20), 3}, {12, -345, 6789}})
+        EXPECT_EQ(latticePointOfKey(latticePointKey(p[0], p[1], p[2])), p);
 }
 
 }  // namespace

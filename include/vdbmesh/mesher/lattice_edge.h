@@ -25,6 +25,16 @@ latticePointKey(std::int64_t x, std::int64_t y, std::int64_t z)
         std::uint64_t(x + kOffset);
 }
 
+/// @brief The lattice point of a latticePointKey().
+inline std::array<std::int64_t, 3>
+latticePointOfKey(std::uint64_t key)
+{
+    constexpr std::int64_t kOffset = std::int64_t(1) << 20;
+    constexpr std::uint64_t kMask = (std::uint64_t(1) << 21) - 1;
+    return {std::int64_t(key & kMask) - kOffset, std::int64_t((key >> 21) & kMask) - kOffset,
+        std::int64_t((key >> 42) & kMask) - kOffset};
+}
+
 struct LatticeEdge
 {
     std::array<std::int64_t, 3> lower{};  ///< the edge's lower end (index space)
