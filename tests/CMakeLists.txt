@@ -33,6 +33,7 @@ add_executable(vdbmesh_tests
   prepare/test_label_map.cpp
   mesher/test_mesh_invariants.cpp
   quality/test_mesh_quality.cpp
+  quality/test_hex_quality_cache.cpp
   mesher/test_mesh_scan.cpp
   pipeline/test_vdbmesh.cpp
   prepare/test_prepare_field.cpp

@@ -1,6 +1,7 @@
 #include "vdbmesh/quality/mesh_quality.h"
 
 #include "mesh/face_key.h"
+#include "quality/hex_quality_cache.h"
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 
 namespace vdbmesh {
@@ -152,44 +155,35 @@ faceCorners(const Mesh& mesh, std::size_t e, const std::vector<int>& f)
     return c;
 }
 
-// Every element's faces as keys, in the order one sort of them all would give, without that
-// sort (20 M keys for a 4 M-element mesh): counted into buckets by their smallest corner, a
-// key's leading 32 bits, then each bucket sorted on its own, in parallel. A bucket's keys are
-// sorted values, so where the threads put them within it does not matter.
-template<typename Mesh>
-std::vector<detail::FaceKey>
-sortedFaceKeys(const Mesh& mesh)
+// The faces of all elements counted by how many elements share each: every face is bucketed
+// by its smallest corner (a key's leading 32 bits) as a reference (element, face) of 4 or 8
+// bytes, not a 16-byte key (20 M faces for a 4 M-element mesh); then each bucket's keys are made,
+// sorted and counted on their own, buckets in fixed ranges on the threads, the ranges joined
+// in order. A bucket's keys are sorted values, so where the threads put its references does
+// not matter, and the single faces come out sorted as one sort of all keys would give them.
+struct FaceCensus
+{
+    std::uint64_t boundary = 0, interior = 0, overshared = 0;
+    std::vector<detail::FaceKey> single;  ///< faces of one element, sorted
+};
+
+constexpr std::uint64_t kMostFaces = 6;  // a hex's
+
+template<typename Ref, typename Mesh>
+FaceCensus
+faceCensusWith(const Mesh& mesh, std::uint64_t faces, std::uint32_t largestCorner)
 {
     using Key = detail::FaceKey;
     const std::size_t n = mesh.size();
-    struct Extent
-    {
-        std::uint64_t faces = 0;
-        std::uint32_t largestCorner = 0;
-    };
-    const Extent extent = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n), Extent{},
-        [&](const tbb::blocked_range<std::size_t>& r, Extent x) {
-            for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                x.faces += facesOf(mesh.shape(e)).size();
-                for (std::size_t i = 0; i < cornerCount(mesh.shape(e)); ++i)
-                    x.largestCorner = std::max(x.largestCorner, mesh.corner(e, i));
-            }
-            return x;
-        },
-        [](Extent a, const Extent& b) {
-            a.faces += b.faces;
-            a.largestCorner = std::max(a.largestCorner, b.largestCorner);
-            return a;
-        });
     auto smallestCorner = [&](std::size_t e, const std::vector<int>& f) {
         std::uint32_t m = mesh.corner(e, std::size_t(f[0]));
         for (std::size_t i = 1; i < f.size(); ++i)
             m = std::min(m, mesh.corner(e, std::size_t(f[i])));
         return m;
     };
-    // next[b]: where bucket b's next key goes (first its count, then its start).
-    std::vector<std::atomic<std::uint64_t>> next(std::size_t(extent.largestCorner) + 2);
+    // next[b]: where bucket b's next reference goes (first its count, then its start).
+    const std::size_t buckets = std::size_t(largestCorner) + 1;
+    std::vector<std::atomic<std::uint64_t>> next(buckets + 1);
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
@@ -203,23 +197,83 @@ sortedFaceKeys(const Mesh& mesh)
         next[b].store(start[b], std::memory_order_relaxed);
     }
     next[0].store(0, std::memory_order_relaxed);
-    std::vector<Key> keys(extent.faces);
+    const std::unique_ptr<Ref[]> refs(new Ref[faces]);  // every slot is written below
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                for (const auto& f : facesOf(mesh.shape(e))) {
-                    keys[next[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed)] =
-                        Key::of(faceCorners(mesh, e, f), int(f.size()));
+                const auto& shapeFaces = facesOf(mesh.shape(e));
+                for (std::size_t f = 0; f < shapeFaces.size(); ++f) {
+                    refs[next[smallestCorner(e, shapeFaces[f])].fetch_add(
+                        1, std::memory_order_relaxed)] = Ref(kMostFaces * e + f);
                 }
             }
         });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, start.size() - 1),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t b = r.begin(); b < r.end(); ++b)
-                std::sort(keys.begin() + std::ptrdiff_t(start[b]),
-                    keys.begin() + std::ptrdiff_t(start[b + 1]));
+    constexpr std::size_t kBucketsPerPart = 1 << 14;
+    std::vector<FaceCensus> parts((buckets + kBucketsPerPart - 1) / kBucketsPerPart);
+    tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t c) {
+        FaceCensus& part = parts[c];
+        std::vector<Key> keys;
+        for (std::size_t b = c * kBucketsPerPart; b < std::min(buckets, (c + 1) * kBucketsPerPart);
+             ++b) {
+            keys.clear();
+            for (std::uint64_t k = start[b]; k < start[b + 1]; ++k) {
+                const std::size_t e = std::size_t(refs[k] / kMostFaces);
+                const auto& f = facesOf(mesh.shape(e))[std::size_t(refs[k] % kMostFaces)];
+                keys.push_back(Key::of(faceCorners(mesh, e, f), int(f.size())));
+            }
+            std::sort(keys.begin(), keys.end());
+            for (std::size_t i = 0; i < keys.size();) {
+                std::size_t j = i + 1;
+                while (j < keys.size() && keys[j] == keys[i]) ++j;
+                if (j - i == 1) {
+                    ++part.boundary;
+                    part.single.push_back(keys[i]);
+                } else if (j - i == 2) {
+                    ++part.interior;
+                } else {
+                    ++part.overshared;
+                }
+                i = j;
+            }
+        }
+    });
+    FaceCensus census;
+    for (const FaceCensus& part : parts) {
+        census.boundary += part.boundary;
+        census.interior += part.interior;
+        census.overshared += part.overshared;
+        census.single.insert(census.single.end(), part.single.begin(), part.single.end());
+    }
+    return census;
+}
+
+template<typename Mesh>
+FaceCensus
+faceCensus(const Mesh& mesh)
+{
+    struct Extent
+    {
+        std::uint64_t faces = 0;
+        std::uint32_t largestCorner = 0;
+    };
+    const Extent extent = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.size()), Extent{},
+        [&](const tbb::blocked_range<std::size_t>& r, Extent x) {
+            for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                x.faces += facesOf(mesh.shape(e)).size();
+                for (std::size_t i = 0; i < cornerCount(mesh.shape(e)); ++i)
+                    x.largestCorner = std::max(x.largestCorner, mesh.corner(e, i));
+            }
+            return x;
+        },
+        [](Extent a, const Extent& b) {
+            a.faces += b.faces;
+            a.largestCorner = std::max(a.largestCorner, b.largestCorner);
+            return a;
         });
-    return keys;
+    if (kMostFaces * mesh.size() <= std::numeric_limits<std::uint32_t>::max())
+        return faceCensusWith<std::uint32_t>(mesh, extent.faces, extent.largestCorner);
+    return faceCensusWith<std::uint64_t>(mesh, extent.faces, extent.largestCorner);
 }
 
 template<typename Mesh>
@@ -227,45 +281,11 @@ void
 countFaces(const Mesh& mesh, MeshQuality& q)
 {
     using Key = detail::FaceKey;
-    const std::vector<Key> faces = sortedFaceKeys(mesh);
-    // Runs of equal keys, counted on the threads in chunks that begin where a run begins; each
-    // chunk keeps its single keys in order, so that joined in chunk order they stay sorted.
-    constexpr std::size_t kChunk = 1 << 16;
-    auto runBegin = [&](std::size_t i) {
-        i = std::min(i, faces.size());
-        while (i > 0 && i < faces.size() && faces[i] == faces[i - 1]) ++i;
-        return i;
-    };
-    struct Part
-    {
-        std::uint64_t boundary = 0, interior = 0, overshared = 0;
-        std::vector<Key> single;
-    };
-    std::vector<Part> parts((faces.size() + kChunk - 1) / kChunk);
-    tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t c) {
-        Part& part = parts[c];
-        const std::size_t end = runBegin((c + 1) * kChunk);
-        for (std::size_t i = runBegin(c * kChunk); i < end;) {
-            std::size_t j = i + 1;
-            while (j < faces.size() && faces[j] == faces[i]) ++j;
-            if (j - i == 1) {
-                ++part.boundary;
-                part.single.push_back(faces[i]);
-            } else if (j - i == 2) {
-                ++part.interior;
-            } else {
-                ++part.overshared;
-            }
-            i = j;
-        }
-    });
-    std::vector<Key> single;
-    for (const Part& part : parts) {
-        q.boundaryFaces += part.boundary;
-        q.interiorFaces += part.interior;
-        q.oversharedFaces += part.overshared;
-        single.insert(single.end(), part.single.begin(), part.single.end());
-    }
+    FaceCensus census = faceCensus(mesh);
+    q.boundaryFaces += census.boundary;
+    q.interiorFaces += census.interior;
+    q.oversharedFaces += census.overshared;
+    const std::vector<Key> single = std::move(census.single);
     // A quad met by the two triangles of a diagonal split is a transition face, not boundary.
     auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         return Key::of({a, b, c, 0}, 3);
@@ -460,6 +480,7 @@ measure(const Mesh& mesh, const QualityCriteria& criteria)
     std::vector<std::vector<TypeQuality>> partial(chunks);
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::vector<TypeQuality> types = startTypes(mesh);
+        detail::HexQualityCache hexes;
         for (std::size_t e = c * kChunk; e < std::min(n, (c + 1) * kChunk); ++e) {
             auto at = [&](int i) {
                 const std::size_t v = mesh.corner(e, std::size_t(i));
@@ -474,7 +495,7 @@ measure(const Mesh& mesh, const QualityCriteria& criteria)
                     m = pyramidQuality({at(0), at(1), at(2), at(3), at(4)});
                     break;
                 case ElementShape::HEX:
-                    m = hexQuality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)});
+                    m = hexes.quality({at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7)});
                     break;
             }
             TypeQuality& t = types[mesh.type(e)];
