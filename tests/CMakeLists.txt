@@ -21,6 +21,7 @@ add_executable(vdbmesh_tests
   cli/test_cli.cpp
   improve/test_corner_warp.cpp
   improve/test_node_relax.cpp
+  improve/test_surface_index.cpp
   improve/test_node_colours.cpp
   mesher/test_edge_parameter.cpp
   write/test_write_mesh.cpp

@@ -55,8 +55,8 @@ TEST(HexQualityCache, AnswersWhatHexQualityComputesToTheBit)
                             for (double& c : p) c += jitter(rng);  // moved corners
                         }
                     }
-                    if (n % 11 == 0) std::swap(h[0], h[6]);   // inverted
-                    if (n % 13 == 0) h[3] = h[2];              // degenerate
+                    if (n % 11 == 0) std::swap(h[0], h[6]);  // inverted
+                    if (n % 13 == 0) h[3] = h[2];            // degenerate
                     ASSERT_TRUE(sameBits(cache.quality(h), hexQuality(h)))
                         << "hex " << n << ", angle " << angle;
                 }
