@@ -59,8 +59,8 @@ TEST(SurfaceIndex, FindsTheTrianglesAMovedNodeDragsAcrossTheSurface)
             (a[2] - b[2]) * (a[2] - b[2]);
     };
     const Vec3 target = centroid(near);
-    const detail::SurfaceTriangle far = *std::max_element(triangles.begin(), triangles.end(),
-        [&](const auto& a, const auto& b) {
+    const detail::SurfaceTriangle far =
+        *std::max_element(triangles.begin(), triangles.end(), [&](const auto& a, const auto& b) {
             return distance2(centroid(a), target) < distance2(centroid(b), target);
         });
     const auto holdsAny = [&](const detail::SurfaceTriangle& of) {
