@@ -289,7 +289,9 @@ fillTrabecularPhantom(const PhantomParams& params, DenseImage& image)
     const std::size_t boneVoxels = std::clamp<std::size_t>(
         std::size_t(std::llround(fraction * double(voxels))), 1, voxels - 1);
     const std::string what = describe(fraction, cellSize, spacing);
-    const auto [bone, threshold] = onePieceOfBone(distance, dims, boneVoxels, what);
+    const BoneMask mask = onePieceOfBone(distance, dims, boneVoxels, what);
+    const std::vector<std::uint8_t>& bone = mask.bone;
+    const double threshold = mask.threshold;
     checkSpanning(bone, dims, what);
 
     // Partial volume: a ramp of the structure distance about as wide as a voxel (the distances
