@@ -32,7 +32,6 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
 #include <unistd.h>
 
 namespace vdbmesh {
@@ -394,7 +393,7 @@ namespace {
 // that a file never holds other values than the image.
 template<typename T>
 std::vector<T>
-storedVoxels(const std::string& path, const DenseImage& image)
+storedVoxels(const std::string& path, const DenseImage& image, VoxelType type)
 {
     std::vector<T> stored(image.values.size());
     for (std::size_t i = 0; i < stored.size(); ++i) {
@@ -402,9 +401,7 @@ storedVoxels(const std::string& path, const DenseImage& image)
         if (!(v >= double(std::numeric_limits<T>::lowest()) &&
                 v <= double(std::numeric_limits<T>::max()))) {
             throw OutputError(path + ": voxel " + std::to_string(i) + " holds " +
-                std::to_string(image.values[i]) + ", which " +
-                voxelTypeName(
-                    std::is_same_v<T, std::uint8_t> ? VoxelType::UINT8 : VoxelType::INT16) +
+                std::to_string(image.values[i]) + ", which " + voxelTypeName(type) +
                 " voxels cannot store");
         }
         stored[i] = T(v);
@@ -499,12 +496,12 @@ writeImage(const std::string& path, const DenseImage& image, bool compress, Voxe
 {
     switch (type) {
         case VoxelType::INT16: {
-            const auto voxels = storedVoxels<std::int16_t>(path, image);
+            const auto voxels = storedVoxels<std::int16_t>(path, image, type);
             writeTypedImage(path, image, voxels.data(), compress);
             break;
         }
         case VoxelType::UINT8: {
-            const auto voxels = storedVoxels<std::uint8_t>(path, image);
+            const auto voxels = storedVoxels<std::uint8_t>(path, image, type);
             writeTypedImage(path, image, voxels.data(), compress);
             break;
         }
