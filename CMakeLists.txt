@@ -118,6 +118,7 @@ add_library(vdbmesh_core STATIC
   src/mesher/mesh_scan.cpp
   src/mesher/mesher_kernels.cpp
   src/mesher/mesh_voxels.cpp
+  src/mesher/slab_order.cpp
   src/mesh/boundary_faces.cpp
   src/mesh/mesh_components.cpp
   src/mesh/mesh_elements.cpp

@@ -45,6 +45,7 @@ add_executable(vdbmesh_tests
   read/test_stream_scan.cpp
   util/test_errors.cpp
   mesher/test_mesher_kernels.cpp
+  mesher/test_slab_order.cpp
   util/test_vec3.cpp
   util/test_whole_file.cpp
   util/test_atomic_file.cpp

@@ -84,14 +84,18 @@ compact(VolumeMesh& mesh, const std::vector<bool>& removedNode, std::vector<std:
     std::vector<std::int32_t> labels;
     if (labelled)
         labels.assign(mesh.elementLabel.begin(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes));
-    std::size_t kept = 0;
+    std::size_t kept = 0, layer = 0;
     for (std::uint64_t t = 0; t < tets; ++t) {
+        // Layer ends move down with the tets removed below them (VolumeMesh::layerEnds).
+        for (; layer < mesh.layerEnds.size() && mesh.layerEnds[layer].tets == t; ++layer)
+            mesh.layerEnds[layer].tets = kept;
         if (mesh.tets[4 * t] == kRemovedElement) continue;
         std::copy_n(&mesh.tets[4 * t], 4, &mesh.tets[4 * kept]);
         mesh.tetCase[kept] = mesh.tetCase[t];
         if (labelled) labels.push_back(mesh.elementLabel[hexes + t]);
         ++kept;
     }
+    for (; layer < mesh.layerEnds.size(); ++layer) mesh.layerEnds[layer].tets = kept;
     mesh.tets.resize(4 * kept);
     mesh.tetCase.resize(kept);
     if (labelled) {

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
 namespace vdbmesh::detail {
 
@@ -55,10 +56,14 @@ cellCorners(const VolumeMesh& mesh, const std::uint32_t* hex, const ScanGeometry
 
 namespace {
 
-// splitHexesIntoKuhnTets with the elements at every node of the mesh before the split.
+// A new tet's slot in a per-tet vector carried through splitWith.
+constexpr std::uint8_t kNewTet = 2;
+
+// splitHexesIntoKuhnTets with the elements at every node of the mesh before the split; with
+// `perTet`, a byte per tet moved along with its tet, kNewTet at the new tets.
 void
 splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry,
-    const NodeElements& stars)
+    const NodeElements& stars, std::vector<std::uint8_t>* perTet = nullptr)
 {
     const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
     // A face toward a hex becomes a transition unless that hex is split too; one toward a cut
@@ -92,6 +97,20 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
         std::plus<>());
     const std::int64_t transitions = std::int64_t(mesh.transitionFaces) + change;
 
+    // The layers of the slab-major order (VolumeMesh::layerEnds): a split hex's tets go after
+    // the tets of its layer, so that a slab of whole layers still owns one range of each kind.
+    std::vector<ElementCounts> layers = mesh.layerEnds;
+    if (layers.empty()) layers.push_back({hexes, tets, mesh.pyramidCount()});
+    if (layers.back().hexes != hexes || layers.back().tets != tets)
+        throw std::logic_error("the mesh's layer ends do not match its element counts");
+    std::vector<std::uint64_t> splitsBefore(layers.size() + 1, 0);  // by layer
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+        const std::uint64_t begin = l ? layers[l - 1].hexes : 0;
+        splitsBefore[l + 1] = splitsBefore[l] +
+            std::uint64_t(std::count_if(split.begin() + std::ptrdiff_t(begin),
+                split.begin() + std::ptrdiff_t(layers[l].hexes), [](std::uint8_t b) { return b; }));
+    }
+
     // Kept hexes and new tets go where a serial pass in hex order would put them: chunks of a
     // fixed size count their kept hexes, a prefix over the chunks gives each its first slots.
     const bool labelled = !mesh.elementLabel.empty();
@@ -104,24 +123,59 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
     });
     for (std::uint64_t c = 0; c < chunks; ++c) keptBefore[c + 1] += keptBefore[c];
     const std::uint64_t kept = keptBefore[chunks], splitCount = hexes - kept;
+    const std::uint64_t pyramids = mesh.pyramidCount();
     std::vector<std::uint32_t> keptHexes(8 * kept);
     std::vector<std::uint8_t> keptHexCase(kept);
-    std::vector<std::int32_t> keptHexLabels(labelled ? kept : 0);
-    std::vector<std::int32_t> newTetLabels(labelled ? 6 * splitCount : 0);
+    std::vector<std::int32_t> labels(labelled ? kept + tets + 6 * splitCount + pyramids : 0);
+    // The old tets of each layer move up by six per hex split in the layers below it; from the
+    // top layer down, so that none is overwritten before it has moved.
     mesh.tets.resize(4 * (tets + 6 * splitCount));
-    mesh.tetCase.resize(tets + 6 * splitCount, 255);
+    mesh.tetCase.resize(tets + 6 * splitCount);
+    if (perTet) perTet->resize(tets + 6 * splitCount, kNewTet);
+    for (std::size_t l = layers.size(); l-- > 0;) {
+        const std::uint64_t begin = l ? layers[l - 1].tets : 0, end = layers[l].tets;
+        const std::uint64_t shift = 6 * splitsBefore[l];
+        std::copy_backward(mesh.tets.begin() + std::ptrdiff_t(4 * begin),
+            mesh.tets.begin() + std::ptrdiff_t(4 * end),
+            mesh.tets.begin() + std::ptrdiff_t(4 * (end + shift)));
+        std::copy_backward(mesh.tetCase.begin() + std::ptrdiff_t(begin),
+            mesh.tetCase.begin() + std::ptrdiff_t(end),
+            mesh.tetCase.begin() + std::ptrdiff_t(end + shift));
+        if (perTet) {
+            std::copy_backward(perTet->begin() + std::ptrdiff_t(begin),
+                perTet->begin() + std::ptrdiff_t(end),
+                perTet->begin() + std::ptrdiff_t(end + shift));
+        }
+        if (labelled) {
+            std::copy(mesh.elementLabel.begin() + std::ptrdiff_t(hexes + begin),
+                mesh.elementLabel.begin() + std::ptrdiff_t(hexes + end),
+                labels.begin() + std::ptrdiff_t(kept + begin + shift));
+        }
+    }
+    if (labelled) {
+        std::copy(mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets), mesh.elementLabel.end(),
+            labels.begin() + std::ptrdiff_t(kept + tets + 6 * splitCount));
+    }
     tbb::parallel_for(std::uint64_t(0), chunks, [&](std::uint64_t c) {
         std::uint64_t keep = keptBefore[c], cut = c * kChunk - keptBefore[c];
         const std::uint64_t end = std::min(hexes, (c + 1) * kChunk);
+        std::size_t layer =
+            std::size_t(std::upper_bound(layers.begin(), layers.end(), c * kChunk,
+                            [](std::uint64_t h, const ElementCounts& e) { return h < e.hexes; }) -
+                layers.begin());
         for (std::uint64_t h = c * kChunk; h < end; ++h) {
+            while (h >= layers[layer].hexes) ++layer;
             const std::uint32_t* n = &mesh.hexes[8 * h];
             if (!split[h]) {
                 std::copy(n, n + 8, keptHexes.begin() + std::ptrdiff_t(8 * keep));
                 keptHexCase[keep] = mesh.hexCase[h];
-                if (labelled) keptHexLabels[keep] = mesh.elementLabel[h];
+                if (labelled) labels[keep] = mesh.elementLabel[h];
                 ++keep;
                 continue;
             }
+            // The cut-th split hex: its layer's old tets end, shifted, at that layer's
+            // tets + 6 x the splits below it; the splits of its layer before it come first.
+            const std::uint64_t first = layers[layer].tets + 6 * cut;
             const auto cell = cellCorners(mesh, n, geometry);
             for (std::size_t k = 0; k < kKuhnTets.size(); ++k) {
                 std::array<std::uint32_t, 4> t{cell[std::size_t(kKuhnTets[k][0])],
@@ -130,22 +184,20 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
                 if (detail::sixTetVolume(nodeAt(mesh, t[0]), nodeAt(mesh, t[1]), nodeAt(mesh, t[2]),
                         nodeAt(mesh, t[3])) < 0)
                     std::swap(t[2], t[3]);  // mirrored axes
-                const std::uint64_t slot = 6 * cut + k;
-                std::copy(
-                    t.begin(), t.end(), mesh.tets.begin() + std::ptrdiff_t(4 * (tets + slot)));
-                if (labelled) newTetLabels[slot] = mesh.elementLabel[h];
+                std::copy(t.begin(), t.end(), mesh.tets.begin() + std::ptrdiff_t(4 * (first + k)));
+                mesh.tetCase[first + k] = 255;
+                if (perTet) (*perTet)[first + k] = kNewTet;
+                if (labelled) labels[kept + first + k] = mesh.elementLabel[h];
             }
             ++cut;
         }
     });
-    if (labelled) {
-        std::vector<std::int32_t> labels = std::move(keptHexLabels);
-        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes),
-            mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets));
-        labels.insert(labels.end(), newTetLabels.begin(), newTetLabels.end());
-        labels.insert(labels.end(), mesh.elementLabel.begin() + std::ptrdiff_t(hexes + tets),
-            mesh.elementLabel.end());
-        mesh.elementLabel = std::move(labels);
+    if (labelled) mesh.elementLabel = std::move(labels);
+    if (!mesh.layerEnds.empty()) {
+        for (std::size_t l = 0; l < layers.size(); ++l) {
+            mesh.layerEnds[l].hexes = layers[l].hexes - splitsBefore[l + 1];
+            mesh.layerEnds[l].tets = layers[l].tets + 6 * splitsBefore[l + 1];
+        }
     }
     mesh.hexes = std::move(keptHexes);
     mesh.hexCase = std::move(keptHexCase);
@@ -212,16 +264,15 @@ splitHexesAtWarningCorners(
             return sum;
         },
         std::plus<>());
-    const std::uint64_t tetsBefore = mesh.tetCount();
-    if (count > 0) splitWith(mesh, split, geometry, stars);
+    if (count > 0) splitWith(mesh, split, geometry, stars, warningTets ? &warningTet : nullptr);
     if (warningTets) {
-        // The old tets keep their places; the Kuhn tets follow them.
-        warningTet.resize(mesh.tetCount());
+        // The old tets' flags moved with them; the Kuhn tets are scored here.
         const MeshElements after(mesh);
         const std::uint64_t hexesAfter = mesh.hexCount();
-        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(tetsBefore, mesh.tetCount()),
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()),
             [&](const tbb::blocked_range<std::uint64_t>& r) {
                 for (std::uint64_t t = r.begin(); t != r.end(); ++t) {
+                    if (warningTet[t] != kNewTet) continue;
                     warningTet[t] = isWarningElement(
                         ElementShape::TET, after.tetQualityOf(after.nodes(hexesAfter + t)));
                 }

@@ -11,8 +11,8 @@
 namespace vdbmesh::detail {
 
 /// @brief Replaces every hex h with split[h] by the Kuhn tets of its cell (cube.h kKuhnTets,
-/// found from the corners' lattice positions), appended after the tets in hex order with case
-/// 255 and the hex's label. The Kuhn split cuts each face on the diagonal the cut-cell tables
+/// found from the corners' lattice positions) with case 255 and the hex's label, placed after
+/// the tets of the hex's layer (VolumeMesh::layerEnds), in hex order. The Kuhn split cuts each face on the diagonal the cut-cell tables
 /// use, so the new tets match the cut cells around them; a face toward a hex that stays
 /// becomes a transition face, one toward a cut cell stops being one (transitionFaces is
 /// updated). Only for hex-tet meshes: there every hex face toward a cut cell is a transition.

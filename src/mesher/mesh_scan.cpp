@@ -2,6 +2,7 @@
 #include "vdbmesh/mesher/mesh_scan.h"
 
 #include "mesher/mesher_kernels.h"
+#include "mesher/slab_order.h"
 
 #include "vdbmesh/mesher/inside_mask.h"
 #include "vdbmesh/mesher/inside_rule.h"
@@ -26,7 +27,7 @@ meshCells(const Scan& scan, const MeshParams& params, std::atomic<std::uint64_t>
     const CaseInfos cases = caseInfos(params.mode);
 
     params.progress.start(Stage::CLASSIFY);
-    const IdRanges ranges = idRanges(classifyCells(in, params.mode, cases));
+    const IdRanges ranges = idRanges(classifyCells(in, params.mode, cases), leafOrigins(cells));
     VolumeMesh mesh = allocateMesh(ranges, params.maxMemoryBytes);
 
     params.progress.start(Stage::NUMBER);

@@ -1,8 +1,9 @@
 // `voxel` mode, the conventional baseline: every inside voxel becomes one hexahedron with
 // corners at its centre +- half a spacing. Nodes sit on the dual lattice: node d is the point
 // d - (0.5, 0.5, 0.5) in index space, shared by the voxels d - {0,1}^3. Same pass shape as the
-// cell mesher: count per leaf, exclusive scan, write in place.
+// cell mesher: count per leaf, exclusive scan in slab-major order, write in place.
 #include "mesher/mesher_kernels.h"
+#include "mesher/slab_order.h"
 
 #include "vdbmesh/mesher/cube.h"
 #include "vdbmesh/mesher/inside_mask.h"
@@ -43,32 +44,48 @@ meshVoxels(const Scan& scan, const MeshParams& params)
         }
         return false;
     };
-    std::vector<std::uint64_t> nodeBase(nodeLeaves.leafCount() + 1, 0);
+    // Counts per leaf in tree order, first ids by a scan in slab-major order (slab_order.h).
+    std::vector<std::uint64_t> nodeBase(nodeLeaves.leafCount(), 0);
     tbb::parallel_for(nodeLeaves.leafRange(), [&](const auto& range) {
         openvdb::tree::ValueAccessor<const MaskTree> acc(*inside);
         for (auto it = range.begin(); it && !params.progress.cancelled(); ++it) {
             std::uint64_t n = 0;
             for (openvdb::Index i = 0; i < MaskTree::LeafNodeType::SIZE; ++i)
                 n += used(acc, it->offsetToGlobalCoord(i));
-            nodeBase[it.pos() + 1] = n;
+            nodeBase[it.pos()] = n;
         }
     });
-    for (std::size_t i = 1; i < nodeBase.size(); ++i) nodeBase[i] += nodeBase[i - 1];
-    std::vector<std::uint64_t> hexBase(voxelLeaves.leafCount() + 1, 0);
-    for (std::size_t i = 0; i < voxelLeaves.leafCount(); ++i) {
-        hexBase[i + 1] = hexBase[i] + voxelLeaves.leaf(i).onVoxelCount();
+    std::uint64_t nodeCount = 0;
+    for (const std::size_t l : slabMajorOrder(leafOrigins(nodeLeaves))) {
+        const std::uint64_t n = nodeBase[l];
+        nodeBase[l] = nodeCount;
+        nodeCount += n;
+    }
+    const std::vector<openvdb::Coord> voxelOrigins = leafOrigins(voxelLeaves);
+    std::vector<std::uint64_t> hexBase(voxelLeaves.leafCount(), 0);
+    std::uint64_t hexCount = 0;
+    std::vector<ElementCounts> layerEnds;
+    const std::vector<std::size_t> voxelOrder = slabMajorOrder(voxelOrigins);
+    for (std::size_t k = 0; k < voxelOrder.size(); ++k) {
+        const std::size_t l = voxelOrder[k];
+        hexBase[l] = hexCount;
+        hexCount += voxelLeaves.leaf(l).onVoxelCount();
+        if (k + 1 == voxelOrder.size() ||
+            voxelOrigins[voxelOrder[k + 1]].z() != voxelOrigins[l].z())
+            layerEnds.push_back({hexCount, 0, 0});
     }
     const std::uint64_t kMax = std::uint64_t(std::numeric_limits<std::int32_t>::max());
-    if (nodeBase.back() > kMax || hexBase.back() > kMax) {
+    if (nodeCount > kMax || hexCount > kMax) {
         throw std::invalid_argument("the mesh would need more than 2^31 - 1 node or element ids");
     }
-    requireMeshMemory(nodeBase.back(), hexBase.back(), 0, 0, params.maxMemoryBytes);
+    requireMeshMemory(nodeCount, hexCount, 0, 0, params.maxMemoryBytes);
 
     VolumeMesh mesh;
-    mesh.cornerNodes = nodeBase.back();
-    mesh.nodes.resize(3 * nodeBase.back());
-    mesh.hexes.resize(8 * hexBase.back());
-    mesh.hexCase.assign(hexBase.back(), 255);
+    mesh.cornerNodes = nodeCount;
+    mesh.nodes.resize(3 * nodeCount);
+    mesh.hexes.resize(8 * hexCount);
+    mesh.hexCase.assign(hexCount, 255);
+    mesh.layerEnds = std::move(layerEnds);
     UInt32Tree ids(std::numeric_limits<std::uint32_t>::max());
     ids.topologyUnion(nodeMask);
     openvdb::tree::LeafManager<UInt32Tree> idLeaves(ids);

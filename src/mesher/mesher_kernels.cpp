@@ -3,6 +3,8 @@
 // atomic, so the output depends only on the input, never on the thread count.
 #include "mesher/mesher_kernels.h"
 
+#include "mesher/slab_order.h"
+
 #include "vdbmesh/mesher/cube.h"
 #include "vdbmesh/mesher/edge_parameter.h"
 #include "vdbmesh/mesher/mesh_memory_guard.h"
@@ -279,12 +281,16 @@ classifyCells(const LeafPassInput& in, ElementMode mode, const CaseInfos& cases)
 }
 
 IdRanges
-idRanges(const std::vector<LeafCounts>& counts)
+idRanges(const std::vector<LeafCounts>& counts, const std::vector<Coord>& origins)
 {
+    if (origins.size() != counts.size())
+        throw std::logic_error("idRanges: one origin per leaf's counts expected");
     IdRanges r;
     r.base.resize(counts.size());
     LeafCounts& total = r.total;
-    for (std::size_t i = 0; i < counts.size(); ++i) {
+    const std::vector<std::size_t> order = slabMajorOrder(origins);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
         r.base[i] = total;
         total.corners += counts[i].corners;
         total.edges += counts[i].edges;
@@ -293,6 +299,8 @@ idRanges(const std::vector<LeafCounts>& counts)
         total.tets += counts[i].tets;
         total.pyramids += counts[i].pyramids;
         total.transitions += counts[i].transitions;
+        if (k + 1 == order.size() || origins[order[k + 1]].z() != origins[i].z())
+            r.layerEnds.push_back({total.hexes, total.tets, total.pyramids});
     }
     return r;
 }
@@ -313,6 +321,7 @@ allocateMesh(const IdRanges& ranges, std::uint64_t maxMemoryBytes)
     mesh.edgeNodes = total.edges;
     mesh.centreNodes = total.centres;
     mesh.transitionFaces = total.transitions;
+    mesh.layerEnds = ranges.layerEnds;
     // Hundreds of MB zero-filled, and first touched, on the threads rather than on one: this
     // was the mesher's largest serial part (0.05 s of the vertebra 256^3's "classify" stage,
     // 0.3 s on memory the machine had not touched yet).

@@ -43,17 +43,20 @@ std::vector<LeafCounts> classifyCells(
     const LeafPassInput& in, ElementMode mode, const CaseInfos& cases);
 
 /// Each leaf's first ids: node ids are corners, then edges, then centres, each group in
-/// leaf order; element ids per kind in leaf order.
+/// slab-major leaf order (slab_order.h); element ids per kind in the same order.
 struct IdRanges
 {
-    std::vector<LeafCounts> base;  ///< exclusive prefix sums of the counts, in leaf order
+    std::vector<LeafCounts> base;  ///< per leaf (in tree order), the counts of the leaves before it
     LeafCounts total;
+    std::vector<ElementCounts> layerEnds;  ///< VolumeMesh::layerEnds
 
     std::uint64_t nodes() const { return total.corners + total.edges + total.centres; }
 };
 
-/// @brief Exclusive scans of the counts in leaf order: every id depends only on the topology.
-IdRanges idRanges(const std::vector<LeafCounts>& counts);
+/// @brief Exclusive scans of the counts in slab-major order of the leaves' `origins`: every id
+/// depends only on the topology, and a slab of whole leaf layers owns contiguous ranges.
+IdRanges idRanges(
+    const std::vector<LeafCounts>& counts, const std::vector<openvdb::Coord>& origins);
 
 /// @brief The mesh's arrays at their final sizes, and its node group counts.
 /// @throw UsageError past 2^31 - 1 node or element ids; MemoryLimitError past maxMemoryBytes

@@ -43,7 +43,7 @@ runKernels(const Scan& scan, double iso, double sdf, ElementMode mode)
     const detail::LeafPassInput in{scan.grid->tree(), cells, iso, Progress{}, nullptr};
     const detail::CaseInfos cases = detail::caseInfos(mode);
     run.counts = detail::classifyCells(in, mode, cases);
-    run.ranges = detail::idRanges(run.counts);
+    run.ranges = detail::idRanges(run.counts, run.leafOrigins);
     run.mesh = detail::allocateMesh(run.ranges, 0);
     const auto ids =
         detail::numberNodes(in, *cellMask, sdf, cases, run.ranges, scan.geometry, run.mesh);
@@ -139,25 +139,33 @@ TEST(MesherKernels, OneInsideVoxel)
         EXPECT_EQ(run.counts[l].hexes + run.counts[l].pyramids + run.counts[l].centres, 0u);
         EXPECT_EQ(run.counts[l].transitions, 0u);
     }
+    // Ids follow the leaves in slab-major order (z, then y, then x of the origin).
+    const std::size_t slabMajor[8] = {0, 4, 2, 6, 1, 5, 3, 7};
     EXPECT_EQ(run.ranges.base[7].edges, 3u);  // exclusive: the three single edges before it
+    EXPECT_EQ(run.ranges.base[6].edges, 0u);  // the z edge's leaf (0, 0, -8) comes first
     EXPECT_EQ(run.ranges.nodes(), 7u);
-    // Node 0 the corner; 1-3 the edges from (-1,0,0), (0,-1,0), (0,0,-1); 4-6 the voxel's own.
+    // Node 0 the corner; 1-3 the edges from (0,0,-1), (0,-1,0), (-1,0,0); 4-6 the voxel's own.
     const std::vector<double> nodes = {
-        0, 0, 0, -0.75, 0, 0, 0, -0.75, 0, 0, 0, -0.75, 0.75, 0, 0, 0, 0.75, 0, 0, 0, 0.75};
+        0, 0, 0, 0, 0, -0.75, 0, -0.75, 0, -0.75, 0, 0, 0.75, 0, 0, 0, 0.75, 0, 0, 0, 0.75};
     EXPECT_EQ(run.mesh.nodes, nodes);
-    // Tet l belongs to the cell of leaf l, whose corner (-cx) + 2 (-cy) + 4 (-cz) is the voxel.
+    // Tet k belongs to the cell of leaf slabMajor[k], whose corner (-cx) + 2 (-cy) + 4 (-cz)
+    // is the voxel; the cell's edge nodes are the voxel's own on the axes it is not below.
     ASSERT_EQ(run.mesh.tets.size(), 32u);
-    const std::set<std::uint32_t> tetNodes[8] = {{0, 1, 2, 3}, {0, 1, 2, 6}, {0, 1, 5, 3},
-        {0, 1, 5, 6}, {0, 4, 2, 3}, {0, 4, 2, 6}, {0, 4, 5, 3}, {0, 4, 5, 6}};
-    for (std::size_t l = 0; l < 8; ++l) {
-        const Coord c(
-            origins[l].x() < 0 ? -1 : 0, origins[l].y() < 0 ? -1 : 0, origins[l].z() < 0 ? -1 : 0);
+    for (std::size_t k = 0; k < 8; ++k) {
+        const Coord o = origins[slabMajor[k]];
+        const Coord c(o.x() < 0 ? -1 : 0, o.y() < 0 ? -1 : 0, o.z() < 0 ? -1 : 0);
         const unsigned corner = unsigned(-c.x() + 2 * -c.y() + 4 * -c.z());
-        EXPECT_EQ(run.mesh.tetCase[l], 1u << corner) << l;
+        EXPECT_EQ(run.mesh.tetCase[k], 1u << corner) << k;
+        const std::set<std::uint32_t> want = {
+            0, c.x() < 0 ? 3u : 4u, c.y() < 0 ? 2u : 5u, c.z() < 0 ? 1u : 6u};
         const std::set<std::uint32_t> got(
-            run.mesh.tets.begin() + 4 * long(l), run.mesh.tets.begin() + 4 * long(l) + 4);
-        EXPECT_EQ(got, tetNodes[l]) << l;
+            run.mesh.tets.begin() + 4 * long(k), run.mesh.tets.begin() + 4 * long(k) + 4);
+        EXPECT_EQ(got, want) << k;
     }
+    // Two layers of leaves (z -8 and 0), four tets each.
+    ASSERT_EQ(run.mesh.layerEnds.size(), 2u);
+    EXPECT_EQ(run.mesh.layerEnds[0].tets, 4u);
+    EXPECT_EQ(run.mesh.layerEnds[1].tets, 8u);
     MeshParams params;
     params.iso = 0.25;
     expectValidAndSameAsMeshScan(run, scan, params);

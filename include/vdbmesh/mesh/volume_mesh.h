@@ -15,11 +15,18 @@ enum class ElementMode : std::uint8_t {
     VOXEL,            ///< the conventional staircase: one hex per inside voxel
 };
 
+/// @brief How many elements of each kind.
+struct ElementCounts
+{
+    std::uint64_t hexes = 0, tets = 0, pyramids = 0;
+};
+
 /// @brief Node ids are 0-based and grouped: lattice (corner) nodes [0, cornerNodes), edge
 /// nodes [cornerNodes, cornerNodes + edgeNodes) (every one on the boundary surface), then
 /// cell-centre nodes, then (quadratic meshes only) mid-edge nodes. Connectivity is in
 /// ABAQUS/VTK order with positive volume: C3D8 hexes, C3D4 tets, C3D5 pyramids (base
-/// counter-clockwise seen from the apex).
+/// counter-clockwise seen from the apex). Lattice, edge and centre ids are slab-major within their
+/// group: by the leaf that owns the node, leaves by z, then y, then x (docs/design.md §4).
 struct VolumeMesh
 {
     std::vector<double> nodes;  ///< x, y, z per node, world millimetres
@@ -41,6 +48,11 @@ struct VolumeMesh
     /// Optional, one per element in written order (hexes, tets, pyramids): the element's label
     /// (label-map meshing); empty when the mesh has no labels.
     std::vector<std::int32_t> elementLabel;
+
+    /// Slab-major element order: the cells of one layer of leaves own one contiguous range of
+    /// each element kind (tets split from a hex stay in its layer). layerEnds[i] is where the
+    /// i-th layer with cells ends, per kind; layers from low to high z. Empty: one layer.
+    std::vector<ElementCounts> layerEnds;
 
     /// hex-tet only: hex faces shared with a cut cell that splits them into two triangles.
     std::uint64_t transitionFaces = 0;
