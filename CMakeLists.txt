@@ -83,6 +83,7 @@ add_library(vdbmesh_core STATIC
   src/util/vdb_trees/uint32_tree.cpp
   src/util/atomic_file.cpp
   src/util/errors.cpp
+  src/util/exact_sum.cpp
   src/util/file_hash.cpp
   src/util/interruption.cpp
   src/util/memory_guard.cpp

@@ -44,6 +44,7 @@ add_executable(vdbmesh_tests
   quality/test_sdf_sweep.cpp
   read/test_stream_scan.cpp
   util/test_errors.cpp
+  util/test_exact_sum.cpp
   mesher/test_mesher_kernels.cpp
   mesher/test_slab_order.cpp
   util/test_vec3.cpp

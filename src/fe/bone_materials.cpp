@@ -2,6 +2,7 @@
 
 #include "vdbmesh/prepare/label_names.h"
 #include "vdbmesh/util/errors.h"
+#include "vdbmesh/util/exact_sum.h"
 
 #include <algorithm>
 #include <cmath>
@@ -81,13 +82,13 @@ assignBoneMaterials(
     }
     const auto [lo, hi] = std::minmax_element(modulus.begin(), modulus.end());
     const double width = (*hi - *lo) / p.bins;
-    std::vector<double> sum(std::size_t(p.bins), 0.0);
+    std::vector<ExactSum> sum(std::size_t(p.bins));  // exact: no order of the elements shows
     std::vector<std::size_t> count(std::size_t(p.bins), 0);
     model.elementMaterial.resize(modulus.size());
     for (std::size_t e = 0; e < modulus.size(); ++e) {
         const int b = width > 0 ? std::min(p.bins - 1, int((modulus[e] - *lo) / width)) : 0;
         model.elementMaterial[e] = std::uint16_t(b);
-        sum[std::size_t(b)] += modulus[e];
+        sum[std::size_t(b)].add(modulus[e]);
         ++count[std::size_t(b)];
     }
     model.materials.clear();
@@ -95,7 +96,7 @@ assignBoneMaterials(
         char name[16];
         std::snprintf(name, sizeof name, "BONE_%02d", b + 1);
         const double mean = count[std::size_t(b)]
-            ? sum[std::size_t(b)] / double(count[std::size_t(b)])
+            ? sum[std::size_t(b)].value() / double(count[std::size_t(b)])
             : *lo + (b + 0.5) * width;
         model.materials.push_back({name, mean, p.poissonRatio});
     }

@@ -3,10 +3,12 @@
 #include "vdbmesh/fe/load_case.h"
 
 #include "vdbmesh/util/errors.h"
+#include "vdbmesh/util/exact_sum.h"
 
 #include "vdbmesh/util/vec3.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace vdbmesh {
@@ -19,12 +21,15 @@ nodeAt(const VolumeMesh& mesh, std::uint32_t v)
     return {mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]};
 }
 
+// Exact sums (exact_sum.h): the centroid does not depend on the order of the node ids.
 Vec3
 centroidOf(const VolumeMesh& mesh, const std::vector<std::uint32_t>& nodes)
 {
-    Vec3 c{0, 0, 0};
+    std::array<ExactSum, 3> sum;
     for (auto v : nodes)
-        for (int a = 0; a < 3; ++a) c[a] += mesh.nodes[3 * v + a] / double(nodes.size());
+        for (int a = 0; a < 3; ++a) sum[std::size_t(a)].add(mesh.nodes[3 * std::size_t(v) + a]);
+    Vec3 c{0, 0, 0};
+    for (int a = 0; a < 3; ++a) c[a] = sum[std::size_t(a)].value() / double(nodes.size());
     return c;
 }
 

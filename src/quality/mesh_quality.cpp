@@ -2,6 +2,7 @@
 
 #include "mesh/face_key.h"
 #include "quality/hex_quality_cache.h"
+#include "vdbmesh/util/exact_sum.h"
 
 #include <nlohmann/json.hpp>
 
@@ -45,11 +46,11 @@ startRange(const Histogram& h)
 }
 
 void
-add(MeasureRange& r, double v)
+add(MeasureRange& r, ExactSum& sum, double v)
 {
     r.min = std::min(r.min, v);
     r.max = std::max(r.max, v);
-    r.mean += v;
+    sum.add(v);
     const int bins = int(r.histogram.size());
     const double t = (v - r.lo) / (r.hi - r.lo) * bins;
     // Clamped as a double: a huge finite t does not fit an int (fuzz finding).
@@ -448,8 +449,22 @@ merge(MeasureRange& into, const MeasureRange& part)
 {
     into.min = std::min(into.min, part.min);
     into.max = std::max(into.max, part.max);
-    into.mean += part.mean;  // a sum until measureMeshQuality divides
     for (std::size_t b = 0; b < into.histogram.size(); ++b) into.histogram[b] += part.histogram[b];
+}
+
+// The sums behind a type's volume and means, exact so that no order of the elements (their
+// ids, the chunks) shows in the report: volume, then the ranges in rangesOf's order.
+struct TypeSums
+{
+    std::array<ExactSum, 9> sums;
+};
+
+template<typename Type>  // TypeQuality, const or not
+auto
+rangesOf(Type& t)
+{
+    return std::array{&t.scaledJacobian, &t.minDihedral, &t.maxDihedral, &t.minFaceAngle,
+        &t.maxFaceAngle, &t.edgeRatio, &t.radiusRatio, &t.shapeFactor};
 }
 
 void
@@ -459,27 +474,24 @@ merge(TypeQuality& into, const TypeQuality& part)
     into.errors += part.errors;
     into.warnings += part.warnings;
     into.strictWarnings += part.strictWarnings;
-    into.volume += part.volume;
-    for (auto [a, b] : {std::pair{&into.scaledJacobian, &part.scaledJacobian},
-             {&into.minDihedral, &part.minDihedral}, {&into.maxDihedral, &part.maxDihedral},
-             {&into.minFaceAngle, &part.minFaceAngle}, {&into.maxFaceAngle, &part.maxFaceAngle},
-             {&into.edgeRatio, &part.edgeRatio}, {&into.radiusRatio, &part.radiusRatio},
-             {&into.shapeFactor, &part.shapeFactor}}) {
-        merge(*a, *b);
-    }
+    const auto a = rangesOf(into);
+    const auto b = rangesOf(part);
+    for (std::size_t i = 0; i < a.size(); ++i) merge(*a[i], *b[i]);
 }
 
 template<typename Mesh>
 MeshQuality
 measure(const Mesh& mesh, const QualityCriteria& criteria)
 {
-    // Fixed chunks, each summed in element order and merged in chunk order: the sums, and so
-    // the report, never depend on the threads, and no per-element record is kept.
+    // Fixed chunks merged in chunk order, no per-element record kept; the sums are exact
+    // (exact_sum.h), so the report depends neither on the threads nor on the element order.
     constexpr std::size_t kChunk = 1 << 15;
     const std::size_t n = mesh.size(), chunks = (n + kChunk - 1) / kChunk;
     std::vector<std::vector<TypeQuality>> partial(chunks);
+    std::vector<std::vector<TypeSums>> partialSums(chunks);
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::vector<TypeQuality> types = startTypes(mesh);
+        std::vector<TypeSums> sums(types.size());
         detail::HexQualityCache hexes;
         for (std::size_t e = c * kChunk; e < std::min(n, (c + 1) * kChunk); ++e) {
             auto at = [&](int i) {
@@ -499,51 +511,64 @@ measure(const Mesh& mesh, const QualityCriteria& criteria)
                     break;
             }
             TypeQuality& t = types[mesh.type(e)];
+            auto& sum = sums[mesh.type(e)].sums;
             ++t.elements;
-            t.volume += m.volume;
+            sum[0].add(m.volume);
             const bool error = isErrorElement(m);
             t.errors += error;
             t.warnings += !error && isWarningElement(mesh.shape(e), m, criteria);
             t.strictWarnings += !error && isStrictWarningElement(mesh.shape(e), m, criteria);
-            add(t.scaledJacobian, m.scaledJacobian);
-            add(t.minDihedral, m.minDihedral);
-            add(t.maxDihedral, m.maxDihedral);
-            add(t.minFaceAngle, m.minFaceAngle);
-            add(t.maxFaceAngle, m.maxFaceAngle);
-            add(t.edgeRatio, m.edgeRatio);
+            add(t.scaledJacobian, sum[1], m.scaledJacobian);
+            add(t.minDihedral, sum[2], m.minDihedral);
+            add(t.maxDihedral, sum[3], m.maxDihedral);
+            add(t.minFaceAngle, sum[4], m.minFaceAngle);
+            add(t.maxFaceAngle, sum[5], m.maxFaceAngle);
+            add(t.edgeRatio, sum[6], m.edgeRatio);
             if (mesh.shape(e) == ElementShape::TET) {
-                add(t.radiusRatio, m.radiusRatio);
-                add(t.shapeFactor, m.shapeFactor);
+                add(t.radiusRatio, sum[7], m.radiusRatio);
+                add(t.shapeFactor, sum[8], m.shapeFactor);
             }
         }
         partial[c] = std::move(types);
+        partialSums[c] = std::move(sums);
     });
     MeshQuality q;
     q.criteria = criteria;
     std::vector<TypeQuality> byType = startTypes(mesh);
-    for (const auto& types : partial) {
-        for (std::size_t i = 0; i < types.size(); ++i) merge(byType[i], types[i]);
+    std::vector<TypeSums> sums(byType.size());
+    for (std::size_t c = 0; c < chunks; ++c) {
+        for (std::size_t i = 0; i < byType.size(); ++i) {
+            merge(byType[i], partial[c][i]);
+            for (std::size_t k = 0; k < sums[i].sums.size(); ++k)
+                sums[i].sums[k].add(partialSums[c][i].sums[k]);
+        }
+    }
+    ExactSum volume;
+    for (std::size_t i = 0; i < byType.size(); ++i) {
+        TypeQuality& t = byType[i];
+        t.volume = sums[i].sums[0].value();
+        volume.add(sums[i].sums[0]);
+        const auto ranges = rangesOf(t);
+        const std::uint64_t tets = std::accumulate(
+            t.radiusRatio.histogram.begin(), t.radiusRatio.histogram.end(), std::uint64_t(0));
+        for (std::size_t k = 0; k < ranges.size(); ++k) {
+            const double sum = sums[i].sums[k + 1].value();
+            if (k < 6)
+                ranges[k]->mean = sum / double(t.elements);
+            else  // the radius ratio and shape factor: tets only
+                ranges[k]->mean = tets ? sum / double(tets) : 0.0;
+        }
     }
     std::sort(byType.begin(), byType.end(),
         [](const TypeQuality& a, const TypeQuality& b) { return a.type < b.type; });
     for (auto& t : byType) {
-        for (MeasureRange* r : {&t.scaledJacobian, &t.minDihedral, &t.maxDihedral, &t.minFaceAngle,
-                 &t.maxFaceAngle, &t.edgeRatio}) {
-            r->mean /= double(t.elements);
-        }
-        const std::uint64_t tets = std::accumulate(
-            t.radiusRatio.histogram.begin(), t.radiusRatio.histogram.end(), std::uint64_t(0));
-        if (tets) {
-            t.radiusRatio.mean /= double(tets);
-            t.shapeFactor.mean /= double(tets);
-        }
         q.elements += t.elements;
         q.errors += t.errors;
         q.warnings += t.warnings;
         q.strictWarnings += t.strictWarnings;
-        q.volume += t.volume;
         q.types.push_back(t);
     }
+    q.volume = volume.value();
     countFaces(mesh, q);
     return q;
 }
