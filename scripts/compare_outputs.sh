@@ -3,8 +3,12 @@
 # Output bytes are a contract: a change that alters them on purpose shows the differences with
 # this script, any other change leaves it silent.
 #
-# Usage: scripts/compare_outputs.sh OLD_BINARY NEW_BINARY [WORK_DIR]
+# Usage: scripts/compare_outputs.sh [--match-coordinates] OLD_BINARY NEW_BINARY [WORK_DIR]
 #   WORK_DIR (default: a temporary folder, removed at the end) keeps old/ and new/ for a look.
+#   --match-coordinates: a .inp or .vtu whose bytes differ is compared again as a mesh, nodes
+#   and elements matched by coordinates whatever their ids (scripts/match_meshes.py); one that
+#   is the same mesh up to numbering is listed as renumbered, with how many nodes sit elsewhere,
+#   and does not count as differing. For a change that renumbers on purpose.
 #   The real CT samples come from $VDBMESH_SHARED_DATA, else the data folder beside the checkout;
 #   cases whose sample is missing are listed as not run.
 #
@@ -14,8 +18,13 @@
 # byte for byte. Exit 0: no output differs; 1: some differ (listed); 2: bad usage.
 set -euo pipefail
 
+match=0
+if [ "${1:-}" = --match-coordinates ]; then
+    match=1
+    shift
+fi
 if [ $# -lt 2 ] || [ $# -gt 3 ]; then
-    echo "usage: scripts/compare_outputs.sh OLD_BINARY NEW_BINARY [WORK_DIR]" >&2
+    echo "usage: scripts/compare_outputs.sh [--match-coordinates] OLD_BINARY NEW_BINARY [WORK_DIR]" >&2
     exit 2
 fi
 old=$(realpath "$1")
@@ -116,9 +125,9 @@ for c in "${cases[@]}"; do
 done
 
 # Normalizes the ignored parts away and compares every file of old/ with its twin in new/.
-python3 - "$work/old" "$work/new" <<'EOF' || differ=1
-import json, os, re, sys, difflib
-old_root, new_root = sys.argv[1], sys.argv[2]
+python3 - "$work/old" "$work/new" "$match" "$repo/scripts/match_meshes.py" <<'EOF' || differ=1
+import json, os, re, subprocess, sys, difflib
+old_root, new_root, match, matcher = sys.argv[1], sys.argv[2], sys.argv[3] == "1", sys.argv[4]
 IGNORED = ("timings_s", "profile", "peak_rss_mb", "allocator", "version")
 VERSION = re.compile(rb"vdbmesh \d+\.\d+\.\d+")
 
@@ -141,7 +150,7 @@ def normalized(path):
             pass
     return VERSION.sub(b"vdbmesh VERSION", data)
 
-bad = 0
+bad = renumbered = 0
 for rel in sorted(files(old_root) | files(new_root)):
     a, b = os.path.join(old_root, rel), os.path.join(new_root, rel)
     if not os.path.exists(a) or not os.path.exists(b):
@@ -151,19 +160,33 @@ for rel in sorted(files(old_root) | files(new_root)):
     x, y = normalized(a), normalized(b)
     if x == y:
         continue
+    if match and rel.endswith((".inp", ".vtu")):
+        run = subprocess.run([sys.executable, matcher, a, b], capture_output=True, text=True)
+        if run.returncode == 0:
+            renumbered += 1
+            print(f"{rel:50s} renumbered: {run.stdout.strip()}")
+            continue
+        print(f"{rel:50s} differs as a mesh: {(run.stdout + run.stderr).strip()}")
+        bad += 1
+        continue
     bad += 1
     print(f"{rel:50s} differs ({len(x)} vs {len(y)} bytes)")
     try:
-        lines = difflib.unified_diff(x.decode().splitlines(), y.decode().splitlines(), "old", "new", n=1, lineterm="")
-        for i, line in enumerate(lines):
-            if i >= 24:
-                print("    ...")
-                break
-            print("    " + line[:160])
+        xl, yl = x.decode().splitlines(), y.decode().splitlines()
     except UnicodeDecodeError:
-        pass
+        continue
+    if len(xl) + len(yl) > 40000:  # difflib is quadratic in the worst case: the first difference
+        first = next((i for i, (p, q) in enumerate(zip(xl, yl)) if p != q), min(len(xl), len(yl)))
+        for side, lines in (("old", xl), ("new", yl)):
+            print(f"    first difference at line {first + 1}, {side}: " + (lines[first][:140] if first < len(lines) else "(end)"))
+        continue
+    for i, line in enumerate(difflib.unified_diff(xl, yl, "old", "new", n=1, lineterm="")):
+        if i >= 24:
+            print("    ...")
+            break
+        print("    " + line[:160])
 total = len(files(old_root))
-print(f"compare_outputs: {total} files, {bad} differ")
+print(f"compare_outputs: {total} files, {bad} differ" + (f", {renumbered} renumbered" if match else ""))
 sys.exit(1 if bad else 0)
 EOF
 [ $missing -eq 0 ] || echo "compare_outputs: $missing case(s) not run (samples missing)"
