@@ -410,27 +410,17 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
         SurfaceIndex::Marks marks;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
-    // Nodes whose last search found no better position and none of whose star's nodes moved
-    // since: the search depends only on those positions and the node's leash, so it would
-    // find nothing again. Passing over them changes no result; most searched nodes are such.
-    std::vector<std::uint8_t> settled(last);
     const auto propose = [&](std::uint32_t v, Scratch& s, Proposal& p) {
         p.candidate = p.move = false;
-        if (warningsAt[v] == 0) return;
-        if (settled[v]) {
-            p.candidate = true;  // it was one, and the topology does not change
-            return;
-        }
         const bool onBoundary = v >= firstEdge;
-        if (!movableStar(elements, stars, v, s.star, onBoundary ? &s.fan : nullptr)) return;
+        if (warningsAt[v] == 0 ||
+            !movableStar(elements, stars, v, s.star, onBoundary ? &s.fan : nullptr))
+            return;
         p.candidate = true;
         const Leash leash =
             onBoundary ? Leash(anchors[v - firstEdge], radius, params.geometry) : Leash();
         const std::optional<Vec3> to = betterPosition(elements, s.star, v, leash);
-        if (!to) {
-            settled[v] = 1;  // v's own byte: one task proposes for v
-            return;
-        }
+        if (!to) return;
         if (onBoundary) {
             const auto holdsV = [v](const SurfaceTriangle& t) {
                 return t[0] == v || t[1] == v || t[2] == v;
@@ -492,14 +482,10 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
                     }
                 });
             // The counts of the changed tets' nodes, one node at a time (stars of one colour
-            // share nodes, not tets); every node of a moved node's elements searches again.
+            // share nodes, not tets).
             for (const std::uint32_t v : moved) {
                 for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-                    const std::uint64_t e = stars.elements[j];
-                    const std::uint32_t* n = elements.nodes(e);
-                    for (int i = 0; i < elements.size(e); ++i)
-                        if (n[i] < last) settled[n[i]] = 0;
-                    const std::uint64_t t = e - hexes;
+                    const std::uint64_t t = stars.elements[j] - hexes;
                     if (!changed[t]) continue;
                     changed[t] = 0;
                     for (int i = 0; i < 4; ++i) {
