@@ -15,8 +15,8 @@ of a node set of one name in both. In a .vtu, an element's cell data and a node'
 count as part of it; the XML outside the data is compared as text, without the offsets.
 
 Prints one summary line and, where they are not the same mesh, the first differences. Exit 0:
-the same mesh up to numbering (nodes matched through elements sit at other coordinates: the
-line says how many and how far); 1: another difference; 2: bad usage or a file it cannot read.
+the same mesh up to numbering (nodes matched through elements or one-node sets may sit at
+other coordinates: the line says how many and how far); 1: another difference; 2: bad usage or a file it cannot read.
 """
 import re
 import struct
@@ -51,10 +51,10 @@ class Deck:
                         element_set = found.group(1) if found else None
                     continue
                 if section == "node":
-                    f = line.split(",")
-                    self.nodes[int(f[0])] = tuple(x.strip() for x in f[1:4])
+                    fields = line.split(",")
+                    self.nodes[int(fields[0])] = tuple(x.strip() for x in fields[1:4])
                     if name:
-                        self.node_sets.setdefault(name, set()).add(int(f[0]))
+                        self.node_sets.setdefault(name, set()).add(int(fields[0]))
                 elif section == "element":
                     ids = [int(x) for x in line.split(",") if x.strip()]
                     if pending is None:
@@ -290,8 +290,8 @@ def main():
         show = lambda lines: lines[first][:120] if first < len(lines) else "(end)"
         problems.append(f"other lines differ from line {first} of them: old '{show(a_lines)}', new '{show(b_lines)}'")
     largest = max(moved) if moved else 0.0
-    print(f"{len(old.nodes)} nodes ({by_coordinates} by coordinates, {len(moved)} through elements "
-          f"at other coordinates, up to {largest:.3g} mm off), {len(old.elements)} elements "
+    print(f"{len(old.nodes)} nodes ({by_coordinates} by coordinates, {len(moved)} at other "
+          f"coordinates, up to {largest:.3g} mm off), {len(old.elements)} elements "
           f"({len(element_map)} matched): "
           + ("the same mesh up to numbering" if not problems else "; ".join(problems[:6])))
     return 1 if problems else 0
