@@ -135,17 +135,14 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
     for (std::size_t l = layers.size(); l-- > 0;) {
         const std::uint64_t begin = l ? layers[l - 1].tets : 0, end = layers[l].tets;
         const std::uint64_t shift = 6 * splitsBefore[l];
-        std::copy_backward(mesh.tets.begin() + std::ptrdiff_t(4 * begin),
-            mesh.tets.begin() + std::ptrdiff_t(4 * end),
-            mesh.tets.begin() + std::ptrdiff_t(4 * (end + shift)));
-        std::copy_backward(mesh.tetCase.begin() + std::ptrdiff_t(begin),
-            mesh.tetCase.begin() + std::ptrdiff_t(end),
-            mesh.tetCase.begin() + std::ptrdiff_t(end + shift));
-        if (perTet) {
-            std::copy_backward(perTet->begin() + std::ptrdiff_t(begin),
-                perTet->begin() + std::ptrdiff_t(end),
-                perTet->begin() + std::ptrdiff_t(end + shift));
-        }
+        const auto moveUp = [&](auto& values, std::uint64_t perTetValues) {
+            std::copy_backward(values.begin() + std::ptrdiff_t(perTetValues * begin),
+                values.begin() + std::ptrdiff_t(perTetValues * end),
+                values.begin() + std::ptrdiff_t(perTetValues * (end + shift)));
+        };
+        moveUp(mesh.tets, 4);
+        moveUp(mesh.tetCase, 1);
+        if (perTet) moveUp(*perTet, 1);
         if (labelled) {
             std::copy(mesh.elementLabel.begin() + std::ptrdiff_t(hexes + begin),
                 mesh.elementLabel.begin() + std::ptrdiff_t(hexes + end),
