@@ -150,15 +150,15 @@ else
         wait "$tsan_build_pid" || { tsan_built=0; tail -40 "$logs/tsan_build.log"; echo "tsan: build failed"; }
         if [ "$tbb_ok" -eq 1 ] && [ "$tsan_built" -eq 1 ]; then
             echo "== tsan: the parallel stages under ThreadSanitizer =="
-            # The cases that run the TBB passes (classify, number, emit, each kernel alone, quality, quadratic
-            # elevation, the sweep, the split and the relaxation colour by colour), the streamed read (a reading thread beside TBB), the CLI
-            # with --threads and two pipeline calls side by side with a cancel, against the instrumented libtbb (libopenvdb.so loads it too).
-            # die_after_fork=0: the cases fork+exec the CLI from a threaded process.
+            # Every case the tree holds: it builds the test files of the parallel stages alone
+            # (tests/CMakeLists.txt says which), against the instrumented libtbb (libopenvdb.so
+            # loads it too). die_after_fork=0: the cases fork+exec the CLI from a threaded process.
+            # Half the asan phase's random volumes: a race shows on any volume whose passes run
+            # on both threads, and the random shapes' checks are the other phases' subject.
             LD_LIBRARY_PATH="$tbb" \
             TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
-            VDBMESH_RANDOM_VOLUMES=12 \
-                run_ctest tsan build-tsan "$start" \
-                -R '^((MeshScan|MesherKernels|QualityCommand|Modes/QuadraticMesh|SdfSweep|Cli|Faults|StreamScan|Pipeline|NodeColours)\.|NodeRelax\.OutputIsByteIdenticalForAnyThreadCount$)'
+            VDBMESH_RANDOM_VOLUMES=6 \
+                run_ctest tsan build-tsan "$start"
         else
             record tsan 0 1 "$start"
         fi

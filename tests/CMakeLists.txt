@@ -2,50 +2,47 @@ find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)
 include(GoogleTest)
 
-add_executable(vdbmesh_tests
-  support/block_mesher.cpp
-  support/fe_cylinder.cpp
-  support/mesh_files.cpp
-  support/mesh_invariants.cpp
-  support/mesh_pipeline.cpp
-  support/mesh_validity.cpp
-  support/random_bumps.cpp
-  support/run_command.cpp
-  support/stream_match.cpp
-  support/temp_dir.cpp
+# The test files of the parallel stages: the TBB passes (classify, number, emit, each kernel
+# alone, quality, quadratic elevation, the sweep, the split and the relaxation colour by colour),
+# the streamed read (a reading thread beside TBB), the CLI with --threads and two pipeline calls
+# side by side with a cancel. The TSan tree builds these alone and runs every case they hold.
+set(vdbmesh_parallel_stage_tests
+  mesher/test_mesh_scan.cpp
+  mesher/test_mesher_kernels.cpp
+  quality/test_mesh_quality.cpp
+  fe/test_quadratic_mesh.cpp
+  quality/test_sdf_sweep.cpp
+  cli/test_cli.cpp
+  cli/test_faults.cpp
+  read/test_stream_scan.cpp
+  pipeline/test_vdbmesh.cpp
+  improve/test_node_colours.cpp
+  improve/test_node_relax_threads.cpp
+)
+set(vdbmesh_other_tests
   mesher/test_cube.cpp
   mesher/test_cell_tables.cpp
   mesher/test_cell_assembly.cpp
   cli/test_batch.cpp
   fe/test_calculix.cpp
-  cli/test_cli.cpp
   improve/test_corner_warp.cpp
   improve/test_node_relax.cpp
   improve/test_surface_index.cpp
-  improve/test_node_colours.cpp
   mesher/test_edge_parameter.cpp
   write/test_write_mesh.cpp
   quality/test_element_quality.cpp
-  cli/test_faults.cpp
   fe/test_fe_model.cpp
   readback/test_inp_deck.cpp
   fe/test_fe_study.cpp
   fe/test_fe_torsion.cpp
   prepare/test_label_map.cpp
   mesher/test_mesh_invariants.cpp
-  quality/test_mesh_quality.cpp
   quality/test_hex_quality_cache.cpp
-  mesher/test_mesh_scan.cpp
-  pipeline/test_vdbmesh.cpp
   prepare/test_prepare_field.cpp
   cli/test_profile.cpp
-  fe/test_quadratic_mesh.cpp
   read/test_read_scan.cpp
-  quality/test_sdf_sweep.cpp
-  read/test_stream_scan.cpp
   util/test_errors.cpp
   util/test_exact_sum.cpp
-  mesher/test_mesher_kernels.cpp
   mesher/test_slab_order.cpp
   util/test_vec3.cpp
   util/test_whole_file.cpp
@@ -97,6 +94,23 @@ add_executable(vdbmesh_tests
   read/test_nrrd_header.cpp
   read/test_dicom_pixel_check.cpp
   read/test_stream_formats.cpp
+)
+if(VDBMESH_TSAN)
+  set(vdbmesh_other_tests)
+endif()
+add_executable(vdbmesh_tests
+  support/block_mesher.cpp
+  support/fe_cylinder.cpp
+  support/mesh_files.cpp
+  support/mesh_invariants.cpp
+  support/mesh_pipeline.cpp
+  support/mesh_validity.cpp
+  support/random_bumps.cpp
+  support/run_command.cpp
+  support/stream_match.cpp
+  support/temp_dir.cpp
+  ${vdbmesh_parallel_stage_tests}
+  ${vdbmesh_other_tests}
   ${PROJECT_SOURCE_DIR}/cli/option_names.cpp
 )
 target_include_directories(vdbmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cli)
@@ -123,6 +137,16 @@ if(VDBMESH_KERNEL_INLINING)
   # The suite's own mesh checkers and readers, like the library's kernels (top CMakeLists.txt).
   set_source_files_properties(support/block_mesher.cpp support/mesh_files.cpp support/mesh_invariants.cpp
     support/mesh_validity.cpp PROPERTIES COMPILE_OPTIONS "${VDBMESH_KERNEL_INLINING}")
+endif()
+if(VDBMESH_SANITIZE)
+  # The test files of reading, writing, the CLI and the pipeline at -O0 in the asan tree: their
+  # cases' time is the library and the CLI they call (-O1), while their own ITK, OpenVDB and
+  # JSON templates took a third of the suite's compile at -O1 (test_read_scan.cpp 44 s, 14 at -O0).
+  foreach(file IN LISTS vdbmesh_other_tests vdbmesh_parallel_stage_tests)
+    if(file MATCHES "^(read|write|readback|cli|pipeline)/")
+      set_property(SOURCE ${file} APPEND PROPERTY COMPILE_OPTIONS -O0)
+    endif()
+  endforeach()
 endif()
 add_executable(peak_rss_probe support/peak_rss_probe.cpp)
 add_dependencies(vdbmesh_tests vdbmesh peak_rss_probe mesh_file)

@@ -1,7 +1,7 @@
 // Interior-node relaxation (node_relax.h) and the hex split it needs in hex-tet mode:
 // every invariant still holds on random, analytic and mirrored volumes in every mode, the
-// boundary and the volume do not change, the warnings fall, and the output does not depend on
-// the thread count.
+// boundary and the volume do not change and the warnings fall (test_node_relax_threads.cpp:
+// the output does not depend on the thread count).
 #include "support/mesh_files.h"
 #include "support/mesh_invariants.h"
 #include "support/mesh_pipeline.h"
@@ -237,30 +237,6 @@ TEST(NodeRelax, FewerWarningsAtFullSmoothness)
         // Measured on the paper-size phantom: tet 0.07% -> 0%, hex-tet 1.73% -> 0%.
         EXPECT_LT(double(relaxed), 0.2 * double(warped))
             << elementModeName(mode) << ": " << warped << " -> " << relaxed;
-    }
-}
-
-TEST(NodeRelax, OutputIsByteIdenticalForAnyThreadCount)
-{
-    TempDir dir;
-    PhantomParams p;
-    p.shape = PhantomShape::VERTEBRA;
-    p.dims = {64, 64, 64};
-    p.noise = 40;
-    const Scan scan = denseToScan(makePhantom(p));
-    // Every mode, with the default improvement and with the warp before it (whose merged
-    // nodes take their lattice points' colours).
-    for (ElementMode mode : kRelaxModes) {
-        for (const double warp : {0.0, 0.25}) {
-            MeshParams params;
-            params.iso = 150;
-            params.mode = mode;
-            ImproveParams improve;
-            improve.warpAlpha = warp;
-            improve.relaxPasses = 3;
-            expectSameBytesForAnyThreadCount(scan, params, improve, dir.path().string(),
-                std::string(elementModeName(mode)) + (warp > 0 ? " with the warp" : ""));
-        }
     }
 }
 

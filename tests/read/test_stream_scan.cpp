@@ -138,7 +138,11 @@ TEST(StreamScan, MeshCommandWritesTheSameFileStreamedOrNot)
 {
     VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
     TempDir dir;
-    for (const std::string options : {"--iso 250", "--iso 250 --largest --fill-cavities"}) {
+    // The subject is the read: relaxation and the quality summary run on the mesh either read
+    // gives, and have their own cases in every phase (under the sanitizers they were three
+    // quarters of this case's time).
+    for (const std::string options : {"--iso 250 --relax 0 --no-quality",
+             "--iso 250 --largest --fill-cavities --relax 0 --no-quality"}) {
         const auto a =
             runCommand(cliPath() + " mesh " + ct + " " + options + " -o a.inp --report a.json -q",
                 dir.path().string());
