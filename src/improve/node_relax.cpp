@@ -8,7 +8,6 @@
 #include "improve/surface_index.h"
 #include "mesh/face_key.h"
 #include "mesh/mesh_elements.h"
-#include "quality/tet_steps.h"
 #include "vdbmesh/util/vec3.h"
 
 #include "vdbmesh/improve/corner_warp.h"
@@ -24,7 +23,6 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
-#include <tuple>
 #include <vector>
 
 namespace vdbmesh {
@@ -142,29 +140,17 @@ movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32
 
 // The star scored with v at p; `strict` (a new position) also demands a scaled Jacobian above
 // kMinWarpedJacobian everywhere. With `toBeat`, scoring stops (invalid) as soon as the star
-// cannot be better than it: warnings only add up and the margin only falls. A tet's measures
-// come a step at a time (tet_steps.h), and the dearest, the face angles, is not taken when
-// what came before already decides: a criterion it breaks is one more warning, and the margin
-// is at most the smallest ratio so far.
+// cannot be better than it: warnings only add up and the margin only falls.
 StarScore
 scoreAt(const MeshElements& elements, const Star& star, const Vec3& p, bool strict,
     const StarScore* toBeat, ScoreTrace& trace)
 {
-    const QualityCriteria criteria;
     StarScore s;
     trace.margins.clear();
     const auto endAt = [&](std::size_t k) {
         s.valid = false;
         trace.endedAt = k;
         return s;
-    };
-    // Whether the star, with this tet at least one more warning if `warning` and its margin at
-    // most `bound`, can no longer beat toBeat.
-    const auto cannotBeat = [&](bool warning, double bound) {
-        if (!toBeat) return false;
-        const std::uint64_t warnings = s.warnings + warning;
-        return warnings > toBeat->warnings ||
-            (warnings == toBeat->warnings && std::min(s.margin, bound) <= toBeat->margin);
     };
     for (std::size_t k = 0; k < star.tets.size(); ++k) {
         const std::uint32_t* n = elements.nodes(star.tets[k]);
@@ -173,26 +159,12 @@ scoreAt(const MeshElements& elements, const Star& star, const Vec3& p, bool stri
             corners[std::size_t(i)] = i == star.slot[k] ? p : elements.position(n[i]);
         if (strict && !(detail::sixTetVolume(corners[0], corners[1], corners[2], corners[3]) > 0.0))
             return endAt(k);  // the cheap test first
-        detail::TetSteps steps(corners);
-        ElementQuality q;
-        q.volume = steps.volume();
-        q.scaledJacobian = steps.scaledJacobian();
+        const ElementQuality q = tetQuality(corners, TetMeasures::WARNING_CRITERIA);
         if (strict && (isErrorElement(q) || !(q.scaledJacobian > kMinWarpedJacobian)))
             return endAt(k);
-        // warningMargin's and isWarningElement's own expressions, one criterion at a time.
-        q.edgeRatio = steps.edgeRatio();
-        bool warning = q.edgeRatio > criteria.edgeRatioMax;
-        double bound = criteria.edgeRatioMax / q.edgeRatio;
-        if (cannotBeat(warning, bound)) return endAt(k);
-        steps.measureNormals();
-        q.shapeFactor = steps.shapeFactor();
-        warning = warning || q.shapeFactor < criteria.tetShapeFactorMin;
-        bound = std::min(bound, q.shapeFactor / criteria.tetShapeFactorMin);
-        if (cannotBeat(warning, bound)) return endAt(k);
-        std::tie(q.minFaceAngle, q.maxFaceAngle) = steps.faceAngles();
-        const double margin = warningMargin(ElementShape::TET, q, criteria);
+        const double margin = warningMargin(ElementShape::TET, q);
         trace.margins.push_back(margin);
-        s.warnings += isWarningElement(ElementShape::TET, q, criteria);
+        s.warnings += isWarningElement(ElementShape::TET, q);
         s.margin = std::min(s.margin, margin);
         if (toBeat &&
             (s.warnings > toBeat->warnings ||

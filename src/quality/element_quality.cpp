@@ -1,12 +1,9 @@
 #include "vdbmesh/quality/element_quality.h"
 
-#include "quality/tet_steps.h"
-
 #include "vdbmesh/util/vec3.h"
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <vector>
 
 namespace vdbmesh {
@@ -124,6 +121,22 @@ tetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
     return det(sub(b, a), sub(c, a), sub(d, a)) / 6.0;
 }
 
+// A tet's six edge lengths, computed once: the face angles, the corner Jacobians and the edge
+// ratio all divide by them (46 square roots a tet otherwise). norm(b - a) and norm(a - b) are
+// the same bits, so every measure is exactly what it was with its own norms.
+struct TetEdgeLengths
+{
+    double l[4][4];
+
+    explicit TetEdgeLengths(const std::array<Vec3, 4>& p)
+    {
+        for (int i = 0; i < 4; ++i) {
+            l[i][i] = 0;
+            for (int j = i + 1; j < 4; ++j) l[i][j] = l[j][i] = norm(sub(p[j], p[i]));
+        }
+    }
+};
+
 // cosineAt with the lengths of (at, p) and (at, q) given.
 double
 cosineAt(const Vec3& at, const Vec3& p, const Vec3& q, double nu, double nv)
@@ -132,143 +145,74 @@ cosineAt(const Vec3& at, const Vec3& p, const Vec3& q, double nu, double nv)
     return std::clamp(dot(sub(p, at), sub(q, at)) / (nu * nv), -1.0, 1.0);
 }
 
-// The faces, all wound the same way, so the angle between two faces along their common edge
-// is 180 degrees minus the angle between their normals: six dihedrals from four normals.
-constexpr int kTetFaces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
-
 }  // namespace
-
-namespace detail {
-
-// The six edge lengths are computed once: the face angles, the corner Jacobians and the edge
-// ratio all divide by them (46 square roots a tet otherwise). norm(b - a) and norm(a - b) are
-// the same bits, so every measure is exactly what it was with its own norms.
-TetSteps::TetSteps(const std::array<Vec3, 4>& p)
-    : mP(p), mA(sub(p[1], p[0])), mB(sub(p[2], p[0])), mC(sub(p[3], p[0]))
-{
-    for (int i = 0; i < 4; ++i) {
-        mLength[i][i] = 0;
-        for (int j = i + 1; j < 4; ++j) mLength[i][j] = mLength[j][i] = norm(sub(p[j], p[i]));
-    }
-    mDet = det(mA, mB, mC);
-    mVolume = mDet / 6.0;
-}
-
-double
-TetSteps::edgeRatio() const
-{
-    double shortest = 1e300, longest = 0;
-    for (int i = 0; i < 4; ++i) {
-        for (int j = i + 1; j < 4; ++j) {
-            shortest = std::min(shortest, mLength[i][j]);
-            longest = std::max(longest, mLength[i][j]);
-        }
-    }
-    return shortest > 0 ? longest / shortest : INFINITY;
-}
-
-double
-TetSteps::scaledJacobian() const
-{
-    // Corners with their edges in the order that makes det positive for a positive tet.
-    const int corner[4][4] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}};
-    double scaled = 1e300;
-    for (const auto& k : corner) {
-        const double l = mLength[k[0]][k[1]] * mLength[k[0]][k[2]] * mLength[k[0]][k[3]];
-        const double jacobian = l > 0
-            ? det(sub(mP[k[1]], mP[k[0]]), sub(mP[k[2]], mP[k[0]]), sub(mP[k[3]], mP[k[0]])) / l
-            : 0.0;
-        scaled = std::min(scaled, std::sqrt(2.0) * jacobian);
-    }
-    return scaled;
-}
-
-void
-TetSteps::measureNormals()
-{
-    mArea = 0;
-    for (int i = 0; i < 4; ++i) {
-        const int* f = kTetFaces[i];
-        mNormal[i] = cross(sub(mP[f[1]], mP[f[0]]), sub(mP[f[2]], mP[f[0]]));
-        mNormalLength[i] = norm(mNormal[i]);
-        mArea += 0.5 * mNormalLength[i];
-    }
-}
-
-// From the edges at p0.
-double
-TetSteps::circumradius() const
-{
-    Vec3 num{0, 0, 0};
-    const Vec3 bc = cross(mB, mC), ca = cross(mC, mA), ab = cross(mA, mB);
-    for (int k = 0; k < 3; ++k)
-        num[k] = dot(mA, mA) * bc[k] + dot(mB, mB) * ca[k] + dot(mC, mC) * ab[k];
-    return norm(num) / (2.0 * std::abs(mDet));
-}
-
-double
-TetSteps::shapeFactor() const
-{
-    if (!(mDet != 0 && mArea > 0)) return 0;
-    const double R = circumradius();
-    return mVolume / (8.0 * R * R * R / (9.0 * std::sqrt(3.0)));
-}
-
-// Inradius 3V / area.
-double
-TetSteps::radiusRatio() const
-{
-    if (!(mDet != 0 && mArea > 0)) return INFINITY;
-    const double r = 3.0 * std::abs(mVolume) / mArea;
-    return circumradius() / (3.0 * r);
-}
-
-std::pair<double, double>
-TetSteps::dihedrals() const
-{
-    AngleCosines angles;
-    for (int i = 0; i < 4; ++i) {
-        for (int j = i + 1; j < 4; ++j) {
-            const double l = mNormalLength[i] * mNormalLength[j];
-            angles.dihedral(l > 0 ? std::clamp(-dot(mNormal[i], mNormal[j]) / l, -1.0, 1.0) : 1.0);
-        }
-    }
-    ElementQuality q;
-    angles.store(q);
-    return {q.minDihedral, q.maxDihedral};
-}
-
-std::pair<double, double>
-TetSteps::faceAngles() const
-{
-    AngleCosines angles;
-    for (const auto& f : kTetFaces) {
-        for (int v = 0; v < 3; ++v) {
-            const int at = f[v], next = f[(v + 1) % 3], prev = f[(v + 2) % 3];
-            angles.face(cosineAt(mP[at], mP[next], mP[prev], mLength[at][next], mLength[at][prev]));
-        }
-    }
-    ElementQuality q;
-    angles.store(q);
-    return {q.minFaceAngle, q.maxFaceAngle};
-}
-
-}  // namespace detail
 
 ElementQuality
 tetQuality(const std::array<Vec3, 4>& p, TetMeasures measures)
 {
     const bool all = measures == TetMeasures::ALL;
-    detail::TetSteps steps(p);
     ElementQuality q;
-    q.volume = steps.volume();
-    q.scaledJacobian = steps.scaledJacobian();
-    steps.measureNormals();
-    std::tie(q.minFaceAngle, q.maxFaceAngle) = steps.faceAngles();
-    if (all) std::tie(q.minDihedral, q.maxDihedral) = steps.dihedrals();
-    q.edgeRatio = steps.edgeRatio();
-    if (all) q.radiusRatio = steps.radiusRatio();
-    q.shapeFactor = steps.shapeFactor();
+    AngleCosines angles;
+    const TetEdgeLengths edge(p);
+    const Vec3 a = sub(p[1], p[0]), b = sub(p[2], p[0]), c = sub(p[3], p[0]);
+    const double d = det(a, b, c);
+    q.volume = d / 6.0;
+    // Corners with their edges in the order that makes det positive for a positive tet.
+    const int corner[4][4] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}};
+    q.scaledJacobian = 1e300;
+    for (const auto& k : corner) {
+        const double l = edge.l[k[0]][k[1]] * edge.l[k[0]][k[2]] * edge.l[k[0]][k[3]];
+        const double jacobian = l > 0
+            ? det(sub(p[k[1]], p[k[0]]), sub(p[k[2]], p[k[0]]), sub(p[k[3]], p[k[0]])) / l
+            : 0.0;
+        q.scaledJacobian = std::min(q.scaledJacobian, std::sqrt(2.0) * jacobian);
+    }
+    // The faces, all wound the same way, so the angle between two faces along their common edge
+    // is 180 degrees minus the angle between their normals: six dihedrals from four normals.
+    const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+    std::array<Vec3, 4> normal;
+    std::array<double, 4> length;
+    double area = 0;
+    for (int i = 0; i < 4; ++i) {
+        const int f[3] = {faces[i][0], faces[i][1], faces[i][2]};
+        for (int v = 0; v < 3; ++v) {
+            const int at = f[v], next = f[(v + 1) % 3], prev = f[(v + 2) % 3];
+            angles.face(cosineAt(p[at], p[next], p[prev], edge.l[at][next], edge.l[at][prev]));
+        }
+        normal[i] = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
+        length[i] = norm(normal[i]);
+        area += 0.5 * length[i];
+    }
+    for (int i = 0; i < 4 && all; ++i) {
+        for (int j = i + 1; j < 4; ++j) {
+            const double l = length[i] * length[j];
+            angles.dihedral(l > 0 ? std::clamp(-dot(normal[i], normal[j]) / l, -1.0, 1.0) : 1.0);
+        }
+    }
+    double shortest = 1e300, longest = 0;
+    for (int i = 0; i < 4; ++i) {
+        for (int j = i + 1; j < 4; ++j) {
+            shortest = std::min(shortest, edge.l[i][j]);
+            longest = std::max(longest, edge.l[i][j]);
+        }
+    }
+    q.edgeRatio = shortest > 0 ? longest / shortest : INFINITY;
+    // Circumradius from the edges at p0; inradius 3V / area.
+    Vec3 num{0, 0, 0};
+    const Vec3 bc = cross(b, c), ca = cross(c, a), ab = cross(a, b);
+    for (int k = 0; k < 3; ++k) num[k] = dot(a, a) * bc[k] + dot(b, b) * ca[k] + dot(c, c) * ab[k];
+    if (d != 0 && area > 0) {
+        const double R = norm(num) / (2.0 * std::abs(d));
+        if (all) {
+            const double r = 3.0 * std::abs(q.volume) / area;
+            q.radiusRatio = R / (3.0 * r);
+        }
+        q.shapeFactor = q.volume / (8.0 * R * R * R / (9.0 * std::sqrt(3.0)));
+    } else {
+        if (all) q.radiusRatio = INFINITY;
+        q.shapeFactor = 0;
+    }
+    angles.store(q);
     return q;
 }
 
