@@ -141,7 +141,8 @@ endif()
 if(VDBMESH_SANITIZE)
   # The test files of reading, writing, the CLI and the pipeline at -O0 in the asan tree: their
   # cases' time is the library and the CLI they call (-O1), while their own ITK, OpenVDB and
-  # JSON templates took a third of the suite's compile at -O1 (test_read_scan.cpp 44 s, 14 at -O0).
+  # JSON templates took nearly half of the suite's compile at -O1 (229 of 495 s; test_read_scan.cpp
+  # 44 s, 14 at -O0).
   foreach(file IN LISTS vdbmesh_other_tests vdbmesh_parallel_stage_tests)
     if(file MATCHES "^(read|write|readback|cli|pipeline)/")
       set_property(SOURCE ${file} APPEND PROPERTY COMPILE_OPTIONS -O0)
