@@ -12,8 +12,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 namespace vdbmesh::detail {
@@ -59,34 +61,40 @@ namespace {
 // A new tet's slot in a per-tet vector carried through splitWith.
 constexpr std::uint8_t kNewTet = 2;
 
-// splitHexesIntoKuhnTets with the elements at every node of the mesh before the split; with
-// `perTet`, a byte per tet moved along with its tet, kNewTet at the new tets.
-void
-splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry,
-    const NodeElements& stars, std::vector<std::uint8_t>* perTet = nullptr)
+constexpr std::uint32_t kNoHex = std::numeric_limits<std::uint32_t>::max();
+
+// How many more transition faces the split leaves. A face of a split hex toward a cut cell
+// stops being one, one toward a hex that stays becomes one. The cell across a face of a hex
+// is the hex whose lowest (+x, +y, +z) or highest (-x, -y, -z) lattice corner is a corner of
+// this one: two arrays over the lattice nodes rather than the elements at every node.
+std::int64_t
+transitionChange(
+    const VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry)
 {
-    const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
-    // A face toward a hex becomes a transition unless that hex is split too; one toward a cut
-    // cell was a transition. The hex across a face holds its four nodes.
-    const std::int64_t change = tbb::parallel_reduce(
+    const std::uint64_t hexes = mesh.hexCount();
+    if (hexes >= kNoHex) throw std::length_error("more than 2^32 - 2 hexes to split");
+    std::vector<std::uint32_t> lowestOf(mesh.cornerNodes, kNoHex),
+        highestOf(mesh.cornerNodes, kNoHex);
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, hexes),
+        [&](const tbb::blocked_range<std::uint64_t>& r) {
+            for (std::uint64_t h = r.begin(); h != r.end(); ++h) {
+                const auto cell = cellCorners(mesh, &mesh.hexes[8 * h], geometry);
+                lowestOf[cell[0]] = std::uint32_t(h);  // one hex per lattice point and corner
+                highestOf[cell[7]] = std::uint32_t(h);
+            }
+        });
+    return tbb::parallel_reduce(
         tbb::blocked_range<std::uint64_t>(0, hexes), std::int64_t(0),
         [&](const tbb::blocked_range<std::uint64_t>& r, std::int64_t sum) {
             for (std::uint64_t h = r.begin(); h != r.end(); ++h) {
                 if (!split[h]) continue;
-                const std::uint32_t* n = &mesh.hexes[8 * h];
-                for (const auto& f : kHexFaceNodes) {
-                    const std::uint32_t a = n[f[0]], b = n[f[1]], c = n[f[2]], d = n[f[3]];
-                    std::uint64_t other = hexes;
-                    for (std::uint64_t j = stars.first[a]; j < stars.first[a + 1]; ++j) {
-                        const std::uint64_t e = stars.elements[j];
-                        if (e >= hexes || e == h) continue;
-                        const std::uint32_t* m = &mesh.hexes[8 * e];
-                        const auto holds = [m](std::uint32_t v) {
-                            return std::find(m, m + 8, v) != m + 8;
-                        };
-                        if (holds(b) && holds(c) && holds(d)) other = e;
-                    }
-                    if (other == hexes)
+                const auto cell = cellCorners(mesh, &mesh.hexes[8 * h], geometry);
+                // Across +x, +y, +z: the hexes at corners 1, 2, 4; across -x, -y, -z: the
+                // hexes whose highest corner is this one's 6, 5, 3.
+                const std::array<std::uint32_t, 6> across{lowestOf[cell[1]], lowestOf[cell[2]],
+                    lowestOf[cell[4]], highestOf[cell[6]], highestOf[cell[5]], highestOf[cell[3]]};
+                for (const std::uint32_t other : across) {
+                    if (other == kNoHex)
                         --sum;  // toward a cut cell: no longer a transition
                     else if (!split[other])
                         ++sum;  // toward a hex that stays
@@ -95,6 +103,16 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
             return sum;
         },
         std::plus<>());
+}
+
+// splitHexesIntoKuhnTets; with `perTet`, a byte per tet moved along with its tet, kNewTet at
+// the new tets.
+void
+splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry,
+    std::vector<std::uint8_t>* perTet = nullptr)
+{
+    const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
+    const std::int64_t change = transitionChange(mesh, split, geometry);
     const std::int64_t transitions = std::int64_t(mesh.transitionFaces) + change;
 
     // The layers of the slab-major order (VolumeMesh::layerEnds): a split hex's tets go after
@@ -124,8 +142,6 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
     for (std::uint64_t c = 0; c < chunks; ++c) keptBefore[c + 1] += keptBefore[c];
     const std::uint64_t kept = keptBefore[chunks], splitCount = hexes - kept;
     const std::uint64_t pyramids = mesh.pyramidCount();
-    std::vector<std::uint32_t> keptHexes(8 * kept);
-    std::vector<std::uint8_t> keptHexCase(kept);
     std::vector<std::int32_t> labels(labelled ? kept + tets + 6 * splitCount + pyramids : 0);
     // The old tets of each layer move up by six per hex split in the layers below it; from the
     // top layer down, so that none is overwritten before it has moved.
@@ -164,8 +180,6 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
             while (h >= layers[layer].hexes) ++layer;
             const std::uint32_t* n = &mesh.hexes[8 * h];
             if (!split[h]) {
-                std::copy(n, n + 8, keptHexes.begin() + std::ptrdiff_t(8 * keep));
-                keptHexCase[keep] = mesh.hexCase[h];
                 if (labelled) labels[keep] = mesh.elementLabel[h];
                 ++keep;
                 continue;
@@ -189,6 +203,16 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
             ++cut;
         }
     });
+    // The kept hexes moved down in place (a copy would hold both arrays at the peak of the
+    // split): every one goes to a slot at or below its own, so one pass in order is safe.
+    std::uint64_t keep = 0;
+    for (std::uint64_t h = 0; h < hexes; ++h) {
+        if (split[h]) continue;
+        std::copy_n(&mesh.hexes[8 * h], 8, &mesh.hexes[8 * keep]);
+        mesh.hexCase[keep++] = mesh.hexCase[h];
+    }
+    mesh.hexes.resize(8 * kept);
+    mesh.hexCase.resize(kept);
     if (labelled) mesh.elementLabel = std::move(labels);
     if (!mesh.layerEnds.empty()) {
         for (std::size_t l = 0; l < layers.size(); ++l) {
@@ -196,8 +220,6 @@ splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGe
             mesh.layerEnds[l].tets = layers[l].tets + 6 * splitsBefore[l + 1];
         }
     }
-    mesh.hexes = std::move(keptHexes);
-    mesh.hexCase = std::move(keptHexCase);
     mesh.transitionFaces = std::uint64_t(transitions);
 }
 
@@ -207,8 +229,7 @@ void
 splitHexesIntoKuhnTets(
     VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry)
 {
-    const MeshElements elements(mesh);
-    splitWith(mesh, split, geometry, NodeElements(elements));
+    splitWith(mesh, split, geometry);
 }
 
 std::uint64_t
@@ -221,7 +242,6 @@ splitHexesAtWarningCorners(
         return 0;
     }
     const MeshElements elements(mesh);
-    const NodeElements stars(elements);
     std::vector<std::uint8_t> warningTet(mesh.tetCount());
     tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.tetCount()),
         [&](const tbb::blocked_range<std::uint64_t>& r) {
@@ -230,24 +250,31 @@ splitHexesAtWarningCorners(
                     ElementShape::TET, elements.tetQualityOf(elements.nodes(hexes + t)));
             }
         });
-    // The corners to free: a warning tet and a hex among their elements, and no pyramid.
-    std::vector<std::uint8_t> freed(mesh.cornerNodes);
-    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, mesh.cornerNodes),
+    // The corners to free: a warning tet and a hex among their elements, and no pyramid. Each
+    // kind of element marks its corners (a byte per lattice node, not the elements at every
+    // node).
+    constexpr std::uint8_t kWarningAt = 1, kHexAt = 2, kPyramidAt = 4;
+    std::vector<std::atomic<std::uint8_t>> at(mesh.cornerNodes);
+    const auto mark = [&](const std::uint32_t* n, int size, std::uint8_t what) {
+        for (int i = 0; i < size; ++i) {
+            if (n[i] < mesh.cornerNodes) at[n[i]].fetch_or(what, std::memory_order_relaxed);
+        }
+    };
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, elements.count()),
         [&](const tbb::blocked_range<std::uint64_t>& r) {
-            for (std::uint64_t v = r.begin(); v != r.end(); ++v) {
-                bool warning = false, hex = false, pyramid = false;
-                for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-                    const std::uint64_t e = stars.elements[j];
-                    if (elements.isTet(e))
-                        warning = warning || warningTet[e - hexes];
-                    else if (e < hexes)
-                        hex = true;
-                    else
-                        pyramid = true;
+            for (std::uint64_t e = r.begin(); e != r.end(); ++e) {
+                if (e < hexes) {
+                    mark(elements.nodes(e), 8, kHexAt);
+                } else if (!elements.isTet(e)) {
+                    mark(elements.nodes(e), 5, kPyramidAt);
+                } else if (warningTet[e - hexes]) {
+                    mark(elements.nodes(e), 4, kWarningAt);
                 }
-                freed[v] = warning && hex && !pyramid;
             }
         });
+    const auto freed = [&](std::uint32_t v) {
+        return at[v].load(std::memory_order_relaxed) == (kWarningAt | kHexAt);
+    };
     // A hex goes when one of its corners is freed (hex nodes are all lattice corners).
     std::vector<std::uint8_t> split(hexes);
     const std::uint64_t count = tbb::parallel_reduce(
@@ -255,13 +282,13 @@ splitHexesAtWarningCorners(
         [&](const tbb::blocked_range<std::uint64_t>& r, std::uint64_t sum) {
             for (std::uint64_t h = r.begin(); h != r.end(); ++h) {
                 const std::uint32_t* n = &mesh.hexes[8 * h];
-                split[h] = std::any_of(n, n + 8, [&](std::uint32_t v) { return freed[v] != 0; });
+                split[h] = std::any_of(n, n + 8, freed);
                 sum += split[h];
             }
             return sum;
         },
         std::plus<>());
-    if (count > 0) splitWith(mesh, split, geometry, stars, warningTets ? &warningTet : nullptr);
+    if (count > 0) splitWith(mesh, split, geometry, warningTets ? &warningTet : nullptr);
     if (warningTets) {
         // The old tets' flags moved with them; the Kuhn tets are scored here.
         const MeshElements after(mesh);
