@@ -129,6 +129,7 @@ add_library(vdbmesh_core STATIC
   src/improve/node_colours.cpp
   src/improve/node_relax.cpp
   src/improve/surface_index.cpp
+  src/improve/tet_stars.cpp
   src/improve/warp_merge.cpp
   src/fe/bone_materials.cpp
   src/fe/fe_sets.cpp

@@ -28,6 +28,7 @@ set(vdbmesh_other_tests
   improve/test_corner_warp.cpp
   improve/test_node_relax.cpp
   improve/test_surface_index.cpp
+  improve/test_tet_stars.cpp
   mesher/test_edge_parameter.cpp
   write/test_write_mesh.cpp
   quality/test_element_quality.cpp

@@ -6,6 +6,7 @@
 #include "improve/hex_split.h"
 #include "improve/node_colours.h"
 #include "improve/surface_index.h"
+#include "improve/tet_stars.h"
 #include "mesh/face_key.h"
 #include "mesh/mesh_elements.h"
 #include "vdbmesh/util/vec3.h"
@@ -29,10 +30,10 @@ namespace vdbmesh {
 
 namespace {
 
+using detail::LeashedSurfaceIndex;
 using detail::MeshElements;
-using detail::NodeElements;
-using detail::SurfaceIndex;
 using detail::SurfaceTriangle;
+using detail::TetStars;
 
 struct StarScore
 {
@@ -96,16 +97,16 @@ struct ScoreTrace
 // tets or, with `fan`, a boundary face (all three nodes surface nodes), collected in `fan`.
 // Without `fan` a boundary face makes v immovable.
 bool
-movableStar(const MeshElements& elements, const NodeElements& stars, std::uint32_t v, Star& star,
+movableStar(const MeshElements& elements, const TetStars& stars, std::uint32_t v, Star& star,
     std::vector<detail::SurfaceTriangle>* fan = nullptr)
 {
     star.tets.clear();
     star.slot.clear();
     if (fan) fan->clear();
+    if (stars.touchesOtherElements(v)) return false;
     std::vector<std::pair<detail::FaceKey, detail::SurfaceTriangle>> faces;
-    for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-        const std::uint64_t e = stars.elements[j];
-        if (!elements.isTet(e)) return false;
+    for (const std::uint32_t* it = stars.begin(v); it != stars.end(v); ++it) {
+        const std::uint64_t e = *it;
         const std::uint32_t* n = elements.nodes(e);
         const int at = int(std::find(n, n + 4, v) - n);
         star.tets.push_back(e);
@@ -349,7 +350,6 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
     if (params.passes == 0) return report;
     if (params.splitHexes) report.splitHexes = splitHexesAtWarningCorners(mesh, params.geometry);
     const MeshElements elements(mesh);
-    const NodeElements stars(elements);
     // Which tets are warning elements, kept up to date as nodes move: most nodes have none
     // around them and are passed over without building their star.
     std::vector<std::uint8_t> warning(mesh.tetCount());
@@ -375,20 +375,21 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
     // Per node that may move, its warning tets: colours visit nodes all over the mesh, and
     // this small array is all most of them need read.
     std::vector<std::uint16_t> warningsAt(last);
-    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, last),
-        [&](const tbb::blocked_range<std::uint64_t>& r) {
-            for (std::uint64_t v = r.begin(); v != r.end(); ++v) {
-                for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-                    const std::uint64_t e = stars.elements[j];
-                    warningsAt[v] += elements.isTet(e) && warning[e - hexes];
-                }
-            }
-        });
-    std::optional<SurfaceIndex> surface;
+    for (std::uint64_t t = 0; t < mesh.tetCount(); ++t) {
+        if (!warning[t]) continue;
+        for (int i = 0; i < 4; ++i) {
+            const std::uint32_t u = mesh.tets[4 * t + std::size_t(i)];
+            if (u < last) ++warningsAt[u];
+        }
+    }
+    // The tets of a node are found when it first has a warning tet at its colour's turn.
+    TetStars stars(mesh, last);
+    std::vector<std::uint32_t> unfound;
+    std::optional<LeashedSurfaceIndex> surface;
     std::vector<Vec3> anchors;
     double radius = 0.0;
     if (boundary) {
-        surface.emplace(mesh, params.geometry);
+        surface.emplace(mesh, params.geometry, kLeashBox);
         for (std::uint64_t v = firstEdge; v < lastEdge; ++v)
             anchors.push_back(elements.position(std::uint32_t(v)));
         const auto& h = params.geometry.spacing;
@@ -401,13 +402,11 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
         bool candidate = false;
         bool move = false;
         Vec3 to{};
-        std::vector<SurfaceTriangle> fan;  ///< a moving boundary node's triangles
     };
     struct Scratch
     {
         Star star;
         std::vector<SurfaceTriangle> fan;
-        SurfaceIndex::Marks marks;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
     const auto propose = [&](std::uint32_t v, Scratch& s, Proposal& p) {
@@ -425,9 +424,8 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
             const auto holdsV = [v](const SurfaceTriangle& t) {
                 return t[0] == v || t[1] == v || t[2] == v;
             };
-            const SurfaceIndex::MovedNode moved{v, *to};
-            if (surface->crosses(s.fan, holdsV, s.marks, &moved)) return;
-            p.fan = s.fan;  // the star's topology, so still its fan after the move
+            const detail::SurfaceIndex::MovedNode moved{v, *to};
+            if (surface->crosses(s.fan, holdsV, &moved)) return;
         }
         p.move = true;
         p.to = *to;
@@ -449,6 +447,18 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
             const std::uint32_t* nodes = classes.nodes.data() + classes.first[std::size_t(c)];
             const std::size_t count =
                 classes.first[std::size_t(c) + 1] - classes.first[std::size_t(c)];
+            // The stars this colour needs, found with those of every node that has a warning
+            // tet now: a pass over the tets for all of them, a few times a pass.
+            const auto unfoundStar = [&](std::uint32_t v) {
+                return warningsAt[v] > 0 && !stars.found(v) && !stars.touchesOtherElements(v);
+            };
+            if (std::any_of(nodes, nodes + count, unfoundStar)) {
+                unfound.clear();
+                for (std::uint32_t v = 0; v < last; ++v) {
+                    if (unfoundStar(v)) unfound.push_back(v);
+                }
+                stars.find(unfound);
+            }
             tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 256),
                 [&](const tbb::blocked_range<std::size_t>& r) {
                     Scratch& s = scratch.local();
@@ -456,7 +466,7 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
                         propose(nodes[i], s, proposals[i]);
                 });
             // The colour's moves, in id order; then its tets' warning flags (its stars share no
-            // tet) and the moved boundary triangles, before the next colour looks at them.
+            // tet), before the next colour looks at them.
             moved.clear();
             for (std::size_t i = 0; i < count; ++i) {
                 report.candidates += proposals[i].candidate;
@@ -464,17 +474,14 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
                 const std::uint32_t v = nodes[i];
                 elements.setPosition(v, proposals[i].to);
                 moved.push_back(v);
-                if (v >= firstEdge) {
-                    for (const auto& t : proposals[i].fan) surface->add(t);  // where they are now
-                    ++report.boundaryMoves;
-                }
+                report.boundaryMoves += v >= firstEdge;
             }
             tbb::parallel_for(tbb::blocked_range<std::size_t>(0, moved.size(), 16),
                 [&](const tbb::blocked_range<std::size_t>& r) {
                     for (std::size_t i = r.begin(); i != r.end(); ++i) {
                         const std::uint32_t v = moved[i];
-                        for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-                            const std::uint64_t e = stars.elements[j];
+                        for (const std::uint32_t* it = stars.begin(v); it != stars.end(v); ++it) {
+                            const std::uint64_t e = *it;
                             const std::uint8_t was = warning[e - hexes];
                             flag(e);
                             changed[e - hexes] = was != warning[e - hexes];
@@ -484,8 +491,8 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
             // The counts of the changed tets' nodes, one node at a time (stars of one colour
             // share nodes, not tets).
             for (const std::uint32_t v : moved) {
-                for (std::uint64_t j = stars.first[v]; j < stars.first[v + 1]; ++j) {
-                    const std::uint64_t t = stars.elements[j] - hexes;
+                for (const std::uint32_t* e = stars.begin(v); e != stars.end(v); ++e) {
+                    const std::uint64_t t = *e - hexes;
                     if (!changed[t]) continue;
                     changed[t] = 0;
                     for (int i = 0; i < 4; ++i) {

@@ -4,8 +4,13 @@
 #include "vdbmesh/mesh/element_faces.h"
 #include "vdbmesh/mesher/lattice_edge.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace vdbmesh::detail {
 
@@ -150,6 +155,66 @@ meet(const SurfaceTriangle& a, const SurfaceTriangle& b, const At& at)
     return edgesMeet(a, b) || edgesMeet(b, a);
 }
 
+// A triangle's box in world space, padded a little: only triangles whose boxes overlap can meet.
+struct Box
+{
+    P lo, hi;
+};
+
+template<typename At>
+Box
+boxOf(const SurfaceTriangle& t, const At& at)
+{
+    Box b{at(t[0]), at(t[0])};
+    for (int i = 1; i < 3; ++i) {
+        const P p = at(t[std::size_t(i)]);
+        for (int a = 0; a < 3; ++a) {
+            b.lo[a] = std::min(b.lo[a], p[a]);
+            b.hi[a] = std::max(b.hi[a], p[a]);
+        }
+    }
+    for (int a = 0; a < 3; ++a) {
+        const double pad = 1e-9 * (1.0 + std::abs(b.lo[a]) + std::abs(b.hi[a]));
+        b.lo[a] -= pad;
+        b.hi[a] += pad;
+    }
+    return b;
+}
+
+bool
+overlap(const Box& x, const Box& y)
+{
+    for (int a = 0; a < 3; ++a) {
+        if (x.hi[a] < y.lo[a] || y.hi[a] < x.lo[a]) return false;
+    }
+    return true;
+}
+
+// The faces of one tet whose nodes are all edge nodes.
+std::vector<SurfaceTriangle>
+boundaryTriangles(const VolumeMesh& mesh)
+{
+    std::vector<SurfaceTriangle> triangles;
+    for (const ElementFace& f : boundaryFaces(mesh)) {
+        std::array<std::uint32_t, 4> c;
+        if (faceCorners(mesh, f.element, f.face, c) == 3) triangles.push_back({c[0], c[1], c[2]});
+    }
+    return triangles;
+}
+
+// Whether two triangles of `fan` meet.
+template<typename At>
+bool
+fanMeetsItself(const std::vector<SurfaceTriangle>& fan, const At& at)
+{
+    for (std::size_t i = 0; i < fan.size(); ++i) {
+        for (std::size_t j = i + 1; j < fan.size(); ++j) {
+            if (meet(fan[i], fan[j], at)) return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace
 
 bool
@@ -162,10 +227,7 @@ trianglesMeet(
 SurfaceIndex::SurfaceIndex(const VolumeMesh& mesh, const ScanGeometry& geometry)
     : mMesh(mesh), mGeometry(geometry)
 {
-    for (const ElementFace& f : boundaryFaces(mesh)) {
-        std::array<std::uint32_t, 4> c;
-        if (faceCorners(mesh, f.element, f.face, c) == 3) add({c[0], c[1], c[2]});
-    }
+    for (const SurfaceTriangle& t : boundaryTriangles(mesh)) add(t);
 }
 
 std::array<double, 3>
@@ -213,40 +275,9 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
     const auto at = [this, moved](std::uint32_t v) {
         return moved && v == moved->node ? moved->to : position(v);
     };
-    for (std::size_t i = 0; i < fan.size(); ++i) {
-        for (std::size_t j = i + 1; j < fan.size(); ++j) {
-            if (meet(fan[i], fan[j], at)) return true;
-        }
-    }
-    // Only triangles whose boxes overlap a fan triangle's box can meet it.
-    struct Box
-    {
-        P lo, hi;
-    };
-    auto boxOf = [&](const SurfaceTriangle& t) {
-        Box b{at(t[0]), at(t[0])};
-        for (int i = 1; i < 3; ++i) {
-            const P p = at(t[std::size_t(i)]);
-            for (int a = 0; a < 3; ++a) {
-                b.lo[a] = std::min(b.lo[a], p[a]);
-                b.hi[a] = std::max(b.hi[a], p[a]);
-            }
-        }
-        for (int a = 0; a < 3; ++a) {
-            const double pad = 1e-9 * (1.0 + std::abs(b.lo[a]) + std::abs(b.hi[a]));
-            b.lo[a] -= pad;
-            b.hi[a] += pad;
-        }
-        return b;
-    };
-    auto overlap = [](const Box& x, const Box& y) {
-        for (int a = 0; a < 3; ++a) {
-            if (x.hi[a] < y.lo[a] || y.hi[a] < x.lo[a]) return false;
-        }
-        return true;
-    };
+    if (fanMeetsItself(fan, at)) return true;
     std::vector<Box> fanBoxes;
-    for (const auto& t : fan) fanBoxes.push_back(boxOf(t));
+    for (const auto& t : fan) fanBoxes.push_back(boxOf(t, at));
     if (++marks.query == 0) {  // wrapped: start the marks again
         std::fill(marks.seen.begin(), marks.seen.end(), 0);
         marks.query = 1;
@@ -262,7 +293,7 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
                 marks.seen[id] = marks.query;
                 const SurfaceTriangle& other = mTriangles[id];
                 if (stale(other)) continue;
-                const Box box = boxOf(other);
+                const Box box = boxOf(other, at);
                 for (std::size_t f = 0; f < fan.size() && !found; ++f) {
                     found = overlap(box, fanBoxes[f]) && meet(fan[f], other, at);
                 }
@@ -270,6 +301,107 @@ SurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
             }
         });
         if (found) return true;
+    }
+    return false;
+}
+
+LeashedSurfaceIndex::LeashedSurfaceIndex(
+    const VolumeMesh& mesh, const ScanGeometry& geometry, double drift)
+    : mMesh(mesh), mGeometry(geometry), mDrift(drift + 1e-6)  // as forEachCell widens
+{
+    std::vector<SurfaceTriangle> triangles = boundaryTriangles(mesh);
+    const auto at = [&](std::uint32_t v) {
+        return P{mesh.nodes[3 * std::size_t(v)], mesh.nodes[3 * std::size_t(v) + 1],
+            mesh.nodes[3 * std::size_t(v) + 2]};
+    };
+    std::vector<std::uint64_t> keys(triangles.size());
+    using Extent = std::array<double, 3>;
+    mExtent = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, triangles.size()), Extent{0, 0, 0},
+        [&](const tbb::blocked_range<std::size_t>& r, Extent widest) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                P lo{}, hi{};
+                for (int k = 0; k < 3; ++k) {
+                    const auto q = mGeometry.worldToIndex(at(triangles[i][std::size_t(k)]));
+                    for (int a = 0; a < 3; ++a) {
+                        lo[a] = k == 0 ? q[a] : std::min(lo[a], q[a]);
+                        hi[a] = k == 0 ? q[a] : std::max(hi[a], q[a]);
+                    }
+                }
+                keys[i] = latticePointKey(std::int64_t(std::floor(lo[0])),
+                    std::int64_t(std::floor(lo[1])), std::int64_t(std::floor(lo[2])));
+                for (int a = 0; a < 3; ++a) widest[a] = std::max(widest[a], hi[a] - lo[a]);
+            }
+            return widest;
+        },
+        [](Extent a, const Extent& b) {
+            for (int i = 0; i < 3; ++i) a[i] = std::max(a[i], b[i]);
+            return a;
+        });
+    std::vector<std::uint32_t> order(triangles.size());
+    std::iota(order.begin(), order.end(), 0u);
+    tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
+    });
+    mCellKeys.resize(order.size());
+    mTriangles.resize(order.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size()),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                mCellKeys[i] = keys[order[i]];
+                mTriangles[i] = triangles[order[i]];
+            }
+        });
+}
+
+bool
+LeashedSurfaceIndex::crosses(const std::vector<SurfaceTriangle>& fan,
+    const std::function<bool(const SurfaceTriangle&)>& stale,
+    const SurfaceIndex::MovedNode* moved) const
+{
+    const auto at = [this, moved](std::uint32_t v) {
+        return moved && v == moved->node
+            ? moved->to
+            : P{mMesh.nodes[3 * std::size_t(v)], mMesh.nodes[3 * std::size_t(v) + 1],
+                  mMesh.nodes[3 * std::size_t(v) + 2]};
+    };
+    if (fan.empty()) return false;
+    if (fanMeetsItself(fan, at)) return true;
+    std::vector<Box> fanBoxes;
+    P lo{}, hi{};  // the fan in index space
+    for (std::size_t f = 0; f < fan.size(); ++f) {
+        fanBoxes.push_back(boxOf(fan[f], at));
+        for (int k = 0; k < 3; ++k) {
+            const auto q = mGeometry.worldToIndex(at(fan[f][std::size_t(k)]));
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = f == 0 && k == 0 ? q[a] : std::min(lo[a], q[a]);
+                hi[a] = f == 0 && k == 0 ? q[a] : std::max(hi[a], q[a]);
+            }
+        }
+    }
+    // A triangle meeting the fan has a point in the fan's box; all of it lies within mDrift of
+    // where it was indexed, so its lowest cell then was at most mDrift + mExtent below the
+    // fan's box and mDrift above it.
+    std::array<std::int64_t, 3> first{}, last{};
+    for (int a = 0; a < 3; ++a) {
+        first[a] = std::int64_t(std::floor(lo[a] - mDrift - mExtent[a]));
+        last[a] = std::int64_t(std::floor(hi[a] + mDrift));
+    }
+    for (std::int64_t z = first[2]; z <= last[2]; ++z) {
+        for (std::int64_t y = first[1]; y <= last[1]; ++y) {
+            // The cells of one row of x are consecutive keys.
+            auto it = std::lower_bound(
+                mCellKeys.begin(), mCellKeys.end(), latticePointKey(first[0], y, z));
+            const std::uint64_t end = latticePointKey(last[0], y, z);
+            for (; it != mCellKeys.end() && *it <= end; ++it) {
+                const SurfaceTriangle& other = mTriangles[std::size_t(it - mCellKeys.begin())];
+                if (stale(other)) continue;
+                const Box box = boxOf(other, at);
+                for (std::size_t f = 0; f < fan.size(); ++f) {
+                    if (overlap(box, fanBoxes[f]) && meet(fan[f], other, at)) return true;
+                }
+            }
+        }
     }
     return false;
 }

@@ -63,6 +63,33 @@ private:
         mCells;  // lattice cell -> triangles
 };
 
+/// @brief The boundary triangles of a mesh whose boundary nodes each stay within `drift`
+/// voxels of where they were when indexed, along every index axis (the relaxation's leash,
+/// node_relax.cpp): each triangle is kept once, under the lowest lattice cell its box touched
+/// then, and a query visits the cells a triangle within the drift could be kept under. No
+/// triangle is ever added or moved, so the index is a sorted array (20 bytes a triangle)
+/// rather than a map of cells.
+class LeashedSurfaceIndex
+{
+public:
+    LeashedSurfaceIndex(const VolumeMesh& mesh, const ScanGeometry& geometry, double drift);
+
+    /// SurfaceIndex::crosses for this index: whether a triangle of `fan` meets another of `fan`
+    /// or an indexed triangle for which `stale` is false, with `moved` where it says. Reads only
+    /// the index: safe on several threads at once.
+    bool crosses(const std::vector<SurfaceTriangle>& fan,
+        const std::function<bool(const SurfaceTriangle&)>& stale,
+        const SurfaceIndex::MovedNode* moved = nullptr) const;
+
+private:
+    const VolumeMesh& mMesh;
+    ScanGeometry mGeometry;
+    double mDrift;
+    std::array<double, 3> mExtent{};       // the widest triangle along each index axis, indexed
+    std::vector<std::uint64_t> mCellKeys;  // latticePointKey of each triangle's cell, ascending
+    std::vector<SurfaceTriangle> mTriangles;
+};
+
 /// @brief Whether triangles `a` and `b` (node ids, positions from `at`) meet anywhere but at
 /// the vertices they share. Conservative: touching counts as meeting. Triangles sharing two
 /// vertices are taken as meeting only when they fold onto each other.

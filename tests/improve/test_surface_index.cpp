@@ -1,6 +1,7 @@
 // The bucket grid of boundary triangles (surface_index.h): a triangle dragged across the
 // surface meets it, the same triangle in place meets nothing but what it shares, and triangles
-// registered after the grid was built are found as the mesh's own are.
+// registered after the grid was built are found as the mesh's own are. The leashed index
+// answers as the bucket grid does for every move within its drift.
 #include "improve/surface_index.h"
 
 #include "vdbmesh/mesh/boundary_faces.h"
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <vector>
 
 namespace vdbmesh::test {
@@ -97,6 +99,62 @@ TEST(SurfaceIndex, FindsTheTrianglesAMovedNodeDragsAcrossTheSurface)
     }
     later.add(near);
     EXPECT_TRUE(later.crosses({far}, holdsAny(far), marks, &alsoDragged));
+}
+
+// A trabecular core, whose plates put other sheets of the surface within a voxel of most
+// boundary nodes: surface nodes moved at random within the drift, each move checked by both
+// indices first (the bucket grid told of the new triangles, as the relaxation did), and every
+// answer the same. Moves that cross and moves that do not both occur.
+TEST(LeashedSurfaceIndex, AnswersAsTheBucketGridForMovesWithinItsDrift)
+{
+    PhantomParams p;
+    p.shape = PhantomShape::TRABECULAR;
+    p.dims = {32, 32, 32};
+    p.spacing = {{0.025, 0.025, 0.025}};
+    p.cellSize = 0.4;
+    p.boneFraction = 0.25;
+    p.noise = 40;
+    const DenseImage image = makePhantom(p);
+    MeshParams params;
+    params.iso = trabecularMiddleGrey(p.voxelType);
+    VolumeMesh mesh = meshScan(denseToScan(image), params);
+    const auto triangles = boundaryTriangles(mesh);
+    ASSERT_GT(triangles.size(), 1000u);
+    std::vector<std::vector<detail::SurfaceTriangle>> fans(mesh.nodeCount());
+    for (const auto& t : triangles) {
+        for (std::uint32_t v : t) fans[v].push_back(t);
+    }
+    constexpr double kDrift = 0.25;
+    detail::SurfaceIndex grid(mesh, image.geometry);
+    detail::SurfaceIndex::Marks marks;
+    const detail::LeashedSurfaceIndex leashed(mesh, image.geometry, kDrift);
+    std::vector<Vec3> anchors(mesh.nodeCount());
+    for (std::uint32_t v = 0; v < mesh.nodeCount(); ++v)
+        anchors[v] = image.geometry.worldToIndex(positionOf(mesh, v));
+    std::mt19937_64 random(7);
+    std::uniform_int_distribution<std::uint64_t> node(
+        mesh.cornerNodes, mesh.cornerNodes + mesh.edgeNodes - 1);
+    std::uniform_real_distribution<double> offset(-kDrift, kDrift);
+    int crossing = 0, clear = 0;
+    for (int move = 0; move < 4000; ++move) {
+        const auto v = std::uint32_t(node(random));
+        const Vec3& a = anchors[v];
+        const Vec3 to = image.geometry.indexToWorld(
+            a[0] + offset(random), a[1] + offset(random), a[2] + offset(random));
+        const auto holdsV = [v](const detail::SurfaceTriangle& t) {
+            return t[0] == v || t[1] == v || t[2] == v;
+        };
+        const detail::SurfaceIndex::MovedNode moved{v, to};
+        const bool crosses = grid.crosses(fans[v], holdsV, marks, &moved);
+        ASSERT_EQ(leashed.crosses(fans[v], holdsV, &moved), crosses) << "move " << move;
+        ++(crosses ? crossing : clear);
+        if (!crosses) {
+            std::copy(to.begin(), to.end(), &mesh.nodes[3 * std::size_t(v)]);
+            for (const auto& t : fans[v]) grid.add(t);
+        }
+    }
+    EXPECT_GT(crossing, 100);
+    EXPECT_GT(clear, 100);
 }
 
 }  // namespace
