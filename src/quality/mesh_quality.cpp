@@ -162,6 +162,8 @@ faceCorners(const Mesh& mesh, std::size_t e, const std::vector<int>& f)
 // sorted and counted on their own, buckets in fixed ranges on the threads, the ranges joined
 // in order. A bucket's keys are sorted values, so where the threads put its references does
 // not matter, and the single faces come out sorted as one sort of all keys would give them.
+// The buckets go in bands of consecutive corners holding about a quarter of the faces each, so
+// that only one band's references are held at a time (a pass over the elements each).
 struct FaceCensus
 {
     std::uint64_t boundary = 0, interior = 0, overshared = 0;
@@ -169,6 +171,7 @@ struct FaceCensus
 };
 
 constexpr std::uint64_t kMostFaces = 6;  // a hex's
+constexpr std::uint64_t kFaceBands = 4;
 
 template<typename Ref, typename Mesh>
 FaceCensus
@@ -182,68 +185,86 @@ faceCensusWith(const Mesh& mesh, std::uint64_t faces, std::uint32_t largestCorne
             m = std::min(m, mesh.corner(e, std::size_t(f[i])));
         return m;
     };
-    // next[b]: where bucket b's next reference goes (first its count, then its start).
+    // The faces of each bucket, then the bands: a bucket alone when it holds more.
     const std::size_t buckets = std::size_t(largestCorner) + 1;
-    std::vector<std::atomic<std::uint64_t>> next(buckets + 1);
+    std::vector<std::atomic<std::uint32_t>> size(buckets);
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
                 for (const auto& f : facesOf(mesh.shape(e)))
-                    next[smallestCorner(e, f) + 1].fetch_add(1, std::memory_order_relaxed);
+                    size[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed);
             }
         });
-    std::vector<std::uint64_t> start(next.size());
-    for (std::size_t b = 1; b < next.size(); ++b) {
-        start[b] = start[b - 1] + next[b].load(std::memory_order_relaxed);
-        next[b].store(start[b], std::memory_order_relaxed);
-    }
-    next[0].store(0, std::memory_order_relaxed);
-    const std::unique_ptr<Ref[]> refs(new Ref[faces]);  // every slot is written below
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                const auto& shapeFaces = facesOf(mesh.shape(e));
-                for (std::size_t f = 0; f < shapeFaces.size(); ++f) {
-                    refs[next[smallestCorner(e, shapeFaces[f])].fetch_add(
-                        1, std::memory_order_relaxed)] = Ref(kMostFaces * e + f);
-                }
-            }
-        });
-    constexpr std::size_t kBucketsPerPart = 1 << 14;
-    std::vector<FaceCensus> parts((buckets + kBucketsPerPart - 1) / kBucketsPerPart);
-    tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t c) {
-        FaceCensus& part = parts[c];
-        std::vector<Key> keys;
-        for (std::size_t b = c * kBucketsPerPart; b < std::min(buckets, (c + 1) * kBucketsPerPart);
-             ++b) {
-            keys.clear();
-            for (std::uint64_t k = start[b]; k < start[b + 1]; ++k) {
-                const std::size_t e = std::size_t(refs[k] / kMostFaces);
-                const auto& f = facesOf(mesh.shape(e))[std::size_t(refs[k] % kMostFaces)];
-                keys.push_back(Key::of(faceCorners(mesh, e, f), int(f.size())));
-            }
-            std::sort(keys.begin(), keys.end());
-            for (std::size_t i = 0; i < keys.size();) {
-                std::size_t j = i + 1;
-                while (j < keys.size() && keys[j] == keys[i]) ++j;
-                if (j - i == 1) {
-                    ++part.boundary;
-                    part.single.push_back(keys[i]);
-                } else if (j - i == 2) {
-                    ++part.interior;
-                } else {
-                    ++part.overshared;
-                }
-                i = j;
-            }
+    const std::uint64_t bandFaces =
+        std::max<std::uint64_t>(1, (faces + kFaceBands - 1) / kFaceBands);
+    std::vector<std::size_t> bandEnd;
+    std::uint64_t largestBand = 0;
+    for (std::size_t b = 0, inBand = 0; b < buckets; ++b) {
+        inBand += size[b].load(std::memory_order_relaxed);
+        if (inBand >= bandFaces || b + 1 == buckets) {
+            bandEnd.push_back(b + 1);
+            largestBand = std::max<std::uint64_t>(largestBand, inBand);
+            inBand = 0;
         }
-    });
+    }
+    const std::unique_ptr<Ref[]> refs(new Ref[largestBand]);  // every slot is written below
+    constexpr std::size_t kBucketsPerPart = 1 << 14;
     FaceCensus census;
-    for (const FaceCensus& part : parts) {
-        census.boundary += part.boundary;
-        census.interior += part.interior;
-        census.overshared += part.overshared;
-        census.single.insert(census.single.end(), part.single.begin(), part.single.end());
+    for (std::size_t band = 0; band < bandEnd.size(); ++band) {
+        const std::size_t first = band ? bandEnd[band - 1] : 0, end = bandEnd[band];
+        // next[b]: where bucket first + b's next reference goes.
+        std::vector<std::uint64_t> start(end - first + 1, 0);
+        for (std::size_t b = first; b < end; ++b)
+            start[b - first + 1] = start[b - first] + size[b].load(std::memory_order_relaxed);
+        std::vector<std::atomic<std::uint64_t>> next(end - first);
+        for (std::size_t b = 0; b < next.size(); ++b)
+            next[b].store(start[b], std::memory_order_relaxed);
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t e = r.begin(); e < r.end(); ++e) {
+                    const auto& shapeFaces = facesOf(mesh.shape(e));
+                    for (std::size_t f = 0; f < shapeFaces.size(); ++f) {
+                        const std::size_t b = smallestCorner(e, shapeFaces[f]);
+                        if (b < first || b >= end) continue;
+                        refs[next[b - first].fetch_add(1, std::memory_order_relaxed)] =
+                            Ref(kMostFaces * e + f);
+                    }
+                }
+            });
+        std::vector<FaceCensus> parts((end - first + kBucketsPerPart - 1) / kBucketsPerPart);
+        tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t c) {
+            FaceCensus& part = parts[c];
+            std::vector<Key> keys;
+            for (std::size_t b = c * kBucketsPerPart;
+                 b < std::min(end - first, (c + 1) * kBucketsPerPart); ++b) {
+                keys.clear();
+                for (std::uint64_t k = start[b]; k < start[b + 1]; ++k) {
+                    const std::size_t e = std::size_t(refs[k] / kMostFaces);
+                    const auto& f = facesOf(mesh.shape(e))[std::size_t(refs[k] % kMostFaces)];
+                    keys.push_back(Key::of(faceCorners(mesh, e, f), int(f.size())));
+                }
+                std::sort(keys.begin(), keys.end());
+                for (std::size_t i = 0; i < keys.size();) {
+                    std::size_t j = i + 1;
+                    while (j < keys.size() && keys[j] == keys[i]) ++j;
+                    if (j - i == 1) {
+                        ++part.boundary;
+                        part.single.push_back(keys[i]);
+                    } else if (j - i == 2) {
+                        ++part.interior;
+                    } else {
+                        ++part.overshared;
+                    }
+                    i = j;
+                }
+            }
+        });
+        for (const FaceCensus& part : parts) {
+            census.boundary += part.boundary;
+            census.interior += part.interior;
+            census.overshared += part.overshared;
+            census.single.insert(census.single.end(), part.single.begin(), part.single.end());
+        }
     }
     return census;
 }
