@@ -9,6 +9,7 @@
 #include "vdbmesh/prepare/label_map.h"
 #include "vdbmesh/util/errors.h"
 #include "vdbmesh/util/memory_guard.h"
+#include "vdbmesh/util/release_memory.h"
 
 #include <sstream>
 
@@ -67,8 +68,8 @@ emptyMeshReason(const PipelineResult& result, const PipelineParams& params)
 }  // namespace
 
 void
-meshField(const Field& field, const PipelineParams& params, const Progress& progress,
-    PipelineResult& result)
+meshField(
+    Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result)
 {
     MeshParams mesher = mesherParams(params, result.meshedIso);
     mesher.progress = progress;
@@ -85,6 +86,9 @@ meshField(const Field& field, const PipelineParams& params, const Progress& prog
     } catch (const MemoryLimitError& e) {
         throw MemoryLimitError(input + ": " + e.text(), e.estimatedBytes, e.limitBytes);
     }
+    // Nothing after the mesher reads the scan's values: their memory goes to the stages below.
+    field.scan.grid.reset();
+    releaseFreedMemory();
     VolumeMesh& mesh = result.mesh;
     const ImproveReport improved =
         improveMesh(mesh, field.scan.geometry, params.mesh.mode, params.improve, progress);

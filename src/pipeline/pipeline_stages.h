@@ -32,10 +32,11 @@ Field readField(const std::string& path, const PipelineParams& params, const Pro
 Field prepareImage(DenseImage image, const PipelineParams& params, const Progress& progress,
     PipelineResult& result);
 
-/// @brief The mesher and its improvements, the labels on the elements, RAS, order 2.
+/// @brief The mesher and its improvements, the labels on the elements, RAS, order 2; the
+/// scan's grid is released once meshed (field.scan.geometry stays).
 /// @throw EmptyMeshError naming the input when nothing is inside (unless allowEmpty).
-void meshField(const Field& field, const PipelineParams& params, const Progress& progress,
-    PipelineResult& result);
+void meshField(
+    Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result);
 
 /// @brief Node sets, surfaces, materials and the load case of result.mesh.
 void buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress,

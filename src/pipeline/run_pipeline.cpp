@@ -28,9 +28,10 @@ runStages(const PipelineParams& params, const Progress& progress, ReadField&& re
         result.labelNames = readLabelNames(params.prepare.labelNamesFile);
     tbb::task_arena arena(result.threads);
     arena.execute([&] {
-        const detail::Field field = read(result);
+        detail::Field field = read(result);
         detail::meshField(field, params, progress, result);
         detail::buildFeModel(field, params, progress, result);
+        field = detail::Field{};  // the summary reads the mesh alone
         detail::inspectMesh(params, progress, result);
     });
     return result;
