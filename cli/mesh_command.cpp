@@ -262,6 +262,7 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
         startup.wallSeconds = startupSeconds;
         startup.cpuSeconds = startupCpu;
         startup.peakRssMb = peakRssMb();
+        startup.rssMb = rssMb();
         timer.addFinished(startup);
     }
     Progress progress;

@@ -48,6 +48,7 @@ StageTimer::stop()
         std::chrono::duration<double>(std::chrono::steady_clock::now() - mBegin).count();
     r.cpuSeconds = processCpuSeconds() - mCpuAtBegin;
     r.peakRssMb = peakRssMb();
+    r.rssMb = rssMb();
     mStages.push_back(r);
     mCurrent.clear();
     if (mShown) std::fprintf(stderr, "\r\033[K");
@@ -92,7 +93,7 @@ std::string
 profileTable(const StageTimer& timer)
 {
     std::string text = "profile   stage          wall s     CPU s  CPU/wall         items     "
-                       "items/s  peak RSS MB\n";
+                       "items/s  peak RSS MB  RSS MB\n";
     char line[200];
     double cpu = 0, rss = 0;
     for (const auto& s : timer.stages()) {
@@ -106,9 +107,9 @@ profileTable(const StageTimer& timer)
                 std::snprintf(rate, sizeof rate, "%.3g", double(s.items) / s.wallSeconds);
         }
         std::snprintf(line, sizeof line,
-            "          %-12s %8.3f  %8.3f  %8.2f  %18s  %10s  %11.0f\n", s.name.c_str(),
+            "          %-12s %8.3f  %8.3f  %8.2f  %18s  %10s  %11.0f  %6.0f\n", s.name.c_str(),
             s.wallSeconds, s.cpuSeconds, s.wallSeconds > 0 ? s.cpuSeconds / s.wallSeconds : 0.0,
-            items, rate, s.peakRssMb);
+            items, rate, s.peakRssMb, s.rssMb);
         text += line;
     }
     std::snprintf(line, sizeof line, "          %-12s %8.3f  %8.3f  %8.2f  %18s  %10s  %11.0f\n",
@@ -130,7 +131,7 @@ profileJson(const StageTimer& timer)
             {"items_per_s",
                 s.items && s.wallSeconds > 0 ? nlohmann::json(double(s.items) / s.wallSeconds)
                                              : nlohmann::json()},
-            {"peak_rss_mb", s.peakRssMb}});
+            {"peak_rss_mb", s.peakRssMb}, {"rss_mb", s.rssMb}});
     }
     return {{"stages", stages}, {"total_wall_s", timer.total()}, {"total_cpu_s", cpu},
         {"peak_rss_mb", rss}};
@@ -171,6 +172,16 @@ processCpuSeconds()
     ::getrusage(RUSAGE_SELF, &u);
     return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double
+rssMb()
+{
+    // /proc/self/statm: size, then resident pages.
+    std::ifstream statm("/proc/self/statm");
+    std::uint64_t size = 0, resident = 0;
+    if (!(statm >> size >> resident)) return 0;
+    return double(resident) * double(::sysconf(_SC_PAGESIZE)) / double(1 << 20);
 }
 
 double

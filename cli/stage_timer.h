@@ -20,8 +20,11 @@ struct StageRecord
 {
     std::string name;
     double wallSeconds = 0;
-    double cpuSeconds = 0;    ///< user + system, all threads of the process
-    double peakRssMb = 0;     ///< the process's peak resident memory when the stage ended
+    double cpuSeconds = 0;  ///< user + system, all threads of the process
+    double peakRssMb = 0;   ///< the process's peak resident memory when the stage ended
+    /// Its resident memory then: what the stage left held (with what the allocator keeps of
+    /// freed memory for a while), beside the peak it reached.
+    double rssMb = 0;
     std::uint64_t items = 0;  ///< what the stage handled (see setItems); 0: not counted
     std::string itemName;
 };
@@ -82,5 +85,7 @@ double processCpuSeconds();
 
 /// @brief Peak resident memory of the process so far, MiB.
 double peakRssMb();
+/// @brief The process's resident memory now (MB); 0 where /proc is not there.
+double rssMb();
 
 }  // namespace vdbmesh::cli
