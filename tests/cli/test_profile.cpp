@@ -44,6 +44,8 @@ TEST(Profile, TotalIsWithinFivePercentOfTheWallTimeMeasuredOutside)
         EXPECT_TRUE(names.insert(name).second) << name << " twice";
         EXPECT_GE(s["cpu_s"].get<double>(), 0) << name;
         EXPECT_GT(s["peak_rss_mb"].get<double>(), 0) << name;
+        EXPECT_GT(s["rss_mb"].get<double>(), 0) << name;
+        EXPECT_LE(s["rss_mb"].get<double>(), s["peak_rss_mb"].get<double>() + 1) << name;
         sum += s["wall_s"].get<double>();
         EXPECT_NE(r.out.find(name), std::string::npos) << name << " missing from the table:\n"
                                                        << r.out;
