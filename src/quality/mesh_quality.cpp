@@ -162,8 +162,8 @@ faceCorners(const Mesh& mesh, std::size_t e, const std::vector<int>& f)
 // sorted and counted on their own, buckets in fixed ranges on the threads, the ranges joined
 // in order. A bucket's keys are sorted values, so where the threads put its references does
 // not matter, and the single faces come out sorted as one sort of all keys would give them.
-// The buckets go in bands of consecutive corners holding about a quarter of the faces each, so
-// that only one band's references are held at a time (a pass over the elements each).
+// The buckets go in up to eight bands of consecutive corners, so that only one band's
+// references are held at a time.
 struct FaceCensus
 {
     std::uint64_t boundary = 0, interior = 0, overshared = 0;
@@ -171,11 +171,11 @@ struct FaceCensus
 };
 
 constexpr std::uint64_t kMostFaces = 6;  // a hex's
-constexpr std::uint64_t kFaceBands = 4;
+constexpr std::uint64_t kFaceBands = 8;
 
 template<typename Ref, typename Mesh>
 FaceCensus
-faceCensusWith(const Mesh& mesh, std::uint64_t faces, std::uint32_t largestCorner)
+faceCensusWith(const Mesh& mesh, std::uint32_t largestCorner)
 {
     using Key = detail::FaceKey;
     const std::size_t n = mesh.size();
@@ -185,52 +185,55 @@ faceCensusWith(const Mesh& mesh, std::uint64_t faces, std::uint32_t largestCorne
             m = std::min(m, mesh.corner(e, std::size_t(f[i])));
         return m;
     };
-    // The faces of each bucket, then the bands: a bucket alone when it holds more.
+    // Bands of a power-of-two width, at most kFaceBands; which bands each block of elements
+    // has faces in, so that a band's passes read only its blocks (node ids follow the slabs:
+    // a block's faces fall in one or two bands).
     const std::size_t buckets = std::size_t(largestCorner) + 1;
-    std::vector<std::atomic<std::uint32_t>> size(buckets);
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                for (const auto& f : facesOf(mesh.shape(e)))
-                    size[smallestCorner(e, f)].fetch_add(1, std::memory_order_relaxed);
-            }
-        });
-    const std::uint64_t bandFaces =
-        std::max<std::uint64_t>(1, (faces + kFaceBands - 1) / kFaceBands);
-    std::vector<std::size_t> bandEnd;
-    std::uint64_t largestBand = 0;
-    for (std::size_t b = 0, inBand = 0; b < buckets; ++b) {
-        inBand += size[b].load(std::memory_order_relaxed);
-        if (inBand >= bandFaces || b + 1 == buckets) {
-            bandEnd.push_back(b + 1);
-            largestBand = std::max<std::uint64_t>(largestBand, inBand);
-            inBand = 0;
+    int shift = 0;
+    while ((std::size_t(1) << shift) * kFaceBands < buckets) ++shift;
+    const std::size_t bands = ((buckets - 1) >> shift) + 1;
+    constexpr std::size_t kBlock = 1 << 12;
+    std::vector<std::uint8_t> bandsOfBlock((n + kBlock - 1) / kBlock);
+    tbb::parallel_for(std::size_t(0), bandsOfBlock.size(), [&](std::size_t block) {
+        std::uint8_t mask = 0;
+        for (std::size_t e = block * kBlock; e < std::min(n, (block + 1) * kBlock); ++e) {
+            for (const auto& f : facesOf(mesh.shape(e)))
+                mask = std::uint8_t(mask | (1u << (smallestCorner(e, f) >> shift)));
         }
-    }
-    const std::unique_ptr<Ref[]> refs(new Ref[largestBand]);  // every slot is written below
+        bandsOfBlock[block] = mask;
+    });
     constexpr std::size_t kBucketsPerPart = 1 << 14;
     FaceCensus census;
-    for (std::size_t band = 0; band < bandEnd.size(); ++band) {
-        const std::size_t first = band ? bandEnd[band - 1] : 0, end = bandEnd[band];
-        // next[b]: where bucket first + b's next reference goes.
-        std::vector<std::uint64_t> start(end - first + 1, 0);
-        for (std::size_t b = first; b < end; ++b)
-            start[b - first + 1] = start[b - first] + size[b].load(std::memory_order_relaxed);
+    std::vector<Ref> refs;
+    for (std::size_t band = 0; band < bands; ++band) {
+        const std::size_t first = band << shift, end = std::min(buckets, (band + 1) << shift);
+        // next[b]: bucket first + b's size, then where its next reference goes.
         std::vector<std::atomic<std::uint64_t>> next(end - first);
-        for (std::size_t b = 0; b < next.size(); ++b)
-            next[b].store(start[b], std::memory_order_relaxed);
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
-                for (std::size_t e = r.begin(); e < r.end(); ++e) {
+        const auto forEachFace = [&](auto&& fn) {
+            tbb::parallel_for(std::size_t(0), bandsOfBlock.size(), [&](std::size_t block) {
+                if (!(bandsOfBlock[block] & (1u << band))) return;
+                for (std::size_t e = block * kBlock; e < std::min(n, (block + 1) * kBlock); ++e) {
                     const auto& shapeFaces = facesOf(mesh.shape(e));
                     for (std::size_t f = 0; f < shapeFaces.size(); ++f) {
                         const std::size_t b = smallestCorner(e, shapeFaces[f]);
-                        if (b < first || b >= end) continue;
-                        refs[next[b - first].fetch_add(1, std::memory_order_relaxed)] =
-                            Ref(kMostFaces * e + f);
+                        if (b >= first && b < end) fn(e, f, b - first);
                     }
                 }
             });
+        };
+        forEachFace([&](std::size_t, std::size_t, std::size_t b) {
+            next[b].fetch_add(1, std::memory_order_relaxed);
+        });
+        std::vector<std::uint64_t> start(end - first + 1, 0);
+        for (std::size_t b = 0; b < next.size(); ++b) {
+            start[b + 1] = start[b] + next[b].load(std::memory_order_relaxed);
+            next[b].store(start[b], std::memory_order_relaxed);
+        }
+        refs.clear();  // a larger band's references need not be copied
+        refs.resize(start.back());
+        forEachFace([&](std::size_t e, std::size_t f, std::size_t b) {
+            refs[next[b].fetch_add(1, std::memory_order_relaxed)] = Ref(kMostFaces * e + f);
+        });
         std::vector<FaceCensus> parts((end - first + kBucketsPerPart - 1) / kBucketsPerPart);
         tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t c) {
             FaceCensus& part = parts[c];
@@ -273,29 +276,19 @@ template<typename Mesh>
 FaceCensus
 faceCensus(const Mesh& mesh)
 {
-    struct Extent
-    {
-        std::uint64_t faces = 0;
-        std::uint32_t largestCorner = 0;
-    };
-    const Extent extent = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, mesh.size()), Extent{},
-        [&](const tbb::blocked_range<std::size_t>& r, Extent x) {
+    const std::uint32_t largestCorner = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.size()), std::uint32_t(0),
+        [&](const tbb::blocked_range<std::size_t>& r, std::uint32_t largest) {
             for (std::size_t e = r.begin(); e < r.end(); ++e) {
-                x.faces += facesOf(mesh.shape(e)).size();
                 for (std::size_t i = 0; i < cornerCount(mesh.shape(e)); ++i)
-                    x.largestCorner = std::max(x.largestCorner, mesh.corner(e, i));
+                    largest = std::max(largest, mesh.corner(e, i));
             }
-            return x;
+            return largest;
         },
-        [](Extent a, const Extent& b) {
-            a.faces += b.faces;
-            a.largestCorner = std::max(a.largestCorner, b.largestCorner);
-            return a;
-        });
+        [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
     if (kMostFaces * mesh.size() <= std::numeric_limits<std::uint32_t>::max())
-        return faceCensusWith<std::uint32_t>(mesh, extent.faces, extent.largestCorner);
-    return faceCensusWith<std::uint64_t>(mesh, extent.faces, extent.largestCorner);
+        return faceCensusWith<std::uint32_t>(mesh, largestCorner);
+    return faceCensusWith<std::uint64_t>(mesh, largestCorner);
 }
 
 template<typename Mesh>
