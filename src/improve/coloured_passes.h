@@ -17,9 +17,8 @@ CornerWarpReport warpCornersOntoSurface(
 
 /// @brief relaxNodes with the nodes' colours given rather than found from their positions, and
 /// with `warningTets` (one flag per tet, as splitHexesAtWarningCorners leaves them) when the
-/// mesh has not changed since they were scored.
+/// mesh has not changed since they were scored; they are taken (moved from), not copied.
 NodeRelaxReport relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
-    const std::vector<std::uint8_t>& colours,
-    const std::vector<std::uint8_t>* warningTets = nullptr);
+    const std::vector<std::uint8_t>& colours, std::vector<std::uint8_t>* warningTets = nullptr);
 
 }  // namespace vdbmesh::detail

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -341,7 +342,7 @@ namespace detail {
 
 NodeRelaxReport
 relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
-    const std::vector<std::uint8_t>& colours, const std::vector<std::uint8_t>* warningTets)
+    const std::vector<std::uint8_t>& colours, std::vector<std::uint8_t>* warningTets)
 {
     checkRelaxPasses(params.passes);
     checkRelaxShift(params.boundaryShift);
@@ -352,15 +353,16 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
     const MeshElements elements(mesh);
     // Which tets are warning elements, kept up to date as nodes move: most nodes have none
     // around them and are passed over without building their star.
-    std::vector<std::uint8_t> warning(mesh.tetCount());
+    std::vector<std::uint8_t> warning;
     const std::uint64_t hexes = mesh.hexCount();
     auto flag = [&](std::uint64_t e) {
         warning[e - hexes] =
             isWarningElement(ElementShape::TET, elements.tetQualityOf(elements.nodes(e)));
     };
     if (warningTets && !params.splitHexes && warningTets->size() == mesh.tetCount()) {
-        warning = *warningTets;  // scored by the split
+        warning = std::move(*warningTets);  // scored by the split
     } else {
+        warning.resize(mesh.tetCount());
         tbb::parallel_for(tbb::blocked_range<std::uint64_t>(hexes, hexes + mesh.tetCount()),
             [&](const tbb::blocked_range<std::uint64_t>& r) {
                 for (std::uint64_t e = r.begin(); e != r.end(); ++e) flag(e);
@@ -431,12 +433,8 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
         p.to = *to;
     };
 
-    std::size_t largestColour = 0;
-    for (int c = 0; c < kNodeColours; ++c) {
-        largestColour = std::max<std::size_t>(
-            largestColour, classes.first[std::size_t(c) + 1] - classes.first[std::size_t(c)]);
-    }
-    std::vector<Proposal> proposals(largestColour);  // each slot written before it is read
+    std::vector<std::uint32_t> active;  // a colour's nodes with a warning tet, in id order
+    std::vector<Proposal> proposals;    // theirs; each slot written before it is read
     std::vector<std::uint8_t> changed(mesh.tetCount());
     std::vector<std::uint32_t> moved;
     for (int pass = 0; pass < params.passes; ++pass) {
@@ -447,31 +445,35 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
             const std::uint32_t* nodes = classes.nodes.data() + classes.first[std::size_t(c)];
             const std::size_t count =
                 classes.first[std::size_t(c) + 1] - classes.first[std::size_t(c)];
+            active.clear();
+            std::copy_if(nodes, nodes + count, std::back_inserter(active),
+                [&](std::uint32_t v) { return warningsAt[v] > 0; });
             // The stars this colour needs, found with those of every node that has a warning
             // tet now: a pass over the tets for all of them, a few times a pass.
             const auto unfoundStar = [&](std::uint32_t v) {
                 return warningsAt[v] > 0 && !stars.found(v) && !stars.touchesOtherElements(v);
             };
-            if (std::any_of(nodes, nodes + count, unfoundStar)) {
+            if (std::any_of(active.begin(), active.end(), unfoundStar)) {
                 unfound.clear();
                 for (std::uint32_t v = 0; v < last; ++v) {
                     if (unfoundStar(v)) unfound.push_back(v);
                 }
                 stars.find(unfound);
             }
-            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 256),
+            proposals.resize(active.size());
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, active.size(), 16),
                 [&](const tbb::blocked_range<std::size_t>& r) {
                     Scratch& s = scratch.local();
                     for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        propose(nodes[i], s, proposals[i]);
+                        propose(active[i], s, proposals[i]);
                 });
             // The colour's moves, in id order; then its tets' warning flags (its stars share no
             // tet), before the next colour looks at them.
             moved.clear();
-            for (std::size_t i = 0; i < count; ++i) {
+            for (std::size_t i = 0; i < active.size(); ++i) {
                 report.candidates += proposals[i].candidate;
                 if (!proposals[i].move) continue;
-                const std::uint32_t v = nodes[i];
+                const std::uint32_t v = active[i];
                 elements.setPosition(v, proposals[i].to);
                 moved.push_back(v);
                 report.boundaryMoves += v >= firstEdge;
