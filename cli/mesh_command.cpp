@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -296,6 +297,11 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
     timings["total"] = timer.total();
     report["timings_s"] = timings;
     report["profile"] = profileJson(timer);
+    // The guard's estimate beside what was measured: the memory the run needed beyond what the
+    // process held when the mesher started.
+    const double estimateMb = double(result.memoryEstimateBytes) / double(1 << 20);
+    report["profile"]["memory_estimate_mb"] = estimateMb;
+    report["profile"]["grid_mb"] = double(result.gridBytes) / double(1 << 20);
     report["allocator"] = allocatorDescription();
     report["peak_rss_mb"] = peakRssMb();
     if (!opt.report.empty()) writeJsonFile(opt.report, report);
@@ -306,7 +312,14 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
             std::cout << stage.name << " " << stage.wallSeconds << " s, ";
         std::cout << "total " << timer.total() << " s (" << result.threads << " threads)\n";
     }
-    if (opt.profile) std::cout << profileTable(timer);
+    if (opt.profile) {
+        char line[128];
+        std::snprintf(line, sizeof line,
+            "          memory estimate %.0f MB beyond what the process held when the mesher "
+            "started\n",
+            estimateMb);
+        std::cout << profileTable(timer) << line;
+    }
 }
 
 void

@@ -249,6 +249,10 @@ struct PipelineResult
     std::optional<MeshQuality> quality;
     /// The threads the call ran on.
     int threads = 0;
+    /// The memory the guard estimated the run to need beyond the scan (mesh_memory_guard.h),
+    /// bytes; 0 for a result that was not meshed. And the scan's sparse grid as it was meshed
+    /// (OpenVDB's memUsage), bytes.
+    std::uint64_t memoryEstimateBytes = 0, gridBytes = 0;
 
     /// The input file's SHA-256 (hex), computed beside the other stages; invalid for an image
     /// in memory. writeResult() waits for it.

@@ -1,33 +1,78 @@
 #include "vdbmesh/mesher/mesh_memory_guard.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace vdbmesh {
 
-std::uint64_t
-estimateMeshBytes(
-    std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets, std::uint64_t pyramids)
+namespace {
+
+// What one stage holds beside the mesh's arrays at its peak: bytes per tet, hex, boundary
+// (edge) node and node, and a constant, fitted (non-negative least squares) to each stage's
+// peak resident memory on eleven runs at 2 threads: the vertebra, spine and trabecular
+// phantoms from 0.8 to 21 M elements, the L3 CT and the paper's phantom, tet and
+// hex-pyramid-tet modes (docs/benchmarks.md, session 25). The counts are the mesher's, before
+// the split turns hexes into tets; the boundary nodes stand for what grows with the surface
+// (the split's hexes, the relaxation's candidates and triangles, the FE surface, the boundary
+// faces the summary keeps).
+struct StageCost
 {
-    // Per node: coordinates, and their copy in the quality pass.
-    const std::uint64_t perNode = 24 + 24;
-    // Per element: connectivity and case; face records (24 bytes a face); quality measures,
-    // corners and type (about 150 bytes); the .vtu writer's 64-bit connectivity and offsets.
-    const std::uint64_t perHex = 33 + 6 * 24 + 150 + 8 * 8 + 10;
-    const std::uint64_t perTet = 17 + 4 * 24 + 150 + 4 * 8 + 10;
-    const std::uint64_t perPyramid = 21 + 150 + 5 * 8 + 10;
-    return nodes * perNode + hexes * perHex + tets * perTet + pyramids * perPyramid;
+    double perTet, perHex, perEdgeNode, perNode, constantMiB;
+
+    double bytes(const MeshCounts& c) const
+    {
+        return perTet * double(c.tets) + perHex * double(c.hexes) +
+            perEdgeNode * double(c.edgeNodes) + perNode * double(c.nodes) +
+            constantMiB * double(1 << 20);
+    }
+};
+
+constexpr StageCost kMesher{0.3, 0.0, 40.3, 5.5, 4.8};  // the node ids' trees
+constexpr StageCost kSplit{22.6, 3.3, 0.0, 0.0, 1.6};
+constexpr StageCost kRelax{4.5, 8.6, 247.8, 0.0, 0.5};
+constexpr StageCost kModel{1.3, 8.6, 132.3, 0.0, 13.7};  // the FE sets and surface
+constexpr StageCost kQuality{7.8, 18.8, 201.0, 0.0, 1.8};
+constexpr StageCost kWrite{5.9, 9.6, 90.2, 0.0, 23.9};
+// Over the fit, and what the allocator keeps in its caches whatever the mesh: the measured
+// peaks of meshes of a million elements or more then fall at 0.78 to 0.92 of the estimate
+// (three inputs left out of the fit among them, several runs each), smaller ones lower.
+constexpr double kMargin = 1.12;
+constexpr double kAllocatorMiB = 16;
+
+}  // namespace
+
+std::uint64_t
+estimateRunBytes(const MeshCounts& c, std::uint64_t gridBytes, const MeshMemoryPlan& plan)
+{
+    const double mesh = 24.0 * double(c.nodes) + 33.0 * double(c.hexes) + 17.0 * double(c.tets) +
+        21.0 * double(c.pyramids);
+    double peak = mesh + kMesher.bytes(c);
+    // After the mesher the grid's memory is free again; a quadratic mesh about doubles the
+    // arrays (a mid-edge node and its list entries for every edge).
+    const double after = (plan.order == 2 ? 2.0 : 1.0) * mesh - double(gridBytes);
+    const auto stage = [&](bool runs, const StageCost& cost) {
+        if (runs) peak = std::max(peak, after + cost.bytes(c));
+    };
+    stage(plan.improve, kSplit);
+    stage(plan.improve, kRelax);
+    stage(plan.model, kModel);
+    stage(plan.quality, kQuality);
+    stage(plan.model, kWrite);
+    return std::uint64_t(std::ceil(kMargin * peak + kAllocatorMiB * double(1 << 20)));
 }
 
 void
-requireMeshMemory(std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets,
-    std::uint64_t pyramids, std::uint64_t limit)
+requireMeshMemory(const MeshCounts& counts, std::uint64_t gridBytes, const MeshMemoryPlan& plan,
+    std::uint64_t limit)
 {
     if (limit == 0) return;
-    const std::uint64_t need = estimateMeshBytes(nodes, hexes, tets, pyramids);
+    const std::uint64_t need = estimateRunBytes(counts, gridBytes, plan);
     if (need <= limit) return;
     auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
-    throw MemoryLimitError("the mesh (" + std::to_string(nodes) + " nodes, " +
-            std::to_string(hexes + tets + pyramids) + " elements) needs about " + mib(need) +
+    throw MemoryLimitError("the mesh (" + std::to_string(counts.nodes) + " nodes, " +
+            std::to_string(counts.hexes + counts.tets + counts.pyramids) +
+            " elements) and the stages after it need about " + mib(need) +
             ", more than the limit of " + mib(limit) +
             " ({mesh.maxMemoryBytes}; raise it, raise {prepare.iso} or crop the scan with "
             "{prepare.roiIndex})",

@@ -28,7 +28,10 @@ meshCells(const Scan& scan, const MeshParams& params, std::atomic<std::uint64_t>
 
     params.progress.start(Stage::CLASSIFY);
     const IdRanges ranges = idRanges(classifyCells(in, params.mode, cases), leafOrigins(cells));
-    VolumeMesh mesh = allocateMesh(ranges, params.maxMemoryBytes);
+    const LeafCounts& total = ranges.total;
+    requireMeshMemory({ranges.nodes(), total.edges, total.hexes, total.tets, total.pyramids},
+        scan.grid->memUsage(), params.memoryPlan, params.maxMemoryBytes);
+    VolumeMesh mesh = allocateMesh(ranges);
 
     params.progress.start(Stage::NUMBER);
     const auto ids = numberNodes(in, *cellMask, params.sdf, cases, ranges, scan.geometry, mesh);

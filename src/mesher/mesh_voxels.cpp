@@ -78,7 +78,8 @@ meshVoxels(const Scan& scan, const MeshParams& params)
     if (nodeCount > kMax || hexCount > kMax) {
         throw std::invalid_argument("the mesh would need more than 2^31 - 1 node or element ids");
     }
-    requireMeshMemory(nodeCount, hexCount, 0, 0, params.maxMemoryBytes);
+    requireMeshMemory({nodeCount, 0, hexCount, 0, 0}, scan.grid->memUsage(), params.memoryPlan,
+        params.maxMemoryBytes);
 
     VolumeMesh mesh;
     mesh.cornerNodes = nodeCount;

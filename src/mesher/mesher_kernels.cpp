@@ -306,7 +306,7 @@ idRanges(const std::vector<LeafCounts>& counts, const std::vector<Coord>& origin
 }
 
 VolumeMesh
-allocateMesh(const IdRanges& ranges, std::uint64_t maxMemoryBytes)
+allocateMesh(const IdRanges& ranges)
 {
     const LeafCounts& total = ranges.total;
     const std::uint64_t nodes = ranges.nodes();
@@ -315,7 +315,6 @@ allocateMesh(const IdRanges& ranges, std::uint64_t maxMemoryBytes)
             "the mesh would need more than 2^31 - 1 node or element ids "
             "(ABAQUS and VTK readers use 32-bit ids); raise {prepare.iso} or crop the scan");
     }
-    requireMeshMemory(nodes, total.hexes, total.tets, total.pyramids, maxMemoryBytes);
     VolumeMesh mesh;
     mesh.cornerNodes = total.corners;
     mesh.edgeNodes = total.edges;

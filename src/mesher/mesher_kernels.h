@@ -59,9 +59,8 @@ IdRanges idRanges(
     const std::vector<LeafCounts>& counts, const std::vector<openvdb::Coord>& origins);
 
 /// @brief The mesh's arrays at their final sizes, and its node group counts.
-/// @throw UsageError past 2^31 - 1 node or element ids; MemoryLimitError past maxMemoryBytes
-/// (0: no limit).
-VolumeMesh allocateMesh(const IdRanges& ranges, std::uint64_t maxMemoryBytes);
+/// @throw UsageError past 2^31 - 1 node or element ids.
+VolumeMesh allocateMesh(const IdRanges& ranges);
 
 /// The first node id of each voxel's corner and of its first crossing edge, on the cell mask's
 /// topology; unset voxels hold the maximum.

@@ -24,6 +24,10 @@ mesherParams(const PipelineParams& params, double iso)
     mesher.mode = params.mesh.mode;
     mesher.maxMemoryBytes =
         params.mesh.maxMemoryBytes ? *params.mesh.maxMemoryBytes : availableMemoryBytes();
+    mesher.memoryPlan.improve = params.improve.passes(params.mesh.mode) > 0;
+    mesher.memoryPlan.quality = params.quality.measure;
+    mesher.memoryPlan.model = true;
+    mesher.memoryPlan.order = params.mesh.order;
     return mesher;
 }
 
@@ -79,6 +83,10 @@ meshField(
         writeClassificationGrids(params.output.gridsPath, field.scan, result.meshedIso);
     }
     const std::string& input = result.inputPath;
+    const std::uint64_t gridBytes = result.gridBytes = field.scan.grid->memUsage();
+    // What the read and the preparation freed goes back first: the estimate below counts from
+    // what the process holds, and big arrays would not reuse those pages anyway.
+    releaseFreedMemory();
     try {
         result.mesh = meshScan(field.scan, mesher);
     } catch (const EmptyMeshError& e) {
@@ -86,6 +94,11 @@ meshField(
     } catch (const MemoryLimitError& e) {
         throw MemoryLimitError(input + ": " + e.text(), e.estimatedBytes, e.limitBytes);
     }
+    const VolumeMesh& meshed = result.mesh;
+    result.memoryEstimateBytes =
+        estimateRunBytes({meshed.nodeCount(), meshed.edgeNodes, meshed.hexCount(),
+                             meshed.tetCount(), meshed.pyramidCount()},
+            gridBytes, mesher.memoryPlan);
     // Nothing after the mesher reads the scan's values: their memory goes to the stages below.
     field.scan.grid.reset();
     releaseFreedMemory();

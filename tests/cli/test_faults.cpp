@@ -80,7 +80,7 @@ TEST(Faults, MemoryGuardRefusesBeforeAllocating)
             dir.path().string());
         EXPECT_EQ(r.exitCode, 7) << r.err;
         EXPECT_NE(r.err.find("s.nii.gz: the mesh ("), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find("needs about "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("need about "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("limit of 1 MiB"), std::string::npos) << r.err;
         EXPECT_EQ(leftovers(dir, "s.nii.gz"), std::vector<std::string>{}) << mode;
         // The estimate is an upper bound: what the run then takes stays below it.

@@ -93,5 +93,49 @@ TEST(Profile, ReportNamesTheAllocatorAndItsHugePageMode)
 #endif
 }
 
+// The memory guard's estimate (mesh_memory_guard.h) against what it estimates: the resident
+// memory a default run needed beyond what the process held when the mesher started, on three
+// phantoms that were left out of the estimate's fit. Never above it, never below 1 / 1.3 of it.
+TEST(Profile, MemoryEstimateHoldsThePeakWithinAThirdBelowIt)
+{
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    GTEST_SKIP() << "a sanitizer's own memory is not what the estimate is of";
+#endif
+    TempDir dir;
+    const std::string cli = cliPath();
+    struct Input
+    {
+        std::string phantom;
+        double iso;
+    };
+    const Input inputs[] = {{"vertebra --dims 200,200,200 --noise 40", 150},
+        {"trabecular --dims 150,150,150 --noise 40 --type int16 --bone-fraction 0.3", 500},
+        {"spine --dims 128,128,320 --noise 40", 150}};
+    for (const Input& input : inputs) {
+        ASSERT_EQ(
+            runCommand(cli + " phantom " + input.phantom + " -q -o in.nii", dir.path().string())
+                .exitCode,
+            0);
+        const auto r = runCommand(cli + " mesh in.nii --iso " + std::to_string(input.iso) +
+                " --threads 2 -o out.vtu --report r.json -q",
+            dir.path().string());
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        std::ifstream in(dir.file("r.json"));
+        const auto report = nlohmann::json::parse(in);
+        if (report["allocator"].get<std::string>().rfind("jemalloc", 0) != 0)
+            GTEST_SKIP() << "the estimate is fitted to jemalloc's peaks, this CLI has "
+                         << report["allocator"];
+        double held = -1;
+        for (const auto& s : report["profile"]["stages"]) {
+            if (s["stage"] == "cell mask") held = s["rss_mb"].get<double>();
+        }
+        ASSERT_GT(held, 0) << input.phantom;
+        const double needed = report["peak_rss_mb"].get<double>() - held,
+                     estimate = report["profile"]["memory_estimate_mb"].get<double>();
+        EXPECT_LE(needed, estimate) << input.phantom;
+        EXPECT_GE(1.3 * needed, estimate) << input.phantom;
+    }
+}
+
 }  // namespace
 }  // namespace vdbmesh::test

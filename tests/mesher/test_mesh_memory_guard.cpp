@@ -1,5 +1,7 @@
-// The mesh's memory guard (mesh_memory_guard.h): the estimate is linear in the counts with the
-// documented bytes per node and element, and the refusal carries the estimate and the limit.
+// The memory guard (mesh_memory_guard.h): the estimate holds at least the mesh's arrays, grows
+// with every count and with every stage planned, gives the grid's memory back to the stages
+// after the mesher, and the refusal carries the estimate and the limit. That it holds measured
+// peaks is Profile.MemoryEstimateHoldsThePeakWithinAThirdBelowIt.
 #include "vdbmesh/mesher/mesh_memory_guard.h"
 
 #include <gtest/gtest.h>
@@ -7,21 +9,42 @@
 namespace vdbmesh::test {
 namespace {
 
-TEST(MeshMemoryGuard, EstimateIsLinearAndTheRefusalCarriesItsFigures)
+TEST(MeshMemoryGuard, EstimateGrowsWithTheMeshAndTheStagesAndTheRefusalCarriesItsFigures)
 {
-    EXPECT_EQ(estimateMeshBytes(0, 0, 0, 0), 0u);
-    const std::uint64_t node = estimateMeshBytes(1, 0, 0, 0), hex = estimateMeshBytes(0, 1, 0, 0),
-                        tet = estimateMeshBytes(0, 0, 1, 0), pyr = estimateMeshBytes(0, 0, 0, 1);
-    EXPECT_GE(node, 24u);  // at least the coordinates
-    EXPECT_GE(hex, 33u);   // at least connectivity and case
-    EXPECT_GE(tet, 17u);
-    EXPECT_GE(pyr, 21u);
-    EXPECT_EQ(estimateMeshBytes(1000, 20, 300, 4), 1000 * node + 20 * hex + 300 * tet + 4 * pyr);
-    const std::uint64_t need = estimateMeshBytes(1u << 20, 1u << 18, 1u << 20, 0);
-    EXPECT_NO_THROW(requireMeshMemory(1u << 20, 1u << 18, 1u << 20, 0, 0));  // 0: no limit
-    EXPECT_NO_THROW(requireMeshMemory(1u << 20, 1u << 18, 1u << 20, 0, need));
+    const MeshCounts counts{1u << 20, 1u << 16, 1u << 18, 1u << 20, 0};
+    const MeshMemoryPlan mesherAlone;
+    const std::uint64_t bare = estimateRunBytes(counts, 0, mesherAlone);
+    EXPECT_GE(bare, 24u * counts.nodes + 33u * counts.hexes + 17u * counts.tets);
+    for (auto bigger :
+        {&MeshCounts::nodes, &MeshCounts::edgeNodes, &MeshCounts::hexes, &MeshCounts::tets}) {
+        MeshCounts more = counts;
+        more.*bigger *= 2;
+        MeshMemoryPlan all;
+        all.improve = all.quality = all.model = true;
+        EXPECT_GT(estimateRunBytes(more, 0, all), estimateRunBytes(counts, 0, all));
+    }
+    MeshMemoryPlan plan;
+    std::uint64_t last = bare;
+    for (bool MeshMemoryPlan::*stage :
+        {&MeshMemoryPlan::model, &MeshMemoryPlan::quality, &MeshMemoryPlan::improve}) {
+        plan.*stage = true;
+        const std::uint64_t now = estimateRunBytes(counts, 0, plan);
+        EXPECT_GE(now, last);
+        last = now;
+    }
+    EXPECT_GT(last, bare);
+    plan.order = 2;
+    EXPECT_GT(estimateRunBytes(counts, 0, plan), last);
+    plan.order = 1;
+    // The grid is freed once meshed: the later stages need less beyond it, the mesher not.
+    EXPECT_LT(estimateRunBytes(counts, 64u << 20, plan), last);
+    EXPECT_EQ(estimateRunBytes(counts, 1u << 30, plan), estimateRunBytes(counts, 0, mesherAlone));
+
+    const std::uint64_t need = estimateRunBytes(counts, 0, plan);
+    EXPECT_NO_THROW(requireMeshMemory(counts, 0, plan, 0));  // 0: no limit
+    EXPECT_NO_THROW(requireMeshMemory(counts, 0, plan, need));
     try {
-        requireMeshMemory(1u << 20, 1u << 18, 1u << 20, 0, need - 1);
+        requireMeshMemory(counts, 0, plan, need - 1);
         FAIL() << "not refused one byte under the estimate";
     } catch (const MemoryLimitError& e) {
         EXPECT_EQ(e.estimatedBytes, need);

@@ -44,7 +44,7 @@ runKernels(const Scan& scan, double iso, double sdf, ElementMode mode)
     const detail::CaseInfos cases = detail::caseInfos(mode);
     run.counts = detail::classifyCells(in, mode, cases);
     run.ranges = detail::idRanges(run.counts, run.leafOrigins);
-    run.mesh = detail::allocateMesh(run.ranges, 0);
+    run.mesh = detail::allocateMesh(run.ranges);
     const auto ids =
         detail::numberNodes(in, *cellMask, sdf, cases, run.ranges, scan.geometry, run.mesh);
     detail::emitElements(in, mode, cases, run.ranges, *ids, false, run.mesh);

@@ -1,6 +1,7 @@
 /// @file mesh_memory_guard.h
 /// @brief The memory guard (issue 10): after classification the counts are known, so the
-/// mesh's memory is estimated before any large allocation and refused past a limit.
+/// memory of the mesh and of the stages after it is estimated before any large allocation and
+/// refused past a limit.
 #pragma once
 
 #include "vdbmesh/util/errors.h"
@@ -21,15 +22,35 @@ struct MemoryLimitError : detail::WordedError<std::runtime_error>
     std::uint64_t limitBytes;
 };
 
-/// @brief Peak bytes of a run that writes a mesh of these counts, over the stages after
-/// classification: the mesh arrays (24 bytes a node; 33, 17 and 21 an element), the FE face
-/// records, the quality pass and the writer's copies. An upper estimate (the stages do not all
-/// hold their memory at once), linear elements (`--order 2` roughly doubles it).
-std::uint64_t estimateMeshBytes(
-    std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets, std::uint64_t pyramids);
+/// @brief What the mesher makes, as the guard sees it right after classification.
+struct MeshCounts
+{
+    std::uint64_t nodes = 0, edgeNodes = 0;  ///< edge nodes: the boundary's
+    std::uint64_t hexes = 0, tets = 0, pyramids = 0;
+};
 
-/// @brief Throws MemoryLimitError when `limit` is nonzero and the estimate exceeds it.
-void requireMeshMemory(std::uint64_t nodes, std::uint64_t hexes, std::uint64_t tets,
-    std::uint64_t pyramids, std::uint64_t limit);
+/// @brief The stages that run on the mesh after the mesher (the pipeline's, vdbmesh.h); the
+/// default is the mesher alone.
+struct MeshMemoryPlan
+{
+    bool improve = false;  ///< the split and the relaxation
+    bool quality = false;  ///< the quality summary
+    bool model = false;    ///< the FE model and a written mesh file
+    int order = 1;         ///< 2: the mid-edge nodes and their lists too
+};
+
+/// @brief Peak bytes a run needs beyond what it holds when the mesher starts (the scan's grid,
+/// `gridBytes`, included there): the mesher's, or a later stage's less the grid, which is
+/// released once meshed. Each stage's cost is the mesh's arrays (24 bytes a node; 33, 17 and
+/// 21 an element) and what the stage holds beside them, bytes per tet, hex and boundary node
+/// fitted to the peaks measured on phantoms and CT (docs/benchmarks.md, session 25), with a
+/// margin: measured peaks fall between 0.8 and 1 times it on meshes of a million elements or
+/// more (below that, the allocator's own few MiB weigh more and the estimate is high).
+std::uint64_t estimateRunBytes(
+    const MeshCounts& counts, std::uint64_t gridBytes, const MeshMemoryPlan& plan);
+
+/// @brief Throws MemoryLimitError when `limit` is nonzero and estimateRunBytes exceeds it.
+void requireMeshMemory(const MeshCounts& counts, std::uint64_t gridBytes,
+    const MeshMemoryPlan& plan, std::uint64_t limit);
 
 }  // namespace vdbmesh

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "vdbmesh/mesh/volume_mesh.h"
+#include "vdbmesh/mesher/mesh_memory_guard.h"
 #include "vdbmesh/pipeline/pipeline_stage.h"
 #include "vdbmesh/read/scan.h"
 #include "vdbmesh/vdbmesh.h"
@@ -38,6 +39,8 @@ struct MeshParams
     /// checked after classification, before the mesh is allocated; 0: no limit (the pipeline
     /// gives the memory available, vdbmesh.h).
     std::uint64_t maxMemoryBytes = 0;
+    /// The stages that will run on the mesh, for the estimate (mesh_memory_guard.h).
+    MeshMemoryPlan memoryPlan;
 };
 
 /// @brief The mesher's range check, the one place it is written: sdf in [0, 1].
