@@ -124,6 +124,7 @@ add_library(vdbmesh_core STATIC
   src/mesh/boundary_faces.cpp
   src/mesh/mesh_components.cpp
   src/mesh/mesh_elements.cpp
+  src/mesh/id_limit.cpp
   src/improve/corner_warp.cpp
   src/improve/improve_mesh.cpp
   src/improve/hex_split.cpp

@@ -255,6 +255,7 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
     checkOutputs(opt);
     checkParams(params);
     checkOutputParams(opt.output, params);
+    params.mesh.idLimit = outputIdLimit(opt.output, params.output.dialect);
     StageTimer timer(progressWanted(opt.quiet));
     {
         // Loading the program and its libraries, before any stage: part of what a user waits for.

@@ -69,6 +69,7 @@ set(vdbmesh_other_tests
   mesh/test_volume_mesh.cpp
   tables/test_exact_cell_geometry.cpp
   mesh/test_boundary_faces.cpp
+  mesh/test_id_limit.cpp
   fe/test_bone_materials.cpp
   tables/test_cell_table_generator.cpp
   prepare/test_image_filters.cpp

@@ -12,6 +12,7 @@
 #include "vdbmesh/fe/fe_model.h"
 #include "vdbmesh/improve/corner_warp.h"
 #include "vdbmesh/improve/node_relax.h"
+#include "vdbmesh/mesh/id_limit.h"
 #include "vdbmesh/mesh/volume_mesh.h"
 #include "vdbmesh/pipeline/pipeline_stage.h"
 #include "vdbmesh/prepare/prepare_report.h"
@@ -143,6 +144,10 @@ struct PipelineParams
         std::optional<std::uint64_t> maxMemoryBytes;
         /// An empty mesh is a result, not an EmptyMeshError.
         bool allowEmpty = false;
+        /// Refuse a mesh with more nodes or elements than this once they are counted, before it
+        /// is allocated: the output format's (outputIdLimit in write_mesh.h, which the command
+        /// line sets from -o; writeResult checks it again). Not an option: the output sets it.
+        IdLimit idLimit;
     } mesh;
 
     /// What improves the mesh after the mesher (corner_warp.h, node_relax.h).

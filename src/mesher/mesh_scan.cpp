@@ -29,6 +29,7 @@ meshCells(const Scan& scan, const MeshParams& params, std::atomic<std::uint64_t>
     params.progress.start(Stage::CLASSIFY);
     const IdRanges ranges = idRanges(classifyCells(in, params.mode, cases), leafOrigins(cells));
     const LeafCounts& total = ranges.total;
+    requireIdsWithin(ranges.nodes(), total.hexes + total.tets + total.pyramids, params.idLimit);
     requireMeshMemory({ranges.nodes(), total.edges, total.hexes, total.tets, total.pyramids},
         scan.grid->memUsage(), params.memoryPlan, params.maxMemoryBytes);
     VolumeMesh mesh = allocateMesh(ranges);

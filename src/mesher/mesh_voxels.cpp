@@ -74,10 +74,7 @@ meshVoxels(const Scan& scan, const MeshParams& params)
             voxelOrigins[voxelOrder[k + 1]].z() != voxelOrigins[l].z())
             layerEnds.push_back({hexCount, 0, 0});
     }
-    const std::uint64_t kMax = std::uint64_t(std::numeric_limits<std::int32_t>::max());
-    if (nodeCount > kMax || hexCount > kMax) {
-        throw std::invalid_argument("the mesh would need more than 2^31 - 1 node or element ids");
-    }
+    requireIdsWithin(nodeCount, hexCount, params.idLimit);
     requireMeshMemory({nodeCount, 0, hexCount, 0, 0}, scan.grid->memUsage(), params.memoryPlan,
         params.maxMemoryBytes);
 

@@ -5,6 +5,7 @@
 
 #include "mesher/slab_order.h"
 
+#include "vdbmesh/mesh/id_limit.h"
 #include "vdbmesh/mesher/cube.h"
 #include "vdbmesh/mesher/edge_parameter.h"
 #include "vdbmesh/mesher/mesh_memory_guard.h"
@@ -22,8 +23,6 @@ using openvdb::Coord;
 using openvdb::UInt32Tree;
 using MaskLeaf = openvdb::MaskTree::LeafNodeType;
 using IdAccessor = openvdb::tree::ValueAccessor<const UInt32Tree>;
-
-constexpr std::uint64_t kMaxId = std::uint64_t(std::numeric_limits<std::int32_t>::max());
 
 CellTableMode
 tableMode(ElementMode mode)
@@ -310,11 +309,7 @@ allocateMesh(const IdRanges& ranges)
 {
     const LeafCounts& total = ranges.total;
     const std::uint64_t nodes = ranges.nodes();
-    if (nodes > kMaxId || total.hexes + total.tets + total.pyramids > kMaxId) {
-        throw UsageError(
-            "the mesh would need more than 2^31 - 1 node or element ids "
-            "(ABAQUS and VTK readers use 32-bit ids); raise {prepare.iso} or crop the scan");
-    }
+    requireIdsWithin(nodes, total.hexes + total.tets + total.pyramids, IdLimit{});
     VolumeMesh mesh;
     mesh.cornerNodes = total.corners;
     mesh.edgeNodes = total.edges;

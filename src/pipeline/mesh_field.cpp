@@ -28,6 +28,7 @@ mesherParams(const PipelineParams& params, double iso)
     mesher.memoryPlan.quality = params.quality.measure;
     mesher.memoryPlan.model = true;
     mesher.memoryPlan.order = params.mesh.order;
+    mesher.idLimit = params.mesh.idLimit;
     return mesher;
 }
 

@@ -484,6 +484,14 @@ takesLateText(const std::string& path)
     return endsWith(path, ".inp") || endsWith(path, ".vtu");
 }
 
+IdLimit
+outputIdLimit(const std::string& path, InpDialect dialect)
+{
+    if (endsWith(path, ".inp") && dialect == InpDialect::ABAQUS)
+        return {999999999, path + " (ABAQUS numbers nodes and elements up to 999 999 999)"};
+    return {};
+}
+
 bool
 isMeshFileExtension(const std::string& path)
 {
@@ -499,6 +507,7 @@ writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions
     if (!isMeshFileExtension(path)) {
         throw UsageError(path + ": unknown mesh format (" + kMeshFormatsHint + ")");
     }
+    requireIdsWithin(mesh.nodeCount(), mesh.elementCount(), outputIdLimit(path, options.dialect));
     AtomicFile file(path);
     TextOutput out(file.temporaryPath(), path);
     if (endsWith(path, ".inp")) {

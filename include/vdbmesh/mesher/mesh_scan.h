@@ -41,6 +41,8 @@ struct MeshParams
     std::uint64_t maxMemoryBytes = 0;
     /// The stages that will run on the mesh, for the estimate (mesh_memory_guard.h).
     MeshMemoryPlan memoryPlan;
+    /// Refuse (UsageError) more nodes or elements than this, after classification.
+    IdLimit idLimit;
 };
 
 /// @brief The mesher's range check, the one place it is written: sdf in [0, 1].

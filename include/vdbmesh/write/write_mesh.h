@@ -5,6 +5,7 @@
 #pragma once
 
 #include "vdbmesh/fe/fe_model.h"
+#include "vdbmesh/mesh/id_limit.h"
 #include "vdbmesh/mesh/volume_mesh.h"
 #include "vdbmesh/vdbmesh.h"
 #include "vdbmesh/write/inp_dialect.h"
@@ -54,9 +55,13 @@ constexpr const char* kMeshFormatsHint =
 /// @brief Writes `mesh` in the format of `path`'s extension: .inp, .vtu (the volume mesh and
 /// its cell data), .msh (Gmsh 4.1 binary; labels as physical groups), .stl / .ply (binary; the
 /// boundary surface only, faces pointing out).
-/// @throw std::invalid_argument for an unknown extension; std::runtime_error naming the file
+/// @throw UsageError for an unknown extension or a mesh past outputIdLimit, before any byte; std::runtime_error naming the file
 /// when writing fails (e.g. disk full), in which case no file is left behind.
 void writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options);
+
+/// @brief The most nodes and elements the format of `path` holds: an ABAQUS .inp numbers them
+/// at most 999 999 999, every other format as many as the ids (kMaxMeshIds).
+IdLimit outputIdLimit(const std::string& path, InpDialect dialect);
 
 /// @brief True when writeMesh() knows the extension of `path`.
 bool isMeshFileExtension(const std::string& path);
