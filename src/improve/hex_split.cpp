@@ -79,6 +79,8 @@ transitionChange(
         [&](const tbb::blocked_range<std::uint64_t>& r) {
             for (std::uint64_t h = r.begin(); h != r.end(); ++h) {
                 const auto cell = cellCorners(mesh, &mesh.hexes[8 * h], geometry);
+                if (*std::max_element(cell.begin(), cell.end()) >= mesh.cornerNodes)
+                    throw std::logic_error("a hex with a node that is not a lattice corner");
                 lowestOf[cell[0]] = std::uint32_t(h);  // one hex per lattice point and corner
                 highestOf[cell[7]] = std::uint32_t(h);
             }

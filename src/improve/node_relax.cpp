@@ -187,7 +187,9 @@ along(const Vec3& from, const Vec3& to, double t)
 // kLeashBox voxels of it along every index axis (boundary nodes, held near the SDF-1
 // surface). The box keeps a boundary node inside its own star's cells however anisotropic the
 // voxels, which the colours' argument needs (node_colours.h): for voxels that are about
-// cubes the sphere lies inside the box.
+// cubes the sphere lies inside the box. It is also the drift the surface index allows its
+// triangles (LeashedSurfaceIndex): the nodes of a boundary triangle are edge nodes on this
+// leash or lattice nodes with a boundary face, which never move.
 constexpr double kLeashBox = 0.25;
 
 struct Leash
@@ -369,7 +371,8 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
             });
     }
     // Boundary nodes move only with a leash, and only where their new triangles meet no other
-    // part of the boundary (surface_index.h): the anchors are where they start.
+    // part of the boundary (surface_index.h): the anchors are where they start, and where the
+    // index saw the triangles.
     const bool boundary = params.boundaryShift > 0.0;
     const std::uint64_t firstEdge = mesh.cornerNodes, lastEdge = mesh.cornerNodes + mesh.edgeNodes;
     const std::uint64_t last = boundary ? lastEdge : mesh.cornerNodes;
