@@ -55,7 +55,7 @@ set("vdbmesh_cost_normal_Modes/ExchangeFormats.MshStlAndPlyMatchTheInpOfTheSameR
 set("vdbmesh_cost_normal_InteriorRelax.CommandLineOption" 1)
 set("vdbmesh_cost_normal_CornerWarp.FewerWarningsAtFullSmoothness" 1)
 set("vdbmesh_cost_normal_CornerWarp.OutputIsByteIdenticalForAnyThreadCount" 1)
-set("vdbmesh_cost_normal_Profile.MemoryEstimateHoldsThePeakWithinAThirdBelowIt" 23)
+set("vdbmesh_cost_normal_Profile.MemoryEstimateHoldsThePeakWithinAThirdBelowIt" 32)
 set("vdbmesh_cost_normal_Profile.TotalIsWithinFivePercentOfTheWallTimeMeasuredOutside" 1)
 set("vdbmesh_cost_normal_ClassificationGrids.AgreeWithTheScanTheyCameFromAndWithTheMesh" 1)
 set("vdbmesh_cost_normal_BatchManifest.BadManifestsFailClearlyBeforeAnyJob" 1)

@@ -100,6 +100,10 @@ TEST(Profile, MemoryEstimateHoldsThePeakWithinAThirdBelowIt)
 {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
     GTEST_SKIP() << "a sanitizer's own memory is not what the estimate is of";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)  // clang's way to say it
+    GTEST_SKIP() << "a sanitizer's own memory is not what the estimate is of";
+#endif
 #endif
     TempDir dir;
     const std::string cli = cliPath();
