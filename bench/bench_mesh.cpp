@@ -2,6 +2,7 @@
 // and of each of its kernels alone (mesher_kernels.h).
 // Built only with -DVDBMESH_BENCH=ON; run by scripts/bench.sh, never by the tests.
 #include "mesher/mesher_kernels.h"
+#include "mesher/slab_order.h"
 
 #include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/inside_mask.h"
@@ -131,8 +132,9 @@ kernelBenchmark(benchmark::State& state, int kernel)
         const detail::CellMaskManager cells(*cellMask);
         const detail::LeafPassInput in{tree, cells, iso, Progress{}, nullptr};
         const detail::CaseInfos cases = detail::caseInfos(mode);
-        const detail::IdRanges ranges = detail::idRanges(detail::classifyCells(in, mode, cases));
-        VolumeMesh mesh = detail::allocateMesh(ranges, 0);
+        const detail::IdRanges ranges =
+            detail::idRanges(detail::classifyCells(in, mode, cases), detail::leafOrigins(cells));
+        VolumeMesh mesh = detail::allocateMesh(ranges);
         const auto ids =
             detail::numberNodes(in, *cellMask, sdf, cases, ranges, scan.geometry, mesh);
         for (auto _ : state) {
@@ -142,12 +144,13 @@ kernelBenchmark(benchmark::State& state, int kernel)
                         buildCellMask(*buildInsideMask(tree, iso, scan.indexBox)).get());
                     break;
                 case 1:
-                    benchmark::DoNotOptimize(
-                        detail::idRanges(detail::classifyCells(in, mode, cases)).total.tets);
+                    benchmark::DoNotOptimize(detail::idRanges(
+                        detail::classifyCells(in, mode, cases), detail::leafOrigins(cells))
+                                                 .total.tets);
                     break;
                 case 2: {
                     state.PauseTiming();
-                    VolumeMesh fresh = detail::allocateMesh(ranges, 0);
+                    VolumeMesh fresh = detail::allocateMesh(ranges);
                     state.ResumeTiming();
                     benchmark::DoNotOptimize(
                         detail::numberNodes(in, *cellMask, sdf, cases, ranges, scan.geometry, fresh)
