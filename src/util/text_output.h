@@ -85,11 +85,13 @@ public:
         flushIfFull();
     }
     /// @brief Items [0, count) formatted by `format(TextChunk&, begin, end)` on the TBB
-    /// threads, a chunk of kItems each, and written in item order. Memory: one group of chunks.
+    /// threads, a chunk of kItems each, and written in item order. Memory: one group of chunks
+    /// (16 of 16 384 lines, about 12 MB of text: a group of 64 was 90 MB at the peak of an .inp
+    /// write, more than the mesh's other structures then, for no measurable speed).
     template<typename Format>
     void putInParallel(std::uint64_t count, const Format& format)
     {
-        constexpr std::uint64_t kItems = 1 << 14, kGroup = 64;
+        constexpr std::uint64_t kItems = 1 << 14, kGroup = 16;
         const std::uint64_t chunks = (count + kItems - 1) / kItems;
         std::vector<TextChunk> parts;
         for (std::uint64_t g = 0; g < chunks; g += kGroup) {
