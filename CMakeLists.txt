@@ -133,6 +133,9 @@ add_library(vdbmesh_core STATIC
   src/improve/surface_index.cpp
   src/improve/tet_stars.cpp
   src/improve/warp_merge.cpp
+  src/slabs/mesh_in_slabs.cpp
+  src/slabs/slab_mesh.cpp
+  src/slabs/slab_plan.cpp
   src/fe/bone_materials.cpp
   src/fe/fe_sets.cpp
   src/fe/load_case.cpp

@@ -421,6 +421,10 @@ addMesherOptions(CLI::App* cmd, MeshOptions& opt)
     cmd->add_option(
            "--threads", p.threads, "Worker threads (0: all cores); never changes the output")
         ->capture_default_str();
+    cmd->add_option("--slabs", p.mesh.slabs,
+           "Mesh and improve in this many slabs along z, one after another (the same output; the "
+           "improvement's memory is one slab's; 0: whole; not with voxel mode or --warp)")
+        ->capture_default_str();
     cmd->add_option("--report", opt.report, "Write inputs, options, counts and timings as JSON");
     cmd->add_option("--max-memory", opt.maxMemory,
         "Refuse a mesh whose estimated memory exceeds this (e.g. 8G; 0: no limit; default: the "

@@ -11,7 +11,7 @@ namespace {
 
 // Each parameter a library message names (errors.cpp lists them) and the option setting it;
 // the suite checks that the two lists hold the same paths.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 53> kParameterOptions{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 54> kParameterOptions{{
     {"threads", "--threads"},
     {"read.series", "--series"},
     {"read.resampleSlices", "--resample"},
@@ -38,6 +38,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 53> kParamet
     {"mesh.order", "--order"},
     {"mesh.maxMemoryBytes", "--max-memory"},
     {"mesh.allowEmpty", "--allow-empty"},
+    {"mesh.slabs", "--slabs"},
     {"improve.warpAlpha", "--warp"},
     {"improve.relaxPasses", "--relax"},
     {"improve.relaxShift", "--relax-shift"},

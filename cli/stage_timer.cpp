@@ -49,7 +49,17 @@ StageTimer::stop()
     r.cpuSeconds = processCpuSeconds() - mCpuAtBegin;
     r.peakRssMb = peakRssMb();
     r.rssMb = rssMb();
-    mStages.push_back(r);
+    // A stage met again (each slab's meshing and improvement) adds to its one row.
+    const auto same = std::find_if(
+        mStages.begin(), mStages.end(), [&](const StageRecord& s) { return s.name == r.name; });
+    if (same != mStages.end()) {
+        same->wallSeconds += r.wallSeconds;
+        same->cpuSeconds += r.cpuSeconds;
+        same->peakRssMb = r.peakRssMb;
+        same->rssMb = r.rssMb;
+    } else {
+        mStages.push_back(r);
+    }
     mCurrent.clear();
     if (mShown) std::fprintf(stderr, "\r\033[K");
     mShown = false;

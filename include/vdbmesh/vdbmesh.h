@@ -148,6 +148,10 @@ struct PipelineParams
         /// is allocated: the output format's (outputIdLimit in write_mesh.h, which the command
         /// line sets from -o; writeResult checks it again). Not an option: the output sets it.
         IdLimit idLimit;
+        /// Mesh and improve slab by slab along z, this many slabs (docs/design.md §10); the
+        /// same bytes as 0 (whole), less memory for the improvement. Not with voxel mode or the
+        /// warp.
+        int slabs = 0;
     } mesh;
 
     /// What improves the mesh after the mesher (corner_warp.h, node_relax.h).
@@ -258,6 +262,9 @@ struct PipelineResult
     /// bytes; 0 for a result that was not meshed. And the scan's sparse grid as it was meshed
     /// (OpenVDB's memUsage), bytes.
     std::uint64_t memoryEstimateBytes = 0, gridBytes = 0;
+    /// Slab by slab (PipelineParams::Mesh::slabs): the slabs meshed and their ghost depth on
+    /// each side, in cells; 0 when meshed whole.
+    int slabs = 0, slabGhostCells = 0;
 
     /// The input file's SHA-256 (hex), computed beside the other stages; invalid for an image
     /// in memory. writeResult() waits for it.

@@ -1,5 +1,6 @@
 #include "improve/hex_split.h"
 
+#include "improve/slab_scope.h"
 #include "mesh/mesh_elements.h"
 #include "vdbmesh/util/vec3.h"
 
@@ -67,9 +68,10 @@ constexpr std::uint32_t kNoHex = std::numeric_limits<std::uint32_t>::max();
 // stops being one, one toward a hex that stays becomes one. The cell across a face of a hex
 // is the hex whose lowest (+x, +y, +z) or highest (-x, -y, -z) lattice corner is a corner of
 // this one: two arrays over the lattice nodes rather than the elements at every node.
+// With `scope`, also the change at its owned hexes alone, into scope->transitionChange.
 std::int64_t
-transitionChange(
-    const VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry)
+transitionChange(const VolumeMesh& mesh, const std::vector<std::uint8_t>& split,
+    const ScanGeometry& geometry, SlabScope* scope)
 {
     const std::uint64_t hexes = mesh.hexCount();
     if (hexes >= kNoHex) throw std::length_error("more than 2^32 - 2 hexes to split");
@@ -85,36 +87,45 @@ transitionChange(
                 highestOf[cell[7]] = std::uint32_t(h);
             }
         });
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::uint64_t>(0, hexes), std::int64_t(0),
-        [&](const tbb::blocked_range<std::uint64_t>& r, std::int64_t sum) {
-            for (std::uint64_t h = r.begin(); h != r.end(); ++h) {
-                if (!split[h]) continue;
-                const auto cell = cellCorners(mesh, &mesh.hexes[8 * h], geometry);
-                // Across +x, +y, +z: the hexes at corners 1, 2, 4; across -x, -y, -z: the
-                // hexes whose highest corner is this one's 6, 5, 3.
-                const std::array<std::uint32_t, 6> across{lowestOf[cell[1]], lowestOf[cell[2]],
-                    lowestOf[cell[4]], highestOf[cell[6]], highestOf[cell[5]], highestOf[cell[3]]};
-                for (const std::uint32_t other : across) {
-                    if (other == kNoHex)
-                        --sum;  // toward a cut cell: no longer a transition
-                    else if (!split[other])
-                        ++sum;  // toward a hex that stays
-                }
+    // The change at the split hexes of [begin, end).
+    const auto changeAt = [&](std::uint64_t begin, std::uint64_t end) {
+        std::int64_t sum = 0;
+        for (std::uint64_t h = begin; h != end; ++h) {
+            if (!split[h]) continue;
+            const auto cell = cellCorners(mesh, &mesh.hexes[8 * h], geometry);
+            // Across +x, +y, +z: the hexes at corners 1, 2, 4; across -x, -y, -z: the
+            // hexes whose highest corner is this one's 6, 5, 3.
+            const std::array<std::uint32_t, 6> across{lowestOf[cell[1]], lowestOf[cell[2]],
+                lowestOf[cell[4]], highestOf[cell[6]], highestOf[cell[5]], highestOf[cell[3]]};
+            for (const std::uint32_t other : across) {
+                if (other == kNoHex)
+                    --sum;  // toward a cut cell: no longer a transition
+                else if (!split[other])
+                    ++sum;  // toward a hex that stays
             }
-            return sum;
-        },
-        std::plus<>());
+        }
+        return sum;
+    };
+    const auto changeOver = [&](std::uint64_t begin, std::uint64_t end) {
+        return tbb::parallel_reduce(
+            tbb::blocked_range<std::uint64_t>(begin, end), std::int64_t(0),
+            [&](const tbb::blocked_range<std::uint64_t>& r, std::int64_t sum) {
+                return sum + changeAt(r.begin(), r.end());
+            },
+            std::plus<>());
+    };
+    if (scope) scope->transitionChange = changeOver(scope->hexBegin, scope->hexEnd);
+    return changeOver(0, hexes);
 }
 
 // splitHexesIntoKuhnTets; with `perTet`, a byte per tet moved along with its tet, kNewTet at
 // the new tets.
 void
 splitWith(VolumeMesh& mesh, const std::vector<std::uint8_t>& split, const ScanGeometry& geometry,
-    std::vector<std::uint8_t>* perTet = nullptr)
+    std::vector<std::uint8_t>* perTet = nullptr, SlabScope* scope = nullptr)
 {
     const std::uint64_t hexes = mesh.hexCount(), tets = mesh.tetCount();
-    const std::int64_t change = transitionChange(mesh, split, geometry);
+    const std::int64_t change = transitionChange(mesh, split, geometry, scope);
     const std::int64_t transitions = std::int64_t(mesh.transitionFaces) + change;
 
     // The layers of the slab-major order (VolumeMesh::layerEnds): a split hex's tets go after
@@ -235,8 +246,8 @@ splitHexesIntoKuhnTets(
 }
 
 std::uint64_t
-splitHexesAtWarningCorners(
-    VolumeMesh& mesh, const ScanGeometry& geometry, std::vector<std::uint8_t>* warningTets)
+splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry,
+    std::vector<std::uint8_t>* warningTets, SlabScope* scope)
 {
     const std::uint64_t hexes = mesh.hexCount();
     if (hexes == 0) {
@@ -290,7 +301,12 @@ splitHexesAtWarningCorners(
             return sum;
         },
         std::plus<>());
-    if (count > 0) splitWith(mesh, split, geometry, warningTets ? &warningTet : nullptr);
+    if (scope) {
+        scope->splitHexes =
+            std::uint64_t(std::count(split.begin() + std::ptrdiff_t(scope->hexBegin),
+                split.begin() + std::ptrdiff_t(scope->hexEnd), std::uint8_t(1)));
+    }
+    if (count > 0) splitWith(mesh, split, geometry, warningTets ? &warningTet : nullptr, scope);
     if (warningTets) {
         // The old tets' flags moved with them; the Kuhn tets are scored here.
         const MeshElements after(mesh);

@@ -10,6 +10,8 @@
 
 namespace vdbmesh::detail {
 
+struct SlabScope;  // slab_scope.h
+
 /// @brief Replaces every hex h with split[h] by the Kuhn tets of its cell (cube.h kKuhnTets,
 /// found from the corners' lattice positions) with case 255 and the hex's label, placed after
 /// the tets of the hex's layer (VolumeMesh::layerEnds), in hex order. The Kuhn split cuts each face on the diagonal the cut-cell tables
@@ -23,7 +25,8 @@ void splitHexesIntoKuhnTets(
 /// elements and no pyramid; returns how many. With `warningTets`, leaves there whether each
 /// tet of the mesh after the split is a warning element (the tets before it as this scored
 /// them, the new ones scored), so that the relaxation need not score them again.
+/// With `scope`, also counts there what it did at the scope's owned hexes.
 std::uint64_t splitHexesAtWarningCorners(VolumeMesh& mesh, const ScanGeometry& geometry,
-    std::vector<std::uint8_t>* warningTets = nullptr);
+    std::vector<std::uint8_t>* warningTets = nullptr, SlabScope* scope = nullptr);
 
 }  // namespace vdbmesh::detail

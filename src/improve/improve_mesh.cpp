@@ -3,9 +3,11 @@
 #include "improve/coloured_passes.h"
 #include "improve/hex_split.h"
 #include "improve/node_colours.h"
+#include "improve/slab_scope.h"
 
 #include "vdbmesh/util/errors.h"
 
+#include <stdexcept>
 #include <string>
 
 namespace vdbmesh {
@@ -29,10 +31,12 @@ checkImproveParams(const ImproveParams& params, ElementMode mode)
     }
 }
 
+namespace {
+
 ImproveReport
-improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
+improve(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
     const ImproveParams& params, const Progress& progress,
-    const std::function<void(const VolumeMesh&)>& beforeRelax)
+    const std::function<void(const VolumeMesh&)>& beforeRelax, detail::SlabScope* scope)
 {
     checkImproveParams(params, mode);
     const int passes = params.passes(mode);
@@ -43,7 +47,7 @@ improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
     std::vector<std::uint8_t> warningTets;  // the split's scores, for the relaxation
     if (mode == ElementMode::HEX_TET && passes > 0) {
         progress.start(Stage::SPLIT);
-        splitHexes = detail::splitHexesAtWarningCorners(mesh, geometry, &warningTets);
+        splitHexes = detail::splitHexesAtWarningCorners(mesh, geometry, &warningTets, scope);
     }
     // The relaxation's colours are found before the warp moves any node (coloured_passes.h).
     std::vector<std::uint8_t> colours;
@@ -68,10 +72,33 @@ improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
         relax.progress.cancel = progress.cancel;
         // The warp changes tets: its mesh is scored afresh.
         report.relax = detail::relaxNodes(
-            mesh, relax, colours, params.warpAlpha > 0.0 ? nullptr : &warningTets);
+            mesh, relax, colours, params.warpAlpha > 0.0 ? nullptr : &warningTets, scope);
         report.relax.splitHexes += splitHexes;
     }
     return report;
 }
+
+}  // namespace
+
+ImproveReport
+improveMesh(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
+    const ImproveParams& params, const Progress& progress,
+    const std::function<void(const VolumeMesh&)>& beforeRelax)
+{
+    return improve(mesh, geometry, mode, params, progress, beforeRelax, nullptr);
+}
+
+namespace detail {
+
+ImproveReport
+improveSlab(VolumeMesh& mesh, const ScanGeometry& geometry, ElementMode mode,
+    const ImproveParams& params, const Progress& progress, SlabScope& scope)
+{
+    if (params.warpAlpha > 0.0)
+        throw std::invalid_argument("the corner warp does not run slab by slab");
+    return improve(mesh, geometry, mode, params, progress, {}, &scope);
+}
+
+}  // namespace detail
 
 }  // namespace vdbmesh

@@ -5,6 +5,7 @@
 #include "improve/coloured_passes.h"
 #include "improve/hex_split.h"
 #include "improve/node_colours.h"
+#include "improve/slab_scope.h"
 #include "improve/surface_index.h"
 #include "improve/tet_stars.h"
 #include "mesh/face_key.h"
@@ -344,7 +345,8 @@ namespace detail {
 
 NodeRelaxReport
 relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
-    const std::vector<std::uint8_t>& colours, std::vector<std::uint8_t>* warningTets)
+    const std::vector<std::uint8_t>& colours, std::vector<std::uint8_t>* warningTets,
+    SlabScope* scope)
 {
     checkRelaxPasses(params.passes);
     checkRelaxShift(params.boundaryShift);
@@ -443,6 +445,7 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
     for (int pass = 0; pass < params.passes; ++pass) {
         ++report.passes;
         std::uint64_t moves = 0;
+        NodeRelaxReport* owned = scope ? &scope->passes.emplace_back() : nullptr;
         for (int c = 0; c < kNodeColours; ++c) {
             params.progress.checkCancel();
             const std::uint32_t* nodes = classes.nodes.data() + classes.first[std::size_t(c)];
@@ -474,9 +477,14 @@ relaxNodes(VolumeMesh& mesh, const NodeRelaxParams& params,
             // tet), before the next colour looks at them.
             moved.clear();
             for (std::size_t i = 0; i < active.size(); ++i) {
-                report.candidates += proposals[i].candidate;
-                if (!proposals[i].move) continue;
                 const std::uint32_t v = active[i];
+                report.candidates += proposals[i].candidate;
+                if (owned && scope->ownsNode(v)) {
+                    owned->candidates += proposals[i].candidate;
+                    owned->moves += proposals[i].move;
+                    owned->boundaryMoves += proposals[i].move && v >= firstEdge;
+                }
+                if (!proposals[i].move) continue;
                 elements.setPosition(v, proposals[i].to);
                 moved.push_back(v);
                 report.boundaryMoves += v >= firstEdge;

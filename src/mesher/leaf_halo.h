@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 namespace vdbmesh::detail {
@@ -64,6 +65,11 @@ struct LeafPassInput
     /// Optional: receives one bit per TBB thread slot (index mod 64) that ran part of a pass,
     /// so that a test can prove that several threads took part.
     std::atomic<std::uint64_t>* threadSlotsSeen = nullptr;
+    /// Leaves whose origin is at or above this z own their corner and edge nodes only, no
+    /// cells: a slab's layer above its last one, whose nodes its top cells use (slab_mesh.h).
+    int elementZEnd = std::numeric_limits<int>::max();
+
+    bool nodesOnly(const openvdb::Coord& leafOrigin) const { return leafOrigin.z() >= elementZEnd; }
 };
 
 /// @brief Calls `leafFn(halo, leafIndex, taskState)` for every leaf of the cell mask, in

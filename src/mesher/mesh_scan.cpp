@@ -13,35 +13,49 @@
 
 namespace vdbmesh::detail {
 
-VolumeMesh
-meshCells(const Scan& scan, const MeshParams& params, std::atomic<std::uint64_t>* threadSlotsSeen)
+openvdb::MaskTree::Ptr
+cellMaskOf(const Scan& scan, const MeshParams& params)
 {
     params.progress.start(Stage::INSIDE_MASK);
-    const openvdb::FloatTree& tree = scan.grid->tree();
-    auto inside = buildInsideMask(tree, params.iso, scan.indexBox);
+    auto inside = buildInsideMask(scan.grid->tree(), params.iso, scan.indexBox);
     params.progress.start(Stage::CELL_MASK);
-    const openvdb::MaskTree::Ptr cellMask = buildCellMask(*inside);
-    inside.reset();
-    const CellMaskManager cells(*cellMask);
-    const LeafPassInput in{tree, cells, params.iso, params.progress, threadSlotsSeen};
-    const CaseInfos cases = caseInfos(params.mode);
+    return buildCellMask(*inside);
+}
 
-    params.progress.start(Stage::CLASSIFY);
-    const IdRanges ranges = idRanges(classifyCells(in, params.mode, cases), leafOrigins(cells));
+void
+requireMeshFits(const IdRanges& ranges, const Scan& scan, const MeshParams& params)
+{
     const LeafCounts& total = ranges.total;
     requireIdsWithin(ranges.nodes(), total.hexes + total.tets + total.pyramids, params.idLimit);
     requireMeshMemory({ranges.nodes(), total.edges, total.hexes, total.tets, total.pyramids},
         scan.grid->memUsage(), params.memoryPlan, params.maxMemoryBytes);
-    VolumeMesh mesh = allocateMesh(ranges);
+}
 
-    params.progress.start(Stage::NUMBER);
-    const auto ids = numberNodes(in, *cellMask, params.sdf, cases, ranges, scan.geometry, mesh);
+VolumeMesh
+meshCells(const Scan& scan, const MeshParams& params, std::atomic<std::uint64_t>* threadSlotsSeen)
+{
+    const openvdb::MaskTree::Ptr cellMask = cellMaskOf(scan, params);
+    const CellMaskManager cells(*cellMask);
+    const LeafPassInput in{scan.grid->tree(), cells, params.iso, params.progress, threadSlotsSeen};
+    const CaseInfos cases = caseInfos(params.mode);
 
-    params.progress.start(Stage::EMIT);
-    const bool mirrored = scan.geometry.determinant() < 0;
-    emitElements(in, params.mode, cases, ranges, *ids, mirrored, mesh);
-    params.progress.checkCancel();  // a cancel skips the leaves left, so the mesh is not whole
-    return mesh;
+    params.progress.start(Stage::CLASSIFY);
+    const IdRanges ranges = idRanges(classifyCells(in, params.mode, cases), leafOrigins(cells));
+    requireMeshFits(ranges, scan, params);
+    return buildMesh(in, *cellMask, params, cases, ranges, scan.geometry);
+}
+
+void
+requireMeshable(const Scan& scan, const MeshParams& params)
+{
+    if (!scan.grid) throw std::invalid_argument("no scan grid");
+    checkMeshParams(params);
+    if (isInside(scan.grid->background(), params.iso)) {
+        std::ostringstream s;
+        s << "isovalue " << params.iso << " is at or below the scan's minimum "
+          << scan.grid->background() << ": the whole scan and everything around it would be inside";
+        throw EmptyMeshError(s.str());
+    }
 }
 
 }  // namespace vdbmesh::detail
@@ -87,14 +101,7 @@ checkMeshParams(const MeshParams& params)
 VolumeMesh
 meshScan(const Scan& scan, const MeshParams& params)
 {
-    if (!scan.grid) throw std::invalid_argument("no scan grid");
-    checkMeshParams(params);
-    if (isInside(scan.grid->background(), params.iso)) {
-        std::ostringstream s;
-        s << "isovalue " << params.iso << " is at or below the scan's minimum "
-          << scan.grid->background() << ": the whole scan and everything around it would be inside";
-        throw EmptyMeshError(s.str());
-    }
+    detail::requireMeshable(scan, params);
     if (params.mode == ElementMode::VOXEL) return detail::meshVoxels(scan, params);
     return detail::meshCells(scan, params);
 }

@@ -100,8 +100,8 @@ writeNode(
 // +x, +y, +z edges; cell-centre nodes in the same cell order.
 void
 numberLeaf(const LeafHalo& h, double iso, double sdf, const CaseInfos& info, const LeafCounts& b,
-    const LeafCounts& total, const ScanGeometry& geometry, UInt32Tree::LeafNodeType& cornerLeaf,
-    UInt32Tree::LeafNodeType& edgeLeaf, VolumeMesh& mesh)
+    const LeafCounts& total, const ScanGeometry& geometry, bool nodesOnly,
+    UInt32Tree::LeafNodeType& cornerLeaf, UInt32Tree::LeafNodeType& edgeLeaf, VolumeMesh& mesh)
 {
     if (cornerLeaf.origin() != h.origin || edgeLeaf.origin() != h.origin) {
         throw std::logic_error("id tree leaf order differs from the cell mask's");
@@ -133,7 +133,7 @@ numberLeaf(const LeafHalo& h, double iso, double sdf, const CaseInfos& info, con
             writeNode(
                 geometry, mesh, edge++, gi + (a == 0) * s, gj + (a == 1) * s, gk + (a == 2) * s);
         }
-        if (cs != 255 && info[cs].centre)
+        if (cs != 255 && info[cs].centre && !nodesOnly)
             writeNode(geometry, mesh, centre++, gi + 0.5, gj + 0.5, gk + 0.5);
     }
 }
@@ -274,7 +274,8 @@ classifyCells(const LeafPassInput& in, ElementMode mode, const CaseInfos& cases)
     forEachLeafHalo(
         in, [] { return NoTaskState{}; },
         [&](const LeafHalo& halo, std::size_t leaf, NoTaskState&) {
-            counts[leaf] = countLeaf(halo, mode, cases);
+            LeafCounts& n = counts[leaf] = countLeaf(halo, mode, cases);
+            if (in.nodesOnly(halo.origin)) n = LeafCounts{n.corners, n.edges};
         });
     return counts;
 }
@@ -348,7 +349,7 @@ numberNodes(const LeafPassInput& in, const openvdb::MaskTree& cellMask, double s
         in, [] { return NoTaskState{}; },
         [&](const LeafHalo& halo, std::size_t leaf, NoTaskState&) {
             numberLeaf(halo, in.iso, sdf, cases, ranges.base[leaf], ranges.total, geometry,
-                cornerLeaves.leaf(leaf), edgeLeaves.leaf(leaf), mesh);
+                in.nodesOnly(halo.origin), cornerLeaves.leaf(leaf), edgeLeaves.leaf(leaf), mesh);
         });
     return ids;
 }
@@ -367,9 +368,24 @@ emitElements(const LeafPassInput& in, ElementMode mode, const CaseInfos& cases,
             return IdAccessors{IdAccessor(ids.corners), IdAccessor(ids.firstEdges)};
         },
         [&](const LeafHalo& halo, std::size_t leaf, IdAccessors& acc) {
+            if (in.nodesOnly(halo.origin)) return;
             emitLeaf(halo, in.iso, mode, cases, mirrored, ranges.base[leaf], ranges.total,
                 acc.corners, acc.firstEdges, mesh);
         });
+}
+
+VolumeMesh
+buildMesh(const LeafPassInput& in, const openvdb::MaskTree& cellMask, const MeshParams& params,
+    const CaseInfos& cases, const IdRanges& ranges, const ScanGeometry& geometry)
+{
+    VolumeMesh mesh = allocateMesh(ranges);
+    params.progress.start(Stage::NUMBER);
+    const auto ids = numberNodes(in, cellMask, params.sdf, cases, ranges, geometry, mesh);
+    params.progress.start(Stage::EMIT);
+    const bool mirrored = geometry.determinant() < 0;
+    emitElements(in, params.mode, cases, ranges, *ids, mirrored, mesh);
+    params.progress.checkCancel();  // a cancel skips the leaves left, so the mesh is not whole
+    return mesh;
 }
 
 }  // namespace vdbmesh::detail

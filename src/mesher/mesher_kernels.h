@@ -81,6 +81,24 @@ std::unique_ptr<NodeIdTrees> numberNodes(const LeafPassInput& in, const openvdb:
 void emitElements(const LeafPassInput& in, ElementMode mode, const CaseInfos& cases,
     const IdRanges& ranges, const NodeIdTrees& ids, bool mirrored, VolumeMesh& mesh);
 
+/// @brief allocateMesh, numberNodes and emitElements (NUMBER, EMIT) over the leaves of
+/// `in.cells`, which manages `cellMask`: the mesh of the cells `ranges` counted.
+VolumeMesh buildMesh(const LeafPassInput& in, const openvdb::MaskTree& cellMask,
+    const MeshParams& params, const CaseInfos& cases, const IdRanges& ranges,
+    const ScanGeometry& geometry);
+
+/// @brief The inside mask, then the cell mask (INSIDE_MASK, CELL_MASK).
+openvdb::MaskTree::Ptr cellMaskOf(const Scan& scan, const MeshParams& params);
+
+/// @brief The checks of counted ids and memory before the mesh is allocated.
+/// @throw UsageError past params.idLimit; MemoryLimitError past params.maxMemoryBytes.
+void requireMeshFits(const IdRanges& ranges, const Scan& scan, const MeshParams& params);
+
+/// @brief What meshScan checks first.
+/// @throw std::invalid_argument without a grid; ParameterError; EmptyMeshError when the
+/// scan's background is inside.
+void requireMeshable(const Scan& scan, const MeshParams& params);
+
 /// @brief The cell mesher (every mode but voxel): the kernels above in order.
 /// @param threadSlotsSeen optional, for tests: see LeafPassInput.
 VolumeMesh meshCells(const Scan& scan, const MeshParams& params,

@@ -6,6 +6,7 @@
 #include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/pipeline/parameter_rules.h"
+#include "vdbmesh/slabs/mesh_in_slabs.h"
 #include "vdbmesh/util/errors.h"
 
 #include <cmath>
@@ -42,6 +43,7 @@ checkParams(const PipelineParams& params)
     }
     checkMeshParams(mesherParams(params, params.prepare.iso));
     checkImproveParams(params.improve, params.mesh.mode);
+    checkSlabs(params.mesh.slabs);
     const auto& mesh = params.mesh;
     if (mesh.order != 1 && mesh.order != 2)
         throw ParameterError(

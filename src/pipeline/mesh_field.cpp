@@ -7,6 +7,7 @@
 #include "vdbmesh/mesher/mesh_memory_guard.h"
 #include "vdbmesh/mesher/mesh_scan.h"
 #include "vdbmesh/prepare/label_map.h"
+#include "vdbmesh/slabs/mesh_in_slabs.h"
 #include "vdbmesh/util/errors.h"
 #include "vdbmesh/util/memory_guard.h"
 #include "vdbmesh/util/release_memory.h"
@@ -88,8 +89,18 @@ meshField(
     // What the read and the preparation freed goes back first: the estimate below counts from
     // what the process holds, and big arrays would not reuse those pages anyway.
     releaseFreedMemory();
+    ImproveReport improved;
     try {
-        result.mesh = meshScan(field.scan, mesher);
+        if (params.mesh.slabs > 0) {
+            SlabbedMesh slabbed =
+                meshInSlabs(field.scan, mesher, params.improve, params.mesh.slabs);
+            result.mesh = std::move(slabbed.mesh);
+            improved = slabbed.improved;
+            result.slabs = slabbed.slabs;
+            result.slabGhostCells = slabbed.ghostCells;
+        } else {
+            result.mesh = meshScan(field.scan, mesher);
+        }
     } catch (const EmptyMeshError& e) {
         throw EmptyMeshError(input + ": " + e.text());
     } catch (const MemoryLimitError& e) {
@@ -104,8 +115,9 @@ meshField(
     field.scan.grid.reset();
     releaseFreedMemory();
     VolumeMesh& mesh = result.mesh;
-    const ImproveReport improved =
-        improveMesh(mesh, field.scan.geometry, params.mesh.mode, params.improve, progress);
+    if (params.mesh.slabs == 0)
+        improved =
+            improveMesh(mesh, field.scan.geometry, params.mesh.mode, params.improve, progress);
     result.warp = improved.warp;
     result.relax = improved.relax;
     if (!params.prepare.labelsFile.empty())

@@ -48,6 +48,7 @@ visitParameters(Params& p, Visit&& visit)
     visit("mesh.order", p.mesh.order);
     visit("mesh.maxMemoryBytes", p.mesh.maxMemoryBytes);
     visit("mesh.allowEmpty", p.mesh.allowEmpty);
+    visit("mesh.slabs", p.mesh.slabs);
     visit("improve.warpAlpha", p.improve.warpAlpha);
     visit("improve.relaxPasses", p.improve.relaxPasses);
     visit("improve.relaxShift", p.improve.relaxShift);
