@@ -303,6 +303,9 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
     const double estimateMb = double(result.memoryEstimateBytes) / double(1 << 20);
     report["profile"]["memory_estimate_mb"] = estimateMb;
     report["profile"]["grid_mb"] = double(result.gridBytes) / double(1 << 20);
+    // Like the thread count, how many slabs never changes a byte: reported with the timings.
+    report["profile"]["slabs"] = result.slabs;
+    report["profile"]["slab_ghost_cells"] = result.slabGhostCells;
     report["allocator"] = allocatorDescription();
     report["peak_rss_mb"] = peakRssMb();
     if (!opt.report.empty()) writeJsonFile(opt.report, report);

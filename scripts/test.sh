@@ -117,11 +117,13 @@ else
             # to the normal phase: minutes of CalculiX (not instrumented) on code the linear
             # solves and QuadraticMesh.* already take through the sanitizers. So is the option
             # walk: ~150 short CLI runs in a row that check the option table, not memory (each
-            # option's code runs under the sanitizers in its own suite's cases). So is the memory
-            # estimate's check: it measures the allocator's peaks, and ASan's shadow is not them.
+            # option's code runs under the sanitizers in its own suite's cases), and the slab
+            # runs' byte comparisons (SlabsCli: the slab code runs there in MeshInSlabs.*). So is
+            # the memory estimate's check: it measures the allocator's peaks, and ASan's shadow
+            # is not them.
             VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 \
                 run_ctest asan build-asan "$start" \
-                -E 'CylinderTorsion.*order2|OptionContract|Profile.MemoryEstimate'
+                -E 'CylinderTorsion.*order2|OptionContract|SlabsCli|Profile.MemoryEstimate'
         else
             record asan 0 1 "$start"
         fi

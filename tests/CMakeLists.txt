@@ -41,10 +41,12 @@ set(vdbmesh_other_tests
   quality/test_hex_quality_cache.cpp
   prepare/test_prepare_field.cpp
   cli/test_profile.cpp
+  cli/test_slabs_cli.cpp
   read/test_read_scan.cpp
   util/test_errors.cpp
   util/test_exact_sum.cpp
   mesher/test_slab_order.cpp
+  slabs/test_mesh_in_slabs.cpp
   util/test_vec3.cpp
   util/test_whole_file.cpp
   util/test_atomic_file.cpp

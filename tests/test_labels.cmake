@@ -25,7 +25,7 @@ set(vdbmesh_cli_cases
   "^FeModel\\.IslandsAreRefusedForADeck$" "^PrepareField\\.SharedL3ScanBecomesOneSolid$"
   "^ScanInput\\.(BrokenInputFailsClearlyWithBoundedMemory|DicomSeriesLandsWhereItsHeadersSay|PermutedNiftiLandsWhereItsAffineSays|SformItkRefusesLandsWhereNibabelPutsIt|NrrdThatVtkReadsIsRead)$"
   "^SdfSweep\\.CommandWritesCsvAndPlot$" "^Pipeline\\.ExampleEqualsTheCliByteForByte$" "^StreamScan\\.MeshCommandWritesTheSameFileStreamedOrNot$"
-  "^OptionContract\\." "^MeshRecords\\." "^Hounsfield\\.BoneMaterialsNeedHuOrTheirCalibration$")
+  "^OptionContract\\." "^SlabsCli\\." "^MeshRecords\\." "^Hounsfield\\.BoneMaterialsNeedHuOrTheirCalibration$")
 set(vdbmesh_exhaustive_cases "^CellTables\\." "^CellAssembly\\.EveryPairOfFaceAdjacentCells$")
 set(vdbmesh_slow_cases
   "^MeshScan\\.(RandomIntegerVolumesWithTies|OutputIsByteIdenticalForAnyThreadCount|AnalyticShapesInEveryModeAndSdf)$"

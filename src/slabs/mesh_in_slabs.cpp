@@ -51,7 +51,8 @@ moveOwned(const SlabMesh& s, VolumeMesh& whole, Fill& at)
 {
     const VolumeMesh& m = s.mesh;
     const detail::SlabScope& o = s.scope;
-    const IdShift shift{m.cornerNodes, m.edgeNodes, std::int64_t(at.corners) - std::int64_t(o.cornerBegin),
+    const IdShift shift{m.cornerNodes, m.edgeNodes,
+        std::int64_t(at.corners) - std::int64_t(o.cornerBegin),
         std::int64_t(whole.cornerNodes + at.edges) - std::int64_t(o.edgeBegin),
         std::int64_t(whole.cornerNodes + whole.edgeNodes + at.centres) -
             std::int64_t(s.centreBegin)};

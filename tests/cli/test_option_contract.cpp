@@ -83,6 +83,7 @@ optionCases()
         {"--order", tried("2")},
         {"--dialect", tried("calculix", "--mode hex-pyramid-tet")},
         {"--threads", tried("1")},
+        {"--slabs", tried("3")},
         {"--report", tried("report.json")},
         {"--max-memory", tried("64G")},
         {"--ras", tried("")},

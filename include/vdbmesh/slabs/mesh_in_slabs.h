@@ -27,8 +27,8 @@ struct SlabbedMesh
 {
     VolumeMesh mesh;
     ImproveReport improved;
-    int slabs = 0;        ///< how many slabs there were (fewer than asked with fewer layers)
-    int ghostCells = 0;   ///< the ghost depth on each side, in cells (whole leaf layers)
+    int slabs = 0;       ///< how many slabs there were (fewer than asked with fewer layers)
+    int ghostCells = 0;  ///< the ghost depth on each side, in cells (whole leaf layers)
 };
 
 /// @brief meshScan then improveMesh, `slabs` slabs at a time (at least 1).

@@ -1,0 +1,102 @@
+// `vdbmesh mesh --slabs N` end to end: the files of 1, 2 and 7 slabs are those of the whole
+// run, byte for byte, on the shared L3 CT (every mode, order 2, a label map, a deck with
+// plates) and on a spine phantom in every mesh format; the report says how it was cut; what
+// slabs cannot do yet is refused.
+#include "support/mesh_files.h"
+#include "support/run_command.h"
+#include "support/shared_data.h"
+#include "support/temp_dir.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace vdbmesh::test {
+namespace {
+
+// Meshes `input` with `options` whole and in 1, 2 and 7 slabs to `output`'s format and
+// expects the same bytes.
+void
+expectSameBytesInSlabs(const TempDir& dir, const std::string& input, const std::string& options,
+    const std::string& extension)
+{
+    const std::string cli = cliPath();
+    std::string whole;
+    for (int slabs : {0, 1, 2, 7}) {
+        const std::string out = "out" + std::to_string(slabs) + extension;
+        const auto r = runCommand(cli + " mesh " + input + " " + options + " --slabs " +
+                std::to_string(slabs) + " -q -o " + out,
+            dir.path().string());
+        ASSERT_EQ(r.exitCode, 0) << options << " --slabs " << slabs << ": " << r.err;
+        const std::string bytes = readBytes(dir.file(out));
+        if (slabs == 0)
+            whole = bytes;
+        else
+            EXPECT_TRUE(bytes == whole) << options << " " << extension << ": " << slabs << " slabs";
+    }
+}
+
+TEST(SlabsCli, SameBytesAsWholeOnTheL3Ct)
+{
+    VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
+    VDBMESH_REQUIRE_SHARED(parts, "tptbox-l3-ct/sub-ct_seg-subreg_label-22_msk.nii.gz");
+    TempDir dir;
+    for (const std::string& options : std::vector<std::string>{"--iso 250", "--iso 250 --mode tet", "--iso 250 --mode hex-pyramid-tet --dialect calculix",
+            "--iso 250 --order 2",
+            "--iso 250 --largest --material 10000,0.3 --deck compression --displacement 0.1 "
+            "--plates",
+            "--labels " + parts + " --material 10000,0.3"}) {
+        expectSameBytesInSlabs(dir, ct, options, ".inp");
+    }
+}
+
+TEST(SlabsCli, SameBytesAsWholeInEveryFormat)
+{
+    TempDir dir;
+    ASSERT_EQ(runCommand(cliPath() + " phantom spine --dims 64,64,200 --noise 40 -q -o spine.nii",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    for (const std::string extension : {".inp", ".vtu", ".msh", ".stl", ".ply"})
+        expectSameBytesInSlabs(dir, "spine.nii", "--iso 150", extension);
+    expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --compress", ".vtu");
+}
+
+TEST(SlabsCli, ReportSaysHowTheRunWasCut)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom spine --dims 48,48,200 -q -o spine.nii && " + cli +
+                      " mesh spine.nii --iso 150 --slabs 3 -q -o s.vtu --report r.json",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    std::ifstream in(dir.file("r.json"));
+    const auto report = nlohmann::json::parse(in);
+    EXPECT_EQ(report["profile"]["slabs"], 3);
+    EXPECT_EQ(report["profile"]["slab_ghost_cells"], 40);
+    EXPECT_EQ(report["parameters"].count("mesh.slabs"), 0u)
+        << "like the thread count, not a parameter of the mesh";
+}
+
+TEST(SlabsCli, VoxelModeAndTheWarpAreRefused)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli + " phantom vertebra --dims 32,32,32 -q -o v.nii", dir.path().string())
+                  .exitCode,
+        0);
+    for (const std::string options : {"--mode voxel", "--warp 0.2"}) {
+        const auto r = runCommand(cli + " mesh v.nii --iso 150 --slabs 2 " + options + " -o v.inp",
+            dir.path().string());
+        EXPECT_EQ(r.exitCode, 2) << options;
+        EXPECT_NE(r.err.find("--slabs"), std::string::npos) << r.err;
+        EXPECT_FALSE(std::ifstream(dir.file("v.inp")).good()) << options << ": no output file";
+    }
+}
+
+}  // namespace
+}  // namespace vdbmesh::test

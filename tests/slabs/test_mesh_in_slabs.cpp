@@ -1,0 +1,169 @@
+// Slab by slab (mesh_in_slabs.h, docs/design.md §10): for any number of slabs, the mesher and
+// the improvement give the mesh of the whole run, array by array, and the same counts; the
+// ghost layers are what makes it so; the plan covers every layer once.
+#include "slabs/slab_plan.h"
+
+#include "support/mesh_pipeline.h"
+
+#include "vdbmesh/read/phantom.h"
+#include "vdbmesh/read/scan.h"
+#include "vdbmesh/slabs/mesh_in_slabs.h"
+#include "vdbmesh/util/errors.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vdbmesh::test {
+namespace {
+
+void
+expectSameMesh(const VolumeMesh& a, const VolumeMesh& b, const std::string& what)
+{
+    EXPECT_EQ(a.cornerNodes, b.cornerNodes) << what;
+    EXPECT_EQ(a.edgeNodes, b.edgeNodes) << what;
+    EXPECT_EQ(a.centreNodes, b.centreNodes) << what;
+    EXPECT_TRUE(a.nodes == b.nodes) << what << ": node positions";
+    EXPECT_TRUE(a.hexes == b.hexes) << what << ": hexes";
+    EXPECT_TRUE(a.tets == b.tets) << what << ": tets";
+    EXPECT_TRUE(a.pyramids == b.pyramids) << what << ": pyramids";
+    EXPECT_TRUE(a.hexCase == b.hexCase && a.tetCase == b.tetCase && a.pyramidCase == b.pyramidCase)
+        << what << ": cases";
+    EXPECT_EQ(a.transitionFaces, b.transitionFaces) << what;
+    ASSERT_EQ(a.layerEnds.size(), b.layerEnds.size()) << what;
+    for (std::size_t l = 0; l < a.layerEnds.size(); ++l) {
+        EXPECT_EQ(a.layerEnds[l].hexes, b.layerEnds[l].hexes) << what << ", layer " << l;
+        EXPECT_EQ(a.layerEnds[l].tets, b.layerEnds[l].tets) << what << ", layer " << l;
+        EXPECT_EQ(a.layerEnds[l].pyramids, b.layerEnds[l].pyramids) << what << ", layer " << l;
+    }
+}
+
+void
+expectSameCounts(const NodeRelaxReport& a, const NodeRelaxReport& b, const std::string& what)
+{
+    EXPECT_EQ(a.passes, b.passes) << what;
+    EXPECT_EQ(a.splitHexes, b.splitHexes) << what;
+    EXPECT_EQ(a.candidates, b.candidates) << what;
+    EXPECT_EQ(a.moves, b.moves) << what;
+    EXPECT_EQ(a.boundaryMoves, b.boundaryMoves) << what;
+}
+
+Scan
+phantomScan(PhantomShape shape, std::array<int, 3> dims)
+{
+    PhantomParams p;
+    p.shape = shape;
+    p.dims = dims;
+    p.noise = 40;
+    return denseToScan(makePhantom(p));
+}
+
+TEST(MeshInSlabs, SameMeshAndCountsAsWholeForAnySlabCount)
+{
+    struct Case
+    {
+        const char* name;
+        Scan scan;
+        std::vector<ElementMode> modes;
+        std::vector<int> slabs;
+    };
+    // Tall enough for seven slabs of two or more leaf layers beside ghosts of five; every mode
+    // the relaxation acts on on the spine, the default one on a trabecular core.
+    const Case cases[] = {{"spine", phantomScan(PhantomShape::SPINE, {48, 48, 200}),
+                              {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET},
+                              {2, 7}},
+        {"trabecular", phantomScan(PhantomShape::TRABECULAR, {40, 40, 112}),
+            {ElementMode::HEX_TET}, {1, 3}}};
+    for (const Case& c : cases) {
+        for (ElementMode mode : c.modes) {
+            MeshParams params;
+            params.iso = 150;
+            params.mode = mode;
+            const ImproveParams improve;
+            ImproveReport whole;
+            const VolumeMesh expected = meshAndImprove(c.scan, params, improve, &whole);
+            ASSERT_GT(whole.relax.moves, 0u) << c.name << ": a case the relaxation acts on";
+            for (int slabs : c.slabs) {
+                const std::string what = std::string(c.name) + ", " + elementModeName(mode) +
+                    ", " + std::to_string(slabs) + " slabs";
+                const SlabbedMesh sliced = meshInSlabs(c.scan, params, improve, slabs);
+                EXPECT_EQ(sliced.slabs, slabs) << what;
+                expectSameMesh(sliced.mesh, expected, what);
+                expectSameCounts(sliced.improved.relax, whole.relax, what);
+            }
+        }
+    }
+}
+
+// Without ghost layers a slab's relaxation sees its cut as boundary and its neighbours' nodes
+// not at all: the owned nodes near the cut end elsewhere. With the ghost depth the passes need
+// (ghostCells), as the whole run.
+TEST(MeshInSlabs, GhostLayersAreWhatKeepsTheOwnedNodesAsWhole)
+{
+    const Scan scan = phantomScan(PhantomShape::SPINE, {48, 48, 200});
+    MeshParams params;
+    params.iso = 150;
+    const ImproveParams improve;
+    const VolumeMesh expected = meshAndImprove(scan, params, improve);
+    const SlabbedMesh bare = meshInSlabs(scan, params, improve, 4, 0);
+    EXPECT_EQ(bare.ghostCells, 0);
+    EXPECT_FALSE(bare.mesh.nodes == expected.nodes && bare.mesh.tets == expected.tets)
+        << "no ghost layers, yet the same mesh: the case does not test the ghosts";
+    const SlabbedMesh ghosted = meshInSlabs(scan, params, improve, 4);
+    EXPECT_EQ(ghosted.ghostCells, 40) << "3 passes: 12 cells each, 4 more, in whole layers";
+    expectSameMesh(ghosted.mesh, expected, "4 slabs with their ghosts");
+}
+
+TEST(MeshInSlabs, RefusesVoxelModeAndTheWarp)
+{
+    const Scan scan = phantomScan(PhantomShape::VERTEBRA, {24, 24, 24});
+    MeshParams params;
+    params.iso = 150;
+    ImproveParams improve;
+    EXPECT_NO_THROW(meshInSlabs(scan, params, improve, 2));
+    improve.warpAlpha = 0.2;
+    EXPECT_THROW(meshInSlabs(scan, params, improve, 2), std::invalid_argument);
+    params.mode = ElementMode::VOXEL;
+    EXPECT_THROW(meshInSlabs(scan, params, ImproveParams{}, 2), std::invalid_argument);
+    EXPECT_THROW(checkSlabs(kMaxSlabs + 1), ParameterError);
+    EXPECT_THROW(checkSlabs(-1), ParameterError);
+}
+
+// Every layer in exactly one slab, in order; no more slabs than asked or than layers; and
+// each slab's elements within one layer of an even share.
+TEST(SlabPlan, CoversEveryLayerOnceWithAboutEvenShares)
+{
+    std::vector<detail::LeafLayer> layers;
+    std::uint64_t total = 0, largest = 0;
+    for (int i = 0; i < 40; ++i) {
+        const std::uint64_t elements = std::uint64_t((i * 7919) % 97 + (i % 5 == 0 ? 0 : 3));
+        layers.push_back({8 * i - 64, elements});
+        total += elements;
+        largest = std::max(largest, elements);
+    }
+    for (int count : {1, 2, 3, 7, 40, 100}) {
+        const auto slabs = detail::planSlabs(layers, count);
+        ASSERT_FALSE(slabs.empty());
+        EXPECT_LE(int(slabs.size()), std::min(count, 40)) << count;
+        if (count <= 7) EXPECT_EQ(int(slabs.size()), count);
+        EXPECT_EQ(slabs.front().zBegin, layers.front().z);
+        EXPECT_EQ(slabs.back().zEnd, layers.back().z + 8);
+        for (std::size_t s = 0; s < slabs.size(); ++s) {
+            EXPECT_LT(slabs[s].zBegin, slabs[s].zEnd) << count;
+            if (s > 0) EXPECT_EQ(slabs[s].zBegin, slabs[s - 1].zEnd) << count;
+            std::uint64_t held = 0;
+            for (const auto& l : layers)
+                held += l.z >= slabs[s].zBegin && l.z < slabs[s].zEnd ? l.elements : 0;
+            if (s + 1 < slabs.size()) {
+                EXPECT_LE(double(held), double(total) / double(count) + double(largest))
+                    << count << " slabs, slab " << s;
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace vdbmesh::test
