@@ -33,8 +33,8 @@ planSlabs(const std::vector<LeafLayer>& layers, int count)
 int
 ghostCells(int relaxPasses)
 {
-    constexpr int kCellsPerPass = 12, kSplit = 2, kLastStar = 2;
-    return kCellsPerPass * relaxPasses + kSplit + kLastStar;
+    constexpr int kCellsPerPass = 8, kAtTheCut = 2;
+    return kCellsPerPass * relaxPasses + kAtTheCut;
 }
 
 }  // namespace vdbmesh::detail

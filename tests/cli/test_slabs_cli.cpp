@@ -44,11 +44,11 @@ TEST(SlabsCli, SameBytesAsWholeOnTheL3Ct)
     VDBMESH_REQUIRE_SHARED(ct, "tptbox-l3-ct/sub-ct_label-22_ct.nii.gz");
     VDBMESH_REQUIRE_SHARED(parts, "tptbox-l3-ct/sub-ct_seg-subreg_label-22_msk.nii.gz");
     TempDir dir;
-    for (const std::string& options : std::vector<std::string>{"--iso 250", "--iso 250 --mode tet", "--iso 250 --mode hex-pyramid-tet --dialect calculix",
-            "--iso 250 --order 2",
-            "--iso 250 --largest --material 10000,0.3 --deck compression --displacement 0.1 "
-            "--plates",
-            "--labels " + parts + " --material 10000,0.3"}) {
+    for (const std::string& options : std::vector<std::string>{"--iso 250", "--iso 250 --mode tet",
+             "--iso 250 --mode hex-pyramid-tet --dialect calculix", "--iso 250 --order 2",
+             "--iso 250 --largest --material 10000,0.3 --deck compression --displacement 0.1 "
+             "--plates",
+             "--labels " + parts + " --material 10000,0.3"}) {
         expectSameBytesInSlabs(dir, ct, options, ".inp");
     }
 }
@@ -77,7 +77,7 @@ TEST(SlabsCli, ReportSaysHowTheRunWasCut)
     std::ifstream in(dir.file("r.json"));
     const auto report = nlohmann::json::parse(in);
     EXPECT_EQ(report["profile"]["slabs"], 3);
-    EXPECT_EQ(report["profile"]["slab_ghost_cells"], 40);
+    EXPECT_EQ(report["profile"]["slab_ghost_cells"], 32);
     EXPECT_EQ(report["parameters"].count("mesh.slabs"), 0u)
         << "like the thread count, not a parameter of the mesh";
 }
@@ -90,8 +90,8 @@ TEST(SlabsCli, VoxelModeAndTheWarpAreRefused)
                   .exitCode,
         0);
     for (const std::string options : {"--mode voxel", "--warp 0.2"}) {
-        const auto r = runCommand(cli + " mesh v.nii --iso 150 --slabs 2 " + options + " -o v.inp",
-            dir.path().string());
+        const auto r = runCommand(
+            cli + " mesh v.nii --iso 150 --slabs 2 " + options + " -o v.inp", dir.path().string());
         EXPECT_EQ(r.exitCode, 2) << options;
         EXPECT_NE(r.err.find("--slabs"), std::string::npos) << r.err;
         EXPECT_FALSE(std::ifstream(dir.file("v.inp")).good()) << options << ": no output file";

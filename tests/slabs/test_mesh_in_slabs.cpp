@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -72,11 +74,11 @@ TEST(MeshInSlabs, SameMeshAndCountsAsWholeForAnySlabCount)
     };
     // Tall enough for seven slabs of two or more leaf layers beside ghosts of five; every mode
     // the relaxation acts on on the spine, the default one on a trabecular core.
-    const Case cases[] = {{"spine", phantomScan(PhantomShape::SPINE, {48, 48, 200}),
-                              {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET},
-                              {2, 7}},
-        {"trabecular", phantomScan(PhantomShape::TRABECULAR, {40, 40, 112}),
-            {ElementMode::HEX_TET}, {1, 3}}};
+    const Case cases[] = {
+        {"spine", phantomScan(PhantomShape::SPINE, {48, 48, 200}),
+            {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}, {2, 7}},
+        {"trabecular", phantomScan(PhantomShape::TRABECULAR, {40, 40, 112}), {ElementMode::HEX_TET},
+            {1, 3}}};
     for (const Case& c : cases) {
         for (ElementMode mode : c.modes) {
             MeshParams params;
@@ -87,8 +89,8 @@ TEST(MeshInSlabs, SameMeshAndCountsAsWholeForAnySlabCount)
             const VolumeMesh expected = meshAndImprove(c.scan, params, improve, &whole);
             ASSERT_GT(whole.relax.moves, 0u) << c.name << ": a case the relaxation acts on";
             for (int slabs : c.slabs) {
-                const std::string what = std::string(c.name) + ", " + elementModeName(mode) +
-                    ", " + std::to_string(slabs) + " slabs";
+                const std::string what = std::string(c.name) + ", " + elementModeName(mode) + ", " +
+                    std::to_string(slabs) + " slabs";
                 const SlabbedMesh sliced = meshInSlabs(c.scan, params, improve, slabs);
                 EXPECT_EQ(sliced.slabs, slabs) << what;
                 expectSameMesh(sliced.mesh, expected, what);
@@ -113,8 +115,56 @@ TEST(MeshInSlabs, GhostLayersAreWhatKeepsTheOwnedNodesAsWhole)
     EXPECT_FALSE(bare.mesh.nodes == expected.nodes && bare.mesh.tets == expected.tets)
         << "no ghost layers, yet the same mesh: the case does not test the ghosts";
     const SlabbedMesh ghosted = meshInSlabs(scan, params, improve, 4);
-    EXPECT_EQ(ghosted.ghostCells, 40) << "3 passes: 12 cells each, 4 more, in whole layers";
+    EXPECT_EQ(ghosted.ghostCells, 32) << "3 passes: 8 cells each and 2 at the cut, in whole layers";
     expectSameMesh(ghosted.mesh, expected, "4 slabs with their ghosts");
+}
+
+// The bound behind the ghost depth (ghostCells): a difference in one z plane of nodes travels
+// at most 8 cells a pass along z through the split and the relaxation. The lattice corners of
+// one plane are moved by a hair (a millionth of a voxel); every node that ends elsewhere than
+// without that must own a voxel within the bound of the plane.
+TEST(MeshInSlabs, ADifferenceTravelsNoFurtherThanTheGhostDepth)
+{
+    for (auto shape : {PhantomShape::SPINE, PhantomShape::TRABECULAR}) {
+        const Scan scan = phantomScan(shape, {48, 48, 96});
+        MeshParams params;
+        params.iso = 150;
+        const VolumeMesh meshed = meshScan(scan, params);
+        const auto zOf = [&](std::uint64_t v) {  // the owning voxel's z (edge nodes: lower end)
+            const auto q = scan.geometry.worldToIndex(
+                {meshed.nodes[3 * v], meshed.nodes[3 * v + 1], meshed.nodes[3 * v + 2]});
+            return v < meshed.cornerNodes ? std::llround(q[2]) : std::llround(std::floor(q[2]));
+        };
+        const long long plane = 48;
+        VolumeMesh touched = meshed;
+        for (std::uint64_t v = 0; v < meshed.cornerNodes; ++v) {
+            if (zOf(v) == plane) touched.nodes[3 * v] += 1e-6 * scan.geometry.spacing[0];
+        }
+        for (int passes : {1, 3}) {
+            ImproveParams improve;
+            improve.relaxPasses = passes;
+            VolumeMesh a = meshed, b = touched;
+            improveMesh(a, scan.geometry, params.mode, improve);
+            improveMesh(b, scan.geometry, params.mode, improve);
+            long long reach = -1;
+            std::uint64_t differing = 0;
+            for (std::uint64_t v = 0; v < a.nodeCount(); ++v) {
+                const bool same = a.nodes[3 * v] == b.nodes[3 * v] &&
+                    a.nodes[3 * v + 1] == b.nodes[3 * v + 1] &&
+                    a.nodes[3 * v + 2] == b.nodes[3 * v + 2];
+                const bool wasTouched = touched.nodes[3 * v] != meshed.nodes[3 * v];
+                if (same || wasTouched) continue;
+                ++differing;
+                reach = std::max(reach, std::llabs(zOf(v) - plane));
+            }
+            EXPECT_GT(differing, 0u) << "the hair moved nothing: the case does not test the bound";
+            EXPECT_LE(reach, detail::ghostCells(passes) - 2)
+                << passes << " passes: a difference travelled " << reach << " cells";
+            RecordProperty(std::string(shape == PhantomShape::SPINE ? "spine" : "trabecular") +
+                    "_reach_cells_" + std::to_string(passes) + "_passes",
+                int(reach));
+        }
+    }
 }
 
 TEST(MeshInSlabs, RefusesVoxelModeAndTheWarp)

@@ -3,7 +3,7 @@
 /// of meshScan then improveMesh, the same in every byte for any number of slabs.
 ///
 /// The cell mask is cut into slabs of whole layers of leaves, about as many elements each. A
-/// slab is meshed with ghost layers on both sides (ghostCells in src/slabs/slab_plan.h: 40
+/// slab is meshed with ghost layers on both sides (ghostCells in src/slabs/slab_plan.h: 32
 /// cells for the default 3 passes), numbered on its own, split and relaxed; then its owned
 /// nodes and elements, renumbered to the unsliced ids (slab-major, docs/design.md §4), go
 /// into the mesh and the slab's arrays are freed. The improvement's working memory is then
