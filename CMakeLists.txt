@@ -88,6 +88,7 @@ add_library(vdbmesh_core STATIC
   src/util/interruption.cpp
   src/util/memory_guard.cpp
   src/util/release_memory.cpp
+  src/util/spill_file.cpp
   src/util/whole_file.cpp
   src/read/byte_source.cpp
   src/read/data_file_list.cpp

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -256,6 +257,9 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
     checkParams(params);
     checkOutputParams(opt.output, params);
     params.mesh.idLimit = outputIdLimit(opt.output, params.output.dialect);
+    // Beside the output, which needs the room anyway (the system's /tmp may be memory).
+    const std::filesystem::path outputFolder = std::filesystem::path(opt.output).parent_path();
+    params.mesh.spillDirectory = outputFolder.empty() ? "." : outputFolder.string();
     StageTimer timer(progressWanted(opt.quiet));
     {
         // Loading the program and its libraries, before any stage: part of what a user waits for.

@@ -50,6 +50,7 @@ set(vdbmesh_other_tests
   util/test_vec3.cpp
   util/test_whole_file.cpp
   util/test_atomic_file.cpp
+  util/test_spill_file.cpp
   mesher/test_inside_rule.cpp
   mesher/test_lattice_edge.cpp
   write/test_inp_dialect.cpp

@@ -152,6 +152,10 @@ struct PipelineParams
         /// same bytes as 0 (whole), less memory for the improvement. Not with voxel mode or the
         /// warp.
         int slabs = 0;
+        /// Where the slabs' finished parts wait until the last slab is done (a scratch file of
+        /// about the mesh's size, unlinked at once); empty: the system's temporary directory.
+        /// Not an option: the command line gives the output's folder.
+        std::string spillDirectory;
     } mesh;
 
     /// What improves the mesh after the mesher (corner_warp.h, node_relax.h).

@@ -92,8 +92,8 @@ meshField(
     ImproveReport improved;
     try {
         if (params.mesh.slabs > 0) {
-            SlabbedMesh slabbed =
-                meshInSlabs(field.scan, mesher, params.improve, params.mesh.slabs);
+            SlabbedMesh slabbed = meshInSlabs(
+                field.scan, mesher, params.improve, params.mesh.slabs, params.mesh.spillDirectory);
             result.mesh = std::move(slabbed.mesh);
             improved = slabbed.improved;
             result.slabs = slabbed.slabs;

@@ -4,8 +4,12 @@
 
 #include "mesher/slab_order.h"
 #include "slabs/slab_mesh.h"
+#include "util/spill_file.h"
 
 #include "vdbmesh/util/errors.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <map>
@@ -17,6 +21,7 @@ namespace vdbmesh {
 namespace {
 
 using detail::SlabMesh;
+using detail::SpillFile;
 
 // Where the slabs so far put their owned nodes and elements in the whole mesh.
 struct Fill
@@ -38,33 +43,31 @@ struct IdShift
     }
 };
 
-template<typename T>
-void
-append(std::vector<T>& to, const std::vector<T>& from, std::uint64_t begin, std::uint64_t end)
+// What a slab left in the spill file: its owned nodes of each group and its owned elements of
+// each kind, renumbered to the whole mesh's ids, and its layers' element ends.
+struct SpilledPart
 {
-    to.insert(to.end(), from.begin() + std::ptrdiff_t(begin), from.begin() + std::ptrdiff_t(end));
-}
+    SpillFile::Span corners, edges, centres;
+    SpillFile::Span hexes, tets, pyramids, hexCase, tetCase, pyramidCase;
+    std::vector<ElementCounts> layerEnds;  // within the part
+};
 
-// The owned part of a slab's improved mesh into `whole`; `at` advances past it.
-void
-moveOwned(const SlabMesh& s, VolumeMesh& whole, Fill& at)
+// The owned part of a slab's improved mesh, renumbered in place, into `spill`; `at` advances
+// past its nodes.
+SpilledPart
+spillOwned(SlabMesh& s, SpillFile& spill, const VolumeMesh& whole, Fill& at)
 {
-    const VolumeMesh& m = s.mesh;
+    VolumeMesh& m = s.mesh;
     const detail::SlabScope& o = s.scope;
     const IdShift shift{m.cornerNodes, m.edgeNodes,
         std::int64_t(at.corners) - std::int64_t(o.cornerBegin),
         std::int64_t(whole.cornerNodes + at.edges) - std::int64_t(o.edgeBegin),
         std::int64_t(whole.cornerNodes + whole.edgeNodes + at.centres) -
             std::int64_t(s.centreBegin)};
-    const auto copyNodes = [&](std::uint64_t begin, std::uint64_t end) {
-        if (begin == end) return;
-        std::copy(m.nodes.begin() + std::ptrdiff_t(3 * begin),
-            m.nodes.begin() + std::ptrdiff_t(3 * end),
-            whole.nodes.begin() + std::ptrdiff_t(3 * shift(std::uint32_t(begin))));
-    };
-    copyNodes(o.cornerBegin, o.cornerEnd);
-    copyNodes(o.edgeBegin, o.edgeEnd);
-    copyNodes(s.centreBegin, s.centreEnd);
+    SpilledPart part;
+    part.corners = spill.write(&m.nodes[3 * o.cornerBegin], 3 * (o.cornerEnd - o.cornerBegin));
+    part.edges = spill.write(&m.nodes[3 * o.edgeBegin], 3 * (o.edgeEnd - o.edgeBegin));
+    part.centres = spill.write(&m.nodes[3 * s.centreBegin], 3 * (s.centreEnd - s.centreBegin));
     at.corners += o.cornerEnd - o.cornerBegin;
     at.edges += o.edgeEnd - o.edgeBegin;
     at.centres += s.centreEnd - s.centreBegin;
@@ -73,24 +76,69 @@ moveOwned(const SlabMesh& s, VolumeMesh& whole, Fill& at)
         return layer ? m.layerEnds[layer - 1] : ElementCounts{};
     };
     const ElementCounts first = endOf(s.firstOwnedLayer), last = endOf(s.firstLayerAbove);
-    const ElementCounts before{whole.hexCount(), whole.tetCount(), whole.pyramidCount()};
-    const auto appendElements = [&](std::vector<std::uint32_t>& to,
-                                    const std::vector<std::uint32_t>& from, std::uint64_t size,
-                                    std::uint64_t begin, std::uint64_t end) {
-        const std::size_t was = to.size();
-        append(to, from, size * begin, size * end);
-        for (std::size_t i = was; i < to.size(); ++i) to[i] = shift(to[i]);
+    const auto spillElements = [&](std::vector<std::uint32_t>& ids, std::uint64_t size,
+                                   std::uint64_t begin, std::uint64_t end) {
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(size * begin, size * end),
+            [&](const tbb::blocked_range<std::uint64_t>& r) {
+                for (std::uint64_t i = r.begin(); i != r.end(); ++i) ids[i] = shift(ids[i]);
+            });
+        return spill.write(ids.data() + size * begin, size * (end - begin));
     };
-    appendElements(whole.hexes, m.hexes, 8, first.hexes, last.hexes);
-    appendElements(whole.tets, m.tets, 4, first.tets, last.tets);
-    appendElements(whole.pyramids, m.pyramids, 5, first.pyramids, last.pyramids);
-    append(whole.hexCase, m.hexCase, first.hexes, last.hexes);
-    append(whole.tetCase, m.tetCase, first.tets, last.tets);
-    append(whole.pyramidCase, m.pyramidCase, first.pyramids, last.pyramids);
+    part.hexes = spillElements(m.hexes, 8, first.hexes, last.hexes);
+    part.tets = spillElements(m.tets, 4, first.tets, last.tets);
+    part.pyramids = spillElements(m.pyramids, 5, first.pyramids, last.pyramids);
+    part.hexCase = spill.write(m.hexCase.data() + first.hexes, last.hexes - first.hexes);
+    part.tetCase = spill.write(m.tetCase.data() + first.tets, last.tets - first.tets);
+    part.pyramidCase =
+        spill.write(m.pyramidCase.data() + first.pyramids, last.pyramids - first.pyramids);
     for (std::size_t l = s.firstOwnedLayer; l < s.firstLayerAbove; ++l) {
         const ElementCounts& e = m.layerEnds[l];
-        whole.layerEnds.push_back({before.hexes + e.hexes - first.hexes,
-            before.tets + e.tets - first.tets, before.pyramids + e.pyramids - first.pyramids});
+        part.layerEnds.push_back(
+            {e.hexes - first.hexes, e.tets - first.tets, e.pyramids - first.pyramids});
+    }
+    return part;
+}
+
+// The parts read back in order into `whole`, whose node groups are sized.
+void
+assemble(const std::vector<SpilledPart>& parts, const SpillFile& spill, VolumeMesh& whole)
+{
+    ElementCounts total;
+    for (const SpilledPart& p : parts) {
+        total.hexes += p.hexCase.bytes;
+        total.tets += p.tetCase.bytes;
+        total.pyramids += p.pyramidCase.bytes;
+    }
+    whole.nodes.resize(3 * (whole.cornerNodes + whole.edgeNodes + whole.centreNodes));
+    whole.hexes.resize(8 * total.hexes);
+    whole.tets.resize(4 * total.tets);
+    whole.pyramids.resize(5 * total.pyramids);
+    whole.hexCase.resize(total.hexes);
+    whole.tetCase.resize(total.tets);
+    whole.pyramidCase.resize(total.pyramids);
+    std::uint64_t corner = 0, edge = whole.cornerNodes,
+                  centre = whole.cornerNodes + whole.edgeNodes;
+    ElementCounts at;
+    for (const SpilledPart& p : parts) {
+        spill.read(p.corners, &whole.nodes[3 * corner]);
+        spill.read(p.edges, &whole.nodes[3 * edge]);
+        spill.read(p.centres, &whole.nodes[3 * centre]);
+        corner += p.corners.bytes / (3 * sizeof(double));
+        edge += p.edges.bytes / (3 * sizeof(double));
+        centre += p.centres.bytes / (3 * sizeof(double));
+        spill.read(p.hexes, &whole.hexes[8 * at.hexes]);
+        spill.read(p.tets, &whole.tets[4 * at.tets]);
+        spill.read(p.pyramids, &whole.pyramids[5 * at.pyramids]);
+        spill.read(p.hexCase, &whole.hexCase[at.hexes]);
+        spill.read(p.tetCase, &whole.tetCase[at.tets]);
+        spill.read(p.pyramidCase, &whole.pyramidCase[at.pyramids]);
+        for (const ElementCounts& e : p.layerEnds) {
+            whole.layerEnds.push_back(
+                {at.hexes + e.hexes, at.tets + e.tets, at.pyramids + e.pyramids});
+        }
+        at.hexes += p.hexCase.bytes;
+        at.tets += p.tetCase.bytes;
+        at.pyramids += p.pyramidCase.bytes;
     }
 }
 
@@ -133,7 +181,7 @@ checkSlabs(int slabs)
 
 SlabbedMesh
 meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve, int slabs,
-    int ghostLayers)
+    const std::string& spillDirectory, int ghostLayers)
 {
     detail::requireMeshable(scan, params);
     checkImproveParams(improve, params.mode);
@@ -164,10 +212,6 @@ meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& imp
         whole.edgeNodes = ranges.total.edges;
         whole.centreNodes = ranges.total.centres;
         whole.transitionFaces = ranges.total.transitions;
-        whole.nodes.resize(3 * ranges.nodes());
-        whole.hexes.reserve(8 * ranges.total.hexes);
-        whole.tets.reserve(4 * ranges.total.tets);
-        whole.pyramids.reserve(5 * ranges.total.pyramids);
     }
     if (layers.empty()) return result;
 
@@ -176,6 +220,10 @@ meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& imp
     result.slabs = int(plan.size());
     const int ghost = ghostLayers >= 0 ? 8 * ghostLayers : detail::ghostCells(passes);
     result.ghostCells = 8 * ((ghost + 7) / 8);
+    // Each slab's finished part waits on disk while the next is meshed: the mesh is put
+    // together when the last slab's is freed.
+    SpillFile spill(spillDirectory);
+    std::vector<SpilledPart> parts;
     Fill at;
     std::vector<std::vector<NodeRelaxReport>> relaxPasses;
     std::int64_t transitionChange = 0;
@@ -183,11 +231,12 @@ meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& imp
         params.progress.checkCancel();
         SlabMesh s = detail::meshSlab(scan, params, *cellMask, cases, slab, ghost);
         detail::improveSlab(s.mesh, scan.geometry, params.mode, improve, params.progress, s.scope);
-        moveOwned(s, whole, at);
+        parts.push_back(spillOwned(s, spill, whole, at));
         result.improved.relax.splitHexes += s.scope.splitHexes;
         transitionChange += s.scope.transitionChange;
         relaxPasses.push_back(std::move(s.scope.passes));
     }
+    assemble(parts, spill, whole);
     whole.transitionFaces = std::uint64_t(std::int64_t(whole.transitionFaces) + transitionChange);
     const NodeRelaxReport counted = relaxCounts(relaxPasses, passes);
     result.improved.relax.passes = counted.passes;

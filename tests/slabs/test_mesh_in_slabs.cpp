@@ -110,7 +110,7 @@ TEST(MeshInSlabs, GhostLayersAreWhatKeepsTheOwnedNodesAsWhole)
     params.iso = 150;
     const ImproveParams improve;
     const VolumeMesh expected = meshAndImprove(scan, params, improve);
-    const SlabbedMesh bare = meshInSlabs(scan, params, improve, 4, 0);
+    const SlabbedMesh bare = meshInSlabs(scan, params, improve, 4, {}, 0);
     EXPECT_EQ(bare.ghostCells, 0);
     EXPECT_FALSE(bare.mesh.nodes == expected.nodes && bare.mesh.tets == expected.tets)
         << "no ghost layers, yet the same mesh: the case does not test the ghosts";

@@ -6,12 +6,15 @@
 /// slab is meshed with ghost layers on both sides (ghostCells in src/slabs/slab_plan.h: 32
 /// cells for the default 3 passes), numbered on its own, split and relaxed; then its owned
 /// nodes and elements, renumbered to the unsliced ids (slab-major, docs/design.md §4), go
-/// into the mesh and the slab's arrays are freed. The improvement's working memory is then
-/// that of one slab and its ghosts; the mesh itself is still whole.
+/// into a scratch file and the slab's arrays are freed; the mesh is read back from it after
+/// the last slab. The mesher's and the improvement's memory is then that of one slab and its
+/// ghosts; the stages after them still take the whole mesh.
 #pragma once
 
 #include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
+
+#include <string>
 
 namespace vdbmesh {
 
@@ -32,11 +35,13 @@ struct SlabbedMesh
 };
 
 /// @brief meshScan then improveMesh, `slabs` slabs at a time (at least 1).
+/// @param spillDirectory where the slabs' finished parts wait (a scratch file, unlinked at
+/// once, about the mesh's size); empty: the system's temporary directory.
 /// @param ghostLayers for tests: ghost layers of leaves on each side instead of those the
 /// improvement needs (-1).
 /// @throw what meshScan and improveMesh throw; checkSlabs' errors; std::invalid_argument in
 /// voxel mode, with the warp or with no slab.
 SlabbedMesh meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve,
-    int slabs, int ghostLayers = -1);
+    int slabs, const std::string& spillDirectory = {}, int ghostLayers = -1);
 
 }  // namespace vdbmesh
