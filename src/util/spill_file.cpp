@@ -47,8 +47,8 @@ SpillFile::write(const void* data, std::uint64_t bytes)
     const Span span{mSize, bytes};
     const char* from = static_cast<const char*>(data);
     for (std::uint64_t done = 0; done < bytes;) {
-        const ssize_t n = ::pwrite(mFd, from + done, std::min(kPiece, bytes - done),
-            off_t(span.offset + done));
+        const ssize_t n =
+            ::pwrite(mFd, from + done, std::min(kPiece, bytes - done), off_t(span.offset + done));
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) fail(mDirectory, "write", n < 0 ? errno : ENOSPC);
         done += std::uint64_t(n);
@@ -62,8 +62,8 @@ SpillFile::read(const Span& span, void* to) const
 {
     char* into = static_cast<char*>(to);
     for (std::uint64_t done = 0; done < span.bytes;) {
-        const ssize_t n = ::pread(mFd, into + done, std::min(kPiece, span.bytes - done),
-            off_t(span.offset + done));
+        const ssize_t n = ::pread(
+            mFd, into + done, std::min(kPiece, span.bytes - done), off_t(span.offset + done));
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) fail(mDirectory, "read", n < 0 ? errno : EIO);
         done += std::uint64_t(n);
