@@ -31,7 +31,8 @@ set(vdbmesh_slow_cases
   "^MeshScan\\.(RandomIntegerVolumesWithTies|OutputIsByteIdenticalForAnyThreadCount|AnalyticShapesInEveryModeAndSdf)$"
   "^CellAssembly\\.RandomBlocksOfEightCells$" "^NodeRelax\\.RandomVolumesStayValidWithTheirBoundary$"
   "^CornerWarp\\.RandomVolumesStayValid$"
-  "^NodeColours\\.(WarpedMeshesKeepOneColourOutOfEveryTet|BoundaryNodesStayWithinAQuarterVoxelOnEveryAxis)$")
+  "^NodeColours\\.(WarpedMeshesKeepOneColourOutOfEveryTet|BoundaryNodesStayWithinAQuarterVoxelOnEveryAxis)$"
+  "^MeshInSlabs\\.(SameMeshAndCountsAsWholeForAnySlabCount|ADifferenceTravelsNoFurtherThanTheGhostDepth)$")
 
 include("${CMAKE_CURRENT_LIST_DIR}/test_costs.cmake")
 

@@ -38,6 +38,7 @@ const std::vector<std::string_view> kParameterPaths{
     "mesh.order",
     "mesh.maxMemoryBytes",
     "mesh.allowEmpty",
+    "mesh.slabs",
     "improve.warpAlpha",
     "improve.relaxPasses",
     "improve.relaxShift",

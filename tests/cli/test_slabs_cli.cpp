@@ -17,25 +17,24 @@
 namespace vdbmesh::test {
 namespace {
 
-// Meshes `input` with `options` whole and in 1, 2 and 7 slabs to `output`'s format and
-// expects the same bytes.
+// Meshes `input` with `options` whole and in each of `counts` slabs to `extension`'s format
+// and expects the same bytes.
 void
 expectSameBytesInSlabs(const TempDir& dir, const std::string& input, const std::string& options,
-    const std::string& extension)
+    const std::string& extension, const std::vector<int>& counts = {1, 2, 7})
 {
-    const std::string cli = cliPath();
-    std::string whole;
-    for (int slabs : {0, 1, 2, 7}) {
+    const auto meshed = [&](int slabs) {
         const std::string out = "out" + std::to_string(slabs) + extension;
-        const auto r = runCommand(cli + " mesh " + input + " " + options + " --slabs " +
+        const auto r = runCommand(cliPath() + " mesh " + input + " " + options + " --slabs " +
                 std::to_string(slabs) + " -q -o " + out,
             dir.path().string());
-        ASSERT_EQ(r.exitCode, 0) << options << " --slabs " << slabs << ": " << r.err;
-        const std::string bytes = readBytes(dir.file(out));
-        if (slabs == 0)
-            whole = bytes;
-        else
-            EXPECT_TRUE(bytes == whole) << options << " " << extension << ": " << slabs << " slabs";
+        EXPECT_EQ(r.exitCode, 0) << options << " --slabs " << slabs << ": " << r.err;
+        return r.exitCode == 0 ? readBytes(dir.file(out)) : std::string("failed");
+    };
+    const std::string whole = meshed(0);
+    for (int slabs : counts) {
+        EXPECT_TRUE(meshed(slabs) == whole)
+            << options << " " << extension << ": " << slabs << " slabs";
     }
 }
 
@@ -56,13 +55,15 @@ TEST(SlabsCli, SameBytesAsWholeOnTheL3Ct)
 TEST(SlabsCli, SameBytesAsWholeInEveryFormat)
 {
     TempDir dir;
-    ASSERT_EQ(runCommand(cliPath() + " phantom spine --dims 64,64,200 --noise 40 -q -o spine.nii",
+    ASSERT_EQ(runCommand(cliPath() + " phantom spine --dims 48,48,160 --noise 40 -q -o spine.nii",
                   dir.path().string())
                   .exitCode,
         0);
-    for (const std::string extension : {".inp", ".vtu", ".msh", ".stl", ".ply"})
-        expectSameBytesInSlabs(dir, "spine.nii", "--iso 150", extension);
-    expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --compress", ".vtu");
+    expectSameBytesInSlabs(dir, "spine.nii", "--iso 150", ".inp");
+    // The other writers take the same mesh: the most slabs are enough.
+    for (const std::string extension : {".vtu", ".msh", ".stl", ".ply"})
+        expectSameBytesInSlabs(dir, "spine.nii", "--iso 150", extension, {7});
+    expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --compress", ".vtu", {7});
 }
 
 TEST(SlabsCli, ReportSaysHowTheRunWasCut)

@@ -45,6 +45,7 @@ unusualParams()
     p.mesh.order = 2;
     p.mesh.maxMemoryBytes = 123456789;
     p.mesh.allowEmpty = true;
+    p.mesh.slabs = 3;
     p.improve.warpAlpha = 0.2;
     p.improve.relaxPasses = 5;
     p.improve.relaxShift = 0.05;

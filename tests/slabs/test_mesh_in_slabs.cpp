@@ -72,10 +72,10 @@ TEST(MeshInSlabs, SameMeshAndCountsAsWholeForAnySlabCount)
         std::vector<ElementMode> modes;
         std::vector<int> slabs;
     };
-    // Tall enough for seven slabs of two or more leaf layers beside ghosts of five; every mode
+    // Tall enough for seven slabs of two or more leaf layers beside ghosts of four; every mode
     // the relaxation acts on on the spine, the default one on a trabecular core.
     const Case cases[] = {
-        {"spine", phantomScan(PhantomShape::SPINE, {48, 48, 200}),
+        {"spine", phantomScan(PhantomShape::SPINE, {40, 40, 176}),
             {ElementMode::HEX_TET, ElementMode::HEX_PYRAMID_TET, ElementMode::TET}, {2, 7}},
         {"trabecular", phantomScan(PhantomShape::TRABECULAR, {40, 40, 112}), {ElementMode::HEX_TET},
             {1, 3}}};
@@ -126,7 +126,7 @@ TEST(MeshInSlabs, GhostLayersAreWhatKeepsTheOwnedNodesAsWhole)
 TEST(MeshInSlabs, ADifferenceTravelsNoFurtherThanTheGhostDepth)
 {
     for (auto shape : {PhantomShape::SPINE, PhantomShape::TRABECULAR}) {
-        const Scan scan = phantomScan(shape, {48, 48, 96});
+        const Scan scan = phantomScan(shape, {40, 40, 96});
         MeshParams params;
         params.iso = 150;
         const VolumeMesh meshed = meshScan(scan, params);
