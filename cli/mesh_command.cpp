@@ -285,6 +285,8 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
         }
         throw;
     }
+    if (!result.slabsWhy.empty() && !opt.quiet)
+        std::cerr << "vdbmesh: note: " << opt.input << ": " << result.slabsWhy << "\n";
     writeResult(opt.output, result, params, progress);
     timer.stop();
 
@@ -310,6 +312,7 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
     // Like the thread count, how many slabs never changes a byte: reported with the timings.
     report["profile"]["slabs"] = result.slabs;
     report["profile"]["slab_ghost_cells"] = result.slabGhostCells;
+    if (!result.slabsWhy.empty()) report["profile"]["slabs_why"] = result.slabsWhy;
     report["allocator"] = allocatorDescription();
     report["peak_rss_mb"] = peakRssMb();
     if (!opt.report.empty()) writeJsonFile(opt.report, report);

@@ -269,6 +269,9 @@ struct PipelineResult
     /// Slab by slab (PipelineParams::Mesh::slabs): the slabs meshed and their ghost depth on
     /// each side, in cells; 0 when meshed whole.
     int slabs = 0, slabGhostCells = 0;
+    /// Why a run not asked for slabs was meshed in slabs (the whole mesh's estimate past
+    /// PipelineParams::Mesh::maxMemoryBytes), for a front end to say; empty otherwise.
+    std::string slabsWhy;
 
     /// The input file's SHA-256 (hex), computed beside the other stages; invalid for an image
     /// in memory. writeResult() waits for it.

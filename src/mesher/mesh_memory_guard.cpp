@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 namespace vdbmesh {
@@ -40,26 +41,68 @@ constexpr StageCost kWrite{5.9, 9.6, 90.2, 0.0, 23.9};
 constexpr double kMargin = 1.12;
 constexpr double kAllocatorMiB = 16;
 
+double
+meshArrayBytes(const MeshCounts& c)
+{
+    return 24.0 * double(c.nodes) + 33.0 * double(c.hexes) + 17.0 * double(c.tets) +
+        21.0 * double(c.pyramids);
+}
+
+// The stages after the improvement, on the whole mesh, less the released grid.
+double
+laterStagesBytes(const MeshCounts& c, std::uint64_t gridBytes, const MeshMemoryPlan& plan)
+{
+    // A quadratic mesh about doubles the arrays (a mid-edge node and its list entries for
+    // every edge).
+    const double after = (plan.order == 2 ? 2.0 : 1.0) * meshArrayBytes(c) - double(gridBytes);
+    double peak = 0;
+    if (plan.model) peak = std::max({peak, after + kModel.bytes(c), after + kWrite.bytes(c)});
+    if (plan.quality) peak = std::max(peak, after + kQuality.bytes(c));
+    return peak;
+}
+
+std::uint64_t
+withMargin(double peak)
+{
+    return std::uint64_t(std::ceil(kMargin * peak + kAllocatorMiB * double(1 << 20)));
+}
+
 }  // namespace
 
 std::uint64_t
 estimateRunBytes(const MeshCounts& c, std::uint64_t gridBytes, const MeshMemoryPlan& plan)
 {
-    const double mesh = 24.0 * double(c.nodes) + 33.0 * double(c.hexes) + 17.0 * double(c.tets) +
-        21.0 * double(c.pyramids);
-    double peak = mesh + kMesher.bytes(c);
-    // After the mesher the grid's memory is free again; a quadratic mesh about doubles the
-    // arrays (a mid-edge node and its list entries for every edge).
-    const double after = (plan.order == 2 ? 2.0 : 1.0) * mesh - double(gridBytes);
-    const auto stage = [&](bool runs, const StageCost& cost) {
-        if (runs) peak = std::max(peak, after + cost.bytes(c));
-    };
-    stage(plan.improve, kSplit);
-    stage(plan.improve, kRelax);
-    stage(plan.model, kModel);
-    stage(plan.quality, kQuality);
-    stage(plan.model, kWrite);
-    return std::uint64_t(std::ceil(kMargin * peak + kAllocatorMiB * double(1 << 20)));
+    double peak = meshArrayBytes(c) + kMesher.bytes(c);
+    // After the mesher the grid's memory is free again (the order-2 arrays counted from here,
+    // as the fit was).
+    const double after = (plan.order == 2 ? 2.0 : 1.0) * meshArrayBytes(c) - double(gridBytes);
+    if (plan.improve) peak = std::max({peak, after + kSplit.bytes(c), after + kRelax.bytes(c)});
+    return withMargin(std::max(peak, laterStagesBytes(c, gridBytes, plan)));
+}
+
+std::uint64_t
+estimateSlabbedRunBytes(const MeshCounts& whole, const MeshCounts& slab, std::uint64_t gridBytes,
+    const MeshMemoryPlan& plan)
+{
+    double peak = meshArrayBytes(slab) + kMesher.bytes(slab);
+    if (plan.improve) {
+        peak = std::max({peak, meshArrayBytes(slab) + kSplit.bytes(slab),
+            meshArrayBytes(slab) + kRelax.bytes(slab)});
+    }
+    peak = std::max(peak, meshArrayBytes(whole));  // read back, the grid still held
+    return withMargin(std::max(peak, laterStagesBytes(whole, gridBytes, plan)));
+}
+
+std::string
+memoryLimitMessage(const MeshCounts& counts, std::uint64_t need, std::uint64_t limit)
+{
+    auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
+    return "the mesh (" + std::to_string(counts.nodes) + " nodes, " +
+        std::to_string(counts.hexes + counts.tets + counts.pyramids) +
+        " elements) and the stages after it need about " + mib(need) + ", more than the limit of " +
+        mib(limit) +
+        " ({mesh.maxMemoryBytes}; raise it, raise {prepare.iso} or crop the scan with "
+        "{prepare.roiIndex})";
 }
 
 void
@@ -69,14 +112,7 @@ requireMeshMemory(const MeshCounts& counts, std::uint64_t gridBytes, const MeshM
     if (limit == 0) return;
     const std::uint64_t need = estimateRunBytes(counts, gridBytes, plan);
     if (need <= limit) return;
-    auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
-    throw MemoryLimitError("the mesh (" + std::to_string(counts.nodes) + " nodes, " +
-            std::to_string(counts.hexes + counts.tets + counts.pyramids) +
-            " elements) and the stages after it need about " + mib(need) +
-            ", more than the limit of " + mib(limit) +
-            " ({mesh.maxMemoryBytes}; raise it, raise {prepare.iso} or crop the scan with "
-            "{prepare.roiIndex})",
-        need, limit);
+    throw MemoryLimitError(memoryLimitMessage(counts, need, limit), need, limit);
 }
 
 }  // namespace vdbmesh

@@ -292,13 +292,7 @@ idRanges(const std::vector<LeafCounts>& counts, const std::vector<Coord>& origin
     for (std::size_t k = 0; k < order.size(); ++k) {
         const std::size_t i = order[k];
         r.base[i] = total;
-        total.corners += counts[i].corners;
-        total.edges += counts[i].edges;
-        total.centres += counts[i].centres;
-        total.hexes += counts[i].hexes;
-        total.tets += counts[i].tets;
-        total.pyramids += counts[i].pyramids;
-        total.transitions += counts[i].transitions;
+        total += counts[i];
         if (k + 1 == order.size() || origins[order[k + 1]].z() != origins[i].z())
             r.layerEnds.push_back({total.hexes, total.tets, total.pyramids});
     }

@@ -36,6 +36,18 @@ struct LeafCounts
 {
     std::uint64_t corners = 0, edges = 0, centres = 0;
     std::uint64_t hexes = 0, tets = 0, pyramids = 0, transitions = 0;
+
+    LeafCounts& operator+=(const LeafCounts& o)
+    {
+        corners += o.corners;
+        edges += o.edges;
+        centres += o.centres;
+        hexes += o.hexes;
+        tets += o.tets;
+        pyramids += o.pyramids;
+        transitions += o.transitions;
+        return *this;
+    }
 };
 
 /// @brief Classifies every cell of every leaf and counts what each leaf owns (CLASSIFY).

@@ -90,16 +90,33 @@ meshField(
     // what the process holds, and big arrays would not reuse those pages anyway.
     releaseFreedMemory();
     ImproveReport improved;
+    const auto inSlabs = [&](int count) {
+        SlabbedMesh slabbed =
+            meshInSlabs(field.scan, mesher, params.improve, count, params.mesh.spillDirectory);
+        result.mesh = std::move(slabbed.mesh);
+        improved = slabbed.improved;
+        result.slabs = slabbed.slabs;
+        result.slabGhostCells = slabbed.ghostCells;
+        result.memoryEstimateBytes = slabbed.estimateBytes;
+    };
     try {
         if (params.mesh.slabs > 0) {
-            SlabbedMesh slabbed = meshInSlabs(
-                field.scan, mesher, params.improve, params.mesh.slabs, params.mesh.spillDirectory);
-            result.mesh = std::move(slabbed.mesh);
-            improved = slabbed.improved;
-            result.slabs = slabbed.slabs;
-            result.slabGhostCells = slabbed.ghostCells;
+            inSlabs(params.mesh.slabs);
         } else {
-            result.mesh = meshScan(field.scan, mesher);
+            try {
+                result.mesh = meshScan(field.scan, mesher);
+            } catch (const MemoryLimitError& whole) {
+                // Too big whole: in as few slabs as fit, where slabs can run at all.
+                if (params.mesh.mode == ElementMode::VOXEL || params.improve.warpAlpha > 0.0) throw;
+                inSlabs(0);
+                auto mib = [](std::uint64_t b) {
+                    return std::to_string((b + (1u << 20) - 1) >> 20);
+                };
+                result.slabsWhy = "the whole mesh needs about " + mib(whole.estimatedBytes) +
+                    " MiB, more than the limit of " + mib(whole.limitBytes) + " MiB: meshed in " +
+                    std::to_string(result.slabs) + " slabs (about " +
+                    mib(result.memoryEstimateBytes) + " MiB)";
+            }
         }
     } catch (const EmptyMeshError& e) {
         throw EmptyMeshError(input + ": " + e.text());
@@ -107,15 +124,17 @@ meshField(
         throw MemoryLimitError(input + ": " + e.text(), e.estimatedBytes, e.limitBytes);
     }
     const VolumeMesh& meshed = result.mesh;
-    result.memoryEstimateBytes =
-        estimateRunBytes({meshed.nodeCount(), meshed.edgeNodes, meshed.hexCount(),
-                             meshed.tetCount(), meshed.pyramidCount()},
-            gridBytes, mesher.memoryPlan);
+    if (result.slabs == 0) {
+        result.memoryEstimateBytes =
+            estimateRunBytes({meshed.nodeCount(), meshed.edgeNodes, meshed.hexCount(),
+                                 meshed.tetCount(), meshed.pyramidCount()},
+                gridBytes, mesher.memoryPlan);
+    }
     // Nothing after the mesher reads the scan's values: their memory goes to the stages below.
     field.scan.grid.reset();
     releaseFreedMemory();
     VolumeMesh& mesh = result.mesh;
-    if (params.mesh.slabs == 0)
+    if (result.slabs == 0)
         improved =
             improveMesh(mesh, field.scan.geometry, params.mesh.mode, params.improve, progress);
     result.warp = improved.warp;

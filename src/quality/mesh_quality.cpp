@@ -102,8 +102,6 @@ struct CornerMeshView
     std::uint8_t type(std::size_t e) const { return mesh.typeOf[e]; }
     const std::vector<std::string>& typeNames() const { return mesh.typeNames; }
     const std::vector<double>& nodes() const { return mesh.nodes; }
-    // Any single face may be part of a transition face (countFaces).
-    bool mayBeOfATransition(const detail::FaceKey&) const { return true; }
 };
 
 class VolumeMeshView
@@ -139,14 +137,6 @@ public:
     }
     const std::vector<std::string>& typeNames() const { return mNames; }
     const std::vector<double>& nodes() const { return mMesh.nodes; }
-    // A transition face is a hex's quad and two triangles on its corners, which are lattice
-    // corners: a face with an edge node (the marching-cubes surface) is none of them.
-    bool mayBeOfATransition(const detail::FaceKey& k) const
-    {
-        const std::uint64_t low = k.low & 0xffffffffu,
-                            largest = low == 0xffffffffu ? k.low >> 32 : low;
-        return largest < mMesh.cornerNodes;
-    }
 
 private:
     const VolumeMesh& mMesh;
@@ -177,8 +167,7 @@ faceCorners(const Mesh& mesh, std::size_t e, const std::vector<int>& f)
 struct FaceCensus
 {
     std::uint64_t boundary = 0, interior = 0, overshared = 0;
-    std::vector<detail::FaceKey>
-        single;  ///< faces of one element that may be of a transition, sorted
+    std::vector<detail::FaceKey> single;  ///< faces of one element, sorted
 };
 
 constexpr std::uint64_t kMostFaces = 6;  // a hex's
@@ -263,7 +252,7 @@ faceCensusWith(const Mesh& mesh, std::uint32_t largestCorner)
                     while (j < keys.size() && keys[j] == keys[i]) ++j;
                     if (j - i == 1) {
                         ++part.boundary;
-                        if (mesh.mayBeOfATransition(keys[i])) part.single.push_back(keys[i]);
+                        part.single.push_back(keys[i]);
                     } else if (j - i == 2) {
                         ++part.interior;
                     } else {

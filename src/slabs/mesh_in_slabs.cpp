@@ -6,6 +6,8 @@
 #include "slabs/slab_mesh.h"
 #include "util/spill_file.h"
 
+#include "vdbmesh/mesh/id_limit.h"
+#include "vdbmesh/mesher/mesh_memory_guard.h"
 #include "vdbmesh/util/errors.h"
 
 #include <tbb/blocked_range.h>
@@ -186,14 +188,15 @@ meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& imp
     detail::requireMeshable(scan, params);
     checkImproveParams(improve, params.mode);
     checkSlabs(slabs);
-    if (slabs < 1 || params.mode == ElementMode::VOXEL)
-        throw std::invalid_argument("meshInSlabs: at least one slab, and not in voxel mode");
+    if (params.mode == ElementMode::VOXEL)
+        throw std::invalid_argument("meshInSlabs: not in voxel mode");
 
     const openvdb::MaskTree::Ptr cellMask = detail::cellMaskOf(scan, params);
     const detail::CaseInfos cases = detail::caseInfos(params.mode);
     SlabbedMesh result;
     VolumeMesh& whole = result.mesh;
-    std::vector<detail::LeafLayer> layers;
+    std::map<int, detail::LeafCounts> byLayer;
+    MeshCounts wholeCounts;
     {
         const detail::CellMaskManager cells(*cellMask);
         const detail::LeafPassInput in{
@@ -203,23 +206,69 @@ meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& imp
             detail::classifyCells(in, params.mode, cases);
         const std::vector<openvdb::Coord> origins = detail::leafOrigins(cells);
         const detail::IdRanges ranges = detail::idRanges(counts, origins);
-        detail::requireMeshFits(ranges, scan, params);
-        std::map<int, std::uint64_t> elementsAt;
-        for (std::size_t i = 0; i < counts.size(); ++i)
-            elementsAt[origins[i].z()] += counts[i].hexes + counts[i].tets + counts[i].pyramids;
-        for (const auto& [z, elements] : elementsAt) layers.push_back({z, elements});
-        whole.cornerNodes = ranges.total.corners;
-        whole.edgeNodes = ranges.total.edges;
-        whole.centreNodes = ranges.total.centres;
-        whole.transitionFaces = ranges.total.transitions;
+        const detail::LeafCounts& total = ranges.total;
+        requireIdsWithin(ranges.nodes(), total.hexes + total.tets + total.pyramids, params.idLimit);
+        for (std::size_t i = 0; i < counts.size(); ++i) byLayer[origins[i].z()] += counts[i];
+        wholeCounts = {ranges.nodes(), total.edges, total.hexes, total.tets, total.pyramids};
+        whole.cornerNodes = total.corners;
+        whole.edgeNodes = total.edges;
+        whole.centreNodes = total.centres;
+        whole.transitionFaces = total.transitions;
     }
-    if (layers.empty()) return result;
+    if (byLayer.empty()) return result;
+    std::vector<detail::LeafLayer> layers;
+    for (const auto& [z, c] : byLayer) layers.push_back({z, c.hexes + c.tets + c.pyramids});
 
     const int passes = improve.passes(params.mode);
-    const std::vector<detail::Slab> plan = detail::planSlabs(layers, slabs);
-    result.slabs = int(plan.size());
     const int ghost = ghostLayers >= 0 ? 8 * ghostLayers : detail::ghostCells(passes);
     result.ghostCells = 8 * ((ghost + 7) / 8);
+    // The estimate of a run in `count` slabs: its largest slab with ghosts, then the whole mesh.
+    const std::uint64_t gridBytes = scan.grid->memUsage();
+    const auto estimateIn = [&](const std::vector<detail::Slab>& plan) {
+        MeshCounts largest;
+        for (const detail::Slab& slab : plan) {
+            MeshCounts c;
+            for (const auto& [z, n] : byLayer) {
+                const bool cells =
+                    z >= slab.zBegin - result.ghostCells && z < slab.zEnd + result.ghostCells;
+                if (!cells && z != slab.zEnd + result.ghostCells) continue;
+                c.nodes += n.corners + n.edges + (cells ? n.centres : 0);
+                c.edgeNodes += n.edges;
+                if (!cells) continue;
+                c.hexes += n.hexes;
+                c.tets += n.tets;
+                c.pyramids += n.pyramids;
+            }
+            if (c.hexes + c.tets + c.pyramids > largest.hexes + largest.tets + largest.pyramids)
+                largest = c;
+        }
+        return estimateSlabbedRunBytes(wholeCounts, largest, gridBytes, params.memoryPlan);
+    };
+    std::vector<detail::Slab> plan;
+    const std::uint64_t limit = params.maxMemoryBytes;
+    if (slabs > 0) {
+        plan = detail::planSlabs(layers, slabs);
+        result.estimateBytes = estimateIn(plan);
+        if (limit && result.estimateBytes > limit) {
+            throw MemoryLimitError(memoryLimitMessage(wholeCounts, result.estimateBytes, limit) +
+                    " in " + std::to_string(plan.size()) + " slabs",
+                result.estimateBytes, limit);
+        }
+    } else {
+        // As few slabs as fit: doubling from 2 while the slabs get smaller.
+        for (int count = 2;; count *= 2) {
+            plan = detail::planSlabs(layers, count);
+            result.estimateBytes = estimateIn(plan);
+            if (!limit || result.estimateBytes <= limit) break;
+            if (int(plan.size()) < count || count >= kMaxSlabs) {
+                throw MemoryLimitError(
+                    memoryLimitMessage(wholeCounts, result.estimateBytes, limit) + ", even in " +
+                        std::to_string(plan.size()) + " slabs",
+                    result.estimateBytes, limit);
+            }
+        }
+    }
+    result.slabs = int(plan.size());
     // Each slab's finished part waits on disk while the next is meshed: the mesh is put
     // together when the last slab's is freed.
     SpillFile spill(spillDirectory);

@@ -83,6 +83,56 @@ TEST(SlabsCli, ReportSaysHowTheRunWasCut)
         << "like the thread count, not a parameter of the mesh";
 }
 
+// A run whose whole mesh's estimate is past --max-memory but fits in slabs is meshed in slabs,
+// says so on stderr and in the report (not in the file: the same bytes), and one that fits in
+// no slabs is refused as before (exit 7, no file). A trabecular core: its whole run's estimate
+// is the relaxation's, which slabs divide; the stages after it (FE sets, quality, the writer)
+// take the whole mesh, so the window between the two estimates is narrow.
+TEST(SlabsCli, AMeshPastTheMemoryLimitIsMeshedInSlabsInstead)
+{
+    TempDir dir;
+    const std::string cli = cliPath();
+    ASSERT_EQ(runCommand(cli +
+                      " phantom trabecular --dims 100,100,100 --noise 40 --type int16 -q "
+                      "-o t.nii",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    const auto estimateOf = [&](const std::string& options, const std::string& out) {
+        const auto r =
+            runCommand(cli + " mesh t.nii --iso 500 -q -o " + out + " --report r.json " + options,
+                dir.path().string());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        std::ifstream in(dir.file("r.json"));
+        return nlohmann::json::parse(in)["profile"]["memory_estimate_mb"].get<double>();
+    };
+    const double whole = estimateOf("", "whole.vtu"), inSlabs = estimateOf("--slabs 2", "s.vtu");
+    ASSERT_LT(inSlabs + 2, whole) << "no window between the two estimates to test in";
+
+    const std::string between = std::to_string(int((whole + inSlabs) / 2)) + "M";
+    const auto r = runCommand(
+        cli + " mesh t.nii --iso 500 -o auto.vtu --report r.json --max-memory " + between,
+        dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("vdbmesh: note: t.nii: the whole mesh needs about"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("slabs"), std::string::npos) << r.err;
+    std::ifstream in(dir.file("r.json"));
+    const auto profile = nlohmann::json::parse(in)["profile"];
+    EXPECT_GE(profile["slabs"].get<int>(), 2);
+    EXPECT_NE(
+        profile["slabs_why"].get<std::string>().find("more than the limit"), std::string::npos);
+    EXPECT_LE(profile["memory_estimate_mb"].get<double>(), double(int((whole + inSlabs) / 2)));
+    EXPECT_TRUE(readBytes(dir.file("auto.vtu")) == readBytes(dir.file("whole.vtu")));
+
+    const std::string below = std::to_string(int(inSlabs * 0.9)) + "M";
+    const auto refused = runCommand(
+        cli + " mesh t.nii --iso 500 -q -o no.vtu --max-memory " + below, dir.path().string());
+    EXPECT_EQ(refused.exitCode, 7) << refused.err;
+    EXPECT_NE(refused.err.find("even in"), std::string::npos) << refused.err;
+    EXPECT_FALSE(std::ifstream(dir.file("no.vtu")).good());
+}
+
 TEST(SlabsCli, VoxelModeAndTheWarpAreRefused)
 {
     TempDir dir;

@@ -49,6 +49,15 @@ struct MeshMemoryPlan
 std::uint64_t estimateRunBytes(
     const MeshCounts& counts, std::uint64_t gridBytes, const MeshMemoryPlan& plan);
 
+/// @brief estimateRunBytes for a run in slabs (mesh_in_slabs.h): the mesher and the
+/// improvement of the largest slab with its ghosts (`largestSlab`, while the grid is held),
+/// the whole mesh read back, then the stages after them on the whole mesh.
+std::uint64_t estimateSlabbedRunBytes(const MeshCounts& whole, const MeshCounts& largestSlab,
+    std::uint64_t gridBytes, const MeshMemoryPlan& plan);
+
+/// @brief The message of a MemoryLimitError for `counts` needing `need` bytes past `limit`.
+std::string memoryLimitMessage(const MeshCounts& counts, std::uint64_t need, std::uint64_t limit);
+
 /// @brief Throws MemoryLimitError when `limit` is nonzero and estimateRunBytes exceeds it.
 void requireMeshMemory(const MeshCounts& counts, std::uint64_t gridBytes,
     const MeshMemoryPlan& plan, std::uint64_t limit);

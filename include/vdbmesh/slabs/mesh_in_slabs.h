@@ -32,15 +32,20 @@ struct SlabbedMesh
     ImproveReport improved;
     int slabs = 0;       ///< how many slabs there were (fewer than asked with fewer layers)
     int ghostCells = 0;  ///< the ghost depth on each side, in cells (whole leaf layers)
+    /// The memory guard's estimate of the run in these slabs (estimateSlabbedRunBytes).
+    std::uint64_t estimateBytes = 0;
 };
 
-/// @brief meshScan then improveMesh, `slabs` slabs at a time (at least 1).
+/// @brief meshScan then improveMesh, `slabs` slabs at a time; 0: as few as params'
+/// maxMemoryBytes allows (2, 4, 8, ... until the estimate fits).
+/// @throw MemoryLimitError when the estimate of the run in those slabs (in the most slabs the
+/// layers allow, for 0) exceeds params.maxMemoryBytes.
 /// @param spillDirectory where the slabs' finished parts wait (a scratch file, unlinked at
 /// once, about the mesh's size); empty: the system's temporary directory.
 /// @param ghostLayers for tests: ghost layers of leaves on each side instead of those the
 /// improvement needs (-1).
 /// @throw what meshScan and improveMesh throw; checkSlabs' errors; std::invalid_argument in
-/// voxel mode, with the warp or with no slab.
+/// voxel mode or with the warp.
 SlabbedMesh meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve,
     int slabs, const std::string& spillDirectory = {}, int ghostLayers = -1);
 
