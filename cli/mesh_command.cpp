@@ -433,12 +433,13 @@ addMesherOptions(CLI::App* cmd, MeshOptions& opt)
         ->capture_default_str();
     cmd->add_option("--slabs", p.mesh.slabs,
            "Mesh and improve in this many slabs along z, one after another (the same output; the "
-           "improvement's memory is one slab's; 0: whole; not with voxel mode or --warp)")
+           "mesher's and the relaxation's memory is one slab's; 0: whole, or as few slabs as fit "
+           "--max-memory when the whole mesh does not; not with voxel mode or --warp)")
         ->capture_default_str();
     cmd->add_option("--report", opt.report, "Write inputs, options, counts and timings as JSON");
     cmd->add_option("--max-memory", opt.maxMemory,
-        "Refuse a mesh whose estimated memory exceeds this (e.g. 8G; 0: no limit; default: the "
-        "memory available)");
+        "Refuse a mesh whose estimated memory exceeds this, whole and in slabs (e.g. 8G; 0: no "
+        "limit; default: the memory available)");
     cmd->add_flag("--ras", p.output.ras, "Write coordinates in RAS instead of ITK's LPS");
     cmd->add_flag("--allow-empty", p.mesh.allowEmpty,
         "Exit 0 and write an empty mesh when nothing is inside");
