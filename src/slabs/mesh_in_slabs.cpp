@@ -67,9 +67,11 @@ spillOwned(SlabMesh& s, SpillFile& spill, const VolumeMesh& whole, Fill& at)
         std::int64_t(whole.cornerNodes + whole.edgeNodes + at.centres) -
             std::int64_t(s.centreBegin)};
     SpilledPart part;
-    part.corners = spill.write(&m.nodes[3 * o.cornerBegin], 3 * (o.cornerEnd - o.cornerBegin));
-    part.edges = spill.write(&m.nodes[3 * o.edgeBegin], 3 * (o.edgeEnd - o.edgeBegin));
-    part.centres = spill.write(&m.nodes[3 * s.centreBegin], 3 * (s.centreEnd - s.centreBegin));
+    part.corners =
+        spill.write(m.nodes.data() + 3 * o.cornerBegin, 3 * (o.cornerEnd - o.cornerBegin));
+    part.edges = spill.write(m.nodes.data() + 3 * o.edgeBegin, 3 * (o.edgeEnd - o.edgeBegin));
+    part.centres =
+        spill.write(m.nodes.data() + 3 * s.centreBegin, 3 * (s.centreEnd - s.centreBegin));
     at.corners += o.cornerEnd - o.cornerBegin;
     at.edges += o.edgeEnd - o.edgeBegin;
     at.centres += s.centreEnd - s.centreBegin;
@@ -122,18 +124,18 @@ assemble(const std::vector<SpilledPart>& parts, const SpillFile& spill, VolumeMe
                   centre = whole.cornerNodes + whole.edgeNodes;
     ElementCounts at;
     for (const SpilledPart& p : parts) {
-        spill.read(p.corners, &whole.nodes[3 * corner]);
-        spill.read(p.edges, &whole.nodes[3 * edge]);
-        spill.read(p.centres, &whole.nodes[3 * centre]);
+        spill.read(p.corners, whole.nodes.data() + 3 * corner);
+        spill.read(p.edges, whole.nodes.data() + 3 * edge);
+        spill.read(p.centres, whole.nodes.data() + 3 * centre);
         corner += p.corners.bytes / (3 * sizeof(double));
         edge += p.edges.bytes / (3 * sizeof(double));
         centre += p.centres.bytes / (3 * sizeof(double));
-        spill.read(p.hexes, &whole.hexes[8 * at.hexes]);
-        spill.read(p.tets, &whole.tets[4 * at.tets]);
-        spill.read(p.pyramids, &whole.pyramids[5 * at.pyramids]);
-        spill.read(p.hexCase, &whole.hexCase[at.hexes]);
-        spill.read(p.tetCase, &whole.tetCase[at.tets]);
-        spill.read(p.pyramidCase, &whole.pyramidCase[at.pyramids]);
+        spill.read(p.hexes, whole.hexes.data() + 8 * at.hexes);
+        spill.read(p.tets, whole.tets.data() + 4 * at.tets);
+        spill.read(p.pyramids, whole.pyramids.data() + 5 * at.pyramids);
+        spill.read(p.hexCase, whole.hexCase.data() + at.hexes);
+        spill.read(p.tetCase, whole.tetCase.data() + at.tets);
+        spill.read(p.pyramidCase, whole.pyramidCase.data() + at.pyramids);
         for (const ElementCounts& e : p.layerEnds) {
             whole.layerEnds.push_back(
                 {at.hexes + e.hexes, at.tets + e.tets, at.pyramids + e.pyramids});
