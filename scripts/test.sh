@@ -117,13 +117,15 @@ else
             # to the normal phase: minutes of CalculiX (not instrumented) on code the linear
             # solves and QuadraticMesh.* already take through the sanitizers. So is the option
             # walk: ~150 short CLI runs in a row that check the option table, not memory (each
-            # option's code runs under the sanitizers in its own suite's cases), and the slab
-            # runs' byte comparisons (SlabsCli: the slab code runs there in MeshInSlabs.*). So is
-            # the memory estimate's check: it measures the allocator's peaks, and ASan's shadow
-            # is not them.
+            # option's code runs under the sanitizers in its own suite's cases), the slab runs'
+            # comparisons with whole runs (SlabsCli, MeshInSlabs.SameMesh*: 2 minutes here; the
+            # slab code runs under the sanitizers in the other MeshInSlabs cases) and the ghost
+            # bound's check (MeshInSlabs.ADifference*: the improvement twice, no slab code). So
+            # is the memory estimate's check: it measures the allocator's peaks, and ASan's
+            # shadow is not them.
             VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 \
                 run_ctest asan build-asan "$start" \
-                -E 'CylinderTorsion.*order2|OptionContract|SlabsCli|Profile.MemoryEstimate'
+                -E 'CylinderTorsion.*order2|OptionContract|SlabsCli|MeshInSlabs.(SameMesh|ADifference)|Profile.MemoryEstimate'
         else
             record asan 0 1 "$start"
         fi
