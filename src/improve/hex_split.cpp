@@ -106,6 +106,9 @@ transitionChange(const VolumeMesh& mesh, const std::vector<std::uint8_t>& split,
         }
         return sum;
     };
+    // One pass: the hexes before, in and after the owned range (all of them without a scope).
+    const std::uint64_t ownedBegin = scope ? scope->hexBegin : 0,
+                        ownedEnd = scope ? scope->hexEnd : hexes;
     const auto changeOver = [&](std::uint64_t begin, std::uint64_t end) {
         return tbb::parallel_reduce(
             tbb::blocked_range<std::uint64_t>(begin, end), std::int64_t(0),
@@ -114,8 +117,9 @@ transitionChange(const VolumeMesh& mesh, const std::vector<std::uint8_t>& split,
             },
             std::plus<>());
     };
-    if (scope) scope->transitionChange = changeOver(scope->hexBegin, scope->hexEnd);
-    return changeOver(0, hexes);
+    const std::int64_t owned = changeOver(ownedBegin, ownedEnd);
+    if (scope) scope->transitionChange = owned;
+    return changeOver(0, ownedBegin) + owned + changeOver(ownedEnd, hexes);
 }
 
 // splitHexesIntoKuhnTets; with `perTet`, a byte per tet moved along with its tet, kNewTet at

@@ -25,7 +25,6 @@ struct SlabScope
     /// (`passes` unused): the unsliced run's passes end at the first whose moves add up to 0.
     std::vector<NodeRelaxReport> passes;
 
-    bool ownsHex(std::uint64_t h) const { return h >= hexBegin && h < hexEnd; }
     bool ownsNode(std::uint64_t v) const
     {
         return (v >= cornerBegin && v < cornerEnd) || (v >= edgeBegin && v < edgeEnd);

@@ -94,9 +94,15 @@ estimateSlabbedRunBytes(const MeshCounts& whole, const MeshCounts& slab, std::ui
 }
 
 std::string
+roundedMiB(std::uint64_t bytes)
+{
+    return std::to_string((bytes + (1u << 20) - 1) >> 20);
+}
+
+std::string
 memoryLimitMessage(const MeshCounts& counts, std::uint64_t need, std::uint64_t limit)
 {
-    auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
+    auto mib = [](std::uint64_t b) { return roundedMiB(b) + " MiB"; };
     return "the mesh (" + std::to_string(counts.nodes) + " nodes, " +
         std::to_string(counts.hexes + counts.tets + counts.pyramids) +
         " elements) and the stages after it need about " + mib(need) + ", more than the limit of " +

@@ -109,13 +109,10 @@ meshField(
                 // Too big whole: in as few slabs as fit, where slabs can run at all.
                 if (params.mesh.mode == ElementMode::VOXEL || params.improve.warpAlpha > 0.0) throw;
                 inSlabs(0);
-                auto mib = [](std::uint64_t b) {
-                    return std::to_string((b + (1u << 20) - 1) >> 20);
-                };
-                result.slabsWhy = "the whole mesh needs about " + mib(whole.estimatedBytes) +
-                    " MiB, more than the limit of " + mib(whole.limitBytes) + " MiB: meshed in " +
-                    std::to_string(result.slabs) + " slabs (about " +
-                    mib(result.memoryEstimateBytes) + " MiB)";
+                result.slabsWhy = "the whole mesh needs about " + roundedMiB(whole.estimatedBytes) +
+                    " MiB, more than the limit of " + roundedMiB(whole.limitBytes) +
+                    " MiB: meshed in " + std::to_string(result.slabs) + " slabs (about " +
+                    roundedMiB(result.memoryEstimateBytes) + " MiB)";
             }
         }
     } catch (const EmptyMeshError& e) {

@@ -55,6 +55,9 @@ std::uint64_t estimateRunBytes(
 std::uint64_t estimateSlabbedRunBytes(const MeshCounts& whole, const MeshCounts& largestSlab,
     std::uint64_t gridBytes, const MeshMemoryPlan& plan);
 
+/// @brief `bytes` in whole MiB, rounded up, as the guard's messages write them ("203").
+std::string roundedMiB(std::uint64_t bytes);
+
 /// @brief The message of a MemoryLimitError for `counts` needing `need` bytes past `limit`.
 std::string memoryLimitMessage(const MeshCounts& counts, std::uint64_t need, std::uint64_t limit);
 
