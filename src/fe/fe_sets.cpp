@@ -6,11 +6,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace vdbmesh {
 
 void
 computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model)
+{
+    computeFeSets(mesh, params, boundaryFaces(mesh), model);
+}
+
+void
+computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, std::vector<ElementFace> boundary,
+    FeModel& model)
 {
     const double len = std::sqrt(params.axis[0] * params.axis[0] + params.axis[1] * params.axis[1] +
         params.axis[2] * params.axis[2]);
@@ -34,7 +42,7 @@ computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model
         if (h[i] >= hi - params.bandMm) model.superiorNodes.push_back(std::uint32_t(i));
     }
 
-    model.boundaryFaces = boundaryFaces(mesh);
+    model.boundaryFaces = std::move(boundary);
 
     // The end surfaces: boundary faces whose nodes all lie in the end node sets.
     std::vector<std::uint8_t> end(n, 0);

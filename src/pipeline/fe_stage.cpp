@@ -11,12 +11,13 @@
 
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace vdbmesh::detail {
 
 void
-buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress,
-    PipelineResult& result)
+buildFeModel(
+    Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result)
 {
     progress.start(Stage::FE_MODEL);
     const auto& fe = params.fe;
@@ -25,7 +26,10 @@ buildFeModel(const Field& field, const PipelineParams& params, const Progress& p
     FeSetsParams sets;
     sets.axis = fe.axis;
     sets.bandMm = fe.bandMm;
-    computeFeSets(mesh, sets, model);
+    if (field.boundaryFaces)
+        computeFeSets(mesh, sets, std::move(*field.boundaryFaces), model);
+    else
+        computeFeSets(mesh, sets, model);
     if (fe.material) {
         assignHomogeneousMaterial(mesh, (*fe.material)[0], (*fe.material)[1], model);
     } else if (fe.boneMaterials) {
@@ -59,7 +63,7 @@ inspectMesh(const PipelineParams& params, const Progress& progress, PipelineResu
             " components; a loose island makes the FE system singular (use {prepare.keepLargest} "
             "or {prepare.seeds})");
     }
-    if (params.quality.measure) {
+    if (params.quality.measure && !result.quality) {  // the slabs measure their own
         progress.start(Stage::QUALITY);
         result.quality = measureMeshQuality(result.mesh);
     }

@@ -91,9 +91,19 @@ meshField(
     releaseFreedMemory();
     ImproveReport improved;
     const auto inSlabs = [&](int count) {
-        SlabbedMesh slabbed =
-            meshInSlabs(field.scan, mesher, params.improve, count, params.mesh.spillDirectory);
+        SlabSummaries summaries;
+        summaries.quality = params.quality.measure;
+        summaries.quadratic = params.mesh.order == 2;
+        summaries.boundaryFaces = true;
+        SlabbedMesh slabbed = meshSlabs(
+            field.scan, mesher, params.improve, count, params.mesh.spillDirectory, -1, summaries);
+        // The mesh is read back where the scan's values are gone: nothing after reads them.
+        field.scan.grid.reset();
+        releaseFreedMemory();
+        assembleSlabs(slabbed);
         result.mesh = std::move(slabbed.mesh);
+        result.quality = std::move(slabbed.quality);
+        field.boundaryFaces = std::move(slabbed.boundaryFaces);
         improved = slabbed.improved;
         result.slabs = slabbed.slabs;
         result.slabGhostCells = slabbed.ghostCells;

@@ -6,6 +6,7 @@
 #include "vdbmesh/vdbmesh.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct Field
     /// Labels: the grid they were resampled onto (values empty) and the label of each voxel.
     DenseImage labelGrid;
     std::vector<std::int32_t> gridLabels;
+    /// The mesh's boundary faces where the slabs found them (mesh_in_slabs.h).
+    std::optional<std::vector<ElementFace>> boundaryFaces;
 };
 
 /// @brief The scan at `path` as the field to mesh: a .vdb as it is, any other scan slice by
@@ -38,9 +41,10 @@ Field prepareImage(DenseImage image, const PipelineParams& params, const Progres
 void meshField(
     Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result);
 
-/// @brief Node sets, surfaces, materials and the load case of result.mesh.
-void buildFeModel(const Field& field, const PipelineParams& params, const Progress& progress,
-    PipelineResult& result);
+/// @brief Node sets, surfaces, materials and the load case of result.mesh; takes the field's
+/// boundary faces where the slabs found them.
+void buildFeModel(
+    Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result);
 
 /// @brief The components of the mesh (refused with a load case when there are several) and
 /// the quality summary.

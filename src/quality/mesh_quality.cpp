@@ -90,8 +90,9 @@ cornerCount(ElementShape s)
 }
 
 // The two kinds of mesh the summary reads, element by element: a CornerMesh as it is, and a
-// VolumeMesh read in place as cornerMeshOf would copy it (hexes, tets, pyramids; one type per
-// non-empty block, named in that order).
+// VolumeMesh's elements in [begin, end) of each kind read in place as cornerMeshOf would copy
+// them: hexes, tets, pyramids, types 0, 1, 2 named as the mesh is written (a type without
+// elements is left out of the summary, as cornerMeshOf gives it none).
 struct CornerMeshView
 {
     const CornerMesh& mesh;
@@ -107,18 +108,17 @@ struct CornerMeshView
 class VolumeMeshView
 {
 public:
-    explicit VolumeMeshView(const VolumeMesh& mesh)
-        : mMesh(mesh), mHexes(mesh.hexCount()), mTets(mesh.tetCount())
-    {
-        const bool q = mesh.quadratic();
-        if (mHexes) mNames.emplace_back(q ? "C3D20R" : "C3D8");
-        if (mTets) mNames.emplace_back(q ? "C3D10" : "C3D4");
-        if (mesh.pyramidCount()) mNames.emplace_back(q ? "C3D20R (pyramid)" : "C3D5");
-        mTetType = mHexes ? 1 : 0;
-        mPyramidType = std::uint8_t(mTetType + (mTets ? 1 : 0));
-    }
+    VolumeMeshView(const VolumeMesh& mesh, const ElementCounts& begin, const ElementCounts& end,
+        bool quadratic)
+        : mMesh(mesh), mBegin(begin), mHexes(end.hexes - begin.hexes), mTets(end.tets - begin.tets),
+          mSize(mHexes + mTets + end.pyramids - begin.pyramids), mNames{
+                                                                     quadratic ? "C3D20R" : "C3D8",
+                                                                     quadratic ? "C3D10" : "C3D4",
+                                                                     quadratic ? "C3D20R (pyramid)"
+                                                                               : "C3D5"}
+    {}
 
-    std::size_t size() const { return mMesh.elementCount(); }
+    std::size_t size() const { return mSize; }
     ElementShape shape(std::size_t e) const
     {
         return e < mHexes        ? ElementShape::HEX
@@ -127,23 +127,26 @@ public:
     }
     std::uint32_t corner(std::size_t e, std::size_t i) const
     {
-        if (e < mHexes) return mMesh.hexes[8 * e + i];
-        if (e < mHexes + mTets) return mMesh.tets[4 * (e - mHexes) + i];
-        return mMesh.pyramids[5 * (e - mHexes - mTets) + i];
+        if (e < mHexes) return mMesh.hexes[8 * (mBegin.hexes + e) + i];
+        if (e < mHexes + mTets) return mMesh.tets[4 * (mBegin.tets + e - mHexes) + i];
+        return mMesh.pyramids[5 * (mBegin.pyramids + e - mHexes - mTets) + i];
     }
-    std::uint8_t type(std::size_t e) const
-    {
-        return e < mHexes ? 0 : e < mHexes + mTets ? mTetType : mPyramidType;
-    }
+    std::uint8_t type(std::size_t e) const { return e < mHexes ? 0 : e < mHexes + mTets ? 1 : 2; }
     const std::vector<std::string>& typeNames() const { return mNames; }
     const std::vector<double>& nodes() const { return mMesh.nodes; }
 
 private:
     const VolumeMesh& mMesh;
-    std::size_t mHexes, mTets;
+    ElementCounts mBegin;
+    std::size_t mHexes, mTets, mSize;
     std::vector<std::string> mNames;
-    std::uint8_t mTetType = 0, mPyramidType = 0;
 };
+
+ElementCounts
+allElements(const VolumeMesh& mesh)
+{
+    return {mesh.hexCount(), mesh.tetCount(), mesh.pyramidCount()};
+}
 
 // Face `f` (of facesOf) of element `e`, its corners in the face's cyclic order; a triangle's
 // fourth is ~0u.
@@ -163,7 +166,8 @@ faceCorners(const Mesh& mesh, std::size_t e, const std::vector<int>& f)
 // in order. A bucket's keys are sorted values, so where the threads put its references does
 // not matter, and the single faces come out sorted as one sort of all keys would give them.
 // The buckets go in up to eight bands of consecutive corners, so that only one band's
-// references are held at a time.
+// references are held at a time. A face is counted when `owns` its smallest corner (a part's
+// faces, QualityTally); the single faces are listed whoever owns them.
 struct FaceCensus
 {
     std::uint64_t boundary = 0, interior = 0, overshared = 0;
@@ -173,9 +177,9 @@ struct FaceCensus
 constexpr std::uint64_t kMostFaces = 6;  // a hex's
 constexpr std::uint64_t kFaceBands = 8;
 
-template<typename Ref, typename Mesh>
+template<typename Ref, typename Mesh, typename Owns>
 FaceCensus
-faceCensusWith(const Mesh& mesh, std::uint32_t largestCorner)
+faceCensusWith(const Mesh& mesh, std::uint32_t largestCorner, const Owns& owns)
 {
     using Key = detail::FaceKey;
     const std::size_t n = mesh.size();
@@ -247,16 +251,17 @@ faceCensusWith(const Mesh& mesh, std::uint32_t largestCorner)
                     keys.push_back(Key::of(faceCorners(mesh, e, f), int(f.size())));
                 }
                 std::sort(keys.begin(), keys.end());
+                const bool owned = owns(std::uint32_t(first + b));
                 for (std::size_t i = 0; i < keys.size();) {
                     std::size_t j = i + 1;
                     while (j < keys.size() && keys[j] == keys[i]) ++j;
                     if (j - i == 1) {
-                        ++part.boundary;
+                        part.boundary += owned;
                         part.single.push_back(keys[i]);
                     } else if (j - i == 2) {
-                        ++part.interior;
+                        part.interior += owned;
                     } else {
-                        ++part.overshared;
+                        part.overshared += owned;
                     }
                     i = j;
                 }
@@ -272,9 +277,9 @@ faceCensusWith(const Mesh& mesh, std::uint32_t largestCorner)
     return census;
 }
 
-template<typename Mesh>
+template<typename Mesh, typename Owns>
 FaceCensus
-faceCensus(const Mesh& mesh)
+faceCensus(const Mesh& mesh, const Owns& owns)
 {
     const std::uint32_t largestCorner = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, mesh.size()), std::uint32_t(0),
@@ -287,19 +292,25 @@ faceCensus(const Mesh& mesh)
         },
         [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
     if (kMostFaces * mesh.size() <= std::numeric_limits<std::uint32_t>::max())
-        return faceCensusWith<std::uint32_t>(mesh, largestCorner);
-    return faceCensusWith<std::uint64_t>(mesh, largestCorner);
+        return faceCensusWith<std::uint32_t>(mesh, largestCorner, owns);
+    return faceCensusWith<std::uint64_t>(mesh, largestCorner, owns);
 }
 
-template<typename Mesh>
-void
-countFaces(const Mesh& mesh, MeshQuality& q)
+// The faces counted by how many elements share each, and the transition faces among the single
+// ones (a quad met by two triangles), where `owns` a face's smallest corner. `boundary` still
+// counts each transition's quad and triangles.
+struct FaceCounts
+{
+    std::uint64_t boundary = 0, interior = 0, overshared = 0, transitions = 0;
+};
+
+template<typename Mesh, typename Owns>
+FaceCounts
+countFaces(const Mesh& mesh, const Owns& owns)
 {
     using Key = detail::FaceKey;
-    FaceCensus census = faceCensus(mesh);
-    q.boundaryFaces += census.boundary;
-    q.interiorFaces += census.interior;
-    q.oversharedFaces += census.overshared;
+    FaceCensus census = faceCensus(mesh, owns);
+    FaceCounts counts{census.boundary, census.interior, census.overshared, 0};
     const std::vector<Key> single = std::move(census.single);
     // A quad met by the two triangles of a diagonal split is a transition face, not boundary.
     auto tri = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -325,7 +336,8 @@ countFaces(const Mesh& mesh, MeshQuality& q)
                 for (const auto& f : facesOf(mesh.shape(e))) {
                     if (f.size() != 4) continue;
                     const Corners c = faceCorners(mesh, e, f);
-                    if (!std::all_of(c.begin(), c.end(),
+                    if (!owns(*std::min_element(c.begin(), c.end())) ||
+                        !std::all_of(c.begin(), c.end(),
                             [&](std::uint32_t v) { return onUnmatched[v] != 0; }) ||
                         !unmatched(Key::of(c, 4)))
                         continue;
@@ -339,9 +351,11 @@ countFaces(const Mesh& mesh, MeshQuality& q)
             return n;
         },
         std::plus<>());
-    q.transitionFaces += transitions;
-    q.boundaryFaces -= 3 * transitions;  // each quad and its two triangles were counted as boundary
+    counts.transitions = transitions;
+    return counts;
 }
+
+constexpr auto kOwnsAll = [](std::uint32_t) { return true; };
 
 }  // namespace
 
@@ -441,14 +455,13 @@ cornerMeshOf(const InpDeck& deck)
 
 namespace {
 
-template<typename Mesh>
 std::vector<TypeQuality>
-startTypes(const Mesh& mesh)
+startTypes(const std::vector<std::string>& names)
 {
-    std::vector<TypeQuality> types(mesh.typeNames().size());
+    std::vector<TypeQuality> types(names.size());
     for (std::size_t i = 0; i < types.size(); ++i) {
         TypeQuality& t = types[i];
-        t.type = mesh.typeNames()[i];
+        t.type = names[i];
         t.scaledJacobian = startRange(kJacobian);
         t.minDihedral = t.maxDihedral = t.minFaceAngle = t.maxFaceAngle = startRange(kAngle);
         t.edgeRatio = startRange(kEdgeRatio);
@@ -465,13 +478,6 @@ merge(MeasureRange& into, const MeasureRange& part)
     into.max = std::max(into.max, part.max);
     for (std::size_t b = 0; b < into.histogram.size(); ++b) into.histogram[b] += part.histogram[b];
 }
-
-// The sums behind a type's volume and means, exact so that no order of the elements (their
-// ids, the chunks) shows in the report: volume, then the ranges in rangesOf's order.
-struct TypeSums
-{
-    std::array<ExactSum, 9> sums;
-};
 
 template<typename Type>  // TypeQuality, const or not
 auto
@@ -493,19 +499,23 @@ merge(TypeQuality& into, const TypeQuality& part)
     for (std::size_t i = 0; i < a.size(); ++i) merge(*a[i], *b[i]);
 }
 
+using TypeSums = QualityTally::TypeSums;
+
+// Adds the measures of `mesh`'s elements to `byType` and `sums` (one of each per type name):
+// fixed chunks merged in chunk order, no per-element record kept. The sums are exact
+// (exact_sum.h), so the result depends neither on the threads nor on the element order.
 template<typename Mesh>
-MeshQuality
-measure(const Mesh& mesh, const QualityCriteria& criteria)
+void
+tallyElements(const Mesh& mesh, const QualityCriteria& criteria, std::vector<TypeQuality>& byType,
+    std::vector<TypeSums>& sums)
 {
-    // Fixed chunks merged in chunk order, no per-element record kept; the sums are exact
-    // (exact_sum.h), so the report depends neither on the threads nor on the element order.
     constexpr std::size_t kChunk = 1 << 15;
     const std::size_t n = mesh.size(), chunks = (n + kChunk - 1) / kChunk;
     std::vector<std::vector<TypeQuality>> partial(chunks);
     std::vector<std::vector<TypeSums>> partialSums(chunks);
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-        std::vector<TypeQuality> types = startTypes(mesh);
-        std::vector<TypeSums> sums(types.size());
+        std::vector<TypeQuality> types = startTypes(mesh.typeNames());
+        std::vector<TypeSums> typeSums(types.size());
         detail::HexQualityCache hexes;
         for (std::size_t e = c * kChunk; e < std::min(n, (c + 1) * kChunk); ++e) {
             auto at = [&](int i) {
@@ -525,7 +535,7 @@ measure(const Mesh& mesh, const QualityCriteria& criteria)
                     break;
             }
             TypeQuality& t = types[mesh.type(e)];
-            auto& sum = sums[mesh.type(e)].sums;
+            TypeSums& sum = typeSums[mesh.type(e)];
             ++t.elements;
             sum[0].add(m.volume);
             const bool error = isErrorElement(m);
@@ -544,29 +554,34 @@ measure(const Mesh& mesh, const QualityCriteria& criteria)
             }
         }
         partial[c] = std::move(types);
-        partialSums[c] = std::move(sums);
+        partialSums[c] = std::move(typeSums);
     });
-    MeshQuality q;
-    q.criteria = criteria;
-    std::vector<TypeQuality> byType = startTypes(mesh);
-    std::vector<TypeSums> sums(byType.size());
     for (std::size_t c = 0; c < chunks; ++c) {
         for (std::size_t i = 0; i < byType.size(); ++i) {
             merge(byType[i], partial[c][i]);
-            for (std::size_t k = 0; k < sums[i].sums.size(); ++k)
-                sums[i].sums[k].add(partialSums[c][i].sums[k]);
+            for (std::size_t k = 0; k < sums[i].size(); ++k) sums[i][k].add(partialSums[c][i][k]);
         }
     }
+}
+
+// The summary of what was tallied: the means from the exact sums, the types that have
+// elements by name, the transition faces' quads and triangles out of the boundary.
+MeshQuality
+summarise(std::vector<TypeQuality> byType, const std::vector<TypeSums>& sums,
+    const FaceCounts& faces, const QualityCriteria& criteria)
+{
+    MeshQuality q;
+    q.criteria = criteria;
     ExactSum volume;
     for (std::size_t i = 0; i < byType.size(); ++i) {
         TypeQuality& t = byType[i];
-        t.volume = sums[i].sums[0].value();
-        volume.add(sums[i].sums[0]);
+        t.volume = sums[i][0].value();
+        volume.add(sums[i][0]);
         const auto ranges = rangesOf(t);
         const std::uint64_t tets = std::accumulate(
             t.radiusRatio.histogram.begin(), t.radiusRatio.histogram.end(), std::uint64_t(0));
         for (std::size_t k = 0; k < ranges.size(); ++k) {
-            const double sum = sums[i].sums[k + 1].value();
+            const double sum = sums[i][k + 1].value();
             if (k < 6)
                 ranges[k]->mean = sum / double(t.elements);
             else  // the radius ratio and shape factor: tets only
@@ -576,6 +591,7 @@ measure(const Mesh& mesh, const QualityCriteria& criteria)
     std::sort(byType.begin(), byType.end(),
         [](const TypeQuality& a, const TypeQuality& b) { return a.type < b.type; });
     for (auto& t : byType) {
+        if (t.elements == 0) continue;
         q.elements += t.elements;
         q.errors += t.errors;
         q.warnings += t.warnings;
@@ -583,8 +599,22 @@ measure(const Mesh& mesh, const QualityCriteria& criteria)
         q.types.push_back(t);
     }
     q.volume = volume.value();
-    countFaces(mesh, q);
+    // each transition's quad and its two triangles were counted as boundary
+    q.boundaryFaces = faces.boundary - 3 * faces.transitions;
+    q.interiorFaces = faces.interior;
+    q.oversharedFaces = faces.overshared;
+    q.transitionFaces = faces.transitions;
     return q;
+}
+
+template<typename Mesh>
+MeshQuality
+measure(const Mesh& mesh, const QualityCriteria& criteria)
+{
+    std::vector<TypeQuality> byType = startTypes(mesh.typeNames());
+    std::vector<TypeSums> sums(byType.size());
+    tallyElements(mesh, criteria, byType, sums);
+    return summarise(std::move(byType), sums, countFaces(mesh, kOwnsAll), criteria);
 }
 
 }  // namespace
@@ -598,7 +628,38 @@ measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria)
 MeshQuality
 measureMeshQuality(const VolumeMesh& mesh, const QualityCriteria& criteria)
 {
-    return measure(VolumeMeshView(mesh), criteria);
+    return measure(VolumeMeshView(mesh, {}, allElements(mesh), mesh.quadratic()), criteria);
+}
+
+QualityTally::QualityTally(bool quadratic, const QualityCriteria& criteria)
+    : mQuadratic(quadratic), mCriteria(criteria)
+{
+    const VolumeMesh none;
+    mTypes = startTypes(VolumeMeshView(none, {}, {}, quadratic).typeNames());
+    mSums.resize(mTypes.size());
+}
+
+void
+QualityTally::add(const VolumeMesh& mesh, const ElementCounts& begin, const ElementCounts& end,
+    const NodeRanges& owned)
+{
+    tallyElements(VolumeMeshView(mesh, begin, end, mQuadratic), mCriteria, mTypes, mSums);
+    const auto owns = [&](std::uint32_t v) {
+        return std::any_of(owned.begin(), owned.end(),
+            [&](const auto& range) { return v >= range.first && v < range.second; });
+    };
+    const FaceCounts faces =
+        countFaces(VolumeMeshView(mesh, {}, allElements(mesh), mQuadratic), owns);
+    mBoundary += faces.boundary;
+    mInterior += faces.interior;
+    mOvershared += faces.overshared;
+    mTransitions += faces.transitions;
+}
+
+MeshQuality
+QualityTally::result() const
+{
+    return summarise(mTypes, mSums, {mBoundary, mInterior, mOvershared, mTransitions}, mCriteria);
 }
 
 nlohmann::json

@@ -6,6 +6,7 @@
 #include "slabs/slab_mesh.h"
 #include "util/spill_file.h"
 
+#include "vdbmesh/mesh/boundary_faces.h"
 #include "vdbmesh/mesh/id_limit.h"
 #include "vdbmesh/mesher/mesh_memory_guard.h"
 #include "vdbmesh/util/errors.h"
@@ -15,8 +16,11 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace vdbmesh {
 
@@ -54,6 +58,42 @@ struct SpilledPart
     std::vector<ElementCounts> layerEnds;  // within the part
 };
 
+// The elements a slab owns: the ranges of each kind in its mesh's layers that it owns.
+std::pair<ElementCounts, ElementCounts>
+ownedElements(const SlabMesh& s)
+{
+    const auto endOf = [&](std::size_t layer) {
+        return layer ? s.mesh.layerEnds[layer - 1] : ElementCounts{};
+    };
+    return {endOf(s.firstOwnedLayer), endOf(s.firstLayerAbove)};
+}
+
+QualityTally::NodeRanges
+ownedNodes(const SlabMesh& s)
+{
+    return {{s.scope.cornerBegin, s.scope.cornerEnd}, {s.scope.edgeBegin, s.scope.edgeEnd},
+        {s.centreBegin, s.centreEnd}};
+}
+
+// The boundary faces of a slab's owned elements (its mesh's, in which every owned element's
+// neighbours are as in the whole mesh), appended to `hexFaces` and `tetFaces` with the whole
+// mesh's hex and tet indices: `at` is where the slab's owned elements start there.
+void
+addBoundaryFaces(const SlabMesh& s, const ElementCounts& at, std::vector<ElementFace>& hexFaces,
+    std::vector<ElementFace>& tetFaces)
+{
+    const auto [first, last] = ownedElements(s);
+    const std::uint64_t hexes = s.mesh.hexCount();
+    for (const ElementFace& f : boundaryFaces(s.mesh)) {
+        if (f.element < hexes) {
+            if (f.element >= first.hexes && f.element < last.hexes)
+                hexFaces.push_back({std::uint32_t(at.hexes + f.element - first.hexes), f.face});
+        } else if (f.element - hexes >= first.tets && f.element - hexes < last.tets) {
+            tetFaces.push_back({std::uint32_t(at.tets + f.element - hexes - first.tets), f.face});
+        }
+    }
+}
+
 // The owned part of a slab's improved mesh, renumbered in place, into `spill`; `at` advances
 // past its nodes.
 SpilledPart
@@ -76,10 +116,7 @@ spillOwned(SlabMesh& s, SpillFile& spill, const VolumeMesh& whole, Fill& at)
     at.edges += o.edgeEnd - o.edgeBegin;
     at.centres += s.centreEnd - s.centreBegin;
 
-    const auto endOf = [&](std::size_t layer) {
-        return layer ? m.layerEnds[layer - 1] : ElementCounts{};
-    };
-    const ElementCounts first = endOf(s.firstOwnedLayer), last = endOf(s.firstLayerAbove);
+    const auto [first, last] = ownedElements(s);
     const auto spillElements = [&](std::vector<std::uint32_t>& ids, std::uint64_t size,
                                    std::uint64_t begin, std::uint64_t end) {
         tbb::parallel_for(tbb::blocked_range<std::uint64_t>(size * begin, size * end),
@@ -174,6 +211,14 @@ relaxCounts(const std::vector<std::vector<NodeRelaxReport>>& slabs, int passes)
 
 }  // namespace
 
+// The slabs' finished parts, in the scratch file until they are assembled.
+struct SlabParts
+{
+    explicit SlabParts(const std::string& directory) : spill(directory) {}
+    SpillFile spill;
+    std::vector<SpilledPart> parts;
+};
+
 void
 checkSlabs(int slabs)
 {
@@ -185,7 +230,25 @@ checkSlabs(int slabs)
 
 SlabbedMesh
 meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve, int slabs,
-    const std::string& spillDirectory, int ghostLayers)
+    const std::string& spillDirectory, int ghostLayers, const SlabSummaries& summaries)
+{
+    SlabbedMesh result =
+        meshSlabs(scan, params, improve, slabs, spillDirectory, ghostLayers, summaries);
+    assembleSlabs(result);
+    return result;
+}
+
+void
+assembleSlabs(SlabbedMesh& slabbed)
+{
+    if (!slabbed.parts) return;
+    assemble(slabbed.parts->parts, slabbed.parts->spill, slabbed.mesh);
+    slabbed.parts.reset();
+}
+
+SlabbedMesh
+meshSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve, int slabs,
+    const std::string& spillDirectory, int ghostLayers, const SlabSummaries& summaries)
 {
     detail::requireMeshable(scan, params);
     checkImproveParams(improve, params.mode);
@@ -273,21 +336,45 @@ meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& imp
     result.slabs = int(plan.size());
     // Each slab's finished part waits on disk while the next is meshed: the mesh is put
     // together when the last slab's is freed.
-    SpillFile spill(spillDirectory);
-    std::vector<SpilledPart> parts;
+    result.parts = std::make_shared<SlabParts>(spillDirectory);
+    SpillFile& spill = result.parts->spill;
+    std::vector<SpilledPart>& parts = result.parts->parts;
     Fill at;
     std::vector<std::vector<NodeRelaxReport>> relaxPasses;
     std::int64_t transitionChange = 0;
+    std::optional<QualityTally> quality;
+    if (summaries.quality) quality.emplace(summaries.quadratic);
+    std::vector<ElementFace> hexFaces, tetFaces;
+    ElementCounts owned;  // the slabs' so far
     for (const detail::Slab& slab : plan) {
         params.progress.checkCancel();
         SlabMesh s = detail::meshSlab(scan, params, *cellMask, cases, slab, ghost);
         detail::improveSlab(s.mesh, scan.geometry, params.mode, improve, params.progress, s.scope);
+        if (quality) {
+            params.progress.start(Stage::QUALITY);
+            const auto [first, last] = ownedElements(s);
+            quality->add(s.mesh, first, last, ownedNodes(s));
+        }
+        if (summaries.boundaryFaces) {
+            params.progress.start(Stage::FE_MODEL);
+            addBoundaryFaces(s, owned, hexFaces, tetFaces);
+        }
+        {
+            const auto [first, last] = ownedElements(s);
+            owned.hexes += last.hexes - first.hexes;
+            owned.tets += last.tets - first.tets;
+        }
         parts.push_back(spillOwned(s, spill, whole, at));
         result.improved.relax.splitHexes += s.scope.splitHexes;
         transitionChange += s.scope.transitionChange;
         relaxPasses.push_back(std::move(s.scope.passes));
     }
-    assemble(parts, spill, whole);
+    if (quality) result.quality = quality->result();
+    if (summaries.boundaryFaces) {
+        for (ElementFace& f : tetFaces) f.element += std::uint32_t(owned.hexes);
+        hexFaces.insert(hexFaces.end(), tetFaces.begin(), tetFaces.end());
+        result.boundaryFaces = std::move(hexFaces);
+    }
     whole.transitionFaces = std::uint64_t(std::int64_t(whole.transitionFaces) + transitionChange);
     const NodeRelaxReport counted = relaxCounts(relaxPasses, passes);
     result.improved.relax.passes = counted.passes;

@@ -1,5 +1,5 @@
 // `vdbmesh mesh --slabs N` end to end: the files of 1, 2 and 7 slabs are those of the whole
-// run, byte for byte, on the shared L3 CT (every mode, order 2, a label map, a deck with
+// run, byte for byte, and so are their reports' quality summaries (the slabs measure it), on the shared L3 CT (every mode, order 2, a label map, a deck with
 // plates) and on a spine phantom in every mesh format; the report says how it was cut; what
 // slabs cannot do yet is refused.
 #include "support/mesh_files.h"
@@ -12,13 +12,14 @@
 
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vdbmesh::test {
 namespace {
 
 // Meshes `input` with `options` whole and in each of `counts` slabs to `extension`'s format
-// and expects the same bytes.
+// and expects the same bytes and the same quality in the report.
 void
 expectSameBytesInSlabs(const TempDir& dir, const std::string& input, const std::string& options,
     const std::string& extension, const std::vector<int>& counts = {1, 2, 7})
@@ -26,15 +27,21 @@ expectSameBytesInSlabs(const TempDir& dir, const std::string& input, const std::
     const auto meshed = [&](int slabs) {
         const std::string out = "out" + std::to_string(slabs) + extension;
         const auto r = runCommand(cliPath() + " mesh " + input + " " + options + " --slabs " +
-                std::to_string(slabs) + " -q -o " + out,
+                std::to_string(slabs) + " -q -o " + out + " --report r.json",
             dir.path().string());
         EXPECT_EQ(r.exitCode, 0) << options << " --slabs " << slabs << ": " << r.err;
-        return r.exitCode == 0 ? readBytes(dir.file(out)) : std::string("failed");
+        if (r.exitCode != 0) return std::pair<std::string, std::string>("failed", "failed");
+        std::ifstream report(dir.file("r.json"));
+        return std::pair(readBytes(dir.file(out)), nlohmann::json::parse(report)["quality"].dump());
     };
-    const std::string whole = meshed(0);
+    const auto whole = meshed(0);
+    ASSERT_NE(whole.second, "null") << options << ": a report with the quality summary";
     for (int slabs : counts) {
-        EXPECT_TRUE(meshed(slabs) == whole)
+        const auto sliced = meshed(slabs);
+        EXPECT_TRUE(sliced.first == whole.first)
             << options << " " << extension << ": " << slabs << " slabs";
+        EXPECT_EQ(sliced.second, whole.second)
+            << options << " " << extension << ": " << slabs << " slabs' quality";
     }
 }
 
@@ -67,6 +74,8 @@ TEST(SlabsCli, SameBytesAsWholeInEveryFormat)
     for (const std::string extension : {".vtu", ".msh", ".stl", ".ply"})
         expectSameBytesInSlabs(dir, "spine.nii", "--iso 150", extension, {7});
     expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --compress", ".vtu", {7});
+    // RAS flips x and y after the slabs measured the quality: exactly, so the same summary.
+    expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --ras", ".vtu", {7});
 }
 
 TEST(SlabsCli, ReportSaysHowTheRunWasCut)

@@ -1,16 +1,19 @@
 // Slab by slab (mesh_in_slabs.h, docs/design.md §10): for any number of slabs, the mesher and
-// the improvement give the mesh of the whole run, array by array, and the same counts; the
-// ghost layers are what makes it so; the plan covers every layer once.
+// the improvement give the mesh of the whole run, array by array, the same counts, quality
+// summary and boundary faces; the ghost layers are what makes it so; the plan covers every layer once.
 #include "slabs/slab_plan.h"
 
 #include "support/mesh_pipeline.h"
 
+#include "vdbmesh/fe/quadratic_mesh.h"
+#include "vdbmesh/mesh/boundary_faces.h"
 #include "vdbmesh/read/phantom.h"
 #include "vdbmesh/read/scan.h"
 #include "vdbmesh/slabs/mesh_in_slabs.h"
 #include "vdbmesh/util/errors.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -88,13 +91,31 @@ TEST(MeshInSlabs, SameMeshAndCountsAsWholeForAnySlabCount)
             ImproveReport whole;
             const VolumeMesh expected = meshAndImprove(c.scan, params, improve, &whole);
             ASSERT_GT(whole.relax.moves, 0u) << c.name << ": a case the relaxation acts on";
+            const MeshQuality quality = measureMeshQuality(expected);
+            if (mode == ElementMode::HEX_TET)
+                ASSERT_GT(quality.transitionFaces, 0u) << c.name << ": faces the census must see";
+            const std::vector<ElementFace> boundary = boundaryFaces(expected);
+            SlabSummaries summaries;
+            summaries.quality = true;
+            summaries.boundaryFaces = true;
             for (int slabs : c.slabs) {
                 const std::string what = std::string(c.name) + ", " + elementModeName(mode) + ", " +
                     std::to_string(slabs) + " slabs";
-                const SlabbedMesh sliced = meshInSlabs(c.scan, params, improve, slabs);
+                const SlabbedMesh sliced =
+                    meshInSlabs(c.scan, params, improve, slabs, {}, -1, summaries);
                 EXPECT_EQ(sliced.slabs, slabs) << what;
                 expectSameMesh(sliced.mesh, expected, what);
                 expectSameCounts(sliced.improved.relax, whole.relax, what);
+                ASSERT_TRUE(sliced.quality) << what;
+                EXPECT_EQ(qualityJson(*sliced.quality).dump(), qualityJson(quality).dump())
+                    << what << ": quality";
+                ASSERT_TRUE(sliced.boundaryFaces) << what;
+                EXPECT_TRUE(std::equal(boundary.begin(), boundary.end(),
+                    sliced.boundaryFaces->begin(), sliced.boundaryFaces->end(),
+                    [](const ElementFace& a, const ElementFace& b) {
+                        return a.element == b.element && a.face == b.face;
+                    }))
+                    << what << ": boundary faces";
             }
         }
     }
@@ -165,6 +186,25 @@ TEST(MeshInSlabs, ADifferenceTravelsNoFurtherThanTheGhostDepth)
                 int(reach));
         }
     }
+}
+
+// Order 2 comes after the slabs: their summary names the types as the elevated mesh's does.
+TEST(MeshInSlabs, QualityNamesTheTypesAsOrderTwoWritesThem)
+{
+    const Scan scan = phantomScan(PhantomShape::VERTEBRA, {32, 32, 64});
+    MeshParams params;
+    params.iso = 150;
+    const ImproveParams improve;
+    VolumeMesh expected = meshAndImprove(scan, params, improve, nullptr);
+    elevateToQuadratic(expected);
+    SlabSummaries summaries;
+    summaries.quality = true;
+    summaries.quadratic = true;
+    const SlabbedMesh sliced = meshInSlabs(scan, params, improve, 3, {}, -1, summaries);
+    EXPECT_EQ(sliced.slabs, 3);
+    ASSERT_TRUE(sliced.quality);
+    EXPECT_EQ(
+        qualityJson(*sliced.quality).dump(), qualityJson(measureMeshQuality(expected)).dump());
 }
 
 TEST(MeshInSlabs, RefusesVoxelModeAndTheWarp)

@@ -24,4 +24,9 @@ struct FeSetsParams
 /// element, made of edge nodes only: transition faces are not boundary) of `model`.
 void computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model);
 
+/// @brief computeFeSets with the boundary faces known (boundaryFaces(mesh), as the slabs of
+/// mesh_in_slabs.h give them).
+void computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params,
+    std::vector<ElementFace> boundary, FeModel& model);
+
 }  // namespace vdbmesh

@@ -7,12 +7,14 @@
 #include "vdbmesh/mesh/volume_mesh.h"
 #include "vdbmesh/quality/element_quality.h"
 #include "vdbmesh/readback/inp_deck.h"
+#include "vdbmesh/util/exact_sum.h"
 
 #include <nlohmann/json_fwd.hpp>
 
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vdbmesh {
@@ -66,6 +68,40 @@ struct MeshQuality
 MeshQuality measureMeshQuality(const CornerMesh& mesh, const QualityCriteria& criteria = {});
 /// @brief The same summary as of cornerMeshOf(mesh), read in place (no copy of the mesh).
 MeshQuality measureMeshQuality(const VolumeMesh& mesh, const QualityCriteria& criteria = {});
+
+/// @brief measureMeshQuality of a mesh that is never whole, gathered from parts of it (the
+/// slabs of mesh_in_slabs.h), each in a mesh of its own with the ids of the whole mesh's
+/// order: a part's elements are measured, and of its mesh's faces those whose smallest node is
+/// the part's are counted. Counts, ranges and exact sums: the parts' order does not show.
+class QualityTally
+{
+public:
+    /// Node id ranges [first, second) of a part's mesh that the part owns.
+    using NodeRanges = std::vector<std::pair<std::uint64_t, std::uint64_t>>;
+
+    /// @param quadratic name the types as the mesh will be written (C3D20R, C3D10, ...).
+    explicit QualityTally(bool quadratic, const QualityCriteria& criteria = {});
+
+    /// @brief The elements of `mesh` in [begin, end) of each kind measured; of every element's
+    /// faces, those whose smallest node is in `owned` counted. The faces of the owned nodes'
+    /// elements must all be in `mesh`, as the whole mesh has them.
+    void add(const VolumeMesh& mesh, const ElementCounts& begin, const ElementCounts& end,
+        const NodeRanges& owned);
+
+    /// @brief The summary of the parts so far, as measureMeshQuality gives it.
+    MeshQuality result() const;
+
+    /// The sums behind a type's volume and means, exact so that no order of the elements
+    /// shows: volume, then the measures in the order of TypeQuality's ranges.
+    using TypeSums = std::array<ExactSum, 9>;
+
+private:
+    bool mQuadratic;
+    QualityCriteria mCriteria;
+    std::vector<TypeQuality> mTypes;  ///< hex, tet, pyramid; the empty left out of result()
+    std::vector<TypeSums> mSums;
+    std::uint64_t mBoundary = 0, mInterior = 0, mOvershared = 0, mTransitions = 0;
+};
 
 nlohmann::json qualityJson(const MeshQuality& q);
 

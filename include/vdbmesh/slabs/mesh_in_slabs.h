@@ -11,10 +11,15 @@
 /// ghosts; the stages after them still take the whole mesh.
 #pragma once
 
+#include "vdbmesh/fe/fe_model.h"
 #include "vdbmesh/improve/improve_mesh.h"
 #include "vdbmesh/mesher/mesh_scan.h"
+#include "vdbmesh/quality/mesh_quality.h"
 
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace vdbmesh {
 
@@ -26,10 +31,29 @@ constexpr int kMaxSlabs = 1024;
 /// @throw ParameterError (mesh.slabs) outside [0, kMaxSlabs].
 void checkSlabs(int slabs);
 
+/// @brief What the stages after the mesh take from each slab while its mesh is in memory,
+/// rather than from the whole mesh.
+struct SlabSummaries
+{
+    bool quality = false;        ///< measureMeshQuality's summary (QualityTally)
+    bool quadratic = false;      ///< the quality's types named as order 2 writes them
+    bool boundaryFaces = false;  ///< boundaryFaces (boundary_faces.h), for the FE sets
+};
+
+/// The slabs' finished parts on disk (mesh_in_slabs.cpp's).
+struct SlabParts;
+
 struct SlabbedMesh
 {
+    /// The whole mesh; from meshSlabs, only its group sizes and counts until assembleSlabs.
     VolumeMesh mesh;
+    /// The parts assembleSlabs reads (null once read).
+    std::shared_ptr<SlabParts> parts;
     ImproveReport improved;
+    /// measureMeshQuality(mesh) where SlabSummaries::quality asked for it.
+    std::optional<MeshQuality> quality;
+    /// boundaryFaces(mesh) where SlabSummaries::boundaryFaces asked for them.
+    std::optional<std::vector<ElementFace>> boundaryFaces;
     int slabs = 0;       ///< how many slabs there were (fewer than asked with fewer layers)
     int ghostCells = 0;  ///< the ghost depth on each side, in cells (whole leaf layers)
     /// The memory guard's estimate of the run in these slabs (estimateSlabbedRunBytes).
@@ -44,9 +68,21 @@ struct SlabbedMesh
 /// once, about the mesh's size); empty: the system's temporary directory.
 /// @param ghostLayers for tests: ghost layers of leaves on each side instead of those the
 /// improvement needs (-1).
+/// @param summaries what the slabs also give, for the stages after the mesh.
 /// @throw what meshScan and improveMesh throw; checkSlabs' errors; std::invalid_argument in
 /// voxel mode or with the warp.
 SlabbedMesh meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve,
-    int slabs, const std::string& spillDirectory = {}, int ghostLayers = -1);
+    int slabs, const std::string& spillDirectory = {}, int ghostLayers = -1,
+    const SlabSummaries& summaries = {});
+
+/// @brief meshInSlabs but for the mesh's arrays, which wait in the parts for assembleSlabs:
+/// the caller frees what it no longer needs (the scan) first.
+SlabbedMesh meshSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve,
+    int slabs, const std::string& spillDirectory = {}, int ghostLayers = -1,
+    const SlabSummaries& summaries = {});
+
+/// @brief Reads the parts of meshSlabs into slabbed.mesh and frees them (and their file).
+/// @throw OutputError when the scratch file cannot be read back.
+void assembleSlabs(SlabbedMesh& slabbed);
 
 }  // namespace vdbmesh
