@@ -136,6 +136,7 @@ add_library(vdbmesh_core STATIC
   src/improve/warp_merge.cpp
   src/slabs/mesh_in_slabs.cpp
   src/slabs/slab_mesh.cpp
+  src/slabs/slab_parts.cpp
   src/slabs/slab_plan.cpp
   src/fe/bone_materials.cpp
   src/fe/fe_sets.cpp

@@ -4,7 +4,7 @@
 
 #include "mesher/slab_order.h"
 #include "slabs/slab_mesh.h"
-#include "util/spill_file.h"
+#include "slabs/slab_parts.h"
 
 #include "vdbmesh/mesh/boundary_faces.h"
 #include "vdbmesh/mesh/id_limit.h"
@@ -27,6 +27,7 @@ namespace vdbmesh {
 namespace {
 
 using detail::SlabMesh;
+using detail::SpilledPart;
 using detail::SpillFile;
 
 // Where the slabs so far put their owned nodes and elements in the whole mesh.
@@ -47,15 +48,6 @@ struct IdShift
         const std::int64_t d = v < corners ? corner : v < corners + edges ? edge : centre;
         return std::uint32_t(std::int64_t(v) + d);
     }
-};
-
-// What a slab left in the spill file: its owned nodes of each group and its owned elements of
-// each kind, renumbered to the whole mesh's ids, and its layers' element ends.
-struct SpilledPart
-{
-    SpillFile::Span corners, edges, centres;
-    SpillFile::Span hexes, tets, pyramids, hexCase, tetCase, pyramidCase;
-    std::vector<ElementCounts> layerEnds;  // within the part
 };
 
 // The elements a slab owns: the ranges of each kind in its mesh's layers that it owns.
@@ -107,10 +99,10 @@ spillOwned(SlabMesh& s, SpillFile& spill, const VolumeMesh& whole, Fill& at)
         std::int64_t(whole.cornerNodes + whole.edgeNodes + at.centres) -
             std::int64_t(s.centreBegin)};
     SpilledPart part;
-    part.corners =
+    part.nodes[0] =
         spill.write(m.nodes.data() + 3 * o.cornerBegin, 3 * (o.cornerEnd - o.cornerBegin));
-    part.edges = spill.write(m.nodes.data() + 3 * o.edgeBegin, 3 * (o.edgeEnd - o.edgeBegin));
-    part.centres =
+    part.nodes[1] = spill.write(m.nodes.data() + 3 * o.edgeBegin, 3 * (o.edgeEnd - o.edgeBegin));
+    part.nodes[2] =
         spill.write(m.nodes.data() + 3 * s.centreBegin, 3 * (s.centreEnd - s.centreBegin));
     at.corners += o.cornerEnd - o.cornerBegin;
     at.edges += o.edgeEnd - o.edgeBegin;
@@ -125,12 +117,12 @@ spillOwned(SlabMesh& s, SpillFile& spill, const VolumeMesh& whole, Fill& at)
             });
         return spill.write(ids.data() + size * begin, size * (end - begin));
     };
-    part.hexes = spillElements(m.hexes, 8, first.hexes, last.hexes);
-    part.tets = spillElements(m.tets, 4, first.tets, last.tets);
-    part.pyramids = spillElements(m.pyramids, 5, first.pyramids, last.pyramids);
-    part.hexCase = spill.write(m.hexCase.data() + first.hexes, last.hexes - first.hexes);
-    part.tetCase = spill.write(m.tetCase.data() + first.tets, last.tets - first.tets);
-    part.pyramidCase =
+    part.elements[0] = spillElements(m.hexes, 8, first.hexes, last.hexes);
+    part.elements[1] = spillElements(m.tets, 4, first.tets, last.tets);
+    part.elements[2] = spillElements(m.pyramids, 5, first.pyramids, last.pyramids);
+    part.cases[0] = spill.write(m.hexCase.data() + first.hexes, last.hexes - first.hexes);
+    part.cases[1] = spill.write(m.tetCase.data() + first.tets, last.tets - first.tets);
+    part.cases[2] =
         spill.write(m.pyramidCase.data() + first.pyramids, last.pyramids - first.pyramids);
     for (std::size_t l = s.firstOwnedLayer; l < s.firstLayerAbove; ++l) {
         const ElementCounts& e = m.layerEnds[l];
@@ -138,49 +130,6 @@ spillOwned(SlabMesh& s, SpillFile& spill, const VolumeMesh& whole, Fill& at)
             {e.hexes - first.hexes, e.tets - first.tets, e.pyramids - first.pyramids});
     }
     return part;
-}
-
-// The parts read back in order into `whole`, whose node groups are sized.
-void
-assemble(const std::vector<SpilledPart>& parts, const SpillFile& spill, VolumeMesh& whole)
-{
-    ElementCounts total;
-    for (const SpilledPart& p : parts) {
-        total.hexes += p.hexCase.bytes;
-        total.tets += p.tetCase.bytes;
-        total.pyramids += p.pyramidCase.bytes;
-    }
-    whole.nodes.resize(3 * (whole.cornerNodes + whole.edgeNodes + whole.centreNodes));
-    whole.hexes.resize(8 * total.hexes);
-    whole.tets.resize(4 * total.tets);
-    whole.pyramids.resize(5 * total.pyramids);
-    whole.hexCase.resize(total.hexes);
-    whole.tetCase.resize(total.tets);
-    whole.pyramidCase.resize(total.pyramids);
-    std::uint64_t corner = 0, edge = whole.cornerNodes,
-                  centre = whole.cornerNodes + whole.edgeNodes;
-    ElementCounts at;
-    for (const SpilledPart& p : parts) {
-        spill.read(p.corners, whole.nodes.data() + 3 * corner);
-        spill.read(p.edges, whole.nodes.data() + 3 * edge);
-        spill.read(p.centres, whole.nodes.data() + 3 * centre);
-        corner += p.corners.bytes / (3 * sizeof(double));
-        edge += p.edges.bytes / (3 * sizeof(double));
-        centre += p.centres.bytes / (3 * sizeof(double));
-        spill.read(p.hexes, whole.hexes.data() + 8 * at.hexes);
-        spill.read(p.tets, whole.tets.data() + 4 * at.tets);
-        spill.read(p.pyramids, whole.pyramids.data() + 5 * at.pyramids);
-        spill.read(p.hexCase, whole.hexCase.data() + at.hexes);
-        spill.read(p.tetCase, whole.tetCase.data() + at.tets);
-        spill.read(p.pyramidCase, whole.pyramidCase.data() + at.pyramids);
-        for (const ElementCounts& e : p.layerEnds) {
-            whole.layerEnds.push_back(
-                {at.hexes + e.hexes, at.tets + e.tets, at.pyramids + e.pyramids});
-        }
-        at.hexes += p.hexCase.bytes;
-        at.tets += p.tetCase.bytes;
-        at.pyramids += p.pyramidCase.bytes;
-    }
 }
 
 // The slabs' relaxation counts as the unsliced run counts them: its passes end after the
@@ -211,14 +160,6 @@ relaxCounts(const std::vector<std::vector<NodeRelaxReport>>& slabs, int passes)
 
 }  // namespace
 
-// The slabs' finished parts, in the scratch file until they are assembled.
-struct SlabParts
-{
-    explicit SlabParts(const std::string& directory) : spill(directory) {}
-    SpillFile spill;
-    std::vector<SpilledPart> parts;
-};
-
 void
 checkSlabs(int slabs)
 {
@@ -242,7 +183,7 @@ void
 assembleSlabs(SlabbedMesh& slabbed)
 {
     if (!slabbed.parts) return;
-    assemble(slabbed.parts->parts, slabbed.parts->spill, slabbed.mesh);
+    slabbed.mesh = slabbed.parts->assemble();
     slabbed.parts.reset();
 }
 
@@ -376,6 +317,10 @@ meshSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& impro
         result.boundaryFaces = std::move(hexFaces);
     }
     whole.transitionFaces = std::uint64_t(std::int64_t(whole.transitionFaces) + transitionChange);
+    result.parts->cornerNodes = whole.cornerNodes;
+    result.parts->edgeNodes = whole.edgeNodes;
+    result.parts->centreNodes = whole.centreNodes;
+    result.parts->transitionFaces = whole.transitionFaces;
     const NodeRelaxReport counted = relaxCounts(relaxPasses, passes);
     result.improved.relax.passes = counted.passes;
     result.improved.relax.candidates = counted.candidates;

@@ -40,7 +40,7 @@ struct SlabSummaries
     bool boundaryFaces = false;  ///< boundaryFaces (boundary_faces.h), for the FE sets
 };
 
-/// The slabs' finished parts on disk (mesh_in_slabs.cpp's).
+/// The slabs' finished parts on disk (src/slabs/slab_parts.h).
 struct SlabParts;
 
 struct SlabbedMesh
