@@ -123,6 +123,7 @@ add_library(vdbmesh_core STATIC
   src/mesher/mesh_voxels.cpp
   src/mesher/slab_order.cpp
   src/mesh/boundary_faces.cpp
+  src/mesh/mesh_blocks.cpp
   src/mesh/mesh_components.cpp
   src/mesh/mesh_elements.cpp
   src/mesh/id_limit.cpp
@@ -150,6 +151,7 @@ add_library(vdbmesh_core STATIC
   src/write/write_fe_model.cpp
   src/write/write_gmsh.cpp
   src/write/write_mesh.cpp
+  src/write/write_vtu_parts.cpp
   src/write/write_results.cpp
   src/write/write_surface.cpp
   src/readback/ccx_results.cpp
@@ -159,6 +161,7 @@ add_library(vdbmesh_core STATIC
   src/pipeline/check_params.cpp
   src/pipeline/fe_stage.cpp
   src/pipeline/mesh_field.cpp
+  src/pipeline/mesh_sizes.cpp
   src/pipeline/parameter_record.cpp
   src/pipeline/parameter_rules.cpp
   src/pipeline/pipeline_report.cpp

@@ -180,7 +180,7 @@ checkOutputs(const MeshOptions& opt)
 std::string
 summaryText(const PipelineResult& r, const std::string& output)
 {
-    const VolumeMesh& mesh = r.mesh;
+    const MeshSizes mesh = r.meshSizes();
     std::ostringstream s;
     s << "read      " << r.inputPath << " (" << r.inputDescription << "): " << r.dims[0] << "x"
       << r.dims[1] << "x" << r.dims[2] << " voxels, spacing " << r.geometry.spacing[0] << " x "
@@ -190,9 +190,9 @@ summaryText(const PipelineResult& r, const std::string& output)
           << r.preparation.removedComponents << " removed, " << r.preparation.cavities.size()
           << " cavit(ies), " << r.preparation.filledCavities << " filled\n";
     }
-    s << "made      " << mesh.nodeCount() << " nodes, " << mesh.hexCount() << " hexes, "
-      << mesh.tetCount() << " tets, " << mesh.pyramidCount() << " pyramids, "
-      << mesh.transitionFaces << " transition faces, " << r.components.size() << " component(s)\n";
+    s << "made      " << mesh.nodes << " nodes, " << mesh.hexes << " hexes, " << mesh.tets
+      << " tets, " << mesh.pyramids << " pyramids, " << mesh.transitionFaces
+      << " transition faces, " << r.components.size() << " component(s)\n";
     if (r.quality) s << "quality\n" << qualityTable(*r.quality);
     s << "wrote     " << output << "\n";
     return s.str();
@@ -207,9 +207,10 @@ countStageItems(StageTimer& timer, const PipelineResult& r)
              "grid", "inside mask", "cell mask", "classify"}) {
         timer.setItems(name, voxels, "voxels");
     }
-    timer.setItems("number", r.mesh.nodeCount(), "nodes");
+    const MeshSizes mesh = r.meshSizes();
+    timer.setItems("number", mesh.nodes, "nodes");
     for (const char* name : {"emit", "order 2", "fe model", "components", "quality", "write"})
-        timer.setItems(name, r.mesh.elementCount(), "elements");
+        timer.setItems(name, mesh.elements(), "elements");
 }
 
 // --from-report: the recorded job's parameters, input and output. The command line may add
@@ -297,6 +298,7 @@ runMesh(MeshOptions& opt, const CLI::App& cmd)
     // than unaccounted time after the report.
     timer.start("release");
     result.mesh = VolumeMesh();
+    result.meshParts.reset();
     result.model = FeModel();
     timer.stop();
     nlohmann::json timings = nlohmann::json::object();

@@ -20,8 +20,9 @@ main(int argc, char** argv)
     try {
         vdbmesh::PipelineResult result = vdbmesh::meshFile(argv[1], params);
         vdbmesh::writeResult(argv[2], result, params);
-        std::cout << argv[2] << ": " << result.mesh.nodeCount() << " nodes, "
-                  << result.mesh.elementCount() << " elements\n";
+        const vdbmesh::MeshSizes sizes = result.meshSizes();
+        std::cout << argv[2] << ": " << sizes.nodes << " nodes, " << sizes.elements()
+                  << " elements\n";
     } catch (const std::exception& e) {
         std::cerr << "mesh_file: " << e.what() << "\n";
         return vdbmesh::EXIT_INTERNAL;

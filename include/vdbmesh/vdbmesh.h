@@ -228,6 +228,18 @@ struct PipelineParams
     int threads = 0;
 };
 
+/// The slabs' finished parts of a mesh, on disk (src/slabs/slab_parts.h).
+struct SlabParts;
+
+/// @brief A mesh's sizes.
+struct MeshSizes
+{
+    std::uint64_t nodes = 0, cornerNodes = 0, edgeNodes = 0, centreNodes = 0, midEdgeNodes = 0;
+    std::uint64_t hexes = 0, tets = 0, pyramids = 0, transitionFaces = 0;
+
+    std::uint64_t elements() const { return hexes + tets + pyramids; }
+};
+
 /// @brief Everything a run made and found.
 struct PipelineResult
 {
@@ -254,6 +266,13 @@ struct PipelineResult
     std::map<std::int32_t, std::string> labelNames;
 
     VolumeMesh mesh;
+    /// In slabs, where no stage after them needs the whole mesh (no labels, RAS, order 2,
+    /// materials or load case): the mesh's arrays wait here, on disk, and `mesh` holds only
+    /// its group sizes and transition faces; writeResult() writes .vtu from them a slab at a
+    /// time, assembleMesh() reads them into `mesh`.
+    std::shared_ptr<SlabParts> meshParts;
+    /// @brief The mesh's sizes, whether in `mesh` or in meshParts.
+    MeshSizes meshSizes() const;
     FeModel model;
     CornerWarpReport warp;
     NodeRelaxReport relax;
@@ -325,8 +344,14 @@ std::vector<SweepRow> sweepFile(const std::string& path, const PipelineParams& p
 std::vector<std::string> headingLines(const PipelineResult& result, const PipelineParams& params,
     const std::string& digest, const std::string& job);
 
+/// @brief Reads a mesh that waits in result.meshParts into result.mesh (nothing when it is
+/// there already).
+/// @throw OutputError when its scratch file cannot be read back.
+void assembleMesh(PipelineResult& result);
+
 /// @brief Writes the mesh in the format of `path`'s extension with its FE model and heading;
-/// the file appears whole or not at all. Waits for the input digest (Stage::INPUT_HASH).
+/// the file appears whole or not at all. Waits for the input digest (Stage::INPUT_HASH). A
+/// mesh in result.meshParts is written from them to a raw .vtu, else assembled first.
 /// @throw OutputError, CancelledError.
 void writeResult(const std::string& path, PipelineResult& result, const PipelineParams& params,
     const Progress& progress = {});

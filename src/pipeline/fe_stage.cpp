@@ -1,6 +1,7 @@
 // The FE stage of vdbmesh.h: sets and surfaces always, materials and a load case when asked;
 // then the checks the model needs (one component under a load) and the quality summary.
 #include "pipeline/pipeline_stages.h"
+#include "slabs/slab_parts.h"
 
 #include "vdbmesh/fe/bone_materials.h"
 #include "vdbmesh/fe/fe_sets.h"
@@ -26,8 +27,10 @@ buildFeModel(
     FeSetsParams sets;
     sets.axis = fe.axis;
     sets.bandMm = fe.bandMm;
-    if (field.boundaryFaces)
-        computeFeSets(mesh, sets, std::move(*field.boundaryFaces), model);
+    if (result.meshParts)
+        computeFeSets(result.meshParts->blocks(), sets, std::move(*field.boundaryFaces), model);
+    else if (field.boundaryFaces)
+        computeFeSets(wholeMeshBlocks(mesh), sets, std::move(*field.boundaryFaces), model);
     else
         computeFeSets(mesh, sets, model);
     if (fe.material) {
@@ -56,7 +59,8 @@ void
 inspectMesh(const PipelineParams& params, const Progress& progress, PipelineResult& result)
 {
     progress.start(Stage::COMPONENTS);
-    result.components = componentSizes(result.mesh);
+    result.components =
+        result.meshParts ? componentSizes(result.meshParts->blocks()) : componentSizes(result.mesh);
     if (params.fe.loadCase != LoadCase::NONE && result.components.size() > 1) {
         throw UsageError(result.inputPath + ": the mesh has " +
             std::to_string(result.components.size()) +

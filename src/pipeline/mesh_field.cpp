@@ -90,6 +90,11 @@ meshField(
     // what the process holds, and big arrays would not reuse those pages anyway.
     releaseFreedMemory();
     ImproveReport improved;
+    // What needs the whole mesh after the slabs; without it, the mesh stays in their parts.
+    const auto& fe = params.fe;
+    const bool wholeAfterSlabs = !params.prepare.labelsFile.empty() || params.output.ras ||
+        params.mesh.order == 2 || fe.material || fe.boneMaterials || !fe.labelMaterials.empty() ||
+        fe.loadCase != LoadCase::NONE;
     const auto inSlabs = [&](int count) {
         SlabSummaries summaries;
         summaries.quality = params.quality.measure;
@@ -100,8 +105,9 @@ meshField(
         // The mesh is read back where the scan's values are gone: nothing after reads them.
         field.scan.grid.reset();
         releaseFreedMemory();
-        assembleSlabs(slabbed);
         result.mesh = std::move(slabbed.mesh);
+        result.meshParts = std::move(slabbed.parts);
+        if (wholeAfterSlabs) assembleMesh(result);
         result.quality = std::move(slabbed.quality);
         field.boundaryFaces = std::move(slabbed.boundaryFaces);
         improved = slabbed.improved;
@@ -149,7 +155,7 @@ meshField(
     if (!params.prepare.labelsFile.empty())
         assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
     if (params.output.ras) convertToRas(mesh);
-    if (mesh.elementCount() == 0 && !params.mesh.allowEmpty) {
+    if (result.meshSizes().elements() == 0 && !params.mesh.allowEmpty) {
         // When the clean-up removed what the threshold found, the run's findings go with the
         // error, for a report; with nothing at the threshold there is nothing to report.
         const std::string message = input + ": " + emptyMeshReason(result, params);

@@ -86,12 +86,12 @@ feJson(const PipelineResult& r, const PipelineParams& params)
 nlohmann::json
 countsJson(const PipelineResult& r, const PipelineParams& params)
 {
-    const VolumeMesh& mesh = r.mesh;
-    return {{"nodes", mesh.nodeCount()}, {"corner_nodes", mesh.cornerNodes},
+    const MeshSizes mesh = r.meshSizes();
+    return {{"nodes", mesh.nodes}, {"corner_nodes", mesh.cornerNodes},
         {"edge_nodes", mesh.edgeNodes}, {"centre_nodes", mesh.centreNodes},
-        {"order", params.mesh.order}, {"mid_edge_nodes", mesh.midEdgeKeys.size()},
-        {"hexes", mesh.hexCount()}, {"tets", mesh.tetCount()}, {"pyramids", mesh.pyramidCount()},
-        {"elements", mesh.elementCount()}, {"transition_faces", mesh.transitionFaces},
+        {"order", params.mesh.order}, {"mid_edge_nodes", mesh.midEdgeNodes}, {"hexes", mesh.hexes},
+        {"tets", mesh.tets}, {"pyramids", mesh.pyramids}, {"elements", mesh.elements()},
+        {"transition_faces", mesh.transitionFaces},
         {"warp",
             {{"alpha", params.improve.warpAlpha}, {"passes", r.warp.passes},
                 {"candidates", r.warp.candidates}, {"moves", r.warp.moves},

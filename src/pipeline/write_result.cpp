@@ -7,6 +7,7 @@
 #include "vdbmesh/pipeline/parameter_rules.h"
 #include "vdbmesh/prepare/label_names.h"
 #include "vdbmesh/write/write_mesh.h"
+#include "write/write_mesh_parts.h"
 
 namespace vdbmesh {
 
@@ -56,7 +57,15 @@ writeResult(const std::string& path, PipelineResult& result, const PipelineParam
         file.heading = headingLines(
             result, params, digest, digest.empty() ? std::string() : jobDigest(digest, record));
     }
-    writeMesh(path, result.mesh, file);
+    if (!result.meshParts) {
+        writeMesh(path, result.mesh, file);
+    } else if (detail::writesFromParts(path, file)) {
+        detail::writeMeshParts(path, *result.meshParts, file);
+    } else {
+        // The other writers take the whole mesh.
+        assembleMesh(result);
+        writeMesh(path, result.mesh, file);
+    }
 }
 
 }  // namespace vdbmesh

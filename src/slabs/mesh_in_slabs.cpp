@@ -175,16 +175,9 @@ meshInSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& imp
 {
     SlabbedMesh result =
         meshSlabs(scan, params, improve, slabs, spillDirectory, ghostLayers, summaries);
-    assembleSlabs(result);
+    if (result.parts) result.mesh = result.parts->assemble();
+    result.parts.reset();
     return result;
-}
-
-void
-assembleSlabs(SlabbedMesh& slabbed)
-{
-    if (!slabbed.parts) return;
-    slabbed.mesh = slabbed.parts->assemble();
-    slabbed.parts.reset();
 }
 
 SlabbedMesh

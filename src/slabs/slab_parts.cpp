@@ -34,8 +34,8 @@ SlabParts::forEachNodes(
 }
 
 void
-SlabParts::forEachElements(int kind,
-    const std::function<void(std::uint64_t, const std::vector<std::uint32_t>&)>& fn) const
+SlabParts::forEachElements(
+    int kind, const std::function<void(std::uint64_t, const std::vector<std::uint32_t>&)>& fn) const
 {
     std::vector<std::uint32_t> ids;
     std::uint64_t first = 0;
@@ -57,6 +57,19 @@ SlabParts::forEachCases(
         spill.read(p.cases[kind], cases.data());
         fn(cases);
     }
+}
+
+MeshBlocks
+SlabParts::blocks() const
+{
+    MeshBlocks b;
+    b.nodes = nodeCount();
+    b.elements = elementCounts();
+    b.forEachNodes = [this](const MeshBlocks::Nodes& fn) { forEachNodes(fn); };
+    b.forEachElements = [this](int kind, const MeshBlocks::Elements& fn) {
+        forEachElements(kind, fn);
+    };
+    return b;
 }
 
 VolumeMesh

@@ -6,6 +6,7 @@
 
 #include "util/spill_file.h"
 
+#include "vdbmesh/mesh/mesh_blocks.h"
 #include "vdbmesh/mesh/volume_mesh.h"
 
 #include <cstdint>
@@ -20,9 +21,9 @@ namespace detail {
 /// What one slab left in the spill file.
 struct SpilledPart
 {
-    SpillFile::Span nodes[3];     ///< its corner, edge and centre nodes (x, y, z doubles)
-    SpillFile::Span elements[3];  ///< its hexes, tets and pyramids (node ids)
-    SpillFile::Span cases[3];     ///< their cell cases
+    SpillFile::Span nodes[3];              ///< its corner, edge and centre nodes (x, y, z doubles)
+    SpillFile::Span elements[3];           ///< its hexes, tets and pyramids (node ids)
+    SpillFile::Span cases[3];              ///< their cell cases
     std::vector<ElementCounts> layerEnds;  ///< within the part
 
     std::uint64_t nodeCount(int group) const { return nodes[group].bytes / (3 * sizeof(double)); }
@@ -30,9 +31,6 @@ struct SpilledPart
 };
 
 }  // namespace detail
-
-/// The nodes of each element kind, in VolumeMesh's order: hexes, tets, pyramids.
-constexpr int kCornersOfKind[3] = {8, 4, 5};
 
 struct SlabParts
 {
@@ -54,7 +52,11 @@ struct SlabParts
     void forEachElements(int kind,
         const std::function<void(std::uint64_t, const std::vector<std::uint32_t>&)>& fn) const;
     /// @brief fn(cases of the elements) for every part's elements of `kind` in order.
-    void forEachCases(int kind, const std::function<void(const std::vector<std::uint8_t>&)>& fn) const;
+    void forEachCases(
+        int kind, const std::function<void(const std::vector<std::uint8_t>&)>& fn) const;
+
+    /// @brief The parts as blocks, one part at a time in memory; they must outlive them.
+    MeshBlocks blocks() const;
 
     /// @brief The whole mesh, read back.
     VolumeMesh assemble() const;

@@ -15,6 +15,7 @@
 #include "write/exchange_writers.h"
 #include "write/inp_model_writer.h"
 #include "write/vtu_compression.h"
+#include "write/vtu_layout.h"
 
 #include <tbb/parallel_for.h>
 
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -227,14 +229,12 @@ writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
 
 // ---- VTK XML ----------------------------------------------------------------------------------
 
-enum : std::uint8_t {
-    VTK_TETRA = 10,
-    VTK_HEXAHEDRON = 12,
-    VTK_PYRAMID = 14,
-    VTK_QUADRATIC_TETRA = 24,
-    VTK_QUADRATIC_HEXAHEDRON = 25,
-    VTK_QUADRATIC_PYRAMID = 27,
-};
+using detail::VTK_HEXAHEDRON;
+using detail::VTK_PYRAMID;
+using detail::VTK_QUADRATIC_HEXAHEDRON;
+using detail::VTK_QUADRATIC_PYRAMID;
+using detail::VTK_QUADRATIC_TETRA;
+using detail::VTK_TETRA;
 
 std::string
 xmlEscape(const std::string& s)
@@ -306,6 +306,72 @@ piece(const std::vector<T>& values)
 {
     return {reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T)};
 }
+
+}  // namespace
+
+namespace detail {
+
+std::string
+vtuXml(const VtuLayout& layout, const MeshFileOptions& options)
+{
+    std::vector<std::string> at;
+    std::uint64_t offset = 0;
+    for (const std::uint64_t bytes : layout.arrayBytes) {
+        at.push_back(std::to_string(offset));
+        offset += bytes;
+    }
+    const std::string &pointsAt = at[0], &connectivityAt = at[1], &offsetsAt = at[2],
+                      &typesAt = at[3], &kindsAt = at[4], &casesAt = at[5];
+    const std::string labelsAt = layout.labelled ? at[6] : std::string();
+    std::string xml = "<?xml version=\"1.0\"?>\n<!--";
+    for (const auto& line : options.heading) xml += " " + xmlEscape(line) + " |";
+    xml += " -->\n";
+    xml += std::string("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                       "byte_order=\"LittleEndian\" header_type=\"UInt64\"") +
+        (layout.compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") +
+        ">\n"
+        "  <UnstructuredGrid>\n"
+        "    <Piece NumberOfPoints=\"" +
+        std::to_string(layout.points) + "\" NumberOfCells=\"" + std::to_string(layout.cells) +
+        "\">\n"
+        "      <Points>\n"
+        "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" "
+        "offset=\"" +
+        pointsAt +
+        "\"/>\n"
+        "      </Points>\n"
+        "      <Cells>\n"
+        "        <DataArray type=\"UInt32\" Name=\"connectivity\" format=\"appended\" offset=\"" +
+        connectivityAt +
+        "\"/>\n"
+        "        <DataArray type=\"" +
+        (layout.offsets32 ? "UInt32" : "Int64") +
+        "\" Name=\"offsets\" format=\"appended\" offset=\"" + offsetsAt +
+        "\"/>\n"
+        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" +
+        typesAt +
+        "\"/>\n"
+        "      </Cells>\n"
+        "      <CellData Scalars=\"kind\">\n"
+        "        <DataArray type=\"UInt8\" Name=\"kind\" format=\"appended\" offset=\"" +
+        kindsAt +
+        "\"/>\n"
+        "        <DataArray type=\"UInt8\" Name=\"case\" format=\"appended\" offset=\"" +
+        casesAt + "\"/>\n" +
+        (layout.labelled
+                ? "        <DataArray type=\"Int32\" Name=\"label\" format=\"appended\" offset=\"" +
+                    labelsAt + "\"/>\n"
+                : "") +
+        "      </CellData>\n"
+        "    </Piece>\n"
+        "  </UnstructuredGrid>\n"
+        "  <AppendedData encoding=\"raw\">\n   _";
+    return xml;
+}
+
+}  // namespace detail
+
+namespace {
 
 void
 writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
@@ -389,59 +455,14 @@ writeVtu(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
         std::vector{piece(mesh.hexCase), piece(mesh.tetCase), piece(mesh.pyramidCase)},
         options.compress);
     if (labelled) arrays.emplace_back(mesh.elementLabel, options.compress);
-    std::vector<std::string> at;
-    std::uint64_t offset = 0;
-    for (const auto& a : arrays) {
-        at.push_back(std::to_string(offset));
-        offset += a.size();
-    }
-    const std::string &pointsAt = at[0], &connectivityAt = at[1], &offsetsAt = at[2],
-                      &typesAt = at[3], &kindsAt = at[4], &casesAt = at[5];
-    const std::string labelsAt = labelled ? at[6] : std::string();
-    std::string xml = "<?xml version=\"1.0\"?>\n<!--";
-    for (const auto& line : options.heading) xml += " " + xmlEscape(line) + " |";
-    xml += " -->\n";
-    xml += std::string("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-                       "byte_order=\"LittleEndian\" header_type=\"UInt64\"") +
-        (options.compress ? " compressor=\"vtkZLibDataCompressor\"" : "") +
-        ">\n"
-        "  <UnstructuredGrid>\n"
-        "    <Piece NumberOfPoints=\"" +
-        std::to_string(mesh.nodeCount()) + "\" NumberOfCells=\"" + std::to_string(cells) +
-        "\">\n"
-        "      <Points>\n"
-        "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" "
-        "offset=\"" +
-        pointsAt +
-        "\"/>\n"
-        "      </Points>\n"
-        "      <Cells>\n"
-        "        <DataArray type=\"UInt32\" Name=\"connectivity\" format=\"appended\" offset=\"" +
-        connectivityAt +
-        "\"/>\n"
-        "        <DataArray type=\"" +
-        (offsets32 ? "UInt32" : "Int64") + "\" Name=\"offsets\" format=\"appended\" offset=\"" +
-        offsetsAt +
-        "\"/>\n"
-        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" +
-        typesAt +
-        "\"/>\n"
-        "      </Cells>\n"
-        "      <CellData Scalars=\"kind\">\n"
-        "        <DataArray type=\"UInt8\" Name=\"kind\" format=\"appended\" offset=\"" +
-        kindsAt +
-        "\"/>\n"
-        "        <DataArray type=\"UInt8\" Name=\"case\" format=\"appended\" offset=\"" +
-        casesAt + "\"/>\n" +
-        (labelled
-                ? "        <DataArray type=\"Int32\" Name=\"label\" format=\"appended\" offset=\"" +
-                    labelsAt + "\"/>\n"
-                : "") +
-        "      </CellData>\n"
-        "    </Piece>\n"
-        "  </UnstructuredGrid>\n"
-        "  <AppendedData encoding=\"raw\">\n   _";
-    out.put(xml);
+    detail::VtuLayout layout;
+    layout.points = mesh.nodeCount();
+    layout.cells = cells;
+    layout.offsets32 = offsets32;
+    layout.compressed = options.compress;
+    layout.labelled = labelled;
+    for (const auto& a : arrays) layout.arrayBytes.push_back(a.size());
+    out.put(detail::vtuXml(layout, options));
     for (const auto& a : arrays) a.write(out);
     out.put("\n  </AppendedData>\n</VTKFile>\n");
 }
@@ -501,15 +522,32 @@ isMeshFileExtension(const std::string& path)
     return false;
 }
 
+namespace detail {
+
 void
-writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options)
+writeMeshFile(const std::string& path, std::uint64_t nodes, std::uint64_t elements,
+    const MeshFileOptions& options, const std::function<void(TextOutput&)>& write)
 {
     if (!isMeshFileExtension(path)) {
         throw UsageError(path + ": unknown mesh format (" + kMeshFormatsHint + ")");
     }
-    requireIdsWithin(mesh.nodeCount(), mesh.elementCount(), outputIdLimit(path, options.dialect));
+    requireIdsWithin(nodes, elements, outputIdLimit(path, options.dialect));
     AtomicFile file(path);
     TextOutput out(file.temporaryPath(), path);
+    write(out);
+    out.close();
+    if (options.lateText) putLateText(file.temporaryPath(), path, options);
+    file.commit();
+}
+
+}  // namespace detail
+
+namespace {
+
+void
+writeFormat(TextOutput& out, const std::string& path, const VolumeMesh& mesh,
+    const MeshFileOptions& options)
+{
     if (endsWith(path, ".inp")) {
         writeInp(out, mesh, options);
     } else if (endsWith(path, ".vtu")) {
@@ -521,9 +559,15 @@ writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions
     } else {
         detail::writePly(out, mesh, options);
     }
-    out.close();
-    if (options.lateText) putLateText(file.temporaryPath(), path, options);
-    file.commit();
+}
+
+}  // namespace
+
+void
+writeMesh(const std::string& path, const VolumeMesh& mesh, const MeshFileOptions& options)
+{
+    detail::writeMeshFile(path, mesh.nodeCount(), mesh.elementCount(), options,
+        [&](TextOutput& out) { writeFormat(out, path, mesh, options); });
 }
 
 InpDialect

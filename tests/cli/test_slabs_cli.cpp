@@ -1,5 +1,6 @@
 // `vdbmesh mesh --slabs N` end to end: the files of 1, 2 and 7 slabs are those of the whole
-// run, byte for byte, and so are their reports' quality summaries (the slabs measure it), on the shared L3 CT (every mode, order 2, a label map, a deck with
+// run, byte for byte, and so are their reports' counts, FE sets and quality summaries (from the
+// slabs' parts, never the whole mesh, where nothing needs it whole), on the shared L3 CT (every mode, order 2, a label map, a deck with
 // plates) and on a spine phantom in every mesh format; the report says how it was cut; what
 // slabs cannot do yet is refused.
 #include "support/mesh_files.h"
@@ -19,7 +20,7 @@ namespace vdbmesh::test {
 namespace {
 
 // Meshes `input` with `options` whole and in each of `counts` slabs to `extension`'s format
-// and expects the same bytes and the same quality in the report.
+// and expects the same bytes, and the same counts, FE sets and quality in the report.
 void
 expectSameBytesInSlabs(const TempDir& dir, const std::string& input, const std::string& options,
     const std::string& extension, const std::vector<int>& counts = {1, 2, 7})
@@ -31,17 +32,20 @@ expectSameBytesInSlabs(const TempDir& dir, const std::string& input, const std::
             dir.path().string());
         EXPECT_EQ(r.exitCode, 0) << options << " --slabs " << slabs << ": " << r.err;
         if (r.exitCode != 0) return std::pair<std::string, std::string>("failed", "failed");
-        std::ifstream report(dir.file("r.json"));
-        return std::pair(readBytes(dir.file(out)), nlohmann::json::parse(report)["quality"].dump());
+        std::ifstream in(dir.file("r.json"));
+        const auto report = nlohmann::json::parse(in);
+        return std::pair(readBytes(dir.file(out)),
+            nlohmann::json{report["counts"], report["fe"], report["quality"]}.dump());
     };
     const auto whole = meshed(0);
-    ASSERT_NE(whole.second, "null") << options << ": a report with the quality summary";
+    ASSERT_EQ(whole.second.find("null"), std::string::npos)
+        << options << ": a report with the counts, the FE sets and the quality summary";
     for (int slabs : counts) {
         const auto sliced = meshed(slabs);
         EXPECT_TRUE(sliced.first == whole.first)
             << options << " " << extension << ": " << slabs << " slabs";
         EXPECT_EQ(sliced.second, whole.second)
-            << options << " " << extension << ": " << slabs << " slabs' quality";
+            << options << " " << extension << ": " << slabs << " slabs' report";
     }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "vdbmesh/fe/fe_model.h"
+#include "vdbmesh/mesh/mesh_blocks.h"
 #include "vdbmesh/mesh/volume_mesh.h"
 #include "vdbmesh/vdbmesh.h"
 
@@ -24,9 +25,10 @@ struct FeSetsParams
 /// element, made of edge nodes only: transition faces are not boundary) of `model`.
 void computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params, FeModel& model);
 
-/// @brief computeFeSets with the boundary faces known (boundaryFaces(mesh), as the slabs of
-/// mesh_in_slabs.h give them).
-void computeFeSets(const VolumeMesh& mesh, const FeSetsParams& params,
+/// @brief computeFeSets of a mesh read a block at a time (its nodes twice, its hexes and tets
+/// once), with its boundary faces known (boundaryFaces, as the slabs of mesh_in_slabs.h give
+/// them): the same sets.
+void computeFeSets(const MeshBlocks& mesh, const FeSetsParams& params,
     std::vector<ElementFace> boundary, FeModel& model);
 
 }  // namespace vdbmesh

@@ -2,6 +2,7 @@
 /// @brief Connected components of a mesh (elements joined through shared nodes).
 #pragma once
 
+#include "vdbmesh/mesh/mesh_blocks.h"
 #include "vdbmesh/mesh/volume_mesh.h"
 
 #include <cstdint>
@@ -12,5 +13,9 @@ namespace vdbmesh {
 /// @brief Number of connected components, and their element counts, largest first.
 /// O(elements) with a union-find over node ids; deterministic.
 std::vector<std::uint64_t> componentSizes(const VolumeMesh& mesh);
+
+/// @brief componentSizes of a mesh read a block at a time (every block joined, then every
+/// block counted): the same sizes.
+std::vector<std::uint64_t> componentSizes(const MeshBlocks& mesh);
 
 }  // namespace vdbmesh

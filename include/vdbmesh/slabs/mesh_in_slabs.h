@@ -6,9 +6,9 @@
 /// slab is meshed with ghost layers on both sides (ghostCells in src/slabs/slab_plan.h: 32
 /// cells for the default 3 passes), numbered on its own, split and relaxed; then its owned
 /// nodes and elements, renumbered to the unsliced ids (slab-major, docs/design.md §4), go
-/// into a scratch file and the slab's arrays are freed; the mesh is read back from it after
-/// the last slab. The mesher's and the improvement's memory is then that of one slab and its
-/// ghosts; the stages after them still take the whole mesh.
+/// into a scratch file and the slab's arrays are freed: meshInSlabs reads the mesh back after
+/// the last slab, meshSlabs leaves it there for the stages after it to read a part at a time.
+/// The mesher's and the improvement's memory is then that of one slab and its ghosts.
 #pragma once
 
 #include "vdbmesh/fe/fe_model.h"
@@ -45,9 +45,9 @@ struct SlabParts;
 
 struct SlabbedMesh
 {
-    /// The whole mesh; from meshSlabs, only its group sizes and counts until assembleSlabs.
+    /// The whole mesh; from meshSlabs, only its group sizes and transition faces.
     VolumeMesh mesh;
-    /// The parts assembleSlabs reads (null once read).
+    /// From meshSlabs: the mesh's arrays.
     std::shared_ptr<SlabParts> parts;
     ImproveReport improved;
     /// measureMeshQuality(mesh) where SlabSummaries::quality asked for it.
@@ -75,14 +75,11 @@ SlabbedMesh meshInSlabs(const Scan& scan, const MeshParams& params, const Improv
     int slabs, const std::string& spillDirectory = {}, int ghostLayers = -1,
     const SlabSummaries& summaries = {});
 
-/// @brief meshInSlabs but for the mesh's arrays, which wait in the parts for assembleSlabs:
-/// the caller frees what it no longer needs (the scan) first.
+/// @brief meshInSlabs but for the mesh's arrays, which wait in the parts (read a part at a
+/// time, or assembled: slab_parts.h), so that the caller frees the scan first or never holds
+/// the whole mesh.
 SlabbedMesh meshSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& improve,
     int slabs, const std::string& spillDirectory = {}, int ghostLayers = -1,
     const SlabSummaries& summaries = {});
-
-/// @brief Reads the parts of meshSlabs into slabbed.mesh and frees them (and their file).
-/// @throw OutputError when the scratch file cannot be read back.
-void assembleSlabs(SlabbedMesh& slabbed);
 
 }  // namespace vdbmesh

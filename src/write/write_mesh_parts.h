@@ -1,0 +1,29 @@
+// Writing a mesh that waits in the slabs' parts (slab_parts.h), a part at a time: a raw .vtu,
+// the same bytes as writeMesh of the assembled mesh. And the frame both writers share.
+#pragma once
+
+#include "slabs/slab_parts.h"
+#include "util/text_output.h"
+
+#include "vdbmesh/write/write_mesh.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace vdbmesh::detail {
+
+/// @brief The frame of writeMesh: the format known, the ids within its limit, `write` into a
+/// temporary file, the late text put in, the file renamed into place.
+void writeMeshFile(const std::string& path, std::uint64_t nodes, std::uint64_t elements,
+    const MeshFileOptions& options, const std::function<void(TextOutput&)>& write);
+
+/// @brief True when writeMeshParts writes `path` with `options` (a .vtu without --compress:
+/// zlib blocks would run across the parts).
+bool writesFromParts(const std::string& path, const MeshFileOptions& options);
+
+/// @brief writeMesh of parts.assemble(), holding one part at a time.
+/// @throw std::logic_error where !writesFromParts.
+void writeMeshParts(const std::string& path, const SlabParts& parts, const MeshFileOptions& options);
+
+}  // namespace vdbmesh::detail
