@@ -27,7 +27,7 @@ printf '%-20s %6s %9s %9s %11s %7s  %s\n' input slabs wall_s peak_mb peak/whole 
 for entry in "${inputs[@]}"; do
     input=${entry%%:*} iso=${entry##*:}
     whole_peak="" whole_wall=""
-    for slabs in 0 2 4 8; do
+    for slabs in 0 1 2 4 7 8; do
         out="$work/out$slabs.vtu"
         start=$(date +%s.%N)
         $cli mesh "$work/$input" --iso "$iso" --threads 2 --slabs "$slabs" -q -o "$out" \
