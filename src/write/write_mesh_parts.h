@@ -24,6 +24,7 @@ bool writesFromParts(const std::string& path, const MeshFileOptions& options);
 
 /// @brief writeMesh of parts.assemble(), holding one part at a time.
 /// @throw std::logic_error where !writesFromParts.
-void writeMeshParts(const std::string& path, const SlabParts& parts, const MeshFileOptions& options);
+void writeMeshParts(
+    const std::string& path, const SlabParts& parts, const MeshFileOptions& options);
 
 }  // namespace vdbmesh::detail

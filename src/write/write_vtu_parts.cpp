@@ -37,7 +37,8 @@ void
 forEachCellBlock(const std::uint64_t (&counts)[3], Fn&& fn)
 {
     for (int k = 0; k < 3; ++k) {
-        for (std::uint64_t e = 0; e < counts[k]; e += kBlock) fn(k, e, std::min(kBlock, counts[k] - e));
+        for (std::uint64_t e = 0; e < counts[k]; e += kBlock)
+            fn(k, e, std::min(kBlock, counts[k] - e));
     }
 }
 
@@ -66,8 +67,7 @@ writesFromParts(const std::string& path, const MeshFileOptions& options)
 void
 writeMeshParts(const std::string& path, const SlabParts& parts, const MeshFileOptions& options)
 {
-    if (!writesFromParts(path, options))
-        throw std::logic_error("writeMeshParts: a raw .vtu only");
+    if (!writesFromParts(path, options)) throw std::logic_error("writeMeshParts: a raw .vtu only");
     const ElementCounts e = parts.elementCounts();
     const std::uint64_t counts[3] = {e.hexes, e.tets, e.pyramids};
     const std::uint64_t cells = e.hexes + e.tets + e.pyramids,
@@ -83,11 +83,12 @@ writeMeshParts(const std::string& path, const SlabParts& parts, const MeshFileOp
         out.put(vtuXml(layout, options));
 
         putByteCount(out, arrays[0]);
-        parts.forEachNodes([&](std::uint64_t, const std::vector<double>& xyz) { putValues(out, xyz); });
+        parts.forEachNodes(
+            [&](std::uint64_t, const std::vector<double>& xyz) { putValues(out, xyz); });
         putByteCount(out, arrays[1]);
         for (int k = 0; k < 3; ++k) {
-            parts.forEachElements(
-                k, [&](std::uint64_t, const std::vector<std::uint32_t>& ids) { putValues(out, ids); });
+            parts.forEachElements(k,
+                [&](std::uint64_t, const std::vector<std::uint32_t>& ids) { putValues(out, ids); });
         }
         putByteCount(out, arrays[2]);
         if (layout.offsets32)
@@ -95,7 +96,7 @@ writeMeshParts(const std::string& path, const SlabParts& parts, const MeshFileOp
         else
             putOffsets<std::int64_t>(out, counts);
         std::vector<std::uint8_t> block;
-        const auto putPerCell = [&](const std::uint8_t (&perKind)[3]) {
+        const auto putPerCell = [&](const std::uint8_t(&perKind)[3]) {
             forEachCellBlock(counts, [&](int k, std::uint64_t, std::uint64_t n) {
                 block.assign(n, perKind[k]);
                 putValues(out, block);
