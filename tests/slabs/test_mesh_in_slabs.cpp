@@ -92,8 +92,9 @@ TEST(MeshInSlabs, SameMeshAndCountsAsWholeForAnySlabCount)
             const VolumeMesh expected = meshAndImprove(c.scan, params, improve, &whole);
             ASSERT_GT(whole.relax.moves, 0u) << c.name << ": a case the relaxation acts on";
             const MeshQuality quality = measureMeshQuality(expected);
-            if (mode == ElementMode::HEX_TET)
+            if (mode == ElementMode::HEX_TET) {
                 ASSERT_GT(quality.transitionFaces, 0u) << c.name << ": faces the census must see";
+            }
             const std::vector<ElementFace> boundary = boundaryFaces(expected);
             SlabSummaries summaries;
             summaries.quality = true;
@@ -238,12 +239,16 @@ TEST(SlabPlan, CoversEveryLayerOnceWithAboutEvenShares)
         const auto slabs = detail::planSlabs(layers, count);
         ASSERT_FALSE(slabs.empty());
         EXPECT_LE(int(slabs.size()), std::min(count, 40)) << count;
-        if (count <= 7) EXPECT_EQ(int(slabs.size()), count);
+        if (count <= 7) {
+            EXPECT_EQ(int(slabs.size()), count);
+        }
         EXPECT_EQ(slabs.front().zBegin, layers.front().z);
         EXPECT_EQ(slabs.back().zEnd, layers.back().z + 8);
         for (std::size_t s = 0; s < slabs.size(); ++s) {
             EXPECT_LT(slabs[s].zBegin, slabs[s].zEnd) << count;
-            if (s > 0) EXPECT_EQ(slabs[s].zBegin, slabs[s - 1].zEnd) << count;
+            if (s > 0) {
+                EXPECT_EQ(slabs[s].zBegin, slabs[s - 1].zEnd) << count;
+            }
             std::uint64_t held = 0;
             for (const auto& l : layers)
                 held += l.z >= slabs[s].zBegin && l.z < slabs[s].zEnd ? l.elements : 0;
