@@ -111,12 +111,15 @@ public:
     VolumeMeshView(const VolumeMesh& mesh, const ElementCounts& begin, const ElementCounts& end,
         bool quadratic)
         : mMesh(mesh), mBegin(begin), mHexes(end.hexes - begin.hexes), mTets(end.tets - begin.tets),
-          mSize(mHexes + mTets + end.pyramids - begin.pyramids), mNames{
-                                                                     quadratic ? "C3D20R" : "C3D8",
-                                                                     quadratic ? "C3D10" : "C3D4",
-                                                                     quadratic ? "C3D20R (pyramid)"
-                                                                               : "C3D5"}
+          mSize(mHexes + mTets + end.pyramids - begin.pyramids), mNames(kindNames(quadratic))
     {}
+
+    /// The types of hexes, tets and pyramids as a mesh of that order is written.
+    static std::vector<std::string> kindNames(bool quadratic)
+    {
+        return {quadratic ? "C3D20R" : "C3D8", quadratic ? "C3D10" : "C3D4",
+            quadratic ? "C3D20R (pyramid)" : "C3D5"};
+    }
 
     std::size_t size() const { return mSize; }
     ElementShape shape(std::size_t e) const
@@ -634,8 +637,7 @@ measureMeshQuality(const VolumeMesh& mesh, const QualityCriteria& criteria)
 QualityTally::QualityTally(bool quadratic, const QualityCriteria& criteria)
     : mQuadratic(quadratic), mCriteria(criteria)
 {
-    const VolumeMesh none;
-    mTypes = startTypes(VolumeMeshView(none, {}, {}, quadratic).typeNames());
+    mTypes = startTypes(VolumeMeshView::kindNames(quadratic));
     mSums.resize(mTypes.size());
 }
 

@@ -69,12 +69,11 @@ ownedNodes(const SlabMesh& s)
 
 // The boundary faces of a slab's owned elements (its mesh's, in which every owned element's
 // neighbours are as in the whole mesh), appended to `hexFaces` and `tetFaces` with the whole
-// mesh's hex and tet indices: `at` is where the slab's owned elements start there.
+// mesh's hex and tet indices: [first, last) are the owned ones, `at` where they start there.
 void
-addBoundaryFaces(const SlabMesh& s, const ElementCounts& at, std::vector<ElementFace>& hexFaces,
-    std::vector<ElementFace>& tetFaces)
+addBoundaryFaces(const SlabMesh& s, const ElementCounts& first, const ElementCounts& last,
+    const ElementCounts& at, std::vector<ElementFace>& hexFaces, std::vector<ElementFace>& tetFaces)
 {
-    const auto [first, last] = ownedElements(s);
     const std::uint64_t hexes = s.mesh.hexCount();
     for (const ElementFace& f : boundaryFaces(s.mesh)) {
         if (f.element < hexes) {
@@ -284,20 +283,17 @@ meshSlabs(const Scan& scan, const MeshParams& params, const ImproveParams& impro
         params.progress.checkCancel();
         SlabMesh s = detail::meshSlab(scan, params, *cellMask, cases, slab, ghost);
         detail::improveSlab(s.mesh, scan.geometry, params.mode, improve, params.progress, s.scope);
+        const auto [first, last] = ownedElements(s);
         if (quality) {
             params.progress.start(Stage::QUALITY);
-            const auto [first, last] = ownedElements(s);
             quality->add(s.mesh, first, last, ownedNodes(s));
         }
         if (summaries.boundaryFaces) {
             params.progress.start(Stage::FE_MODEL);
-            addBoundaryFaces(s, owned, hexFaces, tetFaces);
+            addBoundaryFaces(s, first, last, owned, hexFaces, tetFaces);
         }
-        {
-            const auto [first, last] = ownedElements(s);
-            owned.hexes += last.hexes - first.hexes;
-            owned.tets += last.tets - first.tets;
-        }
+        owned.hexes += last.hexes - first.hexes;
+        owned.tets += last.tets - first.tets;
         parts.push_back(spillOwned(s, spill, whole, at));
         result.improved.relax.splitHexes += s.scope.splitHexes;
         transitionChange += s.scope.transitionChange;

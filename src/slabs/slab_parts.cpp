@@ -18,8 +18,7 @@ SlabParts::elementCounts() const
 }
 
 void
-SlabParts::forEachNodes(
-    const std::function<void(std::uint64_t, const std::vector<double>&)>& fn) const
+SlabParts::forEachNodes(const MeshBlocks::Nodes& fn) const
 {
     std::vector<double> xyz;
     std::uint64_t first = 0;
@@ -34,8 +33,7 @@ SlabParts::forEachNodes(
 }
 
 void
-SlabParts::forEachElements(
-    int kind, const std::function<void(std::uint64_t, const std::vector<std::uint32_t>&)>& fn) const
+SlabParts::forEachElements(int kind, const MeshBlocks::Elements& fn) const
 {
     std::vector<std::uint32_t> ids;
     std::uint64_t first = 0;

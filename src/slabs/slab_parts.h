@@ -45,12 +45,10 @@ struct SlabParts
     ElementCounts elementCounts() const;
 
     /// @brief fn(first node id, x y z of the nodes from it) for every part's group in id order.
-    void forEachNodes(
-        const std::function<void(std::uint64_t, const std::vector<double>&)>& fn) const;
+    void forEachNodes(const MeshBlocks::Nodes& fn) const;
     /// @brief fn(first element of the kind, node ids of the elements from it) for every part's
     /// elements of `kind` (0 hexes, 1 tets, 2 pyramids) in order.
-    void forEachElements(int kind,
-        const std::function<void(std::uint64_t, const std::vector<std::uint32_t>&)>& fn) const;
+    void forEachElements(int kind, const MeshBlocks::Elements& fn) const;
     /// @brief fn(cases of the elements) for every part's elements of `kind` in order.
     void forEachCases(
         int kind, const std::function<void(const std::vector<std::uint8_t>&)>& fn) const;
