@@ -146,11 +146,14 @@ add_library(vdbmesh_core STATIC
   src/quality/element_quality.cpp
   src/quality/mesh_quality.cpp
   src/quality/sdf_sweep.cpp
+  src/write/inp_mesh_lines.cpp
   src/write/vdb_file.cpp
   src/write/vtu_compression.cpp
   src/write/write_fe_model.cpp
   src/write/write_gmsh.cpp
+  src/write/write_inp_parts.cpp
   src/write/write_mesh.cpp
+  src/write/write_mesh_parts.cpp
   src/write/write_vtu_parts.cpp
   src/write/write_results.cpp
   src/write/write_surface.cpp

@@ -27,6 +27,11 @@ putIdList(TextOutput& out, const Ids& ids, Id toZeroBased)
     if (onLine) out.put('\n');
 }
 
+/// @brief The model's sets, surfaces, materials and sections: all of it but the load step,
+/// which alone needs the mesh's nodes.
+void writeFeSets(TextOutput& out, const FeModel& model);
+
+/// @brief writeFeSets and the load step.
 void writeFeModel(
     TextOutput& out, const VolumeMesh& mesh, const FeModel& model, InpDialect dialect);
 

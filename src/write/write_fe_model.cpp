@@ -208,7 +208,7 @@ writeNodeTorsion(TextOutput& out, const VolumeMesh& mesh, const FeModel& model)
 }  // namespace
 
 void
-writeFeModel(TextOutput& out, const VolumeMesh& mesh, const FeModel& model, InpDialect dialect)
+writeFeSets(TextOutput& out, const FeModel& model)
 {
     if (!model.inferiorNodes.empty()) {
         out.put("*NSET, NSET=INFERIOR\n");
@@ -245,6 +245,12 @@ writeFeModel(TextOutput& out, const VolumeMesh& mesh, const FeModel& model, InpD
         out.putDouble(mat.poissonRatio);
         out.put("\n*SOLID SECTION, ELSET=" + mat.name + "_ELEMENTS, MATERIAL=" + mat.name + "\n");
     }
+}
+
+void
+writeFeModel(TextOutput& out, const VolumeMesh& mesh, const FeModel& model, InpDialect dialect)
+{
+    writeFeSets(out, model);
     if (model.loadCase == LoadCase::NONE) return;
     const bool ccx = dialect == InpDialect::CALCULIX;
     if (model.plates) {

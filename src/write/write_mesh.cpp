@@ -13,6 +13,7 @@
 #include "util/path_suffix.h"
 #include "util/text_output.h"
 #include "write/exchange_writers.h"
+#include "write/inp_mesh_lines.h"
 #include "write/inp_model_writer.h"
 #include "write/vtu_compression.h"
 #include "write/vtu_layout.h"
@@ -38,65 +39,40 @@ using detail::TextOutput;
 
 // ---- ABAQUS / CalculiX ----------------------------------------------------------------------
 
-// Element e's node list as written (0-based), linear or quadratic.
-using NodeList = std::vector<std::uint32_t>;
-
-// One *ELEMENT block; at most 16 entries a data line (ABAQUS's limit), so a C3D20 continues
-// on a second line. Formatted in parallel (nodesOf must be safe to call concurrently).
-template<typename NodesOf>
-void
-putElements(TextOutput& out, const char* type, const char* elset, std::uint64_t count,
-    std::uint64_t& nextId, NodesOf nodesOf)
-{
-    if (count == 0) return;
-    out.put(std::string("*ELEMENT, TYPE=") + type + ", ELSET=" + elset + "\n");
-    const std::uint64_t firstId = nextId;
-    out.putInParallel(count, [&](detail::TextChunk& text, std::uint64_t begin, std::uint64_t end) {
-        NodeList nodes;
-        for (std::uint64_t e = begin; e < end; ++e) {
-            nodesOf(e, nodes);
-            text.putUnsigned(firstId + e);
-            for (std::size_t i = 0; i < nodes.size(); ++i) {
-                text.put(i == 15 ? ",\n" : ", ", 2);
-                text.putUnsigned(std::uint64_t(nodes[i]) + 1);
-            }
-            text.put('\n');
-        }
-    });
-    nextId += count;
-}
-
-// Linear: C3D8, C3D4, C3D5 (CalculiX: a C3D8 with its top face collapsed onto the apex).
-// Quadratic: C3D20R, C3D10, and the pyramid as a C3D20R collapsed the same way, whose top
-// edges' mid-nodes are the apex too.
+// Every element: linear ones a block at a time (inp_mesh_lines.h); quadratic ones with their
+// mid-edge nodes after the corners, the pyramid's collapsed top face's edges' mid-nodes being
+// its apex too.
 void
 putAllElements(TextOutput& out, const VolumeMesh& mesh, bool calculix)
 {
-    std::uint64_t id = 1;
-    const bool q = mesh.quadratic();
-    putElements(
-        out, q ? "C3D20R" : "C3D8", "HEX", mesh.hexCount(), id, [&](std::uint64_t e, NodeList& n) {
-            n.assign(&mesh.hexes[8 * e], &mesh.hexes[8 * e] + 8);
-            if (q) n.insert(n.end(), &mesh.hexMidEdges[12 * e], &mesh.hexMidEdges[12 * e] + 12);
-        });
-    putElements(
-        out, q ? "C3D10" : "C3D4", "TET", mesh.tetCount(), id, [&](std::uint64_t e, NodeList& n) {
-            n.assign(&mesh.tets[4 * e], &mesh.tets[4 * e] + 4);
-            if (q) n.insert(n.end(), &mesh.tetMidEdges[6 * e], &mesh.tetMidEdges[6 * e] + 6);
-        });
-    const char* pyramidType = q ? "C3D20R" : calculix ? "C3D8" : "C3D5";
-    putElements(
-        out, pyramidType, "PYR", mesh.pyramidCount(), id, [&](std::uint64_t e, NodeList& n) {
-            const std::uint32_t* p = &mesh.pyramids[5 * e];
-            n.assign(p, p + 5);
-            if (!q && !calculix) return;
-            n.insert(n.end(), {p[4], p[4], p[4]});
-            if (!q) return;
-            const std::uint32_t* m = &mesh.pyramidMidEdges[8 * e];
-            n.insert(n.end(), m, m + 4);                  // base edges
-            n.insert(n.end(), {p[4], p[4], p[4], p[4]});  // the collapsed top face's edges
-            n.insert(n.end(), m + 4, m + 8);              // edges to the apex
-        });
+    if (!mesh.quadratic()) {
+        detail::putLinearInpElements(out, wholeMeshBlocks(mesh), calculix);
+        return;
+    }
+    using detail::InpNodeList;
+    std::uint64_t firstId = 1;
+    const auto putKind = [&](int kind, std::uint64_t count, auto nodesOf) {
+        if (count == 0) return;
+        detail::putInpElementHeader(out, kind, true, calculix);
+        detail::putInpElementLines(out, firstId, count, nodesOf);
+        firstId += count;
+    };
+    putKind(0, mesh.hexCount(), [&](std::uint64_t e, InpNodeList& n) {
+        n.assign(&mesh.hexes[8 * e], &mesh.hexes[8 * e] + 8);
+        n.insert(n.end(), &mesh.hexMidEdges[12 * e], &mesh.hexMidEdges[12 * e] + 12);
+    });
+    putKind(1, mesh.tetCount(), [&](std::uint64_t e, InpNodeList& n) {
+        n.assign(&mesh.tets[4 * e], &mesh.tets[4 * e] + 4);
+        n.insert(n.end(), &mesh.tetMidEdges[6 * e], &mesh.tetMidEdges[6 * e] + 6);
+    });
+    putKind(2, mesh.pyramidCount(), [&](std::uint64_t e, InpNodeList& n) {
+        const std::uint32_t* p = &mesh.pyramids[5 * e];
+        detail::linearInpNodes(2, p, true, n);  // the apex three times more, as C3D20R's corners
+        const std::uint32_t* m = &mesh.pyramidMidEdges[8 * e];
+        n.insert(n.end(), m, m + 4);                  // base edges
+        n.insert(n.end(), {p[4], p[4], p[4], p[4]});  // the collapsed top face's edges
+        n.insert(n.end(), m + 4, m + 8);              // edges to the apex
+    });
 }
 
 // Quadratic hex-tet meshes: on a transition face the two tets' diagonal has a mid-edge node the
@@ -160,12 +136,7 @@ putSurfaceSet(TextOutput& out, const VolumeMesh& mesh, const FeModel* model)
 {
     if (!mesh.edgeNodes) return;
     if (!mesh.quadratic() || !model) {
-        // Every edge node lies on the marching-cubes boundary; they are numbered contiguously.
-        out.put("*NSET, NSET=SURFACE, GENERATE\n");
-        out.putUnsigned(mesh.cornerNodes + 1);
-        out.put(", ", 2);
-        out.putUnsigned(mesh.cornerNodes + mesh.edgeNodes);
-        out.put(", 1\n");
+        detail::putSurfaceNodeRange(out, mesh.cornerNodes, mesh.edgeNodes);
         return;
     }
     std::vector<std::uint32_t> nodes;
@@ -186,28 +157,10 @@ putSurfaceSet(TextOutput& out, const VolumeMesh& mesh, const FeModel* model)
 void
 writeInp(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
 {
-    out.put("*HEADING\n");
-    for (const auto& line : options.heading) out.put(line + "\n");
-    out.put("*NODE, NSET=NALL\n");
-    out.putInParallel(
-        mesh.nodeCount(), [&](detail::TextChunk& text, std::uint64_t begin, std::uint64_t end) {
-            for (std::uint64_t n = begin; n < end; ++n) {
-                text.putUnsigned(n + 1);
-                for (int a = 0; a < 3; ++a) {
-                    text.put(", ", 2);
-                    text.putDouble(mesh.nodes[3 * n + a]);
-                }
-                text.put('\n');
-            }
-        });
+    detail::putInpHeading(out, options);
+    detail::putInpNodes(out, wholeMeshBlocks(mesh));
     putAllElements(out, mesh, options.dialect == InpDialect::CALCULIX);
-    out.put("*ELSET, ELSET=ALL\n");
-    std::string sets;
-    for (auto [name, count] : {std::pair{"HEX", mesh.hexCount()}, {"TET", mesh.tetCount()},
-             {"PYR", mesh.pyramidCount()}}) {
-        if (count) sets += std::string(sets.empty() ? "" : ", ") + name;
-    }
-    out.put(sets + "\n");
+    detail::putAllElementSet(out, {mesh.hexCount(), mesh.tetCount(), mesh.pyramidCount()});
     // One element set per label, ascending, 16 ids a line (ABAQUS's limit for data lines).
     if (!mesh.elementLabel.empty()) {
         std::vector<std::int32_t> labels = mesh.elementLabel;

@@ -1,5 +1,6 @@
-// Writing a mesh that waits in the slabs' parts (slab_parts.h), a part at a time: a raw .vtu,
-// the same bytes as writeMesh of the assembled mesh. And the frame both writers share.
+// Writing a mesh that waits in the slabs' parts (slab_parts.h), a part at a time: a raw .vtu or
+// a linear .inp without a load step, the same bytes as writeMesh of the assembled mesh. And the
+// frame these writers and writeMesh share.
 #pragma once
 
 #include "slabs/slab_parts.h"
@@ -18,13 +19,18 @@ namespace vdbmesh::detail {
 void writeMeshFile(const std::string& path, std::uint64_t nodes, std::uint64_t elements,
     const MeshFileOptions& options, const std::function<void(TextOutput&)>& write);
 
-/// @brief True when writeMeshParts writes `path` with `options` (a .vtu without --compress:
-/// zlib blocks would run across the parts).
+/// @brief True when writeMeshParts writes `path` with `options`: a .vtu without --compress
+/// (zlib blocks would run across the parts), an .inp whose model (if any) has no load step
+/// (the torsion's moves need the nodes' positions). The parts are linear and unlabelled.
 bool writesFromParts(const std::string& path, const MeshFileOptions& options);
 
 /// @brief writeMesh of parts.assemble(), holding one part at a time.
 /// @throw std::logic_error where !writesFromParts.
 void writeMeshParts(
     const std::string& path, const SlabParts& parts, const MeshFileOptions& options);
+
+/// @brief The formats' writers that writeMeshParts picks from.
+void writeVtuParts(const std::string& path, const SlabParts& parts, const MeshFileOptions& options);
+void writeInpParts(const std::string& path, const SlabParts& parts, const MeshFileOptions& options);
 
 }  // namespace vdbmesh::detail

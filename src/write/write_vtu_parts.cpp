@@ -3,12 +3,10 @@
 // the offsets, types and kinds made a block at a time.
 #include "write/write_mesh_parts.h"
 
-#include "util/path_suffix.h"
 #include "write/vtu_layout.h"
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
 namespace vdbmesh::detail {
@@ -58,16 +56,9 @@ putOffsets(TextOutput& out, const std::uint64_t (&counts)[3])
 
 }  // namespace
 
-bool
-writesFromParts(const std::string& path, const MeshFileOptions& options)
-{
-    return endsWith(path, ".vtu") && !options.compress;
-}
-
 void
-writeMeshParts(const std::string& path, const SlabParts& parts, const MeshFileOptions& options)
+writeVtuParts(const std::string& path, const SlabParts& parts, const MeshFileOptions& options)
 {
-    if (!writesFromParts(path, options)) throw std::logic_error("writeMeshParts: a raw .vtu only");
     const ElementCounts e = parts.elementCounts();
     const std::uint64_t counts[3] = {e.hexes, e.tets, e.pyramids};
     const std::uint64_t cells = e.hexes + e.tets + e.pyramids,
