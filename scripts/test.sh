@@ -122,10 +122,14 @@ else
             # slab code runs under the sanitizers in the other MeshInSlabs cases) and the ghost
             # bound's check (MeshInSlabs.ADifference*: the improvement twice, no slab code). So
             # is the memory estimate's check: it measures the allocator's peaks, and ASan's
-            # shadow is not them.
+            # shadow is not them. And so are the mesher's and the relaxation's thread-count
+            # comparisons (the same passes again at 1..8 threads, 50 s here; the tsan phase runs
+            # them for races, the normal one for bytes) and the batch's shard and kill-rerun
+            # cases (batches of whole runs, 48 s here; its loop and records run here in the
+            # other Batch cases).
             VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 \
                 run_ctest asan build-asan "$start" \
-                -E 'CylinderTorsion.*order2|OptionContract|SlabsCli|MeshInSlabs.(SameMesh|ADifference)|Profile.MemoryEstimate'
+                -E 'CylinderTorsion.*order2|OptionContract|SlabsCli|MeshInSlabs.(SameMesh|ADifference)|Profile.MemoryEstimate|(MeshScan|NodeRelax).OutputIsByteIdenticalForAnyThreadCount|Batch.(ShardsTogether|AKilledBatchRerun)'
         else
             record asan 0 1 "$start"
         fi

@@ -175,3 +175,5 @@ set("vdbmesh_cost_normal_MeshRecords.FromReportRerunsTheJobByteForByte" 2)
 set("vdbmesh_cost_asan_Batch.ARerunRedoesChangedJobsAndSkipsTheSame" 21)
 set("vdbmesh_cost_asan_MeshRecords.FromReportRerunsTheJobByteForByte" 8)
 set("vdbmesh_cost_asan_Hounsfield.BoneMaterialsNeedHuOrTheirCalibration" 6)
+# Session 28: the trabecular core's comparisons (four runs of 7 million elements).
+set("vdbmesh_cost_normal_SlabsCli.SameBytesAsWholeOnATrabecularCore" 65)

@@ -1,7 +1,7 @@
 // `vdbmesh mesh --slabs N` end to end: the files of 1, 2 and 7 slabs are those of the whole
 // run, byte for byte, and so are their reports' counts, FE sets and quality summaries (from the
 // slabs' parts, never the whole mesh, where nothing needs it whole), on the shared L3 CT (every mode, order 2, a label map, a deck with
-// plates) and on a spine phantom in every mesh format; the report says how it was cut; what
+// plates), on a spine phantom in every mesh format and on a 300^3 trabecular core; the report says how it was cut; what
 // slabs cannot do yet is refused.
 #include "support/mesh_files.h"
 #include "support/run_command.h"
@@ -80,6 +80,22 @@ TEST(SlabsCli, SameBytesAsWholeInEveryFormat)
     expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --compress", ".vtu", {7});
     // RAS flips x and y after the slabs measured the quality: exactly, so the same summary.
     expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --ras", ".vtu", {7});
+}
+
+// 300^3 voxels of trabecular bone: 37 leaf layers, so 7 slabs of five or six layers each, every
+// cut through plates and rods that the relaxation moves across it. Pores of 120 voxels and a
+// bone fraction of 0.05 keep it to 7 million elements (the default phantom's 0.8 mm pores at
+// this size give 26 million, a minute a run in this build).
+TEST(SlabsCli, SameBytesAsWholeOnATrabecularCore)
+{
+    TempDir dir;
+    ASSERT_EQ(runCommand(cliPath() +
+                      " phantom trabecular --dims 300,300,300 --cell-size 2.4 --bone-fraction "
+                      "0.05 --noise 40 --type int16 -q -o core.nii",
+                  dir.path().string())
+                  .exitCode,
+        0);
+    expectSameBytesInSlabs(dir, "core.nii", "--iso 500", ".vtu");
 }
 
 TEST(SlabsCli, ReportSaysHowTheRunWasCut)
