@@ -1,8 +1,9 @@
 // `vdbmesh mesh --slabs N` end to end: the files of 1, 2 and 7 slabs are those of the whole
 // run, byte for byte, and so are their reports' counts, FE sets and quality summaries (from the
-// slabs' parts, never the whole mesh, where nothing needs it whole), on the shared L3 CT (every mode, order 2, a label map, a deck with
-// plates), on a spine phantom in every mesh format and on a 300^3 trabecular core; the report says how it was cut; what
-// slabs cannot do yet is refused.
+// slabs' parts, never the whole mesh, where nothing needs it whole), on the shared L3 CT (every
+// mode, order 2, a label map, a deck with plates), on a spine phantom in every mesh format and
+// on a 300^3 trabecular core; the report says how it was cut; what slabs cannot do yet is
+// refused.
 #include "support/mesh_files.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
