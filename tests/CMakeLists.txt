@@ -31,6 +31,7 @@ set(vdbmesh_other_tests
   improve/test_tet_stars.cpp
   mesher/test_edge_parameter.cpp
   write/test_write_mesh.cpp
+  write/test_zlib_blocks.cpp
   quality/test_element_quality.cpp
   fe/test_fe_model.cpp
   readback/test_inp_deck.cpp

@@ -39,6 +39,7 @@ public:
     void read(const Span& span, void* to) const;
 
     std::uint64_t size() const { return mSize; }
+    const std::string& directory() const { return mDirectory; }
 
 private:
     std::string mDirectory;

@@ -12,7 +12,7 @@ namespace vdbmesh::detail {
 
 namespace {
 
-constexpr std::uint64_t kBlockBytes = 1 << 20;
+constexpr std::uint64_t kBlockBytes = kZlibBlockBytes;
 // zlib's fastest level: the output is I/O, and level 1 keeps most of the gain on meshes.
 constexpr int kLevel = 1;
 
@@ -31,8 +31,8 @@ headerValue(const char* p, int headerBytes)
 
 }  // namespace
 
-std::string
-zlibBlocks(const char* data, std::uint64_t bytes)
+void
+ZlibBlockWriter::compress(const char* data, std::uint64_t bytes)
 {
     const std::uint64_t blocks = (bytes + kBlockBytes - 1) / kBlockBytes;
     std::vector<std::string> packed(blocks);
@@ -46,12 +46,53 @@ zlibBlocks(const char* data, std::uint64_t bytes)
         }
         packed[b].resize(out);
     });
+    for (const auto& p : packed) {
+        mPackedSizes.push_back(p.size());
+        mSink(p);
+    }
+}
+
+void
+ZlibBlockWriter::append(const char* data, std::uint64_t bytes)
+{
+    mBytes += bytes;
+    while (bytes > 0) {
+        if (mPending.empty() && bytes >= mGroupBytes) {
+            compress(data, mGroupBytes);  // straight from the piece: no copy
+            data += mGroupBytes;
+            bytes -= mGroupBytes;
+            continue;
+        }
+        const std::uint64_t taken = std::min(bytes, mGroupBytes - mPending.size());
+        mPending.append(data, taken);
+        data += taken;
+        bytes -= taken;
+        if (mPending.size() == mGroupBytes) {
+            compress(mPending.data(), mGroupBytes);
+            mPending.clear();
+        }
+    }
+}
+
+std::string
+ZlibBlockWriter::finish()
+{
+    compress(mPending.data(), mPending.size());
+    mPending.clear();
+    const std::uint64_t blocks = mPackedSizes.size();
     std::vector<std::uint64_t> header = {
-        blocks, kBlockBytes, blocks ? bytes - (blocks - 1) * kBlockBytes : 0};
-    for (const auto& p : packed) header.push_back(p.size());
-    std::string out(reinterpret_cast<const char*>(header.data()), header.size() * 8);
-    for (const auto& p : packed) out += p;
-    return out;
+        blocks, kBlockBytes, blocks ? mBytes - (blocks - 1) * kBlockBytes : 0};
+    header.insert(header.end(), mPackedSizes.begin(), mPackedSizes.end());
+    return std::string(reinterpret_cast<const char*>(header.data()), header.size() * 8);
+}
+
+std::string
+zlibBlocks(const char* data, std::uint64_t bytes)
+{
+    std::string body;
+    ZlibBlockWriter writer([&](const std::string& block) { body += block; });
+    writer.append(data, bytes);
+    return writer.finish() + body;
 }
 
 std::string

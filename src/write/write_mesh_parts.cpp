@@ -10,7 +10,7 @@ namespace vdbmesh::detail {
 bool
 writesFromParts(const std::string& path, const MeshFileOptions& options)
 {
-    if (endsWith(path, ".vtu")) return !options.compress;
+    if (endsWith(path, ".vtu")) return true;
     if (endsWith(path, ".inp")) return !options.model || options.model->loadCase == LoadCase::NONE;
     return false;
 }
