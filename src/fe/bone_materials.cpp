@@ -104,14 +104,14 @@ assignBoneMaterials(
 
 void
 assignHomogeneousMaterial(
-    const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model)
+    std::uint64_t elements, double youngsModulus, double poissonRatio, FeModel& model)
 {
     if (!(youngsModulus > 0) || !(poissonRatio > -1 && poissonRatio < 0.5)) {
         throw ParameterError(
             "fe.material", "", "{fe.material} needs E > 0 (MPa) and -1 < nu < 0.5");
     }
     model.materials = {{"MATERIAL", youngsModulus, poissonRatio}};
-    model.elementMaterial.assign(mesh.elementCount(), 0);
+    model.elementMaterial.assign(elements, 0);
 }
 
 void

@@ -34,7 +34,8 @@ buildFeModel(
     else
         computeFeSets(mesh, sets, model);
     if (fe.material) {
-        assignHomogeneousMaterial(mesh, (*fe.material)[0], (*fe.material)[1], model);
+        assignHomogeneousMaterial(
+            result.meshSizes().elements(), (*fe.material)[0], (*fe.material)[1], model);
     } else if (fe.boneMaterials) {
         assignBoneMaterials(mesh, field.ctImage, fe.bone, model);
     }

@@ -1,5 +1,6 @@
 // The mesh stage of vdbmesh.h: the mesher with its improvements, then what the elements carry.
 #include "pipeline/pipeline_stages.h"
+#include "slabs/slab_parts.h"
 
 #include "vdbmesh/fe/quadratic_mesh.h"
 #include "vdbmesh/improve/improve_mesh.h"
@@ -92,9 +93,8 @@ meshField(
     ImproveReport improved;
     // What needs the whole mesh after the slabs; without it, the mesh stays in their parts.
     const auto& fe = params.fe;
-    const bool wholeAfterSlabs = !params.prepare.labelsFile.empty() || params.output.ras ||
-        params.mesh.order == 2 || fe.material || fe.boneMaterials || !fe.labelMaterials.empty() ||
-        fe.loadCase != LoadCase::NONE;
+    const bool wholeAfterSlabs = !params.prepare.labelsFile.empty() || params.mesh.order == 2 ||
+        fe.boneMaterials || !fe.labelMaterials.empty() || fe.loadCase != LoadCase::NONE;
     const auto inSlabs = [&](int count) {
         SlabSummaries summaries;
         summaries.quality = params.quality.measure;
@@ -154,7 +154,12 @@ meshField(
     result.relax = improved.relax;
     if (!params.prepare.labelsFile.empty())
         assignElementLabels(mesh, field.labelGrid, field.gridLabels, result.chosenLabels);
-    if (params.output.ras) convertToRas(mesh);
+    if (params.output.ras) {
+        if (result.meshParts)
+            result.meshParts->ras = true;
+        else
+            convertToRas(mesh);
+    }
     if (result.meshSizes().elements() == 0 && !params.mesh.allowEmpty) {
         // When the clean-up removed what the threshold found, the run's findings go with the
         // error, for a report; with nothing at the threshold there is nothing to report.

@@ -40,6 +40,9 @@ struct SlabParts
     std::vector<detail::SpilledPart> parts;
     /// The whole mesh's group sizes and counts (its arrays are the parts').
     std::uint64_t cornerNodes = 0, edgeNodes = 0, centreNodes = 0, transitionFaces = 0;
+    /// The nodes read back in RAS (convertToRas: x and y negated), by the blocks and
+    /// assemble alike: the slabs mesh in the scan's LPS, and the conversion comes after them.
+    bool ras = false;
 
     std::uint64_t nodeCount() const { return cornerNodes + edgeNodes + centreNodes; }
     ElementCounts elementCounts() const;

@@ -79,8 +79,11 @@ TEST(SlabsCli, SameBytesAsWholeInEveryFormat)
     for (const std::string extension : {".vtu", ".msh", ".stl", ".ply"})
         expectSameBytesInSlabs(dir, "spine.nii", "--iso 150", extension, {7});
     expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --compress", ".vtu", {7});
-    // RAS flips x and y after the slabs measured the quality: exactly, so the same summary.
+    // RAS flips x and y after the slabs measured the quality: exactly, so the same summary;
+    // the parts are read back flipped, into the FE sets too. A material without a load step
+    // is written from the parts as well.
     expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --ras", ".vtu", {7});
+    expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --ras --material 10000,0.3", ".inp", {7});
 }
 
 // 300^3 voxels of trabecular bone: 37 leaf layers, so 7 slabs of five or six layers each, every

@@ -62,13 +62,13 @@ TEST(BoneMaterials, LabelMaterialsCarryTheLabelsSetName)
     mesh.elementLabel = {22, 23};
     const std::map<std::int32_t, std::string> names{{23, "L4"}};
     FeModel model;
-    assignHomogeneousMaterial(mesh, 15000, 0.3, model);
+    assignHomogeneousMaterial(mesh.elementCount(), 15000, 0.3, model);
     overrideLabelMaterials(mesh, {{23, {12000, 0.3}}}, labelSetNames(names), model);
     ASSERT_EQ(model.materials.size(), 2u);
     EXPECT_EQ(model.materials[1].name, "L4_MATERIAL");
     EXPECT_EQ(model.elementMaterial, (std::vector<std::uint16_t>{0, 1}));
     FeModel unnamed;
-    assignHomogeneousMaterial(mesh, 15000, 0.3, unnamed);
+    assignHomogeneousMaterial(mesh.elementCount(), 15000, 0.3, unnamed);
     overrideLabelMaterials(mesh, {{23, {12000, 0.3}}}, {}, unnamed);
     EXPECT_EQ(unnamed.materials[1].name, "LABEL_23_MATERIAL");
     // The deck names the element set and the material alike.

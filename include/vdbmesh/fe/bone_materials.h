@@ -19,9 +19,9 @@ std::vector<double> centroidValues(const VolumeMesh& mesh, const DenseImage& sca
 void assignBoneMaterials(const VolumeMesh& mesh, const DenseImage& scan,
     const BoneMaterialParams& params, FeModel& model);
 
-/// @brief One material for every element.
+/// @brief One material for every one of `elements` elements (a mesh's elementCount()).
 void assignHomogeneousMaterial(
-    const VolumeMesh& mesh, double youngsModulus, double poissonRatio, FeModel& model);
+    std::uint64_t elements, double youngsModulus, double poissonRatio, FeModel& model);
 
 /// @brief Elements of each listed label get that label's own material (e.g. PMMA disks),
 /// overriding what assignBone/HomogeneousMaterial gave them. The material is named after the
