@@ -7,12 +7,17 @@
 
 #include "util/text_output.h"
 
+#include "vdbmesh/mesh/mesh_blocks.h"
 #include "vdbmesh/mesh/volume_mesh.h"
 #include "vdbmesh/write/write_mesh.h"
 
 namespace vdbmesh::detail {
 
-void writeGmsh(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
+/// @brief Gmsh of the mesh in `blocks`; `whole` is the same mesh whole where there is one (its
+/// labels and mid-edge nodes are written from it), null for a linear, unlabelled mesh read a
+/// block at a time (the slabs' parts).
+void writeGmsh(TextOutput& out, const MeshBlocks& blocks, const VolumeMesh* whole,
+    const MeshFileOptions& options);
 void writeStl(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
 void writePly(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
 

@@ -506,7 +506,7 @@ writeFormat(TextOutput& out, const std::string& path, const VolumeMesh& mesh,
     } else if (endsWith(path, ".vtu")) {
         writeVtu(out, mesh, options);
     } else if (endsWith(path, ".msh")) {
-        detail::writeGmsh(out, mesh, options);
+        detail::writeGmsh(out, wholeMeshBlocks(mesh), &mesh, options);
     } else if (endsWith(path, ".stl")) {
         detail::writeStl(out, mesh, options);
     } else {
