@@ -147,6 +147,7 @@ add_library(vdbmesh_core STATIC
   src/quality/mesh_quality.cpp
   src/quality/sdf_sweep.cpp
   src/write/inp_mesh_lines.cpp
+  src/write/surface_elements.cpp
   src/write/vdb_file.cpp
   src/write/vtu_compression.cpp
   src/write/write_fe_model.cpp

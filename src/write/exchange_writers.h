@@ -18,8 +18,12 @@ namespace vdbmesh::detail {
 /// block at a time (the slabs' parts).
 void writeGmsh(TextOutput& out, const MeshBlocks& blocks, const VolumeMesh* whole,
     const MeshFileOptions& options);
-void writeStl(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
-void writePly(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options);
+/// @brief The surface of `faces` (boundaryFaces of `mesh`, or of the mesh `mesh` was cut from by
+/// surfaceElements) as binary STL and PLY.
+void writeStl(TextOutput& out, const VolumeMesh& mesh, const std::vector<ElementFace>& faces,
+    const MeshFileOptions& options);
+void writePly(TextOutput& out, const VolumeMesh& mesh, const std::vector<ElementFace>& faces,
+    const MeshFileOptions& options);
 
 /// @brief The bytes of `value` as they are in memory.
 template<typename T>

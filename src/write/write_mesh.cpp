@@ -5,6 +5,7 @@
 #include "vdbmesh/write/write_mesh.h"
 
 #include "vdbmesh/fe/quadratic_mesh.h"
+#include "vdbmesh/mesh/boundary_faces.h"
 #include "vdbmesh/mesh/element_faces.h"
 #include "vdbmesh/prepare/label_names.h"
 #include "vdbmesh/util/atomic_file.h"
@@ -508,9 +509,9 @@ writeFormat(TextOutput& out, const std::string& path, const VolumeMesh& mesh,
     } else if (endsWith(path, ".msh")) {
         detail::writeGmsh(out, wholeMeshBlocks(mesh), &mesh, options);
     } else if (endsWith(path, ".stl")) {
-        detail::writeStl(out, mesh, options);
+        detail::writeStl(out, mesh, boundaryFaces(mesh), options);
     } else {
-        detail::writePly(out, mesh, options);
+        detail::writePly(out, mesh, boundaryFaces(mesh), options);
     }
 }
 

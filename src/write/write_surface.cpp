@@ -28,9 +28,9 @@ headingText(const MeshFileOptions& options)
 }  // namespace
 
 void
-writeStl(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
+writeStl(TextOutput& out, const VolumeMesh& mesh, const std::vector<ElementFace>& faces,
+    const MeshFileOptions& options)
 {
-    const std::vector<ElementFace> faces = boundaryFaces(mesh);
     std::uint64_t triangles = 0;
     std::array<std::uint32_t, 4> c;
     for (const auto& f : faces) triangles += faceCorners(mesh, f.element, f.face, c) - 2;
@@ -67,9 +67,9 @@ writeStl(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options
 }
 
 void
-writePly(TextOutput& out, const VolumeMesh& mesh, const MeshFileOptions& options)
+writePly(TextOutput& out, const VolumeMesh& mesh, const std::vector<ElementFace>& faces,
+    const MeshFileOptions& options)
 {
-    const std::vector<ElementFace> faces = boundaryFaces(mesh);
     // The surface's own vertices: its nodes, ascending, renumbered from 0.
     std::vector<std::uint32_t> vertexOf(mesh.nodeCount(), 0xffffffffu);
     std::array<std::uint32_t, 4> c;

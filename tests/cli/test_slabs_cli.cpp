@@ -79,6 +79,8 @@ TEST(SlabsCli, SameBytesAsWholeInEveryFormat)
     for (const std::string extension : {".vtu", ".msh", ".stl", ".ply"})
         expectSameBytesInSlabs(dir, "spine.nii", "--iso 150", extension, {7});
     expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --compress", ".vtu", {7});
+    // The surface of a mesh with pyramids, which own no boundary face.
+    expectSameBytesInSlabs(dir, "spine.nii", "--iso 150 --mode hex-pyramid-tet", ".ply", {7});
     // RAS flips x and y after the slabs measured the quality: exactly, so the same summary;
     // the parts are read back flipped, into the FE sets too. A material without a load step
     // is written from the parts as well.
