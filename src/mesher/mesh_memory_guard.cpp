@@ -84,13 +84,24 @@ std::uint64_t
 estimateSlabbedRunBytes(const MeshCounts& whole, const MeshCounts& slab, std::uint64_t gridBytes,
     const MeshMemoryPlan& plan)
 {
-    double peak = meshArrayBytes(slab) + kMesher.bytes(slab);
+    double loop = meshArrayBytes(slab) + kMesher.bytes(slab);
     if (plan.improve) {
-        peak = std::max({peak, meshArrayBytes(slab) + kSplit.bytes(slab),
+        loop = std::max({loop, meshArrayBytes(slab) + kSplit.bytes(slab),
             meshArrayBytes(slab) + kRelax.bytes(slab)});
     }
-    peak = std::max(peak, meshArrayBytes(whole));  // read back, the grid still held
-    return withMargin(std::max(peak, laterStagesBytes(whole, gridBytes, plan)));
+    if (plan.wholeAfterSlabs) {
+        const double peak = std::max(loop, meshArrayBytes(whole));  // read back, the grid held
+        return withMargin(std::max(peak, laterStagesBytes(whole, gridBytes, plan)));
+    }
+    // The slabs' census and boundary faces, and what grows with the whole mesh from the first
+    // slab on: its boundary faces (8 bytes each, about three an edge node), and after the slabs
+    // the components' union-find (8 bytes a node) and one part read back (at most a slab's
+    // arrays) beside a compressed writer's group of blocks.
+    if (plan.quality) loop = std::max(loop, meshArrayBytes(slab) + kQuality.bytes(slab));
+    const double faces = 24.0 * double(whole.edgeNodes);
+    const double after = faces + 8.0 * double(whole.nodes) + meshArrayBytes(slab) +
+        64.0 * double(1 << 20) - double(gridBytes);
+    return withMargin(std::max(loop + faces, after));
 }
 
 std::string

@@ -30,6 +30,7 @@ mesherParams(const PipelineParams& params, double iso)
     mesher.memoryPlan.quality = params.quality.measure;
     mesher.memoryPlan.model = true;
     mesher.memoryPlan.order = params.mesh.order;
+    mesher.memoryPlan.wholeAfterSlabs = detail::wholeAfterSlabs(params);
     mesher.idLimit = params.mesh.idLimit;
     return mesher;
 }
@@ -74,6 +75,14 @@ emptyMeshReason(const PipelineResult& result, const PipelineParams& params)
 
 }  // namespace
 
+bool
+wholeAfterSlabs(const PipelineParams& params)
+{
+    const auto& fe = params.fe;
+    return !params.prepare.labelsFile.empty() || params.mesh.order == 2 || fe.boneMaterials ||
+        !fe.labelMaterials.empty() || fe.loadCase != LoadCase::NONE;
+}
+
 void
 meshField(
     Field& field, const PipelineParams& params, const Progress& progress, PipelineResult& result)
@@ -92,9 +101,7 @@ meshField(
     releaseFreedMemory();
     ImproveReport improved;
     // What needs the whole mesh after the slabs; without it, the mesh stays in their parts.
-    const auto& fe = params.fe;
-    const bool wholeAfterSlabs = !params.prepare.labelsFile.empty() || params.mesh.order == 2 ||
-        fe.boneMaterials || !fe.labelMaterials.empty() || fe.loadCase != LoadCase::NONE;
+    const bool wholeAfterSlabs = detail::wholeAfterSlabs(params);
     const auto inSlabs = [&](int count) {
         SlabSummaries summaries;
         summaries.quality = params.quality.measure;

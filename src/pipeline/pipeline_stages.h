@@ -35,6 +35,10 @@ Field readField(const std::string& path, const PipelineParams& params, const Pro
 Field prepareImage(DenseImage image, const PipelineParams& params, const Progress& progress,
     PipelineResult& result);
 
+/// @brief True when a stage after a run in slabs takes the whole mesh (labels by centroid,
+/// order 2, bone or label materials, a load case); otherwise the mesh stays in the slabs' parts.
+bool wholeAfterSlabs(const PipelineParams& params);
+
 /// @brief The mesher and its improvements, the labels on the elements, RAS, order 2; the
 /// scan's grid is released once meshed (field.scan.geometry stays).
 /// @throw EmptyMeshError naming the input when nothing is inside (unless allowEmpty).

@@ -123,16 +123,16 @@ TEST(SlabsCli, ReportSaysHowTheRunWasCut)
 
 // A run whose whole mesh's estimate is past --max-memory but fits in slabs is meshed in slabs,
 // says so on stderr and in the report (not in the file: the same bytes), and one that fits in
-// no slabs is refused as before (exit 7, no file). A trabecular core: its whole run's estimate
-// is the relaxation's, which slabs divide; the stages after it (FE sets, quality, the writer)
-// take the whole mesh, so the window between the two estimates is narrow.
+// no slabs is refused as before (exit 7, no file). A tall, narrow trabecular core (64 leaf
+// layers): each of a few slabs is a small share of it with its ghosts, and what the stages
+// after the slabs keep of the whole mesh is small beside a slab's relaxation.
 TEST(SlabsCli, AMeshPastTheMemoryLimitIsMeshedInSlabsInstead)
 {
     TempDir dir;
     const std::string cli = cliPath();
     ASSERT_EQ(runCommand(cli +
-                      " phantom trabecular --dims 100,100,100 --noise 40 --type int16 -q "
-                      "-o t.nii",
+                      " phantom trabecular --dims 64,64,512 --spacing 0.02,0.02,0.02 --noise 40 "
+                      "--type int16 -q -o t.nii",
                   dir.path().string())
                   .exitCode,
         0);
@@ -163,9 +163,10 @@ TEST(SlabsCli, AMeshPastTheMemoryLimitIsMeshedInSlabsInstead)
     EXPECT_LE(profile["memory_estimate_mb"].get<double>(), double(int((whole + inSlabs) / 2)));
     EXPECT_TRUE(readBytes(dir.file("auto.vtu")) == readBytes(dir.file("whole.vtu")));
 
-    const std::string below = std::to_string(int(inSlabs * 0.9)) + "M";
-    const auto refused = runCommand(
-        cli + " mesh t.nii --iso 500 -q -o no.vtu --max-memory " + below, dir.path().string());
+    // Below what any number of slabs needs (their estimate stops falling at a few MiB of
+    // mesh a slab, well above 1 MiB).
+    const auto refused =
+        runCommand(cli + " mesh t.nii --iso 500 -q -o no.vtu --max-memory 1M", dir.path().string());
     EXPECT_EQ(refused.exitCode, 7) << refused.err;
     EXPECT_NE(refused.err.find("even in"), std::string::npos) << refused.err;
     EXPECT_FALSE(std::ifstream(dir.file("no.vtu")).good());

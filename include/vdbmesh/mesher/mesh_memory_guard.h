@@ -37,6 +37,9 @@ struct MeshMemoryPlan
     bool quality = false;  ///< the quality summary
     bool model = false;    ///< the FE model and a written mesh file
     int order = 1;         ///< 2: the mid-edge nodes and their lists too
+    /// In slabs: the stages after them take the whole mesh, read back (labels, order 2, bone
+    /// or label materials, a load case); false: they read the slabs' parts one at a time.
+    bool wholeAfterSlabs = true;
 };
 
 /// @brief Peak bytes a run needs beyond what it holds when the mesher starts (the scan's grid,
@@ -49,9 +52,11 @@ struct MeshMemoryPlan
 std::uint64_t estimateRunBytes(
     const MeshCounts& counts, std::uint64_t gridBytes, const MeshMemoryPlan& plan);
 
-/// @brief estimateRunBytes for a run in slabs (mesh_in_slabs.h): the mesher and the
-/// improvement of the largest slab with its ghosts (`largestSlab`, while the grid is held),
-/// the whole mesh read back, then the stages after them on the whole mesh.
+/// @brief estimateRunBytes for a run in slabs (mesh_in_slabs.h): the mesher, the improvement
+/// and the quality census of the largest slab with its ghosts (`largestSlab`, while the grid is
+/// held); then, with plan.wholeAfterSlabs, the whole mesh read back and the stages after the
+/// slabs on it, else those stages on the parts: a part in memory at a time beside what grows
+/// with the whole mesh (the boundary faces, the components' union-find over its nodes).
 std::uint64_t estimateSlabbedRunBytes(const MeshCounts& whole, const MeshCounts& largestSlab,
     std::uint64_t gridBytes, const MeshMemoryPlan& plan);
 
