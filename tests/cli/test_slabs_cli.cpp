@@ -56,14 +56,14 @@ TEST(SlabsCli, SameBytesAsWholeOnTheL3Ct)
     VDBMESH_REQUIRE_SHARED(parts, "tptbox-l3-ct/sub-ct_seg-subreg_label-22_msk.nii.gz");
     TempDir dir;
     expectSameBytesInSlabs(dir, ct, "--iso 250", ".inp");
-    // The other modes and models in the most slabs (each slab's mesh is then the smallest, its
-    // ghosts the largest share of it), and in two.
+    // The other modes and models likewise: in one slab (the slab code with no cut), in two, and
+    // in the most (each slab's mesh is then the smallest, its ghosts the largest share of it).
     for (const std::string& options : std::vector<std::string>{"--iso 250 --mode tet",
              "--iso 250 --mode hex-pyramid-tet --dialect calculix", "--iso 250 --order 2",
              "--iso 250 --largest --material 10000,0.3 --deck compression --displacement 0.1 "
              "--plates",
              "--labels " + parts + " --material 10000,0.3"}) {
-        expectSameBytesInSlabs(dir, ct, options, ".inp", {2, 7});
+        expectSameBytesInSlabs(dir, ct, options, ".inp");
     }
 }
 
