@@ -126,10 +126,11 @@ else
             # comparisons (the same passes again at 1..8 threads, 50 s here; the tsan phase runs
             # them for races, the normal one for bytes) and the batch's shard and kill-rerun
             # cases (batches of whole runs, 48 s here; its loop and records run here in the
-            # other Batch cases).
+            # other Batch cases), and the boundary leash's bound (20 s here; a geometric bound
+            # that the normal phase checks on the relaxation the NodeRelax cases run here).
             VDBMESH_RANDOM_BLOCKS=10000 VDBMESH_RANDOM_VOLUMES=12 \
                 run_ctest asan build-asan "$start" \
-                -E 'CylinderTorsion.*order2|OptionContract|SlabsCli|MeshInSlabs.(SameMesh|ADifference)|Profile.MemoryEstimate|(MeshScan|NodeRelax).OutputIsByteIdenticalForAnyThreadCount|Batch.(ShardsTogether|AKilledBatchRerun)'
+                -E 'CylinderTorsion.*order2|OptionContract|SlabsCli|MeshInSlabs.(SameMesh|ADifference)|Profile.MemoryEstimate|(MeshScan|NodeRelax).OutputIsByteIdenticalForAnyThreadCount|Batch.(ShardsTogether|AKilledBatchRerun)|NodeColours.BoundaryNodesStayWithinAQuarterVoxelOnEveryAxis'
         else
             record asan 0 1 "$start"
         fi
@@ -164,11 +165,15 @@ else
             # (tests/CMakeLists.txt says which), against the instrumented libtbb (libopenvdb.so
             # loads it too). die_after_fork=0: the cases fork+exec the CLI from a threaded process.
             # Half the asan phase's random volumes: a race shows on any volume whose passes run
-            # on both threads, and the random shapes' checks are the other phases' subject.
+            # on both threads, and the random shapes' checks are the other phases' subject. So
+            # are the analytic shapes' accuracy in every mode and SDF and the boundary leash's
+            # bound (68 s here): the same mesher and relaxation passes run here in the
+            # thread-count cases.
             LD_LIBRARY_PATH="$tbb" \
             TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1 die_after_fork=0 second_deadlock_stack=1" \
             VDBMESH_RANDOM_VOLUMES=6 \
-                run_ctest tsan build-tsan "$start"
+                run_ctest tsan build-tsan "$start" \
+                -E 'MeshScan.AnalyticShapesInEveryModeAndSdf|NodeColours.BoundaryNodesStayWithinAQuarterVoxelOnEveryAxis'
         else
             record tsan 0 1 "$start"
         fi
