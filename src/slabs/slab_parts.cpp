@@ -5,19 +5,6 @@ namespace vdbmesh {
 
 using detail::SpilledPart;
 
-namespace {
-
-void
-negateXAndY(std::vector<double>& xyz)
-{
-    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
-        xyz[i] = -xyz[i];
-        xyz[i + 1] = -xyz[i + 1];
-    }
-}
-
-}  // namespace
-
 ElementCounts
 SlabParts::elementCounts() const
 {
@@ -39,7 +26,7 @@ SlabParts::forEachNodes(const MeshBlocks::Nodes& fn) const
         for (const SpilledPart& p : parts) {
             xyz.resize(3 * p.nodeCount(group));
             spill.read(p.nodes[group], xyz.data());
-            if (ras) negateXAndY(xyz);
+            if (ras) convertToRas(xyz);
             fn(first, xyz);
             first += p.nodeCount(group);
         }

@@ -224,15 +224,11 @@ struct AppendedArray
     {
         for (const auto& [data, size] : pieces) bytes += size;
         if (!compressed) return;
-        // zlib blocks run across the pieces: deflate one contiguous copy, freed at once.
-        if (pieces.size() == 1) {
-            packed = detail::zlibBlocks(pieces[0].first, bytes);
-        } else {
-            std::string joined;
-            joined.reserve(bytes);
-            for (const auto& [data, size] : pieces) joined.append(data, size);
-            packed = detail::zlibBlocks(joined.data(), bytes);
-        }
+        // zlib blocks run across the pieces: the writer takes them in turn, without a copy.
+        std::string blocks;
+        detail::ZlibBlockWriter writer([&](const std::string& block) { blocks += block; });
+        for (const auto& [data, size] : pieces) writer.append(data, size);
+        packed = writer.finish() + blocks;
     }
     std::uint64_t size() const
     {

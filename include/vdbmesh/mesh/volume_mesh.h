@@ -66,15 +66,21 @@ struct VolumeMesh
     std::uint64_t firstMidEdgeNode() const { return cornerNodes + edgeNodes + centreNodes; }
 };
 
-/// @brief LPS to RAS (3D Slicer's world): x and y change sign. That is a rotation by 180
-/// degrees about z, so every element keeps its orientation.
+/// @brief LPS to RAS (3D Slicer's world) of nodes' x y z, or of a mesh's nodes: x and y change
+/// sign. That is a rotation by 180 degrees about z, so every element keeps its orientation.
+inline void
+convertToRas(std::vector<double>& xyz)
+{
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+        xyz[i] = -xyz[i];
+        xyz[i + 1] = -xyz[i + 1];
+    }
+}
+
 inline void
 convertToRas(VolumeMesh& mesh)
 {
-    for (std::size_t i = 0; i + 2 < mesh.nodes.size(); i += 3) {
-        mesh.nodes[i] = -mesh.nodes[i];
-        mesh.nodes[i + 1] = -mesh.nodes[i + 1];
-    }
+    convertToRas(mesh.nodes);
 }
 
 }  // namespace vdbmesh
